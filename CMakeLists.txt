@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(tenon VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Task-level robot planner for assembly operations")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TENON_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TENON_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(TENON_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+set(TENON_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(TENON_SANITIZE)
+  add_compile_options(-fsanitize=${TENON_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TENON_SANITIZE})
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/TenonLibrary.cmake)
+
+# Every dependency is a Debian 12 package found on the system; nothing is
+# downloaded while configuring.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
+
+add_library(tenon_warnings INTERFACE)
+target_compile_options(tenon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
+
+add_subdirectory(kinematics)
+add_subdirectory(solver)
+add_subdirectory(src)
+add_subdirectory(planner)
+add_subdirectory(src/cli)
+
+if(TENON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TENON_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(TENON_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+install(EXPORT tenonTargets NAMESPACE tenon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tenon)
+configure_package_config_file(cmake/tenonConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tenonConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tenon)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tenonConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tenonConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/tenonConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tenon)

@@ -1,0 +1,1 @@
+// The solver library; see solver/include/tenon/solver.
