@@ -1,0 +1,2 @@
+tenon_add_library(tenon_planner SOURCES src/planner_placeholder.cpp)
+target_link_libraries(tenon_planner PUBLIC tenon_workspace tenon_solver)

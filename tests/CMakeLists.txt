@@ -1,0 +1,3 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+add_subdirectory(src)

@@ -1,0 +1,1 @@
+tenon_add_test(workspace_test SOURCES loader_test.cpp LIBS tenon_workspace)
