@@ -1,2 +1,4 @@
-tenon_add_library(tenon_planner SOURCES src/planner_placeholder.cpp)
+# The strategic planner: goal network, rulebase, search.
+tenon_add_library(tenon_planner SOURCES
+  src/database.cpp src/rules.cpp src/planner.cpp src/search.cpp)
 target_link_libraries(tenon_planner PUBLIC tenon_workspace tenon_solver)

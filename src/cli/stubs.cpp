@@ -21,10 +21,4 @@ int Access(const Options& options) {
   return 3;
 }
 
-int Plan(const Options& options) {
-  LoadWorkspace(options.file);
-  std::cerr << "undecided: `tenon plan` is not available in this build yet\n";
-  return 3;
-}
-
 }  // namespace tenon::cli

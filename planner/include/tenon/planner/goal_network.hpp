@@ -1,0 +1,92 @@
+#pragma once
+// The goal network of section 4.2 of the paper and the operator structures of
+// its figure 5.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tenon/workspace.hpp"
+
+namespace tenon::planner {
+
+/// A feature of the workspace: indices into Workspace::objects and
+/// Object::features.
+struct FeatureId {
+  int object = -1;
+  int feature = -1;
+  friend bool operator==(const FeatureId&, const FeatureId&) = default;
+  friend auto operator<=>(const FeatureId&, const FeatureId&) = default;
+};
+
+/// One pair of mating features: for `fit X into Y` and `double-insert A into
+/// B` [moving feature, receiving feature]; for `thread U with V` [U's, V's].
+struct MatingPair {
+  FeatureId first;
+  FeatureId second;
+};
+
+/// The slots of figure 5, for the three operations. Angles in degrees,
+/// distances in the workspace unit.
+struct OperatorStructure {
+  Operation operation = Operation::kFit;
+  /// FIT and DOUBLE-INSERT: the largest rotation about the insertion axis that
+  /// may be needed to line the features up, from their symmetry (0 when a
+  /// round feature accepts any angle).
+  double angle_of_rotation = 0;
+  /// DOUBLE-INSERT: distance between the two receiving and the two inserted features.
+  double receiver_distance = 0;
+  double insertion_distance = 0;
+  /// THREAD: rotation needed to run the threads in, 360 * width / pitch.
+  double threading_rotation = 0;
+};
+
+/// A condition on a feature: ACCESSIBLE f (pre- and postconditions), or an
+/// effect: f occupied by the operation, or consumed (gone from the subassembly:
+/// a close fit or a threading).
+struct Condition {
+  enum class Kind { kAccessible, kOccupied, kConsumed };
+  Kind kind = Kind::kAccessible;
+  FeatureId feature;
+  int from_goal = -1;  ///< for propagated postconditions: the later goal it came from
+};
+
+/// A node of the goal network (section 4.2), at the object or feature level.
+struct GoalNode {
+  enum class Level { kObject, kFeature, kSpatialRelation, kPrimitiveAction };
+  enum class NodeType { kAnd, kOr };
+
+  std::string description;
+  Level level = Level::kObject;
+  NodeType node_type = NodeType::kOr;
+  int parent = -1;                    ///< index in GoalNetwork::nodes
+  std::vector<int> preceding;         ///< object-level goals that must come first
+  std::vector<int> successors;        ///< object-level goals that must come after
+  std::vector<int> subgoals;          ///< feature-level nodes still under consideration
+  std::vector<Condition> preconditions;
+  std::vector<Condition> postconditions;
+  std::vector<Condition> effects;
+  std::vector<int> choice_points;     ///< deferred feature-level nodes, best first
+  std::vector<std::string> heuristics_applied;
+  std::vector<std::string> rules_applied;
+
+  // Feature-level nodes: the candidate mating features.
+  std::vector<MatingPair> mating;
+  double confidence = 0;
+  int enumeration_index = -1;  ///< order of enumeration within the goal (ties go to the last)
+  OperatorStructure op;
+  double size_difference = 0;  ///< sum over pairs of receiver size minus insertion size
+  int task = -1;               ///< 0-based task of the object-level goal
+};
+
+/// The network: object-level goals first, one per task in task order, then
+/// their feature-level subgoals.
+struct GoalNetwork {
+  std::vector<GoalNode> nodes;
+  std::vector<int> object_goals;  ///< node index of each task's goal
+
+  /// The feature-level nodes of task `t`, in enumeration order, deferred or not.
+  std::vector<int> Candidates(int t) const;
+};
+
+}  // namespace tenon::planner

@@ -1,0 +1,97 @@
+#pragma once
+// The strategic planner (section 4 of the paper): refines each object-level
+// goal to the features that mate, under the operation constraints, the
+// heuristics and accessibility propagation, and searches for a consistent set
+// of choices and an execution order.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tenon/planner/goal_network.hpp"
+#include "tenon/planner/questions.hpp"
+#include "tenon/planner/rulebase.hpp"
+#include "tenon/workspace.hpp"
+
+namespace tenon::planner {
+
+enum class SearchStrategy {
+  /// Conflict-directed backjumping with forward checking of occupied
+  /// features, a record of every conflict, and a matching test between goals
+  /// and the features they may use. Complete.
+  kConflictDirected,
+  /// The paper's chronological backtracking through choice points, kept for
+  /// reference and comparison. Complete but exponential.
+  kChronological,
+};
+
+struct PlanOptions {
+  SearchStrategy search = SearchStrategy::kConflictDirected;
+  /// Candidates tried before the search gives up (status undecided).
+  long max_steps = 5'000'000;
+  /// Execution orders tried when `order` leaves a choice.
+  int max_orders = 64;
+  /// Who answers the questions the rules cannot decide; nullptr: nobody.
+  Answerer* answerer = nullptr;
+  bool trace = false;
+  /// The rules; nullptr: Rulebase::Default().
+  const Rulebase* rulebase = nullptr;
+};
+
+enum class PlanStatus { kPlanned, kInfeasible, kUndecided };
+std::string ToString(PlanStatus status);
+
+/// The feature-level choice for one task.
+struct GoalChoice {
+  int task = 0;  ///< 1-based
+  std::string instruction;
+  Operation operation = Operation::kFit;
+  std::vector<MatingPair> mating;
+  std::vector<std::pair<std::string, std::string>> mating_names;  ///< `part-b.b1`
+  std::string description;  ///< paper-style
+  double confidence = 0;
+  int alternatives = 0;     ///< other candidates kept as choice points
+  OperatorStructure op;
+};
+
+struct QuestionRecord {
+  std::string text;
+  bool accessible = false;
+  AnswerSource by = AnswerSource::kDefault;
+};
+
+/// One candidate considered by the search, in the order considered.
+struct Attempt {
+  int task = 0;  ///< 1-based
+  std::string description;
+  bool accepted = false;   ///< it held against the goals already chosen
+  std::string conflict;    ///< otherwise: the feature it clashed over, `part-h.h5`
+};
+
+struct SearchStats {
+  long steps = 0;        ///< candidates tried
+  long backtracks = 0;   ///< candidates abandoned after being chosen
+  long conflicts = 0;    ///< distinct conflicting pairs recorded
+  int orders_tried = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kUndecided;
+  std::vector<int> sequence;       ///< execution order, 1-based task numbers
+  std::vector<GoalChoice> goals;   ///< in task order; empty unless planned
+  std::vector<QuestionRecord> questions;
+  std::vector<std::string> trace;
+  /// Why there is no plan, or what is undecided, in terms of goals and features.
+  std::string explanation;
+  SearchStats stats;
+  /// Candidates tried by the search that found the answer (the order that
+  /// was chosen), in the order tried.
+  std::vector<Attempt> attempts;
+  GoalNetwork network;
+};
+
+/// Plans the tasks of a loaded workspace. Never throws on an impossible or
+/// undecidable task set: that is the status.
+PlanResult Plan(const Workspace& workspace, const PlanOptions& options = {});
+
+}  // namespace tenon::planner

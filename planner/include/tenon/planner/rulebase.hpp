@@ -1,0 +1,95 @@
+#pragma once
+// The rulebase (section 4.1): operation constraints that admit or reject a
+// candidate pairing of features, and heuristics that change confidence rates
+// or defer candidates to choice points. Adding a heuristic means adding one
+// rule here; the search does not change.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tenon/planner/database.hpp"
+#include "tenon/planner/goal_network.hpp"
+
+namespace tenon::planner {
+
+/// Collects the planner's reasoning in the manner of Appendix D.
+class Trace {
+ public:
+  explicit Trace(bool enabled) : enabled_(enabled) {}
+  bool enabled() const { return enabled_; }
+  void Line(std::string text) {
+    if (enabled_) lines_.push_back(std::move(text));
+  }
+  const std::vector<std::string>& lines() const { return lines_; }
+
+ private:
+  bool enabled_;
+  std::vector<std::string> lines_;
+};
+
+/// What a rule sees and may change.
+struct RuleContext {
+  Database& database;
+  GoalNetwork& network;
+  const Tolerances& tolerances;
+  Trace& trace;
+};
+
+/// An operation constraint (section 4.3): judges one candidate.
+class ConstraintRule {
+ public:
+  virtual ~ConstraintRule() = default;
+  virtual std::string_view Name() const = 0;
+  /// Whether the rule speaks about this operation.
+  virtual bool AppliesTo(Operation op) const = 0;
+  /// Why the candidate fails, or nothing if it passes.
+  virtual std::optional<std::string> Reject(const std::vector<MatingPair>& mating,
+                                            const Database& db, const Tolerances& tol) const = 0;
+};
+
+/// A heuristic (section 4.5): changes the confidence rates of one goal's
+/// feature-level subgoals, or defers some of them to its choice points.
+class HeuristicRule {
+ public:
+  virtual ~HeuristicRule() = default;
+  virtual std::string_view Name() const = 0;
+  /// Applies to the object-level goal node `goal`; reports what it did on the trace.
+  virtual void Apply(int goal, RuleContext& context) const = 0;
+};
+
+class Rulebase {
+ public:
+  /// The paper's rules: FIT, THREAD and DOUBLE-INSERT constraints; the
+  /// closeness-of-fit, distinguishing-feature and feature-symmetry heuristics.
+  static Rulebase Default();
+
+  void AddConstraint(std::unique_ptr<ConstraintRule> rule) { constraints_.push_back(std::move(rule)); }
+  void AddHeuristic(std::unique_ptr<HeuristicRule> rule) { heuristics_.push_back(std::move(rule)); }
+  const std::vector<std::unique_ptr<ConstraintRule>>& constraints() const { return constraints_; }
+  const std::vector<std::unique_ptr<HeuristicRule>>& heuristics() const { return heuristics_; }
+
+  /// The first constraint that rejects the candidate, with its reason.
+  std::optional<std::string> Reject(Operation op, const std::vector<MatingPair>& mating,
+                                    const Database& db, const Tolerances& tol) const;
+
+ private:
+  std::vector<std::unique_ptr<ConstraintRule>> constraints_;
+  std::vector<std::unique_ptr<HeuristicRule>> heuristics_;
+};
+
+/// Section 4.4: demoted subgoals are halved, the total taken from them is
+/// shared equally by the promoted ones. A promotion of none or of all changes
+/// nothing; returns whether anything changed.
+bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std::vector<int>& promoted);
+
+/// Paper-style text of a feature-level subgoal, e.g.
+/// `(fit feature b1 of part-b in feature a3 of part-a)`.
+std::string Describe(const GoalNode& subgoal, const Database& db);
+
+/// Whether a pair is a close fit (or a threading): its features are consumed.
+bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol);
+
+}  // namespace tenon::planner

@@ -1,0 +1,411 @@
+// The strategic planner: refinement of object-level goals to feature-level
+// subgoals (sections 4.2-4.5), then the search over choice points with
+// accessibility propagation (section 4.6) in both directions and a record of
+// every conflict (section 6).
+
+#include "tenon/planner/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "search.hpp"
+
+namespace tenon::planner {
+
+std::string ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kPlanned: return "planned";
+    case PlanStatus::kInfeasible: return "infeasible";
+    case PlanStatus::kUndecided: return "undecided";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string GoalDescription(const Task& task) {
+  return "(" + std::string(ToString(task.operation)) + " " + task.first +
+         (task.operation == Operation::kThread ? " with " : " in ") + task.second + ")";
+}
+
+/// Symmetry of a feature about its normal axis, as the smallest rotation
+/// (degrees) that maps it onto itself; 0 for a round feature. Keying details
+/// beside it (a pair of flanges in a round hole) break a round symmetry.
+int SymmetryAngle(FeatureId id, const Database& db) {
+  const Feature& f = db.feature(id);
+  int angle = 0;
+  switch (f.type) {
+    case FeatureType::kRectangularFace:
+    case FeatureType::kRectangularHole:
+      angle = std::abs(f.length - f.width) <= 1e-9 * std::max(f.length, f.width) ? 90 : 180;
+      break;
+    case FeatureType::kSemiCylindricalDepression: angle = 360; break;
+    default: angle = 0;
+  }
+  static const std::set<std::string> kKeying = {"flange", "groove", "key", "keyway", "slot",
+                                                "tab", "notch", "rib", "tongue"};
+  int keys = 0;
+  for (FeatureId r : db.Related(id)) {
+    auto it = db.feature(r).details.find("kind");
+    if (it != db.feature(r).details.end() && kKeying.count(it->second)) ++keys;
+  }
+  if (keys > 0) {
+    const int by_keys = 360 / keys;
+    angle = angle == 0 ? by_keys : std::lcm(angle, by_keys);
+  }
+  return std::min(angle, 360);
+}
+
+class Refiner {
+ public:
+  Refiner(const Workspace& ws, const Rulebase& rules, Database& db, GoalNetwork& net, Trace& trace)
+      : ws_(ws), rules_(rules), db_(db), net_(net), trace_(trace) {}
+
+  /// Builds the object-level goals and their feature-level subgoals. Returns
+  /// an explanation when some goal has no candidate at all.
+  std::string Refine(const std::vector<std::vector<int>>& preceding);
+
+ private:
+  void Enumerate(int t);
+  std::vector<std::vector<MatingPair>> Pairings(const Task& task) const;
+
+  const Workspace& ws_;
+  const Rulebase& rules_;
+  Database& db_;
+  GoalNetwork& net_;
+  Trace& trace_;
+  std::vector<std::size_t> possibilities_;
+  std::vector<std::vector<std::pair<std::size_t, std::string>>> rejections_;
+};
+
+std::vector<std::vector<MatingPair>> Refiner::Pairings(const Task& task) const {
+  const int a = ws_.ObjectIndex(task.first), b = ws_.ObjectIndex(task.second);
+  const std::vector<FeatureId> fa = db_.KnownFeatures(a), fb = db_.KnownFeatures(b);
+  std::vector<std::vector<MatingPair>> out;
+  if (task.operation != Operation::kDoubleInsert) {
+    // The moving part's features outer, the receiver's inner, in file order.
+    for (FeatureId x : fa)
+      for (FeatureId y : fb) out.push_back({{x, y}});
+    return out;
+  }
+  // Receiver pairs outer; for each insertion pair (a1, a2), first a1->b1,
+  // a2->b2, then a2->b1, a1->b2.
+  for (std::size_t i = 0; i < fb.size(); ++i)
+    for (std::size_t j = i + 1; j < fb.size(); ++j)
+      for (std::size_t k = 0; k < fa.size(); ++k)
+        for (std::size_t l = k + 1; l < fa.size(); ++l) {
+          out.push_back({{fa[k], fb[i]}, {fa[l], fb[j]}});
+          out.push_back({{fa[l], fb[i]}, {fa[k], fb[j]}});
+        }
+  return out;
+}
+
+void Refiner::Enumerate(int t) {
+  const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
+  const int goal = net_.object_goals[static_cast<std::size_t>(t)];
+  const auto pairings = Pairings(task);
+  possibilities_[static_cast<std::size_t>(t)] = pairings.size();
+  std::vector<int> accepted;
+  for (const auto& mating : pairings) {
+    if (auto why = rules_.Reject(task.operation, mating, db_, ws_.tolerances)) {
+      // Rank a rejection by how far the candidate got through the rules.
+      std::size_t depth = 0;
+      while (depth < rules_.constraints().size() &&
+             !(rules_.constraints()[depth]->AppliesTo(task.operation) &&
+               rules_.constraints()[depth]->Reject(mating, db_, ws_.tolerances)))
+        ++depth;
+      rejections_[static_cast<std::size_t>(t)].emplace_back(depth, *why);
+      continue;
+    }
+    GoalNode node;
+    node.level = GoalNode::Level::kFeature;
+    node.node_type = mating.size() > 1 ? GoalNode::NodeType::kAnd : GoalNode::NodeType::kOr;
+    node.parent = goal;
+    node.mating = mating;
+    node.task = t;
+    node.op.operation = task.operation;
+    node.enumeration_index = static_cast<int>(accepted.size());
+    for (const MatingPair& p : mating)
+      if (task.operation != Operation::kThread)
+        node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
+    node.rules_applied.emplace_back("operation-constraints");
+    net_.nodes.push_back(std::move(node));
+    accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
+  }
+  for (int s : accepted) {
+    net_.nodes[static_cast<std::size_t>(s)].confidence = 1.0 / static_cast<double>(accepted.size());
+    net_.nodes[static_cast<std::size_t>(s)].description = Describe(net_.nodes[static_cast<std::size_t>(s)], db_);
+  }
+  net_.nodes[static_cast<std::size_t>(goal)].subgoals = accepted;
+  net_.nodes[static_cast<std::size_t>(goal)].rules_applied.emplace_back("operation-constraints");
+}
+
+std::string Refiner::Refine(const std::vector<std::vector<int>>& preceding) {
+  const std::size_t n = ws_.tasks.size();
+  possibilities_.assign(n, 0);
+  rejections_.assign(n, {});
+  trace_.Line("Program Input");
+  trace_.Line("List of Goals");
+  for (std::size_t t = 0; t < n; ++t) {
+    GoalNode goal;
+    goal.description = GoalDescription(ws_.tasks[t]);
+    goal.level = GoalNode::Level::kObject;
+    goal.node_type = GoalNode::NodeType::kOr;
+    goal.task = static_cast<int>(t);
+    goal.op.operation = ws_.tasks[t].operation;
+    for (int p : preceding[t]) goal.preceding.push_back(p);
+    net_.nodes.push_back(goal);
+    net_.object_goals.push_back(static_cast<int>(t));
+    trace_.Line("  " + std::to_string(t + 1) + " : " + Upper(goal.description));
+  }
+  for (std::size_t t = 0; t < n; ++t)
+    for (int p : preceding[t]) net_.nodes[static_cast<std::size_t>(p)].successors.push_back(static_cast<int>(t));
+  trace_.Line("Ordering Constraints");
+  for (std::size_t t = 0; t < n; ++t)
+    for (int p : preceding[t])
+      trace_.Line("  Goal " + std::to_string(p + 1) + " precedes Goal " + std::to_string(t + 1) + ".");
+
+  for (std::size_t t = 0; t < n; ++t) Enumerate(static_cast<int>(t));
+  trace_.Line("Initial selection of feature level subgoals completed");
+  trace_.Line("After applying the constraints associated with the operations the feature level subgoals "
+              "for each object level goal along with its confidence rate are:");
+  std::string explanation;
+  for (std::size_t t = 0; t < n; ++t) {
+    const GoalNode& goal = net_.nodes[t];
+    trace_.Line("Object Level Goal: " + goal.description + ". (" + std::to_string(goal.subgoals.size()) +
+                " of " + std::to_string(possibilities_[t]) + " pairings pass the operation constraints)");
+    for (int s : goal.subgoals)
+      trace_.Line("  " + net_.nodes[static_cast<std::size_t>(s)].description + "  " +
+                  Num(net_.nodes[static_cast<std::size_t>(s)].confidence));
+    if (!goal.subgoals.empty() || !explanation.empty()) continue;
+    // No candidate: say why, from the pairings that came closest.
+    auto& why = rejections_[t];
+    std::stable_sort(why.begin(), why.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    explanation = "goal " + std::to_string(t + 1) + " (" + ws_.tasks[t].text + "): no pair of features of " +
+                  ws_.tasks[t].first + " and " + ws_.tasks[t].second + " satisfies the " +
+                  Upper(std::string(ToString(ws_.tasks[t].operation))) + " constraints";
+    if (possibilities_[t] == 0) {
+      explanation += " (one of the parts has too few features)";
+    } else {
+      explanation += ": ";
+      std::set<std::string> shown;
+      for (const auto& [depth, text] : why) {
+        if (depth != why.front().first || shown.size() >= 4) break;
+        if (shown.insert(text).second) explanation += (shown.size() > 1 ? "; " : "") + text;
+      }
+      const std::size_t more = why.size() - shown.size();
+      if (more > 0) explanation += " (and " + std::to_string(more) + " more pairings rejected)";
+    }
+  }
+  return explanation;
+}
+
+/// Execution orders consistent with the `order` constraints, list order
+/// first, at most `limit`.
+std::vector<std::vector<int>> LinearExtensions(std::size_t n, const std::vector<std::vector<int>>& preceding,
+                                               int limit, bool& complete) {
+  std::vector<std::vector<int>> out;
+  std::vector<int> current;
+  std::vector<bool> used(n, false);
+  complete = true;
+  std::function<void()> extend = [&]() {
+    if (static_cast<int>(out.size()) >= limit) {
+      complete = false;
+      return;
+    }
+    if (current.size() == n) {
+      out.push_back(current);
+      return;
+    }
+    for (std::size_t t = 0; t < n; ++t) {
+      if (used[t]) continue;
+      bool ready = std::all_of(preceding[t].begin(), preceding[t].end(),
+                               [&](int p) { return used[static_cast<std::size_t>(p)]; });
+      if (!ready) continue;
+      used[t] = true;
+      current.push_back(static_cast<int>(t));
+      extend();
+      current.pop_back();
+      used[t] = false;
+      if (!complete) return;
+    }
+  };
+  extend();
+  return out;
+}
+
+}  // namespace
+
+PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
+  static const Rulebase kDefaultRules = Rulebase::Default();
+  const Rulebase& rules = options.rulebase ? *options.rulebase : kDefaultRules;
+  PlanResult result;
+  Trace trace(options.trace);
+  Database db(ws);
+  GoalNetwork& net = result.network;
+  const std::size_t n = ws.tasks.size();
+
+  // Without `order`, the list order is the execution order.
+  std::vector<std::vector<int>> preceding(n);
+  if (ws.has_order) {
+    for (auto [a, b] : ws.order) {
+      auto& list = preceding[static_cast<std::size_t>(b - 1)];
+      if (std::find(list.begin(), list.end(), a - 1) == list.end()) list.push_back(a - 1);
+    }
+  } else {
+    for (std::size_t t = 1; t < n; ++t) preceding[t].push_back(static_cast<int>(t) - 1);
+  }
+
+  Refiner refiner(ws, rules, db, net, trace);
+  std::string explanation = refiner.Refine(preceding);
+  if (!explanation.empty()) {
+    result.status = PlanStatus::kInfeasible;
+    result.explanation = explanation;
+    trace.Line("No plan: " + explanation);
+    result.trace = trace.lines();
+    return result;
+  }
+
+  trace.Line("Application of Heuristic Rules");
+  RuleContext context{db, net, ws.tolerances, trace};
+  for (const auto& rule : rules.heuristics())
+    for (std::size_t t = 0; t < n; ++t) rule->Apply(net.object_goals[t], context);
+
+  // Operator structures (figure 5), now that the sensor has told what it could.
+  for (GoalNode& node : net.nodes) {
+    if (node.level != GoalNode::Level::kFeature) continue;
+    const auto& m = node.mating;
+    if (node.op.operation == Operation::kThread) {
+      const Feature& u = db.feature(m[0].first);
+      const Feature& v = db.feature(m[0].second);
+      node.op.threading_rotation = 360.0 * std::min(u.width, v.width) / std::max(u.pitch, v.pitch);
+    } else if (node.op.operation == Operation::kFit) {
+      const int a = SymmetryAngle(m[0].first, db), b = SymmetryAngle(m[0].second, db);
+      node.op.angle_of_rotation = (a == 0 || b == 0) ? 0 : std::min(std::lcm(a, b), 360);
+    } else {
+      node.op.receiver_distance = (db.feature(m[0].second).center - db.feature(m[1].second).center).norm();
+      node.op.insertion_distance = (db.feature(m[0].first).center - db.feature(m[1].first).center).norm();
+    }
+  }
+
+  trace.Line("Subgoal Selection");
+  for (std::size_t t = 0; t < n; ++t) {
+    GoalNode& goal = net.nodes[t];
+    std::vector<int> order = net.Candidates(static_cast<int>(t));
+    SortByPreference(net, order);
+    // The make-guess rule: the most promising subgoal is the current choice,
+    // the others wait among the choice points, best first.
+    goal.rules_applied.emplace_back("make-guess");
+    if (goal.subgoals.size() > 1)
+      trace.Line("Based on the confidence rates associated with feature level subgoals " +
+                 net.nodes[static_cast<std::size_t>(order[0])].description +
+                 " has been chosen as the most promising option for goal " + goal.description);
+    goal.subgoals = {order[0]};
+    goal.choice_points.assign(order.begin() + 1, order.end());
+  }
+
+  bool complete_orders = true;
+  const auto orders = LinearExtensions(n, preceding, std::max(1, options.max_orders), complete_orders);
+  SearchOutcome best;
+  bool have_best = false;
+  QuestionCache cache;
+  for (const auto& order : orders) {
+    ++result.stats.orders_tried;
+    Trace order_trace(options.trace);
+    SearchOutcome outcome = RunSearch(ws, db, net, order, options, order_trace, cache);
+    result.stats.steps += outcome.stats.steps;
+    result.stats.backtracks += outcome.stats.backtracks;
+    result.stats.conflicts += outcome.stats.conflicts;
+    for (const auto& q : outcome.questions) {
+      bool seen = std::any_of(result.questions.begin(), result.questions.end(),
+                              [&](const QuestionRecord& r) { return r.text == q.text; });
+      if (!seen) result.questions.push_back(q);
+    }
+    const bool better = !have_best ||
+                        (outcome.status == PlanStatus::kPlanned && best.status != PlanStatus::kPlanned) ||
+                        (outcome.status == PlanStatus::kPlanned && outcome.stats.backtracks < best.stats.backtracks);
+    if (better) {
+      best = outcome;
+      best.trace_lines = order_trace.lines();
+      have_best = true;
+    }
+    // An order that needs no backtracking is the one to take; and an
+    // infeasibility that does not depend on the order holds for all orders.
+    if (best.status == PlanStatus::kPlanned && best.stats.backtracks == 0) break;
+    if (outcome.status == PlanStatus::kInfeasible && !outcome.order_dependent) break;
+    if (outcome.status == PlanStatus::kUndecided && outcome.budget_exhausted) break;
+  }
+  for (const auto& line : best.trace_lines) trace.Line(line);
+
+  result.status = best.status;
+  result.explanation = best.explanation;
+  result.attempts = best.attempts;
+  if (best.status == PlanStatus::kInfeasible && best.order_dependent && !complete_orders) {
+    result.status = PlanStatus::kUndecided;
+    result.explanation = "no plan was found in the first " + std::to_string(orders.size()) +
+                         " execution orders allowed by `order`, and the others were not tried: " +
+                         best.explanation;
+  }
+  if (result.status == PlanStatus::kPlanned) {
+    for (int t : best.order) result.sequence.push_back(t + 1);
+    trace.Line("Tentative Plan at the Feature Level");
+    for (std::size_t t = 0; t < n; ++t) {
+      const int node_index = best.choice[t];
+      GoalNode& goal = net.nodes[t];
+      const GoalNode& chosen = net.nodes[static_cast<std::size_t>(node_index)];
+      std::vector<int> all = net.Candidates(static_cast<int>(t));
+      SortByPreference(net, all);
+      goal.subgoals = {node_index};
+      goal.choice_points.clear();
+      for (int c : all)
+        if (c != node_index) goal.choice_points.push_back(c);
+      goal.preconditions.clear();
+      goal.effects.clear();
+      for (const MatingPair& p : chosen.mating)
+        for (FeatureId f : {p.second, p.first}) goal.preconditions.push_back({Condition::Kind::kAccessible, f, -1});
+      for (const MatingPair& p : chosen.mating) {
+        const bool consumed = Consumes(chosen.op.operation, p, db, ws.tolerances);
+        for (FeatureId f : {p.first, p.second})
+          goal.effects.push_back({consumed ? Condition::Kind::kConsumed : Condition::Kind::kOccupied, f, -1});
+      }
+      goal.postconditions = best.postconditions[t];
+      GoalChoice choice;
+      choice.task = static_cast<int>(t) + 1;
+      choice.instruction = ws.tasks[t].text;
+      choice.operation = ws.tasks[t].operation;
+      choice.mating = chosen.mating;
+      for (const MatingPair& p : chosen.mating) choice.mating_names.emplace_back(db.Name(p.first), db.Name(p.second));
+      choice.description = chosen.description;
+      choice.confidence = chosen.confidence;
+      choice.alternatives = static_cast<int>(goal.choice_points.size());
+      choice.op = chosen.op;
+      result.goals.push_back(choice);
+      trace.Line("Object Level Goal: " + goal.description + ".");
+      trace.Line("  Feature Level Subgoal: " + chosen.description + ".");
+    }
+  } else {
+    trace.Line(std::string(result.status == PlanStatus::kInfeasible ? "No plan: " : "Undecided: ") +
+               result.explanation);
+  }
+  result.trace = trace.lines();
+  return result;
+}
+
+}  // namespace tenon::planner

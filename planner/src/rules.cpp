@@ -1,0 +1,382 @@
+// The paper's rules: operation constraints (section 4.3), the confidence
+// update (4.4) and the three heuristics (4.5).
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "tenon/planner/rulebase.hpp"
+
+namespace tenon::planner {
+
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+GoalNode& Node(GoalNetwork& net, int i) { return net.nodes[static_cast<std::size_t>(i)]; }
+
+bool SizeFits(double inserted, double receiver) {
+  // "at least as large": equal sizes fit; a relative 1e-9 absorbs rounding.
+  return inserted <= receiver * (1 + 1e-9);
+}
+
+// ---- Operation constraints -------------------------------------------------
+
+class ReceiverHollow : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "receiver-hollow"; }
+  bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
+  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
+                                    const Tolerances&) const override {
+    for (const MatingPair& p : mating)
+      if (!IsHollow(db.feature(p.second).type))
+        return db.Name(p.second) + " (" + std::string(ToString(db.feature(p.second).type)) + ") is not hollow";
+    return std::nullopt;
+  }
+};
+
+class InsertionNoThread : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "insertion-not-thread"; }
+  bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
+  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
+                                    const Tolerances&) const override {
+    for (const MatingPair& p : mating)
+      if (db.feature(p.first).type == FeatureType::kThread)
+        return db.Name(p.first) + " is a thread: threads mate only by THREAD";
+    return std::nullopt;
+  }
+};
+
+class InsertionSize : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "receiver-large-enough"; }
+  bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
+  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
+                                    const Tolerances&) const override {
+    for (const MatingPair& p : mating) {
+      const double a = db.feature(p.first).ProfileSize(), b = db.feature(p.second).ProfileSize();
+      if (!SizeFits(a, b))
+        return db.Name(p.first) + " (size " + Num(a) + ") is larger than " + db.Name(p.second) +
+               " (size " + Num(b) + ")";
+    }
+    return std::nullopt;
+  }
+};
+
+class ThreadKinds : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "thread-internal-external"; }
+  bool AppliesTo(Operation op) const override { return op == Operation::kThread; }
+  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
+                                    const Tolerances&) const override {
+    const Feature& u = db.feature(mating[0].first);
+    const Feature& v = db.feature(mating[0].second);
+    if (u.type != FeatureType::kThread) return db.Name(mating[0].first) + " is not a thread";
+    if (v.type != FeatureType::kThread) return db.Name(mating[0].second) + " is not a thread";
+    if (!u.internal) return db.Name(mating[0].first) + " is an external thread; the enclosing part needs an internal one";
+    if (v.internal) return db.Name(mating[0].second) + " is an internal thread; the enclosed part needs an external one";
+    return std::nullopt;
+  }
+};
+
+class ThreadDimensions : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "thread-dimensions"; }
+  bool AppliesTo(Operation op) const override { return op == Operation::kThread; }
+  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
+                                    const Tolerances& tol) const override {
+    const Feature& u = db.feature(mating[0].first);
+    const Feature& v = db.feature(mating[0].second);
+    const std::string names = db.Name(mating[0].first) + " and " + db.Name(mating[0].second);
+    if (!NearlyEqual(u.diameter, v.diameter, tol))
+      return "diameters of " + names + " differ (" + Num(u.diameter) + " vs " + Num(v.diameter) + ")";
+    if (!NearlyEqual(u.pitch, v.pitch, tol))
+      return "pitches of " + names + " differ (" + Num(u.pitch) + " vs " + Num(v.pitch) + ")";
+    if (!NearlyEqual(u.width, v.width, tol))
+      return "widths of " + names + " differ (" + Num(u.width) + " vs " + Num(v.width) + ")";
+    return std::nullopt;
+  }
+};
+
+class DoubleInsertDistance : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "double-insert-distance"; }
+  bool AppliesTo(Operation op) const override { return op == Operation::kDoubleInsert; }
+  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
+                                    const Tolerances& tol) const override {
+    const double r = (db.feature(mating[0].second).center - db.feature(mating[1].second).center).norm();
+    const double m = (db.feature(mating[0].first).center - db.feature(mating[1].first).center).norm();
+    if (!NearlyEqual(r, m, tol))
+      return db.Name(mating[0].second) + " and " + db.Name(mating[1].second) + " are " + Num(r) +
+             " apart, " + db.Name(mating[0].first) + " and " + db.Name(mating[1].first) + " " + Num(m);
+    return std::nullopt;
+  }
+};
+
+// ---- Heuristics --------------------------------------------------------------
+
+void TraceConfidences(RuleContext& ctx, const std::vector<int>& subgoals) {
+  for (int s : subgoals)
+    ctx.trace.Line("  " + Describe(Node(ctx.network, s), ctx.database) + "  " + Num(Node(ctx.network, s).confidence));
+}
+
+/// The subgoal with the highest confidence, ties going to the last enumerated.
+int Best(const GoalNetwork& net, const std::vector<int>& subgoals) {
+  int best = -1;
+  for (int s : subgoals) {
+    const GoalNode& n = net.nodes[static_cast<std::size_t>(s)];
+    if (best < 0) {
+      best = s;
+      continue;
+    }
+    const GoalNode& b = net.nodes[static_cast<std::size_t>(best)];
+    if (n.confidence > b.confidence + 1e-12 ||
+        (std::abs(n.confidence - b.confidence) <= 1e-12 && n.enumeration_index > b.enumeration_index))
+      best = s;
+  }
+  return best;
+}
+
+class ClosenessOfFit : public HeuristicRule {
+ public:
+  std::string_view Name() const override { return "closeness-of-fit"; }
+  void Apply(int goal, RuleContext& ctx) const override {
+    GoalNode& g = Node(ctx.network, goal);
+    const Operation op = Node(ctx.network, g.subgoals.empty() ? goal : g.subgoals[0]).op.operation;
+    if (g.subgoals.size() < 2 || op == Operation::kThread) return;
+    double best = std::numeric_limits<double>::infinity();
+    for (int s : g.subgoals) best = std::min(best, Node(ctx.network, s).size_difference);
+    std::vector<int> promoted;
+    for (int s : g.subgoals)
+      if (Node(ctx.network, s).size_difference <= best + 1e-9 * std::max(1.0, std::abs(best))) promoted.push_back(s);
+    if (!Reweight(ctx.network, g.subgoals, promoted)) return;
+    g.heuristics_applied.emplace_back(Name());
+    ctx.trace.Line("Heuristic closeness-of-fit applies to object level goal " + g.description +
+                   " and modifies the confidence rates of subgoals as follows:");
+    TraceConfidences(ctx, g.subgoals);
+  }
+};
+
+/// Pairs of detail kinds that fit into each other (a groove takes a flange).
+bool Complementary(const std::string& a, const std::string& b) {
+  static const std::set<std::pair<std::string, std::string>> kPairs = {
+      {"groove", "flange"}, {"groove", "rib"},      {"groove", "tongue"}, {"slot", "tab"},
+      {"slot", "key"},      {"keyway", "key"},      {"notch", "tooth"},   {"socket", "plug"},
+      {"recess", "boss"},   {"depression", "protrusion"}};
+  return kPairs.count({a, b}) || kPairs.count({b, a});
+}
+
+std::string Kind(const Feature& f) {
+  auto it = f.details.find("kind");
+  return it == f.details.end() ? std::string() : it->second;
+}
+
+class DistinguishingFeatures : public HeuristicRule {
+ public:
+  std::string_view Name() const override { return "find-distinguishing-feature"; }
+  void Apply(int goal, RuleContext& ctx) const override {
+    GoalNode& g = Node(ctx.network, goal);
+    if (g.subgoals.size() < 2) return;
+    const int best = Best(ctx.network, g.subgoals);
+    const GoalNode& cand = Node(ctx.network, best);
+    ctx.trace.Line("Heuristic find-distinguishing-feature applies to feature level subgoal: " +
+                   Describe(cand, ctx.database) + ".");
+    // The simulated sensor inspects both parts of the operation and reports
+    // the features the database did not have.
+    std::set<int> objects;
+    for (const MatingPair& p : cand.mating) objects.insert({p.first.object, p.second.object});
+    for (int o : objects) {
+      for (FeatureId f : ctx.database.Sense(o)) {
+        const Feature& feat = ctx.database.feature(f);
+        std::string where;
+        for (FeatureId r : ctx.database.Related(f)) where += (where.empty() ? "" : ", ") + ctx.database.Name(r);
+        ctx.trace.Line("  the sensor reveals " + ctx.database.Name(f) + " (" + std::string(ToString(feat.type)) +
+                       (Kind(feat).empty() ? "" : ", " + Kind(feat)) + ")" +
+                       (where.empty() ? "" : " related to " + where));
+      }
+    }
+    // Complementary details beside both mating features of a pair are
+    // evidence for the candidate.
+    bool evidence = false;
+    for (const MatingPair& p : cand.mating) {
+      for (FeatureId a : ctx.database.Related(p.first))
+        for (FeatureId b : ctx.database.Related(p.second)) {
+          const std::string ka = Kind(ctx.database.feature(a)), kb = Kind(ctx.database.feature(b));
+          if (!ka.empty() && !kb.empty() && Complementary(ka, kb)) {
+            if (!evidence)
+              ctx.trace.Line("  " + ctx.database.Name(a) + " (" + ka + ") and " + ctx.database.Name(b) +
+                             " (" + kb + ") are complementary");
+            evidence = true;
+          }
+        }
+    }
+    if (!evidence || !Reweight(ctx.network, g.subgoals, {best})) return;
+    g.heuristics_applied.emplace_back(Name());
+    ctx.trace.Line("The confidence rates of all the feature-level subgoals of " + g.description +
+                   " are modified as follows:");
+    TraceConfidences(ctx, g.subgoals);
+  }
+};
+
+/// Colours the known features of an object so that two features share a
+/// colour when they are of one type and dimensions and bear the same
+/// relations to features that are themselves alike (section 4.5): colour
+/// refinement until the partition is stable.
+std::map<FeatureId, int> SymmetryColours(const Database& db, int object) {
+  const std::vector<FeatureId> features = db.KnownFeatures(object);
+  std::map<FeatureId, int> colour;
+  {
+    std::map<std::string, int> ids;
+    for (FeatureId f : features) {
+      const Feature& x = db.feature(f);
+      std::ostringstream key;
+      key.precision(12);
+      key << ToString(x.type) << ' ' << x.diameter << ' ' << x.depth << ' ' << x.length << ' ' << x.width
+          << ' ' << x.height << ' ' << x.pitch << ' ' << x.internal << ' ' << Kind(x);
+      colour[f] = ids.emplace(key.str(), static_cast<int>(ids.size())).first->second;
+    }
+  }
+  for (std::size_t round = 0; round < features.size(); ++round) {
+    std::map<std::vector<int>, int> ids;
+    std::map<FeatureId, int> next;
+    for (FeatureId f : features) {
+      const Feature& x = db.feature(f);
+      std::vector<int> key = {colour[f]};
+      std::vector<int> neighbours;
+      const Object& o = db.object(object);
+      auto add = [&](const std::vector<std::string>& names, int relation) {
+        for (const std::string& n : names) {
+          const FeatureId g{object, o.FeatureIndex(n)};
+          if (db.Known(g)) neighbours.push_back(relation * 1'000'000 + colour[g]);
+        }
+      };
+      add(x.adjacent, 1);
+      add(x.overlapping, 2);
+      add(x.inclusive, 3);
+      if (!x.encompassing.empty()) add({x.encompassing}, 4);
+      std::sort(neighbours.begin(), neighbours.end());
+      key.insert(key.end(), neighbours.begin(), neighbours.end());
+      next[f] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+    }
+    std::set<int> before, after;
+    for (auto& [f, c] : colour) before.insert(c);
+    for (auto& [f, c] : next) after.insert(c);
+    colour = std::move(next);
+    if (after.size() == before.size()) break;
+  }
+  return colour;
+}
+
+class FeatureSymmetry : public HeuristicRule {
+ public:
+  std::string_view Name() const override { return "feature-symmetry"; }
+  void Apply(int goal, RuleContext& ctx) const override {
+    GoalNode& g = Node(ctx.network, goal);
+    if (g.subgoals.size() < 2) return;
+    std::map<int, std::map<FeatureId, int>> colours;
+    auto colour = [&](FeatureId f) {
+      if (!colours.count(f.object)) colours[f.object] = SymmetryColours(ctx.database, f.object);
+      return colours[f.object][f];
+    };
+    // Candidates alike up to symmetric features of the same object form a class.
+    std::map<std::vector<std::array<int, 4>>, std::vector<int>> classes;
+    for (int s : g.subgoals) {
+      std::vector<std::array<int, 4>> signature;
+      for (const MatingPair& p : Node(ctx.network, s).mating)
+        signature.push_back({p.first.object, colour(p.first), p.second.object, colour(p.second)});
+      std::sort(signature.begin(), signature.end());
+      classes[signature].push_back(s);
+    }
+    std::vector<std::pair<int, int>> deferred;  // (subgoal, kept alternative)
+    for (auto& [signature, members] : classes) {
+      if (members.size() < 2) continue;
+      const int keep = Best(ctx.network, members);
+      for (int s : members)
+        if (s != keep) deferred.emplace_back(s, keep);
+    }
+    if (deferred.empty()) return;
+    std::sort(deferred.begin(), deferred.end(), [&](auto a, auto b) {
+      return Node(ctx.network, a.first).enumeration_index > Node(ctx.network, b.first).enumeration_index;
+    });
+    g.heuristics_applied.emplace_back(Name());
+    for (auto [s, keep] : deferred) {
+      ctx.trace.Line("Feature level subgoal " + Describe(Node(ctx.network, s), ctx.database) +
+                     " is being moved to the list of choice points associated with goal " + g.description +
+                     " as there is a symmetrical alternative in " + Describe(Node(ctx.network, keep), ctx.database) + ".");
+      g.subgoals.erase(std::find(g.subgoals.begin(), g.subgoals.end(), s));
+      g.choice_points.push_back(s);
+    }
+  }
+};
+
+}  // namespace
+
+bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std::vector<int>& promoted) {
+  if (promoted.empty() || promoted.size() == subgoals.size()) return false;
+  double taken = 0;
+  for (int s : subgoals) {
+    if (std::find(promoted.begin(), promoted.end(), s) != promoted.end()) continue;
+    GoalNode& n = Node(network, s);
+    taken += n.confidence / 2;
+    n.confidence /= 2;
+  }
+  const double epsilon = taken / static_cast<double>(promoted.size());
+  for (int s : promoted) Node(network, s).confidence += epsilon;
+  return true;
+}
+
+std::string Describe(const GoalNode& subgoal, const Database& db) {
+  const auto& m = subgoal.mating;
+  auto feat = [&](FeatureId f) { return "feature " + db.feature(f).name; };
+  auto of = [&](FeatureId f) { return " of " + db.object(f.object).name; };
+  switch (subgoal.op.operation) {
+    case Operation::kFit:
+      return "(fit " + feat(m[0].first) + of(m[0].first) + " in " + feat(m[0].second) + of(m[0].second) + ")";
+    case Operation::kThread:
+      return "(thread " + feat(m[0].first) + of(m[0].first) + " with " + feat(m[0].second) + of(m[0].second) + ")";
+    case Operation::kDoubleInsert:
+      return "(double-insert " + feat(m[0].first) + of(m[0].first) + " in " + feat(m[0].second) +
+             of(m[0].second) + " and " + feat(m[1].first) + " in " + feat(m[1].second) + ")";
+  }
+  return "?";
+}
+
+bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol) {
+  if (op == Operation::kThread) return true;
+  const double inserted = db.feature(pair.first).ProfileSize();
+  const double receiver = db.feature(pair.second).ProfileSize();
+  return receiver - inserted <= tol.close_fit * receiver;
+}
+
+std::optional<std::string> Rulebase::Reject(Operation op, const std::vector<MatingPair>& mating,
+                                            const Database& db, const Tolerances& tol) const {
+  for (const auto& rule : constraints_)
+    if (rule->AppliesTo(op))
+      if (auto why = rule->Reject(mating, db, tol)) return why;
+  return std::nullopt;
+}
+
+Rulebase Rulebase::Default() {
+  Rulebase rb;
+  rb.AddConstraint(std::make_unique<ThreadKinds>());
+  rb.AddConstraint(std::make_unique<ThreadDimensions>());
+  rb.AddConstraint(std::make_unique<ReceiverHollow>());
+  rb.AddConstraint(std::make_unique<InsertionNoThread>());
+  rb.AddConstraint(std::make_unique<InsertionSize>());
+  rb.AddConstraint(std::make_unique<DoubleInsertDistance>());
+  rb.AddHeuristic(std::make_unique<ClosenessOfFit>());
+  rb.AddHeuristic(std::make_unique<DistinguishingFeatures>());
+  rb.AddHeuristic(std::make_unique<FeatureSymmetry>());
+  return rb;
+}
+
+}  // namespace tenon::planner

@@ -1,0 +1,500 @@
+// The search over choice points. Goals are assigned from the last in the
+// execution order to the first, as the paper's propagation runs: a later
+// goal's choice stands, and its accessibility preconditions become
+// postconditions of the earlier goals, which pick alternatives that respect
+// them (section 4.6).
+//
+// The conflict-directed strategy adds, after each choice, the effects of the
+// choice carried to the goals not yet chosen (forward checking of occupied
+// features: the propagation in both directions that section 6 asks for),
+// a matching test between the remaining goals and the features they may use
+// (a goal cannot share a feature with another), a record of every
+// conflicting pair of choices (never computed, nor asked, twice), and
+// backjumping to the most recent goal that caused a conflict (Prosser's
+// FC-CBJ). The chronological strategy is the paper's: try the next
+// alternative of the goal just before.
+
+#include "search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace tenon::planner {
+
+void SortByPreference(const GoalNetwork& network, std::vector<int>& nodes) {
+  std::stable_sort(nodes.begin(), nodes.end(), [&](int a, int b) {
+    const GoalNode& x = network.nodes[static_cast<std::size_t>(a)];
+    const GoalNode& y = network.nodes[static_cast<std::size_t>(b)];
+    if (std::abs(x.confidence - y.confidence) > 1e-12) return x.confidence > y.confidence;
+    return x.enumeration_index > y.enumeration_index;
+  });
+}
+
+namespace {
+
+struct BudgetExhausted {};
+
+enum class Clash { kNone, kShared, kInaccessible, kUnanswered };
+
+struct PairCheck {
+  Clash clash = Clash::kNone;
+  FeatureId feature;
+};
+
+class Search {
+ public:
+  Search(const Workspace& ws, const Database& db, const GoalNetwork& net, const std::vector<int>& order,
+         const PlanOptions& options, Trace& trace, QuestionCache& cache)
+      : ws_(ws), db_(db), net_(net), options_(options), trace_(trace), cache_(cache),
+        fast_(options.search == SearchStrategy::kConflictDirected) {
+    n_ = static_cast<int>(order.size());
+    order_ = order;
+    position_.assign(static_cast<std::size_t>(n_), 0);
+    for (int i = 0; i < n_; ++i) position_[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = i;
+    // Depth d chooses for the d-th goal from the end of the execution order.
+    for (int i = n_ - 1; i >= 0; --i) var_.push_back(order[static_cast<std::size_t>(i)]);
+    for (int t = 0; t < n_; ++t) {
+      std::vector<int> domain = net.Candidates(t);
+      SortByPreference(net, domain);
+      domain_.push_back(domain);
+    }
+    pruned_.assign(net.nodes.size(), -1);
+    prune_log_.assign(static_cast<std::size_t>(n_), {});
+    choice_.assign(static_cast<std::size_t>(n_), -1);
+    features_.resize(net.nodes.size());
+    for (std::size_t i = 0; i < net.nodes.size(); ++i)
+      for (const MatingPair& p : net.nodes[i].mating) {
+        features_[i].push_back(p.first);
+        features_[i].push_back(p.second);
+      }
+    int next = 0;
+    for (std::size_t o = 0; o < ws.objects.size(); ++o) {
+      global_.emplace_back();
+      for (std::size_t f = 0; f < ws.objects[o].features.size(); ++f) global_.back().push_back(next++);
+    }
+    feature_count_ = next;
+  }
+
+  SearchOutcome Run();
+
+ private:
+  const GoalNode& Node(int i) const { return net_.nodes[static_cast<std::size_t>(i)]; }
+  const GoalNode& Goal(int t) const { return net_.nodes[static_cast<std::size_t>(t)]; }
+  int Global(FeatureId f) const { return global_[static_cast<std::size_t>(f.object)][static_cast<std::size_t>(f.feature)]; }
+  bool Operand(int t, int object) const {
+    const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
+    return ws_.objects[static_cast<std::size_t>(object)].name == task.first ||
+           ws_.objects[static_cast<std::size_t>(object)].name == task.second;
+  }
+
+  std::optional<FeatureId> Shared(int a, int b) const;
+  PairCheck Check(int a, int b);
+  void TraceClash(int earlier, int later, const PairCheck& check);
+  bool Assign(int d, std::set<int>& conflict);
+  bool ForwardCheck(int d, int node, std::set<int>& conflict);
+  void Undo(int d);
+  bool Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const;
+  std::string FailureExplanation() const;
+  std::vector<std::vector<Condition>> Postconditions() const;
+
+  const Workspace& ws_;
+  const Database& db_;
+  const GoalNetwork& net_;
+  const PlanOptions& options_;
+  Trace& trace_;
+  QuestionCache& cache_;
+  bool fast_;
+  int n_ = 0;
+  std::vector<int> order_, position_, var_;
+  std::vector<std::vector<int>> domain_;
+  std::vector<int> pruned_;  ///< per node: the depth that pruned it, or -1
+  std::vector<std::vector<int>> prune_log_;
+  std::vector<int> choice_;
+  std::vector<std::vector<FeatureId>> features_;
+  std::vector<std::vector<int>> global_;
+  int feature_count_ = 0;
+  std::map<std::pair<int, int>, PairCheck> record_;  ///< every pair of choices checked
+  SearchOutcome out_;
+  std::string unanswered_;
+};
+
+std::optional<FeatureId> Search::Shared(int a, int b) const {
+  for (FeatureId x : features_[static_cast<std::size_t>(a)])
+    for (FeatureId y : features_[static_cast<std::size_t>(b)])
+      if (x == y) return x;
+  return std::nullopt;
+}
+
+void Search::TraceClash(int earlier, int later, const PairCheck& check) {
+  if (!trace_.enabled()) return;
+  const GoalNode& e = Node(earlier);
+  const GoalNode& l = Node(later);
+  const std::string goal = Goal(e.task).description;
+  for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+    if (!Operand(e.task, f.object)) continue;
+    bool touches = false;
+    for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) touches |= g == f || db_.AreRelated(f, g);
+    if (touches)
+      trace_.Line("The accessibility condition (ACCESSIBLE " + db_.Name(f) + ") is propagated forward from goal " +
+                  l.description + " and gets added to the set of postconditions of goal " + goal + ".");
+  }
+  trace_.Line("The planner checks to see if the execution of " + e.description +
+              " will violate any of the postconditions associated with " + goal + ".");
+  if (check.clash == Clash::kShared) {
+    bool consumed = false;
+    for (const MatingPair& p : e.mating)
+      if (p.first == check.feature || p.second == check.feature)
+        consumed = Consumes(e.op.operation, p, db_, ws_.tolerances);
+    trace_.Line("Reasoning about the geometry of the features indicates that feature " + db_.Name(check.feature) +
+                (consumed ? " will be eliminated" : " will be occupied") + " by executing the subgoal " +
+                e.description + ".");
+  } else if (check.clash == Clash::kInaccessible) {
+    trace_.Line("Feature " + db_.Name(check.feature) + " will not be accessible after " + e.description + ".");
+  } else if (check.clash == Clash::kUnanswered) {
+    trace_.Line("Nobody can say whether feature " + db_.Name(check.feature) + " will be accessible after " +
+                e.description + ".");
+  }
+}
+
+PairCheck Search::Check(int a, int b) {
+  const int ta = Node(a).task, tb = Node(b).task;
+  const int earlier = position_[static_cast<std::size_t>(ta)] < position_[static_cast<std::size_t>(tb)] ? a : b;
+  const int later = earlier == a ? b : a;
+  const auto key = std::make_pair(earlier, later);
+  if (auto it = record_.find(key); it != record_.end()) return it->second;
+  PairCheck check;
+  // A feature occupied by the earlier goal is gone for the later one.
+  if (auto f = Shared(earlier, later)) {
+    check = {Clash::kShared, *f};
+  } else {
+    // ACCESSIBLE f, a precondition of the later goal, propagated to the
+    // earlier goal when that goal works on f's object next to f: the rules
+    // cannot decide; the answer comes from geometry, the user or a default.
+    const int te = Node(earlier).task;
+    for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+      if (!Operand(te, f.object)) continue;
+      bool related = false;
+      for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) related |= db_.AreRelated(f, g);
+      if (!related) continue;
+      const auto qkey = std::make_pair(earlier, f);
+      if (!cache_.answers.count(qkey)) {
+        Question q;
+        q.task = te;
+        q.mating = Node(earlier).mating;
+        q.feature = f;
+        q.text = "The goal is to execute the operation " + Node(earlier).description + ". Will the feature " +
+                 db_.Name(f) + " be accessible after execution of this operation?";
+        std::optional<Answer> answer = options_.answerer ? options_.answerer->Ask(q) : std::nullopt;
+        cache_.answers[qkey] = answer;
+        if (answer) {
+          out_.questions.push_back({q.text, answer->accessible, answer->by});
+          trace_.Line("Question: " + q.text + " Answer: " + (answer->accessible ? "yes" : "no") + " (by " +
+                      ToString(answer->by) + ")");
+        } else if (unanswered_.empty()) {
+          unanswered_ = q.text;
+        }
+      }
+      const std::optional<Answer>& answer = cache_.answers[qkey];
+      if (!answer) {
+        check = {Clash::kUnanswered, f};
+        break;
+      }
+      if (!answer->accessible) {
+        check = {Clash::kInaccessible, f};
+        break;
+      }
+    }
+  }
+  if (check.clash != Clash::kNone) {
+    ++out_.stats.conflicts;
+    if (check.clash != Clash::kShared) out_.order_dependent = true;
+  }
+  // The trace reports the propagation when it led somewhere, or held a question.
+  bool propagated = false;
+  for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+    if (!Operand(Node(earlier).task, f.object)) continue;
+    for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) propagated |= g == f || db_.AreRelated(f, g);
+  }
+  if (propagated) TraceClash(earlier, later, check);
+  record_[key] = check;
+  return check;
+}
+
+bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
+  for (int d2 = d + 1; d2 < n_; ++d2) {
+    const int t2 = var_[static_cast<std::size_t>(d2)];
+    bool alive = false;
+    for (int c : domain_[static_cast<std::size_t>(t2)]) {
+      if (pruned_[static_cast<std::size_t>(c)] >= 0) continue;
+      if (Shared(node, c)) {
+        pruned_[static_cast<std::size_t>(c)] = d;
+        prune_log_[static_cast<std::size_t>(d)].push_back(c);
+      } else {
+        alive = true;
+      }
+    }
+    if (!alive) {
+      for (int c : domain_[static_cast<std::size_t>(t2)]) conflict.insert(pruned_[static_cast<std::size_t>(c)]);
+      return false;
+    }
+  }
+  std::vector<int> hall;
+  if (!Matching(d + 1, &hall, nullptr)) {
+    for (int t : hall)
+      for (int c : domain_[static_cast<std::size_t>(t)])
+        if (pruned_[static_cast<std::size_t>(c)] >= 0) conflict.insert(pruned_[static_cast<std::size_t>(c)]);
+    conflict.insert(d);
+    return false;
+  }
+  return true;
+}
+
+void Search::Undo(int d) {
+  for (int c : prune_log_[static_cast<std::size_t>(d)]) pruned_[static_cast<std::size_t>(c)] = -1;
+  prune_log_[static_cast<std::size_t>(d)].clear();
+}
+
+bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const {
+  // Slots: each feature position of each remaining goal. A slot may take any
+  // feature that some live candidate puts there; no feature serves two
+  // slots. A plan gives such a matching, so its absence proves there is none.
+  struct Slot {
+    int task;
+    std::vector<int> options;
+  };
+  std::vector<Slot> slots;
+  std::vector<int> users(static_cast<std::size_t>(feature_count_), 0);
+  for (int d = from_depth; d < n_; ++d) {
+    const int t = var_[static_cast<std::size_t>(d)];
+    const std::size_t width = Node(domain_[static_cast<std::size_t>(t)].front()).mating.size() * 2;
+    std::vector<std::set<int>> options(width);
+    for (int c : domain_[static_cast<std::size_t>(t)]) {
+      if (pruned_[static_cast<std::size_t>(c)] >= 0) continue;
+      const auto& fs = features_[static_cast<std::size_t>(c)];
+      for (std::size_t k = 0; k < width; ++k) options[k].insert(Global(fs[k]));
+    }
+    for (auto& o : options) {
+      slots.push_back({t, std::vector<int>(o.begin(), o.end())});
+      for (int f : o) ++users[static_cast<std::size_t>(f)];
+    }
+  }
+  // A slot with a feature no other slot wants is always served: leave it out.
+  std::vector<Slot> contested;
+  for (Slot& s : slots) {
+    const bool exclusive = std::any_of(s.options.begin(), s.options.end(),
+                                       [&](int f) { return users[static_cast<std::size_t>(f)] == 1; });
+    if (!exclusive) contested.push_back(std::move(s));
+  }
+  std::vector<int> owner(static_cast<std::size_t>(feature_count_), -1);
+  std::vector<int> seen(static_cast<std::size_t>(feature_count_), -1);
+  std::vector<int> slot_seen(contested.size(), -1);
+  std::function<bool(int, int)> augment = [&](int s, int stamp) -> bool {
+    slot_seen[static_cast<std::size_t>(s)] = stamp;
+    for (int f : contested[static_cast<std::size_t>(s)].options) {
+      if (seen[static_cast<std::size_t>(f)] == stamp) continue;
+      seen[static_cast<std::size_t>(f)] = stamp;
+      if (owner[static_cast<std::size_t>(f)] < 0 || augment(owner[static_cast<std::size_t>(f)], stamp)) {
+        owner[static_cast<std::size_t>(f)] = s;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (std::size_t s = 0; s < contested.size(); ++s) {
+    if (augment(static_cast<int>(s), static_cast<int>(s))) continue;
+    // The slots reached form a set that needs more features than it can have.
+    std::set<int> tasks, feats;
+    for (std::size_t k = 0; k < contested.size(); ++k)
+      if (slot_seen[k] == static_cast<int>(s)) {
+        tasks.insert(contested[k].task);
+        for (int f : contested[k].options) feats.insert(f);
+      }
+    if (hall_tasks) hall_tasks->assign(tasks.begin(), tasks.end());
+    if (hall_features) hall_features->assign(feats.begin(), feats.end());
+    return false;
+  }
+  return true;
+}
+
+bool Search::Assign(int d, std::set<int>& conflict) {
+  if (d == n_) return true;
+  const int t = var_[static_cast<std::size_t>(d)];
+  std::set<int> cs;
+  int rejected = 0;
+  for (int node : domain_[static_cast<std::size_t>(t)]) {
+    Attempt attempt{t + 1, Node(node).description, false, {}};
+    if (fast_ && pruned_[static_cast<std::size_t>(node)] >= 0) {
+      // Already ruled out by a later goal's choice; the record says why.
+      const int by = pruned_[static_cast<std::size_t>(node)];
+      const int other = choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(by)])];
+      const PairCheck check = Check(node, other);
+      attempt.conflict = db_.Name(check.feature);
+      out_.attempts.push_back(attempt);
+      ++rejected;
+      continue;
+    }
+    if (++out_.stats.steps > options_.max_steps) throw BudgetExhausted{};
+    int bad = -1;
+    PairCheck why;
+    for (int d2 = 0; d2 < d && bad < 0; ++d2) {
+      const PairCheck check = Check(node, choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d2)])]);
+      if (check.clash != Clash::kNone) bad = d2, why = check;
+    }
+    if (bad >= 0) {
+      cs.insert(bad);
+      attempt.conflict = db_.Name(why.feature);
+      out_.attempts.push_back(attempt);
+      ++rejected;
+      continue;
+    }
+    attempt.accepted = true;
+    out_.attempts.push_back(attempt);
+    if (rejected > 0)
+      trace_.Line("An alternative feature subgoal " + Node(node).description + " is chosen for the object level goal " +
+                  Goal(t).description + " to avoid the earlier conflict that arose from the constraint propagation.");
+    choice_[static_cast<std::size_t>(t)] = node;
+    if (fast_) {
+      std::set<int> wipe;
+      if (!ForwardCheck(d, node, wipe)) {
+        Undo(d);
+        ++out_.stats.backtracks;
+        for (int x : wipe)
+          if (x < d) cs.insert(x);
+        ++rejected;
+        continue;
+      }
+    }
+    std::set<int> child;
+    if (Assign(d + 1, child)) return true;
+    ++out_.stats.backtracks;
+    ++rejected;
+    if (fast_) {
+      Undo(d);
+      if (!child.count(d)) {
+        // This goal played no part in the failure below: jump over it.
+        choice_[static_cast<std::size_t>(t)] = -1;
+        conflict = child;
+        return false;
+      }
+      for (int x : child)
+        if (x < d) cs.insert(x);
+    }
+  }
+  choice_[static_cast<std::size_t>(t)] = -1;
+  if (fast_)
+    for (int node : domain_[static_cast<std::size_t>(t)])
+      if (pruned_[static_cast<std::size_t>(node)] >= 0 && pruned_[static_cast<std::size_t>(node)] < d)
+        cs.insert(pruned_[static_cast<std::size_t>(node)]);
+  conflict = cs;
+  return false;
+}
+
+std::string Search::FailureExplanation() const {
+  // The features fought over, and by which goals, from the conflict record.
+  std::map<FeatureId, std::set<int>> contested;
+  std::map<FeatureId, std::set<int>> inaccessible;
+  for (const auto& [key, check] : record_) {
+    if (check.clash == Clash::kNone) continue;
+    auto& target = check.clash == Clash::kShared ? contested : inaccessible;
+    target[check.feature].insert(Node(key.first).task);
+    target[check.feature].insert(Node(key.second).task);
+  }
+  auto goals = [&](const std::set<int>& ts) {
+    std::string s;
+    for (int t : ts) s += (s.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + ws_.tasks[static_cast<std::size_t>(t)].text + ")";
+    return s;
+  };
+  std::string text = "no combination of feature-level subgoals satisfies every goal";
+  int shown = 0;
+  for (const auto& [f, ts] : contested) {
+    if (shown++ == 6) break;
+    text += "; goals " + goals(ts) + " each need " + db_.Name(f) + ", which only one of them can use";
+  }
+  for (const auto& [f, ts] : inaccessible) {
+    if (shown++ == 8) break;
+    text += "; " + db_.Name(f) + " would not be accessible for goals " + goals(ts);
+  }
+  if (contested.size() + inaccessible.size() > static_cast<std::size_t>(shown))
+    text += "; and more conflicts (" + std::to_string(record_.size()) + " pairs of choices recorded)";
+  return text;
+}
+
+std::vector<std::vector<Condition>> Search::Postconditions() const {
+  std::vector<std::vector<Condition>> post(static_cast<std::size_t>(n_));
+  for (int e = 0; e < n_; ++e)
+    for (int l = 0; l < n_; ++l) {
+      if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) continue;
+      const int ce = choice_[static_cast<std::size_t>(e)], cl = choice_[static_cast<std::size_t>(l)];
+      for (FeatureId f : features_[static_cast<std::size_t>(cl)]) {
+        if (!Operand(e, f.object)) continue;
+        bool touches = false;
+        for (FeatureId g : features_[static_cast<std::size_t>(ce)]) touches |= g == f || db_.AreRelated(f, g);
+        if (touches) post[static_cast<std::size_t>(e)].push_back({Condition::Kind::kAccessible, f, l});
+      }
+    }
+  return post;
+}
+
+SearchOutcome Search::Run() {
+  out_.order = order_;
+  trace_.Line("Constraint Analysis");
+  for (int t = 0; t < n_; ++t) {
+    const GoalNode& current = Node(domain_[static_cast<std::size_t>(t)].front());
+    std::string pre;
+    for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.second) + ")";
+    for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.first) + ")";
+    trace_.Line("Object Level Goal: " + Goal(t).description + ".");
+    trace_.Line("  Feature Level Subgoal: " + current.description + ".");
+    trace_.Line("  Accessibility preconditions:" + pre);
+  }
+  try {
+    std::vector<int> hall_tasks, hall_features;
+    if (fast_ && !Matching(0, &hall_tasks, &hall_features)) {
+      std::string goals, feats;
+      for (int t : hall_tasks)
+        goals += (goals.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + ws_.tasks[static_cast<std::size_t>(t)].text + ")";
+      for (int g : hall_features) {
+        for (std::size_t o = 0; o < global_.size(); ++o)
+          for (std::size_t f = 0; f < global_[o].size(); ++f)
+            if (global_[o][f] == g) feats += (feats.empty() ? "" : ", ") + db_.Name({static_cast<int>(o), static_cast<int>(f)});
+      }
+      out_.status = PlanStatus::kInfeasible;
+      out_.explanation = "goals " + goals + " need more distinct features than there are: together they can use only " +
+                         std::to_string(hall_features.size()) + " features (" + feats +
+                         "), and no feature can serve two goals";
+      return out_;
+    }
+    std::set<int> conflict;
+    if (Assign(0, conflict)) {
+      out_.status = PlanStatus::kPlanned;
+      out_.choice = choice_;
+      out_.postconditions = Postconditions();
+    } else if (!unanswered_.empty()) {
+      out_.status = PlanStatus::kUndecided;
+      out_.explanation = "a question could not be answered: " + unanswered_;
+    } else {
+      out_.status = PlanStatus::kInfeasible;
+      out_.explanation = FailureExplanation();
+    }
+  } catch (const BudgetExhausted&) {
+    out_.status = PlanStatus::kUndecided;
+    out_.budget_exhausted = true;
+    out_.explanation = "the search budget of " + std::to_string(options_.max_steps) +
+                       " steps ran out before a plan was found or proved impossible";
+  }
+  return out_;
+}
+
+}  // namespace
+
+SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
+                        const std::vector<int>& order, const PlanOptions& options, Trace& trace,
+                        QuestionCache& cache) {
+  return Search(ws, db, network, order, options, trace, cache).Run();
+}
+
+}  // namespace tenon::planner

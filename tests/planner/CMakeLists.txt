@@ -1,0 +1,1 @@
+tenon_add_test(planner_golden_test SOURCES planner_golden_test.cpp LIBS tenon_planner)
