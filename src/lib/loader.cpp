@@ -335,12 +335,12 @@ bool Reader::CheckMap(const YAML::Node& n, const std::string& what,
   }
   std::map<std::string, int> seen;
   for (auto it = n.begin(); it != n.end(); ++it) {
-    const YAML::Node& key = it->first;
+    const YAML::Node key = it->first;
     if (!key.IsScalar()) {
       Error(key, what + ": keys must be plain strings");
       continue;
     }
-    const std::string& k = key.Scalar();
+    const std::string k = key.Scalar();
     if (seen.count(k)) {
       Error(key, what + ": duplicate key `" + Echo(k) + "` (first given on line " +
                      std::to_string(seen[k]) + ")");
@@ -529,7 +529,7 @@ std::optional<Feature> Reader::ReadFeature(const std::string& object, const std:
     if (!layer.IsMap()) continue;
     for (auto it = layer.begin(); it != layer.end(); ++it) {
       if (!it->first.IsScalar()) continue;
-      const std::string& k = it->first.Scalar();
+      const std::string k = it->first.Scalar();
       if (allowed.count(k) || k.rfind("x-", 0) == 0) continue;
       static const std::set<std::string> kAnyDimension = {"diameter", "depth", "length", "width",
                                                           "height", "pitch", "internal"};
@@ -732,6 +732,7 @@ void Reader::ReadObject(const std::string& name, const YAML::Node& key, const YA
     if (auto s = String(v, what + ".shape")) object.shape = *s;
   }
   bool has_size = false;
+  const bool size_given = static_cast<bool>(layers.Get("size"));
   if (const YAML::Node v = layers.Get("size")) {
     if (auto s = Vector(v, what + ".size", false)) {
       if ((*s).minCoeff() <= 0)
@@ -790,7 +791,8 @@ void Reader::ReadObject(const std::string& name, const YAML::Node& key, const YA
     if (auto f = ReadFeature(name, fname, feature_keys[fname], fl)) object.features.push_back(*f);
   }
   CompleteGraph(object);
-  if (!has_size) DeriveSize(object);
+  if (!size_given) DeriveSize(object);
+  if (!has_size && !object.size_derived) return;
   // Volume and area, when not given, come from the box (a cylinder when the
   // shape says so) less the cavities of its holes: an estimate until the solid
   // model of the part is built.

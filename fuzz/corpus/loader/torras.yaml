@@ -1,0 +1,105 @@
+# Torras's example (appendix C of the paper): a plate with six holes and
+# three parts double-inserted into it. Figure 8 is missing from the text, so
+# the hole layout is reconstructed (shared/notes/paper-reproduction.md): H2,
+# the large hole, at the centre; H3..H6 at 60 degree steps on a circle of
+# radius 1.5 about it; H7 at 90 degrees from both H6 and H3. The pegs of I, J
+# and K stand 1.5 apart, so that J and K are exactly 2.0 long.
+# The appendix gives each peg a height of 2.0, more than its part's height:
+# we keep the numbers.
+tenon: 1
+units: cm
+objects:
+  part-h:
+    shape: rectangular-plate
+    size: [6.0, 6.0, 1.0]
+    fixed: true
+    pose: {position: [0, 0, 0.5]}
+    features:
+      h1:
+        type: rectangular-face
+        length: 6.0
+        width: 6.0
+        center: [0, 0, 0.5]
+        normal: h-axis
+        inclusive: [h2, h3, h4, h5, h6, h7]
+      h2:
+        type: cylindrical-hole
+        diameter: 2.0
+        depth: 1.0
+        center: [0, 0, 0.5]
+        normal: h-axis
+      h3:
+        type: cylindrical-hole
+        diameter: 0.5
+        depth: 1.0
+        center: [1.5, 0, 0.5]
+        normal: h-axis
+      h4:
+        type: cylindrical-hole
+        diameter: 0.5
+        depth: 1.0
+        center: [0.75, 1.299038105676658, 0.5]
+        normal: h-axis
+      h5:
+        type: cylindrical-hole
+        diameter: 0.5
+        depth: 1.0
+        center: [-0.75, 1.299038105676658, 0.5]
+        normal: h-axis
+      h6:
+        type: cylindrical-hole
+        diameter: 0.5
+        depth: 1.0
+        center: [-1.5, 0, 0.5]
+        normal: h-axis
+      h7:
+        type: cylindrical-hole
+        diameter: 0.5
+        depth: 1.0
+        center: [0, -1.5, 0.5]
+        normal: h-axis
+  part-i:
+    size: [3.0, 2.0, 2.0]
+    pose: {position: [0, 6, 1]}
+    features:
+      i1:
+        type: cylindrical-shaft
+        diameter: 2.0
+        height: 2.0
+        center: [-0.5, 0, -1.0]
+        normal: neg-h-axis
+        adjacent: [i2]
+      i2:
+        type: cylindrical-surface
+        diameter: 0.5
+        height: 0.5
+        center: [0.25, 0, 0]
+        normal: l-axis
+        adjacent: [i3]
+      i3:
+        type: cylindrical-shaft
+        diameter: 0.5
+        height: 2.0
+        center: [1.0, 0, -1.0]
+        normal: neg-h-axis
+  part-j:
+    size: [2.0, 1.5, 0.5]
+    pose: {position: [0, 10, 0.25]}
+    features:
+      j1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, 0, -0.25], normal: neg-h-axis, adjacent: [j2]}
+      j2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0, 0], normal: l-axis, adjacent: [j3]}
+      j3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, 0, -0.25], normal: neg-h-axis}
+  part-k:
+    size: [2.0, 1.5, 0.5]
+    pose: {position: [0, 13, 0.25]}
+    features:
+      k1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, 0, -0.25], normal: neg-h-axis, adjacent: [k2]}
+      k2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0, 0], normal: l-axis, adjacent: [k3]}
+      k3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, 0, -0.25], normal: neg-h-axis}
+tasks:
+  - double-insert part-i into part-h
+  - double-insert part-j into part-h
+  - double-insert part-k into part-h
+order:
+  - 1 precedes 2
+  - 2 precedes 3

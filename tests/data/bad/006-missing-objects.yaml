@@ -1,0 +1,3 @@
+# expect: missing `objects`
+tenon: 1
+units: mm

@@ -1,0 +1,3 @@
+# expect: the workspace has no objects
+tenon: 1
+objects: {}

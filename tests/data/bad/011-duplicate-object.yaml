@@ -1,0 +1,21 @@
+# expect: duplicate key `block`
+tenon: 1
+objects:
+  block:
+    size: [4, 2, 1]
+    features:
+      top:
+        type: rectangular-face
+        length: 4
+        width: 2
+        center: [0, 0, 0.5]
+        normal: h-axis
+  block:
+    size: [4, 2, 1]
+    features:
+      top:
+        type: rectangular-face
+        length: 4
+        width: 2
+        center: [0, 0, 0.5]
+        normal: h-axis

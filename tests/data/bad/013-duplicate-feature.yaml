@@ -1,0 +1,18 @@
+# expect: duplicate key `top`
+tenon: 1
+objects:
+  block:
+    size: [4, 2, 1]
+    features:
+      top:
+        type: rectangular-face
+        length: 4
+        width: 2
+        center: [0, 0, 0.5]
+        normal: h-axis
+      top:
+        type: rectangular-face
+        length: 4
+        width: 2
+        center: [0, 0, 0.5]
+        normal: h-axis

@@ -1,0 +1,12 @@
+# expect: expected a number, found a list
+tenon: 1
+objects:
+  block:
+    size: [4, 2, 1]
+    features:
+      top:
+        type: rectangular-face
+        length: 4
+        width: [2]
+        center: [0, 0, 0.5]
+        normal: h-axis

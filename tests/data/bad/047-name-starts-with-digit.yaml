@@ -1,0 +1,12 @@
+# expect: is not a name
+tenon: 1
+objects:
+  2block:
+    size: [4, 2, 1]
+    features:
+      top:
+        type: rectangular-face
+        length: 4
+        width: 2
+        center: [0, 0, 0.5]
+        normal: h-axis

@@ -1,0 +1,3 @@
+# expect: workspace: expected a map
+- tenon: 1
+- objects: {}
