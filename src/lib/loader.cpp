@@ -159,7 +159,7 @@ void Reader::CheckBytes(std::string_view text) {
     if (c == 0) {
       ok = false;
     } else if (c < 0x80) {
-      ok = c >= 0x20 || c == '\n' || c == '\r' || c == '\t';
+      ok = (c >= 0x20 && c != 0x7f) || c == '\n' || c == '\r' || c == '\t';
     } else if ((c & 0xE0) == 0xC0) {
       len = 2;
     } else if ((c & 0xF0) == 0xE0) {
@@ -783,10 +783,7 @@ void Reader::ReadObject(const std::string& name, const YAML::Node& key, const YA
     const Layers& fl = feature_layers[fname];
     bool maps_ok = true;
     for (const YAML::Node& m : fl.maps)
-      if (!m.IsMap()) {
-        Error(m, "feature " + name + "." + fname + ": expected a map");
-        maps_ok = false;
-      }
+      if (!CheckMap(m, "feature " + name + "." + fname, {})) maps_ok = false;
     if (!maps_ok) continue;
     if (auto f = ReadFeature(name, fname, feature_keys[fname], fl)) object.features.push_back(*f);
   }
@@ -876,7 +873,7 @@ void Reader::ReadOrder(const YAML::Node& n, Workspace& ws) {
     try {
       auto [a, b] = ParseOrderConstraint(c.Scalar(), Loc(c));
       if (a > count || b > count) {
-        Error(c, "order \"" + Echo(c.Scalar()) + "\": there are only " + std::to_string(count) + " tasks");
+        Error(c, "order \"" + Echo(c.Scalar()) + "\": there " + (count == 1 ? "is only 1 task" : "are only " + std::to_string(count) + " tasks"));
         continue;
       }
       if (a == b) {

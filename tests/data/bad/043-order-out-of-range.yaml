@@ -1,4 +1,4 @@
-# expect: there are only 1 tasks
+# expect: there is only 1 task
 tenon: 1
 objects:
   block:
