@@ -92,7 +92,7 @@ class Refiner {
   GoalNetwork& net_;
   Trace& trace_;
   std::vector<std::size_t> possibilities_;
-  std::vector<std::vector<std::pair<std::size_t, std::string>>> rejections_;
+  std::vector<std::size_t> rejected_;
 };
 
 std::vector<std::vector<MatingPair>> Refiner::Pairings(const Task& task) const {
@@ -124,14 +124,9 @@ void Refiner::Enumerate(int t) {
   possibilities_[static_cast<std::size_t>(t)] = pairings.size();
   std::vector<int> accepted;
   for (const auto& mating : pairings) {
-    if (auto why = rules_.Reject(task.operation, mating, db_, ws_.tolerances)) {
-      // Rank a rejection by how far the candidate got through the rules.
-      std::size_t depth = 0;
-      while (depth < rules_.constraints().size() &&
-             !(rules_.constraints()[depth]->AppliesTo(task.operation) &&
-               rules_.constraints()[depth]->Reject(mating, db_, ws_.tolerances)))
-        ++depth;
-      rejections_[static_cast<std::size_t>(t)].emplace_back(depth, *why);
+    std::size_t failed = 0;
+    if (!rules_.Admits(task.operation, mating, db_, ws_.tolerances, &failed)) {
+      ++rejected_[static_cast<std::size_t>(t)];
       continue;
     }
     GoalNode node;
@@ -160,7 +155,7 @@ void Refiner::Enumerate(int t) {
 std::string Refiner::Refine(const std::vector<std::vector<int>>& preceding) {
   const std::size_t n = ws_.tasks.size();
   possibilities_.assign(n, 0);
-  rejections_.assign(n, {});
+  rejected_.assign(n, 0);
   trace_.Line("Program Input");
   trace_.Line("List of Goals");
   for (std::size_t t = 0; t < n; ++t) {
@@ -192,16 +187,23 @@ std::string Refiner::Refine(const std::vector<std::vector<int>>& preceding) {
     trace_.Line("Object Level Goal: " + goal.description + ". (" + std::to_string(goal.subgoals.size()) +
                 " of " + std::to_string(possibilities_[t]) + " pairings pass the operation constraints)");
     for (int s : goal.subgoals)
-      trace_.Line("  " + net_.nodes[static_cast<std::size_t>(s)].description + "  " +
+      if (trace_.enabled()) trace_.Line("  " + net_.nodes[static_cast<std::size_t>(s)].description + "  " +
                   Num(net_.nodes[static_cast<std::size_t>(s)].confidence));
     if (!goal.subgoals.empty() || !explanation.empty()) continue;
-    // No candidate: say why, from the pairings that came closest.
-    auto& why = rejections_[t];
+    // No candidate: say why, from the pairings that came furthest through
+    // the rules (reasons are built here only).
+    std::vector<std::pair<std::size_t, std::string>> why;
+    for (const auto& mating : Pairings(ws_.tasks[t])) {
+      std::size_t failed = 0;
+      std::string reason;
+      if (!rules_.Admits(ws_.tasks[t].operation, mating, db_, ws_.tolerances, &failed, &reason))
+        why.emplace_back(failed, reason);
+    }
     std::stable_sort(why.begin(), why.end(), [](auto& a, auto& b) { return a.first > b.first; });
     explanation = "goal " + std::to_string(t + 1) + " (" + ws_.tasks[t].text + "): no pair of features of " +
                   ws_.tasks[t].first + " and " + ws_.tasks[t].second + " satisfies the " +
                   Upper(std::string(ToString(ws_.tasks[t].operation))) + " constraints";
-    if (possibilities_[t] == 0) {
+    if (why.empty()) {
       explanation += " (one of the parts has too few features)";
     } else {
       explanation += ": ";
@@ -313,7 +315,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
     // The make-guess rule: the most promising subgoal is the current choice,
     // the others wait among the choice points, best first.
     goal.rules_applied.emplace_back("make-guess");
-    if (goal.subgoals.size() > 1)
+    if (goal.subgoals.size() > 1 && trace.enabled())
       trace.Line("Based on the confidence rates associated with feature level subgoals " +
                  net.nodes[static_cast<std::size_t>(order[0])].description +
                  " has been chosen as the most promising option for goal " + goal.description);
@@ -322,7 +324,13 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   }
 
   bool complete_orders = true;
-  const auto orders = LinearExtensions(n, preceding, std::max(1, options.max_orders), complete_orders);
+  std::vector<std::vector<int>> orders;
+  if (ws.has_order) {
+    orders = LinearExtensions(n, preceding, std::max(1, options.max_orders), complete_orders);
+  } else {
+    orders.emplace_back(n);
+    std::iota(orders[0].begin(), orders[0].end(), 0);
+  }
   SearchOutcome best;
   bool have_best = false;
   QuestionCache cache;

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "tenon/planner/rulebase.hpp"
 
@@ -23,6 +24,13 @@ std::string Num(double v) {
 
 GoalNode& Node(GoalNetwork& net, int i) { return net.nodes[static_cast<std::size_t>(i)]; }
 
+/// A rejection: the reason is built only when the caller wants it.
+template <typename Reason>
+bool Fail(std::string* why, Reason reason) {
+  if (why) *why = reason();
+  return false;
+}
+
 bool SizeFits(double inserted, double receiver) {
   // "at least as large": equal sizes fit; a relative 1e-9 absorbs rounding.
   return inserted <= receiver * (1 + 1e-9);
@@ -34,12 +42,12 @@ class ReceiverHollow : public ConstraintRule {
  public:
   std::string_view Name() const override { return "receiver-hollow"; }
   bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
-  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
-                                    const Tolerances&) const override {
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
+              std::string* why) const override {
     for (const MatingPair& p : mating)
       if (!IsHollow(db.feature(p.second).type))
-        return db.Name(p.second) + " (" + std::string(ToString(db.feature(p.second).type)) + ") is not hollow";
-    return std::nullopt;
+        return Fail(why, [&] { return db.Name(p.second) + " (" + std::string(ToString(db.feature(p.second).type)) + ") is not hollow"; });
+    return true;
   }
 };
 
@@ -47,12 +55,12 @@ class InsertionNoThread : public ConstraintRule {
  public:
   std::string_view Name() const override { return "insertion-not-thread"; }
   bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
-  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
-                                    const Tolerances&) const override {
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
+              std::string* why) const override {
     for (const MatingPair& p : mating)
       if (db.feature(p.first).type == FeatureType::kThread)
-        return db.Name(p.first) + " is a thread: threads mate only by THREAD";
-    return std::nullopt;
+        return Fail(why, [&] { return db.Name(p.first) + " is a thread: threads mate only by THREAD"; });
+    return true;
   }
 };
 
@@ -60,15 +68,15 @@ class InsertionSize : public ConstraintRule {
  public:
   std::string_view Name() const override { return "receiver-large-enough"; }
   bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
-  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
-                                    const Tolerances&) const override {
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
+              std::string* why) const override {
     for (const MatingPair& p : mating) {
       const double a = db.feature(p.first).ProfileSize(), b = db.feature(p.second).ProfileSize();
       if (!SizeFits(a, b))
-        return db.Name(p.first) + " (size " + Num(a) + ") is larger than " + db.Name(p.second) +
-               " (size " + Num(b) + ")";
+        return Fail(why, [&] { return db.Name(p.first) + " (size " + Num(a) + ") is larger than " + db.Name(p.second) +
+               " (size " + Num(b) + ")"; });
     }
-    return std::nullopt;
+    return true;
   }
 };
 
@@ -76,15 +84,15 @@ class ThreadKinds : public ConstraintRule {
  public:
   std::string_view Name() const override { return "thread-internal-external"; }
   bool AppliesTo(Operation op) const override { return op == Operation::kThread; }
-  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
-                                    const Tolerances&) const override {
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
+              std::string* why) const override {
     const Feature& u = db.feature(mating[0].first);
     const Feature& v = db.feature(mating[0].second);
-    if (u.type != FeatureType::kThread) return db.Name(mating[0].first) + " is not a thread";
-    if (v.type != FeatureType::kThread) return db.Name(mating[0].second) + " is not a thread";
-    if (!u.internal) return db.Name(mating[0].first) + " is an external thread; the enclosing part needs an internal one";
-    if (v.internal) return db.Name(mating[0].second) + " is an internal thread; the enclosed part needs an external one";
-    return std::nullopt;
+    if (u.type != FeatureType::kThread) return Fail(why, [&] { return db.Name(mating[0].first) + " is not a thread"; });
+    if (v.type != FeatureType::kThread) return Fail(why, [&] { return db.Name(mating[0].second) + " is not a thread"; });
+    if (!u.internal) return Fail(why, [&] { return db.Name(mating[0].first) + " is an external thread; the enclosing part needs an internal one"; });
+    if (v.internal) return Fail(why, [&] { return db.Name(mating[0].second) + " is an internal thread; the enclosed part needs an external one"; });
+    return true;
   }
 };
 
@@ -92,18 +100,18 @@ class ThreadDimensions : public ConstraintRule {
  public:
   std::string_view Name() const override { return "thread-dimensions"; }
   bool AppliesTo(Operation op) const override { return op == Operation::kThread; }
-  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
-                                    const Tolerances& tol) const override {
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances& tol,
+              std::string* why) const override {
     const Feature& u = db.feature(mating[0].first);
     const Feature& v = db.feature(mating[0].second);
-    const std::string names = db.Name(mating[0].first) + " and " + db.Name(mating[0].second);
+    auto names = [&] { return db.Name(mating[0].first) + " and " + db.Name(mating[0].second); };
     if (!NearlyEqual(u.diameter, v.diameter, tol))
-      return "diameters of " + names + " differ (" + Num(u.diameter) + " vs " + Num(v.diameter) + ")";
+      return Fail(why, [&] { return "diameters of " + names() + " differ (" + Num(u.diameter) + " vs " + Num(v.diameter) + ")"; });
     if (!NearlyEqual(u.pitch, v.pitch, tol))
-      return "pitches of " + names + " differ (" + Num(u.pitch) + " vs " + Num(v.pitch) + ")";
+      return Fail(why, [&] { return "pitches of " + names() + " differ (" + Num(u.pitch) + " vs " + Num(v.pitch) + ")"; });
     if (!NearlyEqual(u.width, v.width, tol))
-      return "widths of " + names + " differ (" + Num(u.width) + " vs " + Num(v.width) + ")";
-    return std::nullopt;
+      return Fail(why, [&] { return "widths of " + names() + " differ (" + Num(u.width) + " vs " + Num(v.width) + ")"; });
+    return true;
   }
 };
 
@@ -111,20 +119,21 @@ class DoubleInsertDistance : public ConstraintRule {
  public:
   std::string_view Name() const override { return "double-insert-distance"; }
   bool AppliesTo(Operation op) const override { return op == Operation::kDoubleInsert; }
-  std::optional<std::string> Reject(const std::vector<MatingPair>& mating, const Database& db,
-                                    const Tolerances& tol) const override {
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances& tol,
+              std::string* why) const override {
     const double r = (db.feature(mating[0].second).center - db.feature(mating[1].second).center).norm();
     const double m = (db.feature(mating[0].first).center - db.feature(mating[1].first).center).norm();
     if (!NearlyEqual(r, m, tol))
-      return db.Name(mating[0].second) + " and " + db.Name(mating[1].second) + " are " + Num(r) +
-             " apart, " + db.Name(mating[0].first) + " and " + db.Name(mating[1].first) + " " + Num(m);
-    return std::nullopt;
+      return Fail(why, [&] { return db.Name(mating[0].second) + " and " + db.Name(mating[1].second) + " are " + Num(r) +
+             " apart, " + db.Name(mating[0].first) + " and " + db.Name(mating[1].first) + " " + Num(m); });
+    return true;
   }
 };
 
 // ---- Heuristics --------------------------------------------------------------
 
 void TraceConfidences(RuleContext& ctx, const std::vector<int>& subgoals) {
+  if (!ctx.trace.enabled()) return;
   for (int s : subgoals)
     ctx.trace.Line("  " + Describe(Node(ctx.network, s), ctx.database) + "  " + Num(Node(ctx.network, s).confidence));
 }
@@ -188,14 +197,16 @@ class DistinguishingFeatures : public HeuristicRule {
     if (g.subgoals.size() < 2) return;
     const int best = Best(ctx.network, g.subgoals);
     const GoalNode& cand = Node(ctx.network, best);
-    ctx.trace.Line("Heuristic find-distinguishing-feature applies to feature level subgoal: " +
-                   Describe(cand, ctx.database) + ".");
+    if (ctx.trace.enabled())
+      ctx.trace.Line("Heuristic find-distinguishing-feature applies to feature level subgoal: " +
+                     Describe(cand, ctx.database) + ".");
     // The simulated sensor inspects both parts of the operation and reports
     // the features the database did not have.
     std::set<int> objects;
     for (const MatingPair& p : cand.mating) objects.insert({p.first.object, p.second.object});
     for (int o : objects) {
       for (FeatureId f : ctx.database.Sense(o)) {
+        if (!ctx.trace.enabled()) continue;
         const Feature& feat = ctx.database.feature(f);
         std::string where;
         for (FeatureId r : ctx.database.Related(f)) where += (where.empty() ? "" : ", ") + ctx.database.Name(r);
@@ -235,14 +246,12 @@ std::map<FeatureId, int> SymmetryColours(const Database& db, int object) {
   const std::vector<FeatureId> features = db.KnownFeatures(object);
   std::map<FeatureId, int> colour;
   {
-    std::map<std::string, int> ids;
+    using Key = std::tuple<int, double, double, double, double, double, double, bool, std::string>;
+    std::map<Key, int> ids;
     for (FeatureId f : features) {
       const Feature& x = db.feature(f);
-      std::ostringstream key;
-      key.precision(12);
-      key << ToString(x.type) << ' ' << x.diameter << ' ' << x.depth << ' ' << x.length << ' ' << x.width
-          << ' ' << x.height << ' ' << x.pitch << ' ' << x.internal << ' ' << Kind(x);
-      colour[f] = ids.emplace(key.str(), static_cast<int>(ids.size())).first->second;
+      const Key key{static_cast<int>(x.type), x.diameter, x.depth, x.length, x.width, x.height, x.pitch, x.internal, Kind(x)};
+      colour[f] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
     }
   }
   for (std::size_t round = 0; round < features.size(); ++round) {
@@ -309,7 +318,8 @@ class FeatureSymmetry : public HeuristicRule {
     });
     g.heuristics_applied.emplace_back(Name());
     for (auto [s, keep] : deferred) {
-      ctx.trace.Line("Feature level subgoal " + Describe(Node(ctx.network, s), ctx.database) +
+      if (ctx.trace.enabled())
+        ctx.trace.Line("Feature level subgoal " + Describe(Node(ctx.network, s), ctx.database) +
                      " is being moved to the list of choice points associated with goal " + g.description +
                      " as there is a symmetrical alternative in " + Describe(Node(ctx.network, keep), ctx.database) + ".");
       g.subgoals.erase(std::find(g.subgoals.begin(), g.subgoals.end(), s));
@@ -357,12 +367,14 @@ bool Consumes(Operation op, const MatingPair& pair, const Database& db, const To
   return receiver - inserted <= tol.close_fit * receiver;
 }
 
-std::optional<std::string> Rulebase::Reject(Operation op, const std::vector<MatingPair>& mating,
-                                            const Database& db, const Tolerances& tol) const {
-  for (const auto& rule : constraints_)
-    if (rule->AppliesTo(op))
-      if (auto why = rule->Reject(mating, db, tol)) return why;
-  return std::nullopt;
+bool Rulebase::Admits(Operation op, const std::vector<MatingPair>& mating, const Database& db,
+                      const Tolerances& tol, std::size_t* failed, std::string* why) const {
+  for (std::size_t r = 0; r < constraints_.size(); ++r) {
+    if (!constraints_[r]->AppliesTo(op) || constraints_[r]->Admits(mating, db, tol, why)) continue;
+    if (failed) *failed = r;
+    return false;
+  }
+  return true;
 }
 
 Rulebase Rulebase::Default() {

@@ -77,6 +77,15 @@ class Search {
       for (std::size_t f = 0; f < ws.objects[o].features.size(); ++f) global_.back().push_back(next++);
     }
     feature_count_ = next;
+    users_.assign(static_cast<std::size_t>(feature_count_), {});
+    for (int t = 0; t < n_; ++t)
+      for (int c : domain_[static_cast<std::size_t>(t)])
+        for (FeatureId f : features_[static_cast<std::size_t>(c)]) users_[static_cast<std::size_t>(Global(f))].push_back(c);
+    alive_.assign(static_cast<std::size_t>(n_), 0);
+    for (int t = 0; t < n_; ++t) alive_[static_cast<std::size_t>(t)] = static_cast<int>(domain_[static_cast<std::size_t>(t)].size());
+    depth_of_.assign(static_cast<std::size_t>(n_), 0);
+    for (int d = 0; d < n_; ++d) depth_of_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d)])] = d;
+    mark_.assign(static_cast<std::size_t>(feature_count_), -1);
   }
 
   SearchOutcome Run();
@@ -112,6 +121,10 @@ class Search {
   std::vector<int> order_, position_, var_;
   std::vector<std::vector<int>> domain_;
   std::vector<int> pruned_;  ///< per node: the depth that pruned it, or -1
+  std::vector<int> alive_;   ///< per task: candidates not pruned
+  std::vector<int> depth_of_;  ///< per task: its depth in the search
+  std::vector<std::vector<int>> users_;  ///< per global feature: the candidates that use it
+  std::vector<int> mark_;    ///< scratch for Matching
   std::vector<std::vector<int>> prune_log_;
   std::vector<int> choice_;
   std::vector<std::vector<FeatureId>> features_;
@@ -216,6 +229,7 @@ PairCheck Search::Check(int a, int b) {
   // The trace reports the propagation when it led somewhere, or held a question.
   bool propagated = false;
   for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+    if (!trace_.enabled()) break;
     if (!Operand(Node(earlier).task, f.object)) continue;
     for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) propagated |= g == f || db_.AreRelated(f, g);
   }
@@ -225,23 +239,24 @@ PairCheck Search::Check(int a, int b) {
 }
 
 bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
-  for (int d2 = d + 1; d2 < n_; ++d2) {
-    const int t2 = var_[static_cast<std::size_t>(d2)];
-    bool alive = false;
-    for (int c : domain_[static_cast<std::size_t>(t2)]) {
-      if (pruned_[static_cast<std::size_t>(c)] >= 0) continue;
-      if (Shared(node, c)) {
-        pruned_[static_cast<std::size_t>(c)] = d;
-        prune_log_[static_cast<std::size_t>(d)].push_back(c);
-      } else {
-        alive = true;
-      }
+  // The effects of the choice carried forward: every candidate of a goal not
+  // yet chosen that uses one of its features is out.
+  int wiped = -1;
+  for (FeatureId f : features_[static_cast<std::size_t>(node)])
+    for (int c : users_[static_cast<std::size_t>(Global(f))]) {
+      const int t2 = Node(c).task;
+      if (depth_of_[static_cast<std::size_t>(t2)] <= d || pruned_[static_cast<std::size_t>(c)] >= 0) continue;
+      pruned_[static_cast<std::size_t>(c)] = d;
+      prune_log_[static_cast<std::size_t>(d)].push_back(c);
+      if (--alive_[static_cast<std::size_t>(t2)] == 0 && wiped < 0) wiped = t2;
     }
-    if (!alive) {
-      for (int c : domain_[static_cast<std::size_t>(t2)]) conflict.insert(pruned_[static_cast<std::size_t>(c)]);
-      return false;
-    }
+  if (wiped >= 0) {
+    for (int c : domain_[static_cast<std::size_t>(wiped)]) conflict.insert(pruned_[static_cast<std::size_t>(c)]);
+    return false;
   }
+  // Nothing pruned: the remaining goals are a part of a problem whose
+  // matching existed, so it still does.
+  if (prune_log_[static_cast<std::size_t>(d)].empty()) return true;
   std::vector<int> hall;
   if (!Matching(d + 1, &hall, nullptr)) {
     for (int t : hall)
@@ -254,7 +269,10 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
 }
 
 void Search::Undo(int d) {
-  for (int c : prune_log_[static_cast<std::size_t>(d)]) pruned_[static_cast<std::size_t>(c)] = -1;
+  for (int c : prune_log_[static_cast<std::size_t>(d)]) {
+    pruned_[static_cast<std::size_t>(c)] = -1;
+    ++alive_[static_cast<std::size_t>(Node(c).task)];
+  }
   prune_log_[static_cast<std::size_t>(d)].clear();
 }
 
@@ -268,20 +286,25 @@ bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<
   };
   std::vector<Slot> slots;
   std::vector<int> users(static_cast<std::size_t>(feature_count_), 0);
+  std::vector<int>& mark = const_cast<std::vector<int>&>(mark_);
   for (int d = from_depth; d < n_; ++d) {
     const int t = var_[static_cast<std::size_t>(d)];
     const std::size_t width = Node(domain_[static_cast<std::size_t>(t)].front()).mating.size() * 2;
-    std::vector<std::set<int>> options(width);
-    for (int c : domain_[static_cast<std::size_t>(t)]) {
-      if (pruned_[static_cast<std::size_t>(c)] >= 0) continue;
-      const auto& fs = features_[static_cast<std::size_t>(c)];
-      for (std::size_t k = 0; k < width; ++k) options[k].insert(Global(fs[k]));
-    }
-    for (auto& o : options) {
-      slots.push_back({t, std::vector<int>(o.begin(), o.end())});
-      for (int f : o) ++users[static_cast<std::size_t>(f)];
+    for (std::size_t k = 0; k < width; ++k) {
+      Slot slot{t, {}};
+      const int stamp = static_cast<int>(slots.size());
+      for (int c : domain_[static_cast<std::size_t>(t)]) {
+        if (pruned_[static_cast<std::size_t>(c)] >= 0) continue;
+        const int f = Global(features_[static_cast<std::size_t>(c)][k]);
+        if (mark[static_cast<std::size_t>(f)] == stamp) continue;
+        mark[static_cast<std::size_t>(f)] = stamp;
+        slot.options.push_back(f);
+        ++users[static_cast<std::size_t>(f)];
+      }
+      slots.push_back(std::move(slot));
     }
   }
+  std::fill(mark.begin(), mark.end(), -1);
   // A slot with a feature no other slot wants is always served: leave it out.
   std::vector<Slot> contested;
   for (Slot& s : slots) {
@@ -353,7 +376,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     }
     attempt.accepted = true;
     out_.attempts.push_back(attempt);
-    if (rejected > 0)
+    if (rejected > 0 && trace_.enabled())
       trace_.Line("An alternative feature subgoal " + Node(node).description + " is chosen for the object level goal " +
                   Goal(t).description + " to avoid the earlier conflict that arose from the constraint propagation.");
     choice_[static_cast<std::size_t>(t)] = node;
@@ -442,7 +465,7 @@ std::vector<std::vector<Condition>> Search::Postconditions() const {
 SearchOutcome Search::Run() {
   out_.order = order_;
   trace_.Line("Constraint Analysis");
-  for (int t = 0; t < n_; ++t) {
+  for (int t = 0; t < n_ && trace_.enabled(); ++t) {
     const GoalNode& current = Node(domain_[static_cast<std::size_t>(t)].front());
     std::string pre;
     for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.second) + ")";

@@ -1,1 +1,2 @@
 tenon_add_test(planner_golden_test SOURCES planner_golden_test.cpp LIBS tenon_planner)
+tenon_add_test(planner_property_test SOURCES planner_property_test.cpp LIBS tenon_planner tenon_instances)

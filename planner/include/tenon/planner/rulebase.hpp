@@ -45,9 +45,10 @@ class ConstraintRule {
   virtual std::string_view Name() const = 0;
   /// Whether the rule speaks about this operation.
   virtual bool AppliesTo(Operation op) const = 0;
-  /// Why the candidate fails, or nothing if it passes.
-  virtual std::optional<std::string> Reject(const std::vector<MatingPair>& mating,
-                                            const Database& db, const Tolerances& tol) const = 0;
+  /// Whether the candidate passes. When it fails and `why` is given, `*why`
+  /// says why (the reason is built only then: enumeration is a hot path).
+  virtual bool Admits(const std::vector<MatingPair>& mating, const Database& db,
+                      const Tolerances& tol, std::string* why) const = 0;
 };
 
 /// A heuristic (section 4.5): changes the confidence rates of one goal's
@@ -71,9 +72,11 @@ class Rulebase {
   const std::vector<std::unique_ptr<ConstraintRule>>& constraints() const { return constraints_; }
   const std::vector<std::unique_ptr<HeuristicRule>>& heuristics() const { return heuristics_; }
 
-  /// The first constraint that rejects the candidate, with its reason.
-  std::optional<std::string> Reject(Operation op, const std::vector<MatingPair>& mating,
-                                    const Database& db, const Tolerances& tol) const;
+  /// Whether every constraint of the operation admits the candidate. On
+  /// failure, `failed` is set to the index of the first rule that rejects it
+  /// and `why` to its reason, when given.
+  bool Admits(Operation op, const std::vector<MatingPair>& mating, const Database& db,
+              const Tolerances& tol, std::size_t* failed = nullptr, std::string* why = nullptr) const;
 
  private:
   std::vector<std::unique_ptr<ConstraintRule>> constraints_;

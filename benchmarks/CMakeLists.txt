@@ -1,0 +1,16 @@
+# The random-instance generators, shared by the tests and the benchmarks.
+add_library(tenon_instances STATIC instances.cpp)
+target_include_directories(tenon_instances PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tenon_instances PUBLIC tenon_workspace PRIVATE tenon_warnings)
+
+if(TENON_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(planner_bench planner_bench.cpp)
+  target_link_libraries(planner_bench PRIVATE tenon_planner tenon_instances tenon_workspace benchmark::benchmark tenon_warnings)
+  target_compile_definitions(planner_bench PRIVATE TENON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(dir solver geometry)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endif()
