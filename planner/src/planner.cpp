@@ -84,7 +84,10 @@ class Refiner {
 
  private:
   void Enumerate(int t);
-  std::vector<std::vector<MatingPair>> Pairings(const Task& task) const;
+  /// Calls `visit` on every pairing of the task's features, in the
+  /// enumeration order of the traces; returns how many there were.
+  template <typename Visit>
+  std::size_t Pairings(const Task& task, Visit visit) const;
 
   const Workspace& ws_;
   const Rulebase& rules_;
@@ -95,41 +98,48 @@ class Refiner {
   std::vector<std::size_t> rejected_;
 };
 
-std::vector<std::vector<MatingPair>> Refiner::Pairings(const Task& task) const {
+template <typename Visit>
+std::size_t Refiner::Pairings(const Task& task, Visit visit) const {
   const int a = ws_.ObjectIndex(task.first), b = ws_.ObjectIndex(task.second);
   const std::vector<FeatureId> fa = db_.KnownFeatures(a), fb = db_.KnownFeatures(b);
-  std::vector<std::vector<MatingPair>> out;
+  std::vector<MatingPair> m;
+  std::size_t count = 0;
   if (task.operation != Operation::kDoubleInsert) {
     // The moving part's features outer, the receiver's inner, in file order.
+    m.resize(1);
     for (FeatureId x : fa)
-      for (FeatureId y : fb) out.push_back({{x, y}});
-    return out;
+      for (FeatureId y : fb) {
+        m[0] = {x, y};
+        visit(m);
+        ++count;
+      }
+    return count;
   }
   // Receiver pairs outer; for each insertion pair (a1, a2), first a1->b1,
   // a2->b2, then a2->b1, a1->b2.
+  m.resize(2);
   for (std::size_t i = 0; i < fb.size(); ++i)
     for (std::size_t j = i + 1; j < fb.size(); ++j)
       for (std::size_t k = 0; k < fa.size(); ++k)
         for (std::size_t l = k + 1; l < fa.size(); ++l) {
-          out.push_back({{fa[k], fb[i]}, {fa[l], fb[j]}});
-          out.push_back({{fa[l], fb[i]}, {fa[k], fb[j]}});
+          m[0] = {fa[k], fb[i]};
+          m[1] = {fa[l], fb[j]};
+          visit(m);
+          m[0] = {fa[l], fb[i]};
+          m[1] = {fa[k], fb[j]};
+          visit(m);
+          count += 2;
         }
-  return out;
+  return count;
 }
 
 void Refiner::Enumerate(int t) {
   const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
   const int goal = net_.object_goals[static_cast<std::size_t>(t)];
-  const auto pairings = Pairings(task);
-  possibilities_[static_cast<std::size_t>(t)] = pairings.size();
   std::vector<int> accepted;
-  for (const auto& mating : pairings) {
-    std::size_t failed = 0;
-    if (!rules_.Admits(task.operation, mating, db_, ws_.tolerances, &failed)) {
-      ++rejected_[static_cast<std::size_t>(t)];
-      continue;
-    }
-    GoalNode node;
+  possibilities_[static_cast<std::size_t>(t)] = Pairings(task, [&](const std::vector<MatingPair>& mating) {
+    if (!rules_.Admits(task.operation, mating, db_, ws_.tolerances)) return;
+    GoalNode& node = net_.nodes.emplace_back();
     node.level = GoalNode::Level::kFeature;
     node.node_type = mating.size() > 1 ? GoalNode::NodeType::kAnd : GoalNode::NodeType::kOr;
     node.parent = goal;
@@ -141,9 +151,8 @@ void Refiner::Enumerate(int t) {
       if (task.operation != Operation::kThread)
         node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
     node.rules_applied.emplace_back("operation-constraints");
-    net_.nodes.push_back(std::move(node));
     accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
-  }
+  });
   for (int s : accepted) {
     net_.nodes[static_cast<std::size_t>(s)].confidence = 1.0 / static_cast<double>(accepted.size());
     net_.nodes[static_cast<std::size_t>(s)].description = Describe(net_.nodes[static_cast<std::size_t>(s)], db_);
@@ -166,7 +175,7 @@ std::string Refiner::Refine(const std::vector<std::vector<int>>& preceding) {
     goal.task = static_cast<int>(t);
     goal.op.operation = ws_.tasks[t].operation;
     for (int p : preceding[t]) goal.preceding.push_back(p);
-    net_.nodes.push_back(goal);
+    net_.nodes.push_back(std::move(goal));
     net_.object_goals.push_back(static_cast<int>(t));
     trace_.Line("  " + std::to_string(t + 1) + " : " + Upper(goal.description));
   }
@@ -193,12 +202,12 @@ std::string Refiner::Refine(const std::vector<std::vector<int>>& preceding) {
     // No candidate: say why, from the pairings that came furthest through
     // the rules (reasons are built here only).
     std::vector<std::pair<std::size_t, std::string>> why;
-    for (const auto& mating : Pairings(ws_.tasks[t])) {
+    Pairings(ws_.tasks[t], [&](const std::vector<MatingPair>& mating) {
       std::size_t failed = 0;
       std::string reason;
       if (!rules_.Admits(ws_.tasks[t].operation, mating, db_, ws_.tolerances, &failed, &reason))
         why.emplace_back(failed, reason);
-    }
+    });
     std::stable_sort(why.begin(), why.end(), [](auto& a, auto& b) { return a.first > b.first; });
     explanation = "goal " + std::to_string(t + 1) + " (" + ws_.tasks[t].text + "): no pair of features of " +
                   ws_.tasks[t].first + " and " + ws_.tasks[t].second + " satisfies the " +

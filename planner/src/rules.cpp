@@ -241,46 +241,53 @@ class DistinguishingFeatures : public HeuristicRule {
 /// Colours the known features of an object so that two features share a
 /// colour when they are of one type and dimensions and bear the same
 /// relations to features that are themselves alike (section 4.5): colour
-/// refinement until the partition is stable.
-std::map<FeatureId, int> SymmetryColours(const Database& db, int object) {
+/// refinement until the partition is stable. Indexed by feature; -1 for a
+/// feature the database does not know.
+std::vector<int> SymmetryColours(const Database& db, int object) {
+  const Object& o = db.object(object);
   const std::vector<FeatureId> features = db.KnownFeatures(object);
-  std::map<FeatureId, int> colour;
+  std::vector<int> colour(o.features.size(), -1);
+  std::size_t classes = 0;
   {
     using Key = std::tuple<int, double, double, double, double, double, double, bool, std::string>;
     std::map<Key, int> ids;
     for (FeatureId f : features) {
       const Feature& x = db.feature(f);
       const Key key{static_cast<int>(x.type), x.diameter, x.depth, x.length, x.width, x.height, x.pitch, x.internal, Kind(x)};
-      colour[f] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+      colour[static_cast<std::size_t>(f.feature)] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
     }
+    classes = ids.size();
+  }
+  // Neighbours by index, once.
+  std::vector<std::vector<std::pair<int, int>>> neighbours(o.features.size());
+  for (FeatureId f : features) {
+    const Feature& x = db.feature(f);
+    auto add = [&](const std::vector<std::string>& names, int relation) {
+      for (const std::string& n : names) {
+        const int g = o.FeatureIndex(n);
+        if (db.Known({object, g})) neighbours[static_cast<std::size_t>(f.feature)].emplace_back(relation, g);
+      }
+    };
+    add(x.adjacent, 1);
+    add(x.overlapping, 2);
+    add(x.inclusive, 3);
+    if (!x.encompassing.empty()) add({x.encompassing}, 4);
   }
   for (std::size_t round = 0; round < features.size(); ++round) {
     std::map<std::vector<int>, int> ids;
-    std::map<FeatureId, int> next;
+    std::vector<int> next(colour.size(), -1);
     for (FeatureId f : features) {
-      const Feature& x = db.feature(f);
-      std::vector<int> key = {colour[f]};
-      std::vector<int> neighbours;
-      const Object& o = db.object(object);
-      auto add = [&](const std::vector<std::string>& names, int relation) {
-        for (const std::string& n : names) {
-          const FeatureId g{object, o.FeatureIndex(n)};
-          if (db.Known(g)) neighbours.push_back(relation * 1'000'000 + colour[g]);
-        }
-      };
-      add(x.adjacent, 1);
-      add(x.overlapping, 2);
-      add(x.inclusive, 3);
-      if (!x.encompassing.empty()) add({x.encompassing}, 4);
-      std::sort(neighbours.begin(), neighbours.end());
-      key.insert(key.end(), neighbours.begin(), neighbours.end());
-      next[f] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+      const auto i = static_cast<std::size_t>(f.feature);
+      std::vector<int> key;
+      key.reserve(1 + neighbours[i].size());
+      for (auto [relation, g] : neighbours[i]) key.push_back(relation * 1'000'000 + colour[static_cast<std::size_t>(g)]);
+      std::sort(key.begin(), key.end());
+      key.insert(key.begin(), colour[i]);
+      next[i] = ids.emplace(std::move(key), static_cast<int>(ids.size())).first->second;
     }
-    std::set<int> before, after;
-    for (auto& [f, c] : colour) before.insert(c);
-    for (auto& [f, c] : next) after.insert(c);
     colour = std::move(next);
-    if (after.size() == before.size()) break;
+    if (ids.size() == classes) break;
+    classes = ids.size();
   }
   return colour;
 }
@@ -291,10 +298,11 @@ class FeatureSymmetry : public HeuristicRule {
   void Apply(int goal, RuleContext& ctx) const override {
     GoalNode& g = Node(ctx.network, goal);
     if (g.subgoals.size() < 2) return;
-    std::map<int, std::map<FeatureId, int>> colours;
+    std::map<int, std::vector<int>> colours;
     auto colour = [&](FeatureId f) {
-      if (!colours.count(f.object)) colours[f.object] = SymmetryColours(ctx.database, f.object);
-      return colours[f.object][f];
+      auto it = colours.find(f.object);
+      if (it == colours.end()) it = colours.emplace(f.object, SymmetryColours(ctx.database, f.object)).first;
+      return it->second[static_cast<std::size_t>(f.feature)];
     };
     // Candidates alike up to symmetric features of the same object form a class.
     std::map<std::vector<std::array<int, 4>>, std::vector<int>> classes;
@@ -346,18 +354,30 @@ bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std:
 
 std::string Describe(const GoalNode& subgoal, const Database& db) {
   const auto& m = subgoal.mating;
-  auto feat = [&](FeatureId f) { return "feature " + db.feature(f).name; };
-  auto of = [&](FeatureId f) { return " of " + db.object(f.object).name; };
-  switch (subgoal.op.operation) {
-    case Operation::kFit:
-      return "(fit " + feat(m[0].first) + of(m[0].first) + " in " + feat(m[0].second) + of(m[0].second) + ")";
-    case Operation::kThread:
-      return "(thread " + feat(m[0].first) + of(m[0].first) + " with " + feat(m[0].second) + of(m[0].second) + ")";
-    case Operation::kDoubleInsert:
-      return "(double-insert " + feat(m[0].first) + of(m[0].first) + " in " + feat(m[0].second) +
-             of(m[0].second) + " and " + feat(m[1].first) + " in " + feat(m[1].second) + ")";
+  std::string out;
+  out.reserve(96);
+  auto feature = [&](FeatureId f, bool with_object) {
+    out += "feature ";
+    out += db.feature(f).name;
+    if (with_object) {
+      out += " of ";
+      out += db.object(f.object).name;
+    }
+  };
+  out += '(';
+  out += ToString(subgoal.op.operation);
+  out += ' ';
+  feature(m[0].first, true);
+  out += subgoal.op.operation == Operation::kThread ? " with " : " in ";
+  feature(m[0].second, true);
+  if (subgoal.op.operation == Operation::kDoubleInsert) {
+    out += " and ";
+    feature(m[1].first, false);
+    out += " in ";
+    feature(m[1].second, false);
   }
-  return "?";
+  out += ')';
+  return out;
 }
 
 bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol) {

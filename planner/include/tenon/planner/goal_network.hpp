@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tenon/workspace.hpp"
@@ -67,8 +68,8 @@ struct GoalNode {
   std::vector<Condition> postconditions;
   std::vector<Condition> effects;
   std::vector<int> choice_points;     ///< deferred feature-level nodes, best first
-  std::vector<std::string> heuristics_applied;
-  std::vector<std::string> rules_applied;
+  std::vector<std::string_view> heuristics_applied;  ///< rule names (static strings)
+  std::vector<std::string_view> rules_applied;
 
   // Feature-level nodes: the candidate mating features.
   std::vector<MatingPair> mating;
