@@ -2,3 +2,11 @@ include(GoogleTest)
 find_package(GTest REQUIRED)
 add_subdirectory(src)
 add_subdirectory(planner)
+add_subdirectory(cli)
+if(NOT TENON_SANITIZE)
+  # The installed package works from another project (find_package(tenon)).
+  add_test(NAME consumer_project_finds_installed_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK=${PROJECT_BINARY_DIR}/consumer-work -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)
+  set_tests_properties(consumer_project_finds_installed_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,154 @@
+// The `tenon` command as users run it: exit codes, output streams, JSON
+// (shared/spec/cli.md).
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Runs `tenon ARGS` with no terminal on standard input.
+Outcome Tenon(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  // ctest runs tests in parallel processes: each gets its own files.
+  const std::string tag = std::to_string(getpid());
+  const std::string out = (dir / ("tenon_cli_out." + tag)).string(), err = (dir / ("tenon_cli_err." + tag)).string();
+  const std::string command = std::string(TENON_BINARY) + " " + args + " </dev/null >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+std::string Example(const std::string& name) { return std::string(TENON_SOURCE_DIR) + "/examples/" + name; }
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;  // the same text each time: parallel writers agree
+  return path.string();
+}
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+  const Outcome v = Tenon("--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find("tenon 0."), std::string::npos) << v.out;
+  const Outcome h = Tenon("--help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* sub : {"validate", "plan", "solve", "access"}) EXPECT_NE(h.out.find(sub), std::string::npos) << sub;
+  EXPECT_EQ(Tenon("plan --help").status, 0);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(Tenon("").status, 2);
+  EXPECT_EQ(Tenon("frobnicate x").status, 2);
+  const Outcome r = Tenon("plan " + Example("huber.yaml") + " --answers maybe");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("error:"), std::string::npos);
+}
+
+TEST(Cli, ValidatePrintsTheObjectDatabase) {
+  const Outcome r = Tenon("validate " + Example("torras.yaml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("4 objects, 16 features"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("part-h.h3  cylindrical-hole  diameter 0.5 depth 1"), std::string::npos);
+  EXPECT_NE(r.out.find("Feature graph"), std::string::npos);
+  EXPECT_NE(r.out.find("part-h.h1: inclusive h2, h3, h4, h5, h6, h7"), std::string::npos);
+  const Outcome j = Tenon("validate --json " + Example("arbib.yaml"));
+  ASSERT_EQ(j.status, 0);
+  const auto doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["objects"]["part-e"]["features"]["e2"]["relations"]["encompassing"], "e1");
+}
+
+TEST(Cli, BadInputExitsTwoWithLocatedMessageAndNoOutput) {
+  const std::string path = WriteTemp("tenon_cli_bad.yaml", "tenon: 1\nobjects:\n  a: {size: [1, 1, 1], shape: [x]}\n");
+  const Outcome r = Tenon("validate " + path);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("error: " + path + ":3:"), std::string::npos) << r.err;
+  const Outcome p = Tenon("plan " + path);
+  EXPECT_EQ(p.status, 2);
+  EXPECT_TRUE(p.out.empty());
+  const Outcome missing = Tenon("validate /nonexistent/file.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("error: /nonexistent/file.yaml: cannot read"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, PlanJsonFollowsTheSpec) {
+  const Outcome r = Tenon("plan --json --answers yes " + Example("huber.yaml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["status"], "planned");
+  EXPECT_EQ(doc["sequence"], nlohmann::json::array({1, 2, 3}));
+  EXPECT_EQ(doc["goals"][0]["operation"], "fit");
+  EXPECT_EQ(doc["goals"][0]["mating"][0][0], "part-b.b1");
+  EXPECT_EQ(doc["goals"][0]["mating"][0][1], "part-a.a3");
+  EXPECT_NEAR(doc["goals"][0]["confidence"].get<double>(), 0.8333, 1e-4);
+  EXPECT_EQ(doc["goals"][0]["alternatives"], 2);
+  EXPECT_EQ(doc["questions"][0]["answer"], "yes");
+  EXPECT_EQ(doc["questions"][0]["by"], "default");
+  EXPECT_FALSE(doc.contains("trace"));
+  const Outcome t = Tenon("plan --json --trace --answers yes " + Example("huber.yaml"));
+  EXPECT_TRUE(nlohmann::json::parse(t.out)["trace"].is_array());
+}
+
+TEST(Cli, UnansweredQuestionWithoutTerminalExitsThree) {
+  const Outcome r = Tenon("plan " + Example("huber.yaml"));
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.err.find("part-a.a4"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ImpossibleTasksExitOneNamingGoalsAndFeatures) {
+  const std::string path = WriteTemp("tenon_cli_impossible.yaml", R"(tenon: 1
+objects:
+  plate:
+    size: [4, 2, 1]
+    features:
+      h1: {type: cylindrical-hole, diameter: 1, depth: 1, center: [-1, 0, 0.5]}
+      h2: {type: cylindrical-hole, diameter: 1, depth: 1, center: [1, 0, 0.5]}
+  p1: {size: [2, 1, 1], features: {s: {type: cylindrical-shaft, diameter: 1, height: 2}}}
+  p2: {size: [2, 1, 1], features: {s: {type: cylindrical-shaft, diameter: 1, height: 2}}}
+  p3: {size: [2, 1, 1], features: {s: {type: cylindrical-shaft, diameter: 1, height: 2}}}
+tasks: [fit p1 into plate, fit p2 into plate, fit p3 into plate]
+)");
+  for (const char* search : {"fast", "chronological"}) {
+    const Outcome r = Tenon(std::string("plan --json --search ") + search + " " + path);
+    EXPECT_EQ(r.status, 1) << search << r.err;
+    const auto doc = nlohmann::json::parse(r.out);
+    EXPECT_EQ(doc["status"], "infeasible");
+    const std::string why = doc["explanation"];
+    EXPECT_NE(why.find("plate.h1"), std::string::npos) << why;
+    EXPECT_NE(why.find("fit p3 into plate"), std::string::npos) << why;
+  }
+  const Outcome budget = Tenon("plan --search chronological --max-steps 2 " + path);
+  EXPECT_EQ(budget.status, 3);
+  EXPECT_NE(budget.err.find("budget"), std::string::npos);
+}
+
+TEST(Cli, SameInputSameOutputByteForByte) {
+  const Outcome a = Tenon("plan --trace " + Example("torras.yaml"));
+  const Outcome b = Tenon("plan --trace " + Example("torras.yaml"));
+  ASSERT_EQ(a.status, 0);
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_FALSE(a.out.empty());
+}
