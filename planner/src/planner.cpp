@@ -349,15 +349,18 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
     SearchOutcome outcome = RunSearch(ws, db, net, order, options, order_trace, cache);
     result.stats.steps += outcome.stats.steps;
     result.stats.backtracks += outcome.stats.backtracks;
+    result.stats.retries += outcome.stats.retries;
     result.stats.conflicts += outcome.stats.conflicts;
     for (const auto& q : outcome.questions) {
       bool seen = std::any_of(result.questions.begin(), result.questions.end(),
                               [&](const QuestionRecord& r) { return r.text == q.text; });
       if (!seen) result.questions.push_back(q);
     }
+    // "Backtracking" in the paper's sense: any choice that had to give way.
+    auto effort = [](const SearchOutcome& o) { return o.stats.backtracks + o.stats.retries; };
     const bool better = !have_best ||
                         (outcome.status == PlanStatus::kPlanned && best.status != PlanStatus::kPlanned) ||
-                        (outcome.status == PlanStatus::kPlanned && outcome.stats.backtracks < best.stats.backtracks);
+                        (outcome.status == PlanStatus::kPlanned && effort(outcome) < effort(best));
     if (better) {
       best = outcome;
       best.trace_lines = order_trace.lines();
@@ -365,7 +368,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
     }
     // An order that needs no backtracking is the one to take; and an
     // infeasibility that does not depend on the order holds for all orders.
-    if (best.status == PlanStatus::kPlanned && best.stats.backtracks == 0) break;
+    if (best.status == PlanStatus::kPlanned && effort(best) == 0) break;
     if (outcome.status == PlanStatus::kInfeasible && !outcome.order_dependent) break;
     if (outcome.status == PlanStatus::kUndecided && outcome.budget_exhausted) break;
   }

@@ -358,6 +358,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       attempt.conflict = db_.Name(check.feature);
       out_.attempts.push_back(attempt);
       ++rejected;
+      ++out_.stats.retries;
       continue;
     }
     if (++out_.stats.steps > options_.max_steps) throw BudgetExhausted{};
@@ -372,6 +373,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       attempt.conflict = db_.Name(why.feature);
       out_.attempts.push_back(attempt);
       ++rejected;
+      ++out_.stats.retries;
       continue;
     }
     attempt.accepted = true;

@@ -71,6 +71,7 @@ struct Attempt {
 struct SearchStats {
   long steps = 0;        ///< candidates tried
   long backtracks = 0;   ///< candidates abandoned after being chosen
+  long retries = 0;      ///< candidates passed over for a conflict before one held
   long conflicts = 0;    ///< distinct conflicting pairs recorded
   int orders_tried = 0;
 };

@@ -1,0 +1,124 @@
+// The goal network's slots after planning, and the choice of an execution
+// order under `order` constraints.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tenon/loader.hpp"
+#include "tenon/planner/planner.hpp"
+
+namespace tp = tenon::planner;
+
+namespace {
+
+tenon::Workspace Example(const std::string& name) {
+  return tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/examples/" + name);
+}
+
+bool Has(const std::vector<tp::Condition>& conditions, tp::Condition::Kind kind, const tenon::Workspace& ws,
+         const std::string& feature) {
+  return std::any_of(conditions.begin(), conditions.end(), [&](const tp::Condition& c) {
+    const auto& o = ws.objects[static_cast<std::size_t>(c.feature.object)];
+    return c.kind == kind && o.name + "." + o.features[static_cast<std::size_t>(c.feature.feature)].name == feature;
+  });
+}
+
+}  // namespace
+
+TEST(GoalNetwork, HuberSlotsHoldPreconditionsPostconditionsAndEffects) {
+  const auto ws = Example("huber.yaml");
+  tp::FixedAnswerer yes(true);
+  tp::PlanOptions options;
+  options.answerer = &yes;
+  const auto r = tp::Plan(ws, options);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
+  const tp::GoalNode& g1 = r.network.nodes[0];
+  EXPECT_EQ(g1.level, tp::GoalNode::Level::kObject);
+  EXPECT_EQ(g1.node_type, tp::GoalNode::NodeType::kOr);
+  EXPECT_EQ(g1.successors, std::vector<int>{1});
+  EXPECT_EQ(r.network.nodes[1].preceding, std::vector<int>{0});
+  ASSERT_EQ(g1.subgoals.size(), 1u);
+  EXPECT_EQ(r.network.nodes[static_cast<std::size_t>(g1.subgoals[0])].parent, 0);
+  EXPECT_EQ(g1.choice_points.size(), 2u);
+  using K = tp::Condition::Kind;
+  EXPECT_TRUE(Has(g1.preconditions, K::kAccessible, ws, "part-a.a3"));
+  EXPECT_TRUE(Has(g1.preconditions, K::kAccessible, ws, "part-b.b1"));
+  EXPECT_TRUE(Has(g1.postconditions, K::kAccessible, ws, "part-a.a4")) << "propagated from goal 2";
+  EXPECT_FALSE(Has(g1.postconditions, K::kAccessible, ws, "part-b.b3")) << "B3 is not related to B1";
+  // A 3.4 face in a 3.6 hole is not a close fit: occupied, not consumed.
+  EXPECT_TRUE(Has(g1.effects, K::kOccupied, ws, "part-a.a3"));
+  // Threading consumes.
+  EXPECT_TRUE(Has(r.network.nodes[1].effects, K::kConsumed, ws, "part-a.a4"));
+  const auto& applied = g1.heuristics_applied;
+  EXPECT_NE(std::find(applied.begin(), applied.end(), "closeness-of-fit"), applied.end());
+  EXPECT_NE(std::find(applied.begin(), applied.end(), "find-distinguishing-feature"), applied.end());
+  EXPECT_NE(std::find(g1.rules_applied.begin(), g1.rules_applied.end(), "make-guess"), g1.rules_applied.end());
+}
+
+TEST(GoalNetwork, ArbibCloseFitConsumesTheHole) {
+  const auto ws = Example("arbib.yaml");
+  const auto r = tp::Plan(ws, {});
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
+  EXPECT_TRUE(Has(r.network.nodes[0].effects, tp::Condition::Kind::kConsumed, ws, "part-e.e2"));
+  EXPECT_EQ(r.network.nodes[0].choice_points.size(), 3u);
+}
+
+TEST(GoalNetwork, TorrasOperatorStructureHoldsDistances) {
+  const auto r = tp::Plan(Example("torras.yaml"), {});
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
+  EXPECT_NEAR(r.goals[1].op.receiver_distance, 1.5, 1e-9);
+  EXPECT_NEAR(r.goals[1].op.insertion_distance, 1.5, 1e-9);
+}
+
+TEST(ExecutionOrder, PicksTheOrderThatNeedsLeastBacktracking) {
+  // Threading first would make the planner give up its preferred hole h1
+  // (next to the thread) only after trying; fitting first lets it see the
+  // conflict at once. The list order is 1, 2; the planner picks 2, 1.
+  const auto ws = tenon::ParseWorkspace(R"(tenon: 1
+objects:
+  plate:
+    size: [6, 4, 1]
+    features:
+      h1: {type: cylindrical-hole, diameter: 1.0, depth: 1, center: [-1, 0, 0.5], adjacent: [t1]}
+      t1: {type: thread, internal: true, diameter: 1.0, width: 0.5, pitch: 0.2, center: [-1, 0, 0.5]}
+      h2: {type: cylindrical-hole, diameter: 1.2, depth: 1, center: [1, 0, 0.5]}
+  bolt: {size: [3, 1, 1], features: {x: {type: thread, internal: false, diameter: 1.0, width: 0.5, pitch: 0.2}}}
+  peg: {size: [2, 1, 1], features: {s: {type: cylindrical-shaft, diameter: 1.0, height: 2}}}
+tasks:
+  - thread plate with bolt
+  - fit peg into plate
+order: []
+)", "order.yaml");
+  tp::FixedAnswerer no(false);
+  tp::PlanOptions options;
+  options.answerer = &no;
+  const auto r = tp::Plan(ws, options);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
+  EXPECT_EQ(r.sequence, (std::vector<int>{2, 1}));
+  EXPECT_EQ(r.goals[1].mating_names[0].second, "plate.h2");
+  EXPECT_EQ(r.stats.orders_tried, 2);
+  // With the order fixed by the list, the same plan needs a backtrack.
+  auto fixed = ws;
+  fixed.has_order = false;
+  const auto listed = tp::Plan(fixed, options);
+  ASSERT_EQ(listed.status, tp::PlanStatus::kPlanned);
+  EXPECT_EQ(listed.sequence, (std::vector<int>{1, 2}));
+  auto accepted = [](const tp::PlanResult& p) {
+    return std::count_if(p.attempts.begin(), p.attempts.end(), [](const tp::Attempt& a) { return a.accepted; });
+  };
+  EXPECT_EQ(accepted(r), 2) << "one choice per goal: nothing taken back";
+  EXPECT_EQ(accepted(listed), 3) << "the fit into h1 is taken back";
+  EXPECT_EQ(listed.stats.backtracks, 1);
+}
+
+TEST(ExecutionOrder, FollowsOrderConstraints) {
+  auto ws = Example("arbib.yaml");
+  ws.order = {{2, 1}};
+  const auto r = tp::Plan(ws, {});
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
+  EXPECT_EQ(r.sequence, (std::vector<int>{2, 1}));
+  // G now goes first: F keeps its favourite, E3, and G takes E2.
+  EXPECT_EQ(r.goals[0].mating_names[0].second, "part-e.e3");
+  EXPECT_EQ(r.goals[1].mating_names[0].second, "part-e.e2");
+}
