@@ -10,7 +10,9 @@ function(tenon_add_library name)
   target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:tenon_warnings>)
   install(TARGETS ${name} EXPORT tenonTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endfunction()
 
 # tenon_add_test(NAME SOURCES... LIBS...): a GoogleTest executable registered
