@@ -2,10 +2,70 @@
 
 #include <algorithm>
 #include <cassert>
+#include <map>
+#include <tuple>
 
 #include "tenon/planner/questions.hpp"
 
 namespace tenon::planner {
+
+namespace {
+
+/// Colours the known features of an object so that two features share a
+/// colour when they are of one type and dimensions and bear the same
+/// relations to features that are themselves alike (section 4.5): colour
+/// refinement until the partition is stable. Indexed by feature; -1 for a
+/// feature the database does not know.
+std::vector<int> ComputeColours(const Database& db, int object) {
+  const Object& o = db.object(object);
+  const std::vector<FeatureId> features = db.KnownFeatures(object);
+  std::vector<int> colour(o.features.size(), -1);
+  std::size_t classes = 0;
+  {
+    using Key = std::tuple<int, double, double, double, double, double, double, bool, std::string>;
+    std::map<Key, int> ids;
+    for (FeatureId f : features) {
+      const Feature& x = db.feature(f);
+      const Key key{static_cast<int>(x.type), x.diameter, x.depth, x.length, x.width, x.height, x.pitch, x.internal, x.DetailKind()};
+      colour[static_cast<std::size_t>(f.feature)] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+    }
+    classes = ids.size();
+  }
+  // Neighbours by index, once.
+  std::vector<std::vector<std::pair<int, int>>> neighbours(o.features.size());
+  for (FeatureId f : features) {
+    const Feature& x = db.feature(f);
+    auto add = [&](const std::vector<std::string>& names, int relation) {
+      for (const std::string& n : names) {
+        const int g = o.FeatureIndex(n);
+        if (db.Known({object, g})) neighbours[static_cast<std::size_t>(f.feature)].emplace_back(relation, g);
+      }
+    };
+    add(x.adjacent, 1);
+    add(x.overlapping, 2);
+    add(x.inclusive, 3);
+    if (!x.encompassing.empty()) add({x.encompassing}, 4);
+  }
+  for (std::size_t round = 0; round < features.size(); ++round) {
+    std::map<std::vector<int>, int> ids;
+    std::vector<int> next(colour.size(), -1);
+    for (FeatureId f : features) {
+      const auto i = static_cast<std::size_t>(f.feature);
+      std::vector<int> key;
+      key.reserve(1 + neighbours[i].size());
+      for (auto [relation, g] : neighbours[i]) key.push_back(relation * 1'000'000 + colour[static_cast<std::size_t>(g)]);
+      std::sort(key.begin(), key.end());
+      key.insert(key.begin(), colour[i]);
+      next[i] = ids.emplace(std::move(key), static_cast<int>(ids.size())).first->second;
+    }
+    colour = std::move(next);
+    if (ids.size() == classes) break;
+    classes = ids.size();
+  }
+  return colour;
+}
+
+}  // namespace
 
 std::string ToString(AnswerSource source) {
   switch (source) {
@@ -24,20 +84,8 @@ Database::Database(const Workspace& workspace) : workspace_(&workspace) {
   }
 }
 
-const Object& Database::object(int index) const {
-  return workspace_->objects[static_cast<std::size_t>(index)];
-}
-
-const Feature& Database::feature(FeatureId id) const {
-  return object(id.object).features[static_cast<std::size_t>(id.feature)];
-}
-
 std::string Database::Name(FeatureId id) const {
   return object(id.object).name + "." + feature(id).name;
-}
-
-bool Database::Known(FeatureId id) const {
-  return known_[static_cast<std::size_t>(id.object)][static_cast<std::size_t>(id.feature)];
 }
 
 std::vector<FeatureId> Database::KnownFeatures(int object_index) const {
@@ -64,7 +112,15 @@ bool Database::AreRelated(FeatureId a, FeatureId b) const {
   return feature(a).IsRelatedTo(feature(b).name);
 }
 
+const std::vector<int>& Database::SymmetryColours(int object_index) const {
+  if (colours_.empty()) colours_.resize(known_.size());
+  auto& c = colours_[static_cast<std::size_t>(object_index)];
+  if (c.empty()) c = ComputeColours(*this, object_index);
+  return c;
+}
+
 std::vector<FeatureId> Database::Sense(int object_index) {
+  colours_.clear();
   std::vector<FeatureId> revealed;
   auto& known = known_[static_cast<std::size_t>(object_index)];
   for (std::size_t i = 0; i < known.size(); ++i) {

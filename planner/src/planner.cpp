@@ -62,10 +62,8 @@ int SymmetryAngle(FeatureId id, const Database& db) {
   static const std::set<std::string> kKeying = {"flange", "groove", "key", "keyway", "slot",
                                                 "tab", "notch", "rib", "tongue"};
   int keys = 0;
-  for (FeatureId r : db.Related(id)) {
-    auto it = db.feature(r).details.find("kind");
-    if (it != db.feature(r).details.end() && kKeying.count(it->second)) ++keys;
-  }
+  for (FeatureId r : db.Related(id))
+    if (kKeying.count(db.feature(r).DetailKind())) ++keys;
   if (keys > 0) {
     const int by_keys = 360 / keys;
     angle = angle == 0 ? by_keys : std::lcm(angle, by_keys);

@@ -184,11 +184,6 @@ bool Complementary(const std::string& a, const std::string& b) {
   return kPairs.count({a, b}) || kPairs.count({b, a});
 }
 
-std::string Kind(const Feature& f) {
-  auto it = f.details.find("kind");
-  return it == f.details.end() ? std::string() : it->second;
-}
-
 class DistinguishingFeatures : public HeuristicRule {
  public:
   std::string_view Name() const override { return "find-distinguishing-feature"; }
@@ -211,7 +206,7 @@ class DistinguishingFeatures : public HeuristicRule {
         std::string where;
         for (FeatureId r : ctx.database.Related(f)) where += (where.empty() ? "" : ", ") + ctx.database.Name(r);
         ctx.trace.Line("  the sensor reveals " + ctx.database.Name(f) + " (" + std::string(ToString(feat.type)) +
-                       (Kind(feat).empty() ? "" : ", " + Kind(feat)) + ")" +
+                       (feat.DetailKind().empty() ? "" : ", " + feat.DetailKind()) + ")" +
                        (where.empty() ? "" : " related to " + where));
       }
     }
@@ -221,7 +216,7 @@ class DistinguishingFeatures : public HeuristicRule {
     for (const MatingPair& p : cand.mating) {
       for (FeatureId a : ctx.database.Related(p.first))
         for (FeatureId b : ctx.database.Related(p.second)) {
-          const std::string ka = Kind(ctx.database.feature(a)), kb = Kind(ctx.database.feature(b));
+          const std::string ka = ctx.database.feature(a).DetailKind(), kb = ctx.database.feature(b).DetailKind();
           if (!ka.empty() && !kb.empty() && Complementary(ka, kb)) {
             if (!evidence)
               ctx.trace.Line("  " + ctx.database.Name(a) + " (" + ka + ") and " + ctx.database.Name(b) +
@@ -238,71 +233,14 @@ class DistinguishingFeatures : public HeuristicRule {
   }
 };
 
-/// Colours the known features of an object so that two features share a
-/// colour when they are of one type and dimensions and bear the same
-/// relations to features that are themselves alike (section 4.5): colour
-/// refinement until the partition is stable. Indexed by feature; -1 for a
-/// feature the database does not know.
-std::vector<int> SymmetryColours(const Database& db, int object) {
-  const Object& o = db.object(object);
-  const std::vector<FeatureId> features = db.KnownFeatures(object);
-  std::vector<int> colour(o.features.size(), -1);
-  std::size_t classes = 0;
-  {
-    using Key = std::tuple<int, double, double, double, double, double, double, bool, std::string>;
-    std::map<Key, int> ids;
-    for (FeatureId f : features) {
-      const Feature& x = db.feature(f);
-      const Key key{static_cast<int>(x.type), x.diameter, x.depth, x.length, x.width, x.height, x.pitch, x.internal, Kind(x)};
-      colour[static_cast<std::size_t>(f.feature)] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
-    }
-    classes = ids.size();
-  }
-  // Neighbours by index, once.
-  std::vector<std::vector<std::pair<int, int>>> neighbours(o.features.size());
-  for (FeatureId f : features) {
-    const Feature& x = db.feature(f);
-    auto add = [&](const std::vector<std::string>& names, int relation) {
-      for (const std::string& n : names) {
-        const int g = o.FeatureIndex(n);
-        if (db.Known({object, g})) neighbours[static_cast<std::size_t>(f.feature)].emplace_back(relation, g);
-      }
-    };
-    add(x.adjacent, 1);
-    add(x.overlapping, 2);
-    add(x.inclusive, 3);
-    if (!x.encompassing.empty()) add({x.encompassing}, 4);
-  }
-  for (std::size_t round = 0; round < features.size(); ++round) {
-    std::map<std::vector<int>, int> ids;
-    std::vector<int> next(colour.size(), -1);
-    for (FeatureId f : features) {
-      const auto i = static_cast<std::size_t>(f.feature);
-      std::vector<int> key;
-      key.reserve(1 + neighbours[i].size());
-      for (auto [relation, g] : neighbours[i]) key.push_back(relation * 1'000'000 + colour[static_cast<std::size_t>(g)]);
-      std::sort(key.begin(), key.end());
-      key.insert(key.begin(), colour[i]);
-      next[i] = ids.emplace(std::move(key), static_cast<int>(ids.size())).first->second;
-    }
-    colour = std::move(next);
-    if (ids.size() == classes) break;
-    classes = ids.size();
-  }
-  return colour;
-}
-
 class FeatureSymmetry : public HeuristicRule {
  public:
   std::string_view Name() const override { return "feature-symmetry"; }
   void Apply(int goal, RuleContext& ctx) const override {
     GoalNode& g = Node(ctx.network, goal);
     if (g.subgoals.size() < 2) return;
-    std::map<int, std::vector<int>> colours;
     auto colour = [&](FeatureId f) {
-      auto it = colours.find(f.object);
-      if (it == colours.end()) it = colours.emplace(f.object, SymmetryColours(ctx.database, f.object)).first;
-      return it->second[static_cast<std::size_t>(f.feature)];
+      return ctx.database.SymmetryColours(f.object)[static_cast<std::size_t>(f.feature)];
     };
     // Candidates alike up to symmetric features of the same object form a class.
     std::map<std::vector<std::array<int, 4>>, std::vector<int>> classes;
@@ -387,10 +325,16 @@ bool Consumes(Operation op, const MatingPair& pair, const Database& db, const To
   return receiver - inserted <= tol.close_fit * receiver;
 }
 
+void Rulebase::AddConstraint(std::unique_ptr<ConstraintRule> rule) {
+  for (Operation op : {Operation::kFit, Operation::kThread, Operation::kDoubleInsert})
+    if (rule->AppliesTo(op)) applicable_[static_cast<int>(op)].push_back(constraints_.size());
+  constraints_.push_back(std::move(rule));
+}
+
 bool Rulebase::Admits(Operation op, const std::vector<MatingPair>& mating, const Database& db,
                       const Tolerances& tol, std::size_t* failed, std::string* why) const {
-  for (std::size_t r = 0; r < constraints_.size(); ++r) {
-    if (!constraints_[r]->AppliesTo(op) || constraints_[r]->Admits(mating, db, tol, why)) continue;
+  for (std::size_t r : applicable_[static_cast<int>(op)]) {
+    if (constraints_[r]->Admits(mating, db, tol, why)) continue;
     if (failed) *failed = r;
     return false;
   }

@@ -21,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <span>
 #include <sstream>
 
 namespace tenon::planner {
@@ -65,12 +66,12 @@ class Search {
     pruned_.assign(net.nodes.size(), -1);
     prune_log_.assign(static_cast<std::size_t>(n_), {});
     choice_.assign(static_cast<std::size_t>(n_), -1);
-    features_.resize(net.nodes.size());
-    for (std::size_t i = 0; i < net.nodes.size(); ++i)
-      for (const MatingPair& p : net.nodes[i].mating) {
-        features_[i].push_back(p.first);
-        features_[i].push_back(p.second);
-      }
+    feature_begin_.reserve(net.nodes.size() + 1);
+    for (const GoalNode& node : net.nodes) {
+      feature_begin_.push_back(feature_pool_.size());
+      for (const MatingPair& p : node.mating) feature_pool_.insert(feature_pool_.end(), {p.first, p.second});
+    }
+    feature_begin_.push_back(feature_pool_.size());
     int next = 0;
     for (std::size_t o = 0; o < ws.objects.size(); ++o) {
       global_.emplace_back();
@@ -80,7 +81,7 @@ class Search {
     users_.assign(static_cast<std::size_t>(feature_count_), {});
     for (int t = 0; t < n_; ++t)
       for (int c : domain_[static_cast<std::size_t>(t)])
-        for (FeatureId f : features_[static_cast<std::size_t>(c)]) users_[static_cast<std::size_t>(Global(f))].push_back(c);
+        for (FeatureId f : Features(c)) users_[static_cast<std::size_t>(Global(f))].push_back(c);
     alive_.assign(static_cast<std::size_t>(n_), 0);
     for (int t = 0; t < n_; ++t) alive_[static_cast<std::size_t>(t)] = static_cast<int>(domain_[static_cast<std::size_t>(t)].size());
     depth_of_.assign(static_cast<std::size_t>(n_), 0);
@@ -93,6 +94,10 @@ class Search {
  private:
   const GoalNode& Node(int i) const { return net_.nodes[static_cast<std::size_t>(i)]; }
   const GoalNode& Goal(int t) const { return net_.nodes[static_cast<std::size_t>(t)]; }
+  std::span<const FeatureId> Features(int node) const {
+    const auto i = static_cast<std::size_t>(node);
+    return {feature_pool_.data() + feature_begin_[i], feature_begin_[i + 1] - feature_begin_[i]};
+  }
   int Global(FeatureId f) const { return global_[static_cast<std::size_t>(f.object)][static_cast<std::size_t>(f.feature)]; }
   bool Operand(int t, int object) const {
     const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
@@ -127,7 +132,10 @@ class Search {
   std::vector<int> mark_;    ///< scratch for Matching
   std::vector<std::vector<int>> prune_log_;
   std::vector<int> choice_;
-  std::vector<std::vector<FeatureId>> features_;
+  /// The mating features of every node, flattened: node i's are
+  /// feature_pool_[feature_begin_[i] .. feature_begin_[i + 1]).
+  std::vector<FeatureId> feature_pool_;
+  std::vector<std::size_t> feature_begin_;
   std::vector<std::vector<int>> global_;
   int feature_count_ = 0;
   std::map<std::pair<int, int>, PairCheck> record_;  ///< every pair of choices checked
@@ -136,8 +144,8 @@ class Search {
 };
 
 std::optional<FeatureId> Search::Shared(int a, int b) const {
-  for (FeatureId x : features_[static_cast<std::size_t>(a)])
-    for (FeatureId y : features_[static_cast<std::size_t>(b)])
+  for (FeatureId x : Features(a))
+    for (FeatureId y : Features(b))
       if (x == y) return x;
   return std::nullopt;
 }
@@ -147,10 +155,10 @@ void Search::TraceClash(int earlier, int later, const PairCheck& check) {
   const GoalNode& e = Node(earlier);
   const GoalNode& l = Node(later);
   const std::string goal = Goal(e.task).description;
-  for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+  for (FeatureId f : Features(later)) {
     if (!Operand(e.task, f.object)) continue;
     bool touches = false;
-    for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) touches |= g == f || db_.AreRelated(f, g);
+    for (FeatureId g : Features(earlier)) touches |= g == f || db_.AreRelated(f, g);
     if (touches)
       trace_.Line("The accessibility condition (ACCESSIBLE " + db_.Name(f) + ") is propagated forward from goal " +
                   l.description + " and gets added to the set of postconditions of goal " + goal + ".");
@@ -188,10 +196,10 @@ PairCheck Search::Check(int a, int b) {
     // earlier goal when that goal works on f's object next to f: the rules
     // cannot decide; the answer comes from geometry, the user or a default.
     const int te = Node(earlier).task;
-    for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+    for (FeatureId f : Features(later)) {
       if (!Operand(te, f.object)) continue;
       bool related = false;
-      for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) related |= db_.AreRelated(f, g);
+      for (FeatureId g : Features(earlier)) related |= db_.AreRelated(f, g);
       if (!related) continue;
       const auto qkey = std::make_pair(earlier, f);
       if (!cache_.answers.count(qkey)) {
@@ -228,10 +236,10 @@ PairCheck Search::Check(int a, int b) {
   }
   // The trace reports the propagation when it led somewhere, or held a question.
   bool propagated = false;
-  for (FeatureId f : features_[static_cast<std::size_t>(later)]) {
+  for (FeatureId f : Features(later)) {
     if (!trace_.enabled()) break;
     if (!Operand(Node(earlier).task, f.object)) continue;
-    for (FeatureId g : features_[static_cast<std::size_t>(earlier)]) propagated |= g == f || db_.AreRelated(f, g);
+    for (FeatureId g : Features(earlier)) propagated |= g == f || db_.AreRelated(f, g);
   }
   if (propagated) TraceClash(earlier, later, check);
   record_[key] = check;
@@ -242,7 +250,7 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
   // The effects of the choice carried forward: every candidate of a goal not
   // yet chosen that uses one of its features is out.
   int wiped = -1;
-  for (FeatureId f : features_[static_cast<std::size_t>(node)])
+  for (FeatureId f : Features(node))
     for (int c : users_[static_cast<std::size_t>(Global(f))]) {
       const int t2 = Node(c).task;
       if (depth_of_[static_cast<std::size_t>(t2)] <= d || pruned_[static_cast<std::size_t>(c)] >= 0) continue;
@@ -295,7 +303,7 @@ bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<
       const int stamp = static_cast<int>(slots.size());
       for (int c : domain_[static_cast<std::size_t>(t)]) {
         if (pruned_[static_cast<std::size_t>(c)] >= 0) continue;
-        const int f = Global(features_[static_cast<std::size_t>(c)][k]);
+        const int f = Global(Features(c)[k]);
         if (mark[static_cast<std::size_t>(f)] == stamp) continue;
         mark[static_cast<std::size_t>(f)] = stamp;
         slot.options.push_back(f);
@@ -454,10 +462,10 @@ std::vector<std::vector<Condition>> Search::Postconditions() const {
     for (int l = 0; l < n_; ++l) {
       if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) continue;
       const int ce = choice_[static_cast<std::size_t>(e)], cl = choice_[static_cast<std::size_t>(l)];
-      for (FeatureId f : features_[static_cast<std::size_t>(cl)]) {
+      for (FeatureId f : Features(cl)) {
         if (!Operand(e, f.object)) continue;
         bool touches = false;
-        for (FeatureId g : features_[static_cast<std::size_t>(ce)]) touches |= g == f || db_.AreRelated(f, g);
+        for (FeatureId g : Features(ce)) touches |= g == f || db_.AreRelated(f, g);
         if (touches) post[static_cast<std::size_t>(e)].push_back({Condition::Kind::kAccessible, f, l});
       }
     }

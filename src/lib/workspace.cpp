@@ -98,6 +98,11 @@ double Feature::ProfileSize() const {
   }
 }
 
+std::string Feature::DetailKind() const {
+  auto it = details.find("kind");
+  return it == details.end() ? std::string() : it->second;
+}
+
 bool Feature::IsRelatedTo(std::string_view other) const {
   auto in = [&](const std::vector<std::string>& list) {
     return std::find(list.begin(), list.end(), other) != list.end();

@@ -60,6 +60,8 @@ struct Feature {
   /// The largest extent of the feature's profile across its normal axis: the
   /// size compared when one feature is inserted into another.
   double ProfileSize() const;
+  /// The `kind` entry of `details` (`groove`, `flange`, ...), or empty.
+  std::string DetailKind() const;
   /// Whether `other` (a feature name of the same object) is related to this one.
   bool IsRelatedTo(std::string_view other) const;
   /// Every feature related to this one, each once, in a fixed order.

@@ -67,7 +67,7 @@ class Rulebase {
   /// closeness-of-fit, distinguishing-feature and feature-symmetry heuristics.
   static Rulebase Default();
 
-  void AddConstraint(std::unique_ptr<ConstraintRule> rule) { constraints_.push_back(std::move(rule)); }
+  void AddConstraint(std::unique_ptr<ConstraintRule> rule);
   void AddHeuristic(std::unique_ptr<HeuristicRule> rule) { heuristics_.push_back(std::move(rule)); }
   const std::vector<std::unique_ptr<ConstraintRule>>& constraints() const { return constraints_; }
   const std::vector<std::unique_ptr<HeuristicRule>>& heuristics() const { return heuristics_; }
@@ -81,6 +81,8 @@ class Rulebase {
  private:
   std::vector<std::unique_ptr<ConstraintRule>> constraints_;
   std::vector<std::unique_ptr<HeuristicRule>> heuristics_;
+  /// Per operation, the indices of the constraints that apply to it.
+  std::vector<std::size_t> applicable_[3];
 };
 
 /// Section 4.4: demoted subgoals are halved, the total taken from them is
