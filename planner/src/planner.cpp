@@ -344,7 +344,26 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   for (const auto& order : orders) {
     ++result.stats.orders_tried;
     Trace order_trace(options.trace);
-    SearchOutcome outcome = RunSearch(ws, db, net, order, options, order_trace, cache);
+    // Search; a plan the validator turns down adds a nogood, and the search
+    // goes on without that combination until a plan holds or none is left.
+    std::vector<Nogood> nogoods;
+    SearchOutcome outcome;
+    for (int round = 0;; ++round) {
+      outcome = RunSearch(ws, db, net, order, options, order_trace, cache, nogoods);
+      if (outcome.status != PlanStatus::kPlanned || !options.validator) break;
+      std::optional<Nogood> violation = options.validator->Check(order, outcome.choice, net);
+      if (!violation) break;
+      ++result.stats.rejected_plans;
+      order_trace.Line("The geometric model rejects the tentative plan: " + violation->reason);
+      if (violation->choices.empty() || round + 1 >= options.max_validation_rounds) {
+        outcome.status = PlanStatus::kUndecided;
+        outcome.explanation = "the geometric model rejected " + std::to_string(round + 1) +
+                              " plans in a row (the last: " + violation->reason + ")";
+        break;
+      }
+      nogoods.push_back(std::move(*violation));
+    }
+    outcome.nogoods = nogoods;
     result.stats.steps += outcome.stats.steps;
     result.stats.backtracks += outcome.stats.backtracks;
     result.stats.retries += outcome.stats.retries;
@@ -375,6 +394,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   result.status = best.status;
   result.explanation = best.explanation;
   result.attempts = best.attempts;
+  result.nogoods = best.nogoods;
   if (best.status == PlanStatus::kInfeasible && best.order_dependent && !complete_orders) {
     result.status = PlanStatus::kUndecided;
     result.explanation = "no plan was found in the first " + std::to_string(orders.size()) +

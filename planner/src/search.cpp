@@ -49,9 +49,12 @@ struct PairCheck {
 class Search {
  public:
   Search(const Workspace& ws, const Database& db, const GoalNetwork& net, const std::vector<int>& order,
-         const PlanOptions& options, Trace& trace, QuestionCache& cache)
+         const PlanOptions& options, Trace& trace, QuestionCache& cache, const std::vector<Nogood>& nogoods)
       : ws_(ws), db_(db), net_(net), options_(options), trace_(trace), cache_(cache),
-        fast_(options.search == SearchStrategy::kConflictDirected) {
+        fast_(options.search == SearchStrategy::kConflictDirected), nogoods_(nogoods) {
+    by_node_.assign(net.nodes.size(), {});
+    for (std::size_t g = 0; g < nogoods.size(); ++g)
+      for (auto [t, node] : nogoods[g].choices) by_node_[static_cast<std::size_t>(node)].push_back(static_cast<int>(g));
     n_ = static_cast<int>(order.size());
     order_ = order;
     position_.assign(static_cast<std::size_t>(n_), 0);
@@ -141,6 +144,8 @@ class Search {
   std::map<std::pair<int, int>, PairCheck> record_;  ///< every pair of choices checked
   SearchOutcome out_;
   std::string unanswered_;
+  const std::vector<Nogood>& nogoods_;
+  std::vector<std::vector<int>> by_node_;  ///< per node: the nogoods it belongs to
 };
 
 std::optional<FeatureId> Search::Shared(int a, int b) const {
@@ -376,6 +381,31 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       const PairCheck check = Check(node, choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d2)])]);
       if (check.clash != Clash::kNone) bad = d2, why = check;
     }
+    // A recorded nogood whose other choices are all made: this one completes it.
+    bool completes_nogood = false;
+    for (int g : by_node_[static_cast<std::size_t>(node)]) {
+      std::vector<int> depths;
+      bool all = true;
+      for (auto [t2, n2] : nogoods_[static_cast<std::size_t>(g)].choices) {
+        if (t2 == t) continue;
+        if (choice_[static_cast<std::size_t>(t2)] != n2) {
+          all = false;
+          break;
+        }
+        depths.push_back(depth_of_[static_cast<std::size_t>(t2)]);
+      }
+      if (!all) continue;
+      completes_nogood = true;
+      cs.insert(depths.begin(), depths.end());
+      attempt.conflict = nogoods_[static_cast<std::size_t>(g)].reason;
+      break;
+    }
+    if (completes_nogood) {
+      out_.attempts.push_back(attempt);
+      ++rejected;
+      ++out_.stats.retries;
+      continue;
+    }
     if (bad >= 0) {
       cs.insert(bad);
       attempt.conflict = db_.Name(why.feature);
@@ -451,7 +481,11 @@ std::string Search::FailureExplanation() const {
     if (shown++ == 8) break;
     text += "; " + db_.Name(f) + " would not be accessible for goals " + goals(ts);
   }
-  if (contested.size() + inaccessible.size() > static_cast<std::size_t>(shown))
+  for (const Nogood& g : nogoods_) {
+    if (shown++ == 10) break;
+    text += "; " + g.reason;
+  }
+  if (contested.size() + inaccessible.size() + nogoods_.size() > static_cast<std::size_t>(shown))
     text += "; and more conflicts (" + std::to_string(record_.size()) + " pairs of choices recorded)";
   return text;
 }
@@ -526,8 +560,8 @@ SearchOutcome Search::Run() {
 
 SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
                         const std::vector<int>& order, const PlanOptions& options, Trace& trace,
-                        QuestionCache& cache) {
-  return Search(ws, db, network, order, options, trace, cache).Run();
+                        QuestionCache& cache, const std::vector<Nogood>& nogoods) {
+  return Search(ws, db, network, order, options, trace, cache, nogoods).Run();
 }
 
 }  // namespace tenon::planner

@@ -27,6 +27,7 @@ struct SearchOutcome {
   std::vector<QuestionRecord> questions;
   std::vector<Attempt> attempts;
   std::vector<std::string> trace_lines;
+  std::vector<Nogood> nogoods;  ///< what the validator found for this order
   bool order_dependent = false;   ///< a conflict came from an accessibility answer
   bool budget_exhausted = false;
 };
@@ -38,6 +39,6 @@ void SortByPreference(const GoalNetwork& network, std::vector<int>& nodes);
 /// execution order `order`.
 SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
                         const std::vector<int>& order, const PlanOptions& options, Trace& trace,
-                        QuestionCache& cache);
+                        QuestionCache& cache, const std::vector<Nogood>& nogoods = {});
 
 }  // namespace tenon::planner

@@ -4,6 +4,7 @@
 // heuristics and accessibility propagation, and searches for a consistent set
 // of choices and an execution order.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +26,26 @@ enum class SearchStrategy {
   kChronological,
 };
 
+/// A combination of feature-level choices that cannot all hold, found by a
+/// check the rules cannot make (the geometry of the subassembly): the search
+/// never tries it again.
+struct Nogood {
+  std::vector<std::pair<int, int>> choices;  ///< (0-based task, feature-level node)
+  std::string reason;                        ///< names the goals, features and parts
+};
+
+/// Checks a complete plan, step by step, against something outside the rules
+/// (see planner/geometry). Returns the first combination of choices that
+/// fails, or nothing when the plan holds.
+class PlanValidator {
+ public:
+  virtual ~PlanValidator() = default;
+  /// `order`: execution order of 0-based tasks; `choice`: the chosen
+  /// feature-level node of each task.
+  virtual std::optional<Nogood> Check(const std::vector<int>& order, const std::vector<int>& choice,
+                                      const GoalNetwork& network) = 0;
+};
+
 struct PlanOptions {
   SearchStrategy search = SearchStrategy::kConflictDirected;
   /// Candidates tried before the search gives up (status undecided).
@@ -36,6 +57,11 @@ struct PlanOptions {
   bool trace = false;
   /// The rules; nullptr: Rulebase::Default().
   const Rulebase* rulebase = nullptr;
+  /// Checks each plan found; what it rejects becomes a nogood and the search
+  /// goes on. nullptr: the rules alone decide.
+  PlanValidator* validator = nullptr;
+  /// Plans rejected by the validator before the planner gives up (undecided).
+  int max_validation_rounds = 200;
 };
 
 enum class PlanStatus { kPlanned, kInfeasible, kUndecided };
@@ -72,6 +98,7 @@ struct SearchStats {
   long steps = 0;        ///< candidates tried
   long backtracks = 0;   ///< candidates abandoned after being chosen
   long retries = 0;      ///< candidates passed over for a conflict before one held
+  int rejected_plans = 0;  ///< plans the validator turned down
   long conflicts = 0;    ///< distinct conflicting pairs recorded
   int orders_tried = 0;
 };
@@ -88,6 +115,8 @@ struct PlanResult {
   /// Candidates tried by the search that found the answer (the order that
   /// was chosen), in the order tried.
   std::vector<Attempt> attempts;
+  /// What the validator found, in the order found.
+  std::vector<Nogood> nogoods;
   GoalNetwork network;
 };
 
