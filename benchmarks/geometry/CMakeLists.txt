@@ -1,0 +1,2 @@
+add_executable(geometry_accessibility_benchmark accessibility_benchmark.cpp)
+target_link_libraries(geometry_accessibility_benchmark PRIVATE tenon_geometry benchmark::benchmark tenon_warnings)

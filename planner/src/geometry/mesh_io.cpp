@@ -1,0 +1,251 @@
+// CGAL translation unit 2 of 2: reading mesh files and checking that they are
+// closed, manifold, outward-oriented triangle meshes.
+//
+// The header of each format is read by hand first so that a file claiming a
+// billion vertices is rejected before CGAL reserves memory for them; CGAL then
+// parses the polygon soup, which is checked for indices and finite
+// coordinates before it is turned into a Surface_mesh (a soup that is not a
+// manifold, consistently oriented polygon mesh cannot be) and checked with
+// is_closed, is_outward_oriented and does_self_intersect. Nothing is repaired
+// except merging STL's duplicated corner points, which that format requires.
+
+#include "mesh_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include "tenon/planner/geometry/mesh_error.hpp"
+
+namespace tenon::planner::geometry::detail {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Polygon = std::vector<std::size_t>;
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+struct Checker {
+  std::string file;
+  const MeshLimits& limits;
+
+  [[noreturn]] void Fail(const std::string& problem) const { throw MeshError(file, problem); }
+
+  void CheckCounts(std::uintmax_t vertices, std::uintmax_t faces, const char* where) const {
+    if (vertices > limits.max_vertices) {
+      Fail(std::string(where) + " " + std::to_string(vertices) + " vertices, more than the limit of " +
+           std::to_string(limits.max_vertices));
+    }
+    if (faces > limits.max_faces) {
+      Fail(std::string(where) + " " + std::to_string(faces) + " faces, more than the limit of " +
+           std::to_string(limits.max_faces));
+    }
+  }
+
+  // OFF: optional "OFF"-like keyword, then "nv nf ne", '#' comments allowed.
+  void PrecheckOff(std::istream& in) const {
+    std::string token;
+    std::vector<std::string> tokens;
+    std::string line;
+    while (tokens.size() < 4 && std::getline(in, line)) {
+      line = line.substr(0, line.find('#'));
+      std::istringstream words(line);
+      while (words >> token) tokens.push_back(token);
+    }
+    std::size_t first = 0;
+    if (!tokens.empty() && tokens[0].size() >= 3 &&
+        tokens[0].compare(tokens[0].size() - 3, 3, "OFF") == 0) {
+      first = 1;
+    }
+    if (tokens.size() < first + 2) Fail("OFF header is missing its vertex and face counts");
+    std::uintmax_t counts[2];
+    for (int i = 0; i < 2; ++i) {
+      const std::string& t = tokens[first + static_cast<std::size_t>(i)];
+      if (t.empty() || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); }) ||
+          t.size() > 18) {
+        Fail("OFF header has '" + t + "' where a vertex or face count was expected");
+      }
+      counts[i] = std::stoull(t);
+    }
+    CheckCounts(counts[0], counts[1], "OFF header declares");
+  }
+
+  // PLY: "element vertex N" and "element face N" lines before "end_header".
+  void PrecheckPly(std::istream& in) const {
+    std::string line;
+    std::uintmax_t vertices = 0, faces = 0;
+    bool ended = false;
+    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
+      std::istringstream words(line);
+      std::string keyword, element;
+      words >> keyword;
+      if (keyword == "end_header") {
+        ended = true;
+        break;
+      }
+      if (keyword != "element") continue;
+      long double count = -1;
+      words >> element >> count;
+      if (!words || count < 0 || count > 1e18L) Fail("PLY header has a malformed line '" + line + "'");
+      if (element == "vertex") vertices = static_cast<std::uintmax_t>(count);
+      if (element == "face") faces = static_cast<std::uintmax_t>(count);
+    }
+    if (!ended) Fail("PLY header has no end_header line");
+    CheckCounts(vertices, faces, "PLY header declares");
+  }
+
+  // Binary STL: 80-byte header, a 32-bit triangle count, 50 bytes a triangle.
+  void PrecheckStl(std::istream& in, std::uintmax_t bytes) const {
+    char head[84] = {};
+    in.read(head, 84);
+    if (in.gcount() < 5) Fail("is too short to be an STL file");
+    const bool ascii = std::string(head, 5) == "solid";
+    if (in.gcount() == 84) {
+      std::uint32_t count = 0;
+      for (int i = 0; i < 4; ++i) count |= static_cast<std::uint32_t>(static_cast<unsigned char>(head[80 + i])) << (8 * i);
+      const bool binary_size_matches = bytes == 84 + 50ull * count;
+      if (binary_size_matches) {
+        CheckCounts(3ull * count, count, "binary STL header declares");
+        return;
+      }
+      if (!ascii) {
+        Fail("binary STL header declares " + std::to_string(count) + " triangles but the file has " +
+             std::to_string(bytes) + " bytes (truncated?)");
+      }
+    } else if (!ascii) {
+      Fail("is too short to be a binary STL file");
+    }
+  }
+
+  // OBJ has no header: count the vertex and face lines.
+  void PrecheckObj(std::istream& in) const {
+    std::string line;
+    std::uintmax_t vertices = 0, faces = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind("v ", 0) == 0) ++vertices;
+      if (line.rfind("f ", 0) == 0) ++faces;
+    }
+    CheckCounts(vertices, faces, "has");
+  }
+};
+
+}  // namespace
+
+TriangleMesh ReadClosedMesh(const std::filesystem::path& path, const MeshLimits& limits) {
+  const Checker check{path.string(), limits};
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) check.Fail("no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) check.Fail("is not a regular file");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) check.Fail("cannot read its size: " + ec.message());
+  if (bytes == 0) check.Fail("is empty");
+  if (bytes > limits.max_bytes) {
+    check.Fail("has " + std::to_string(bytes) + " bytes, more than the limit of " + std::to_string(limits.max_bytes));
+  }
+  const std::string ext = Lower(path.extension().string());
+  if (ext != ".off" && ext != ".obj" && ext != ".stl" && ext != ".ply") {
+    check.Fail("has extension '" + path.extension().string() + "'; expected .off, .obj, .stl or .ply");
+  }
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) check.Fail("cannot be opened");
+    if (ext == ".off") check.PrecheckOff(in);
+    if (ext == ".ply") check.PrecheckPly(in);
+    if (ext == ".stl") check.PrecheckStl(in, bytes);
+    if (ext == ".obj") check.PrecheckObj(in);
+  }
+
+  std::vector<Point> points;
+  std::vector<Polygon> polygons;
+  bool parsed = false;
+  try {
+    const std::string name = path.string();
+    if (ext == ".off") parsed = CGAL::IO::read_OFF(name, points, polygons);
+    if (ext == ".obj") parsed = CGAL::IO::read_OBJ(name, points, polygons);
+    if (ext == ".ply") parsed = CGAL::IO::read_PLY(name, points, polygons);
+    if (ext == ".stl") parsed = CGAL::IO::read_STL(name, points, polygons);
+  } catch (const std::exception& e) {
+    check.Fail(std::string("cannot be parsed: ") + e.what());
+  }
+  if (!parsed) check.Fail("cannot be parsed as " + ext.substr(1) + " (malformed or truncated)");
+  check.CheckCounts(points.size(), polygons.size(), "has");
+  if (polygons.empty()) check.Fail("has no faces");
+
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+      check.Fail("vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    if (polygons[f].size() < 3) check.Fail("face " + std::to_string(f) + " has fewer than 3 vertices");
+    for (std::size_t index : polygons[f]) {
+      if (index >= points.size()) {
+        check.Fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) + " of " +
+                   std::to_string(points.size()));
+      }
+    }
+  }
+  if (ext == ".stl") PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
+
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+    check.Fail(
+        "is not a manifold, consistently oriented mesh: an edge is shared by more than two faces, faces "
+        "meet only at a vertex, a face repeats a vertex, or neighbouring faces disagree in orientation");
+  }
+  Mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if (!CGAL::is_triangle_mesh(mesh) && !PMP::triangulate_faces(mesh)) {
+    check.Fail("has a polygon that cannot be triangulated");
+  }
+  std::size_t border = 0;
+  for (auto h : mesh.halfedges()) border += mesh.is_border(h) ? 1 : 0;
+  if (border > 0) check.Fail("is not closed: " + std::to_string(border) + " edges lie on a hole's border");
+  std::size_t degenerate = 0;
+  for (auto f : mesh.faces()) degenerate += PMP::is_degenerate_triangle_face(f, mesh) ? 1 : 0;
+  if (degenerate > 0) check.Fail("has " + std::to_string(degenerate) + " degenerate (zero-area) triangles");
+  if (!PMP::is_outward_oriented(mesh)) check.Fail("is oriented inward (its faces' normals point into the solid)");
+  if (limits.check_self_intersections && PMP::does_self_intersect(mesh)) check.Fail("intersects itself");
+
+  TriangleMesh out;
+  out.vertices.reserve(mesh.number_of_vertices());
+  std::vector<int> index(mesh.num_vertices(), -1);
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    index[v.idx()] = static_cast<int>(out.vertices.size());
+    out.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) t[static_cast<std::size_t>(k++)] = index[v.idx()];
+    out.triangles.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace tenon::planner::geometry::detail

@@ -1,0 +1,82 @@
+#pragma once
+// Private: the volume swept by a mating part's profile along a feature's
+// normal axis, cut into the pieces that each part must be tested against.
+// Shared by the CGAL query (subassembly.cpp, collision_model.cpp) and the FCL
+// cross-check, so the two differ only in their collision tests.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "tenon/kinematics/geometry.hpp"
+#include "tenon/planner/geometry/accessibility.hpp"
+#include "tenon/planner/geometry/feature_geometry.hpp"
+#include "tenon/planner/geometry/part_geometry.hpp"
+
+namespace tenon::planner::geometry::detail {
+
+/// A closed interval of the sweep parameter t (distance along the axis from
+/// the feature's centre, positive away from the part).
+struct Interval {
+  double begin = 0.0;
+  double end = 0.0;
+};
+
+/// The sweep of a feature, world frame. The profile lies in the plane spanned
+/// by `u` and `v` (u x v = axis) and is already shrunk by `tolerance`.
+struct Sweep {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d u = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d v = Eigen::Vector3d::UnitY();
+  bool rectangular = false;
+  double radius = 0.0;       // round profile
+  double half_length = 0.0;  // rectangular profile, along u
+  double half_width = 0.0;   // rectangular profile, along v
+  double tolerance = 0.0;
+  Interval extent;
+  /// The profile as a convex polygon in (u, v) coordinates, counter-clockwise
+  /// about `axis`: the rectangle, or a polygon inscribed in the circle.
+  std::vector<Eigen::Vector2d> polygon;
+
+  /// Radius of a circle about the axis that holds the whole profile.
+  double BoundingRadius() const;
+  Eigen::Vector3d PointAt(double t) const { return center + t * axis; }
+};
+
+/// The sweep of `feature` of a part at `world_T_part`, reaching out past
+/// `scene_box`; or nothing with `reason` set when the feature has too little
+/// geometry (section 4.6 then leaves the question open).
+std::optional<Sweep> MakeSweep(const FeatureGeometry& feature, const kinematics::Pose& world_T_part,
+                               const Eigen::AlignedBox3d& scene_box, const AccessOptions& options,
+                               std::string& reason);
+
+/// The pieces of `sweep` to test against a part: its extent minus the stretches
+/// where the profile runs inside one of the part's cavities (coaxial, profile
+/// within the cavity's cross-section), each widened by the tolerance.
+std::vector<Interval> PiecesOutsideCavities(const Sweep& sweep, const PartGeometry& part,
+                                            const kinematics::Pose& world_T_part);
+
+/// A convex prism: `bottom[i]` and `top[i]` are matching corners of the two
+/// caps, counter-clockwise about the axis from bottom to top.
+struct ConvexPrism {
+  std::vector<Eigen::Vector3d> bottom;
+  std::vector<Eigen::Vector3d> top;
+  /// Outward face planes as (normal, offset): inside when n.p <= offset.
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+
+  /// Whether `p` is inside or on the prism, to a relative slack of 1e-12.
+  bool Contains(const Eigen::Vector3d& p) const;
+  Eigen::AlignedBox3d BoundingBox() const;
+};
+
+/// The piece `interval` of `sweep` as a prism, world frame.
+ConvexPrism MakePrism(const Sweep& sweep, const Interval& interval);
+
+/// `a_T_b * prism_in_b`.
+ConvexPrism Transform(const kinematics::Pose& a_T_b, const ConvexPrism& prism_in_b);
+
+}  // namespace tenon::planner::geometry::detail
