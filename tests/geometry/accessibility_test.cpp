@@ -1,1 +1,225 @@
-int main(){}
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+#include "scenes.hpp"
+#include "tenon/planner/geometry/subassembly.hpp"
+
+namespace tenon::planner::geometry {
+namespace {
+
+using testing::At;
+using testing::Face;
+using testing::Hole;
+using testing::Peg;
+using testing::Plate;
+using testing::PointingDown;
+using testing::Shaft;
+using Names = std::vector<std::string>;
+
+TEST(Accessibility, EmptyThroughHoleIsAccessible) {
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  const AccessResult r = s.Accessibility("plate", "hole");
+  EXPECT_EQ(r.status, AccessStatus::kAccessible) << r.reason;
+  EXPECT_TRUE(r.blocked_by.empty());
+  EXPECT_TRUE(s.Accessibility("plate", "top").accessible());
+  EXPECT_TRUE(s.Accessibility("plate", "bottom").accessible());
+}
+
+TEST(Accessibility, EmptyBlindHoleIsAccessible) {
+  Subassembly s;
+  s.AddPart("plate", Plate(1.0), At({0, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("plate", "hole").accessible());
+}
+
+TEST(Accessibility, CloseFittedPegBlocksHoleAndIsNamed) {
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  // Diameter 1.95 in a hole of 2: a close fit; end flush with the bottom.
+  s.AddPart("peg", Peg(1.95, 4.0), PointingDown({0, 0, 1}));
+  const AccessResult r = s.Accessibility("plate", "hole");
+  EXPECT_EQ(r.status, AccessStatus::kBlocked);
+  EXPECT_EQ(r.blocked_by, Names{"peg"});
+  EXPECT_NE(r.reason.find("peg"), std::string::npos) << r.reason;
+  // The peg's lower end is flush with the plate's bottom: free below.
+  EXPECT_TRUE(s.Accessibility("peg", "end").accessible()) << s.Accessibility("peg", "end").reason;
+  // Its upper end sticks out of the plate: free above.
+  EXPECT_TRUE(s.Accessibility("peg", "tail").accessible());
+}
+
+TEST(Accessibility, PegWhollyInsideHoleBlocksIt) {
+  // A short thin peg floating inside the hole touches no boundary of the
+  // sweep: the containment test has to find it.
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  s.AddPart("pin", Peg(1.0, 1.0), PointingDown({0, 0, 0}));
+  const AccessResult r = s.Accessibility("plate", "hole");
+  EXPECT_EQ(r.status, AccessStatus::kBlocked);
+  EXPECT_EQ(r.blocked_by, Names{"pin"});
+}
+
+TEST(Accessibility, PegInBlindHoleEndIsBlockedByThePlate) {
+  Subassembly s;
+  s.AddPart("plate", Plate(1.0), At({0, 0, 0}));
+  s.AddPart("peg", Peg(1.95, 3.0), PointingDown({0, 0, 1.5}));  // end at z = 0, the hole's bottom
+  const AccessResult r = s.Accessibility("peg", "end");
+  EXPECT_EQ(r.status, AccessStatus::kBlocked);
+  EXPECT_EQ(r.blocked_by, Names{"plate"});
+}
+
+TEST(Accessibility, BarAcrossHoleBlocksItAndIsNamed) {
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  auto bar = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {12, 1, 1}, {}));
+  s.AddPart("bar", bar, At({0, 0, 1.5}));  // resting on the top face, across the hole
+  const AccessResult r = s.Accessibility("plate", "hole");
+  EXPECT_EQ(r.status, AccessStatus::kBlocked);
+  EXPECT_EQ(r.blocked_by, Names{"bar"});
+  // Moved aside, still on the plate: the hole is free, the top face is not.
+  s.SetPose("bar", At({0, 3, 1.5}));
+  EXPECT_TRUE(s.Accessibility("plate", "hole").accessible());
+  EXPECT_EQ(s.Accessibility("plate", "top").blocked_by, Names{"bar"});
+  // High above the plate, the bar still blocks the approach from far away.
+  s.SetPose("bar", At({0, 0, 50}));
+  EXPECT_EQ(s.Accessibility("plate", "hole").blocked_by, Names{"bar"});
+}
+
+TEST(Accessibility, BoltThroughPlateLeavesFarFaceAccessible) {
+  // Head 3 x 3 x 1, shaft of diameter 1.9 protruding 2 below it.
+  auto bolt = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(
+      BaseShape::kBox, {3, 3, 1}, {Shaft("shaft", {0, 0, -2.5}, {0, 0, -1}, 1.9, 2.0)}));
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  s.AddPart("bolt", bolt, At({0, 0, 1.5}));  // head on the top face, shaft flush with the bottom
+  const AccessResult far = s.Accessibility("plate", "bottom");
+  EXPECT_EQ(far.status, AccessStatus::kAccessible) << far.reason;
+  EXPECT_EQ(s.Accessibility("plate", "hole").blocked_by, Names{"bolt"});
+  EXPECT_EQ(s.Accessibility("plate", "top").blocked_by, Names{"bolt"});
+  EXPECT_TRUE(s.Accessibility("bolt", "shaft").accessible());
+  // A longer shaft sticking out below blocks the far face.
+  auto long_bolt = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(
+      BaseShape::kBox, {3, 3, 1}, {Shaft("shaft", {0, 0, -3.0}, {0, 0, -1}, 1.9, 2.5)}));
+  Subassembly t;
+  t.AddPart("plate", Plate(), At({0, 0, 0}));
+  t.AddPart("bolt", long_bolt, At({0, 0, 1.5}));
+  EXPECT_EQ(t.Accessibility("plate", "bottom").blocked_by, Names{"bolt"});
+}
+
+TEST(Accessibility, FlushContactIsNotACollision) {
+  Subassembly s;
+  s.AddPart("a", Plate(), At({0, 0, 0}));
+  s.AddPart("b", Plate(), At({10, 0, 0}));  // side by side, touching along x = 5
+  EXPECT_TRUE(s.Accessibility("a", "top").accessible());
+  EXPECT_TRUE(s.Accessibility("b", "top").accessible());
+  // a's side face is covered by b.
+  EXPECT_EQ(s.Accessibility("a", "side").blocked_by, Names{"b"});
+  // Stacked: the faces that meet are covered, each by the other plate.
+  s.AddPart("c", Plate(), At({0, 0, 2}));
+  EXPECT_EQ(s.Accessibility("a", "top").blocked_by, Names{"c"});
+  EXPECT_EQ(s.Accessibility("c", "bottom").blocked_by, Names{"a"});
+  EXPECT_TRUE(s.Accessibility("c", "top").accessible());
+}
+
+TEST(Accessibility, OwnMaterialBlocksOutsideItsCavity) {
+  // An L-shaped part as two solids: a base and an overhang above its face.
+  auto base = PartGeometry::FromPrimitive(
+      BaseShape::kBox, {4, 4, 1},
+      {Face("top", {0, 0, 0.5}, {0, 0, 1}, 2, 2), Shaft("post", {0, 0, 3.0}, {0, 0, 1}, 1.0, 2.5)});
+  Subassembly s;
+  s.AddPart("l", std::make_shared<const PartGeometry>(base), At({0, 0, 0}));
+  const AccessResult r = s.Accessibility("l", "top");
+  EXPECT_EQ(r.blocked_by, Names{"l"});
+  EXPECT_TRUE(s.Accessibility("l", "post").accessible());
+}
+
+TEST(Accessibility, ZeroSizeFeatureIsUndecided) {
+  FeatureGeometry flat = Hole("flat", {0, 0, 1}, {0, 0, 1}, 0.0, 1.0);
+  FeatureGeometry shallow = Hole("shallow", {2, 0, 1}, {0, 0, 1}, 1.0, 0.0);
+  FeatureGeometry lost = Face("lost", {0, 0, 1}, {0, 0, 0}, 1.0, 1.0);
+  auto part = std::make_shared<const PartGeometry>(
+      PartGeometry::FromPrimitive(BaseShape::kBox, {10, 10, 2}, {flat, shallow, lost}));
+  Subassembly s;
+  s.AddPart("p", part, At({0, 0, 0}));
+  const AccessResult r = s.Accessibility("p", "flat");
+  EXPECT_EQ(r.status, AccessStatus::kUndecided);
+  EXPECT_NE(r.reason.find("diameter"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("p.flat"), std::string::npos) << r.reason;
+  EXPECT_EQ(s.Accessibility("p", "shallow").status, AccessStatus::kUndecided);
+  EXPECT_NE(s.Accessibility("p", "shallow").reason.find("depth"), std::string::npos);
+  EXPECT_EQ(s.Accessibility("p", "lost").status, AccessStatus::kUndecided);
+  EXPECT_NE(s.Accessibility("p", "lost").reason.find("normal"), std::string::npos);
+}
+
+TEST(Accessibility, MarkedFeatureIsBlockedUnlessMarksIgnored) {
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  s.MarkConsumed("plate", "hole", "peg");
+  EXPECT_TRUE(s.IsConsumed("plate", "hole"));
+  EXPECT_TRUE(s.IsOccupied("plate", "hole"));
+  EXPECT_FALSE(s.IsOccupied("plate", "top"));
+  const AccessResult r = s.Accessibility("plate", "hole");
+  EXPECT_EQ(r.status, AccessStatus::kBlocked);
+  EXPECT_EQ(r.blocked_by, Names{"peg"});
+  EXPECT_NE(r.reason.find("consumed"), std::string::npos);
+  AccessOptions geometry_only;
+  geometry_only.respect_marks = false;
+  EXPECT_TRUE(s.Accessibility("plate", "hole", geometry_only).accessible());
+}
+
+TEST(Accessibility, AnswersDoNotDependOnTheWorldFrame) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    kinematics::Pose world_T_scene = kinematics::Pose::Identity();
+    world_T_scene.linear() = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
+                                 .toRotationMatrix();
+    world_T_scene.translation() = 20.0 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    Subassembly s;
+    s.AddPart("plate", Plate(), world_T_scene * At({0, 0, 0}));
+    s.AddPart("peg", Peg(1.95, 4.0), world_T_scene * PointingDown({0, 0, 1}));
+    auto bar = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {12, 1, 1}, {}));
+    s.AddPart("bar", bar, world_T_scene * At({0, 3, 1.5}));
+    EXPECT_EQ(s.Accessibility("plate", "hole").blocked_by, Names{"peg"}) << trial;
+    EXPECT_EQ(s.Accessibility("plate", "top").blocked_by, (Names{"bar", "peg"})) << trial;
+    EXPECT_TRUE(s.Accessibility("plate", "bottom").accessible()) << trial;
+    EXPECT_TRUE(s.Accessibility("peg", "end").accessible()) << trial;
+  }
+}
+
+TEST(Accessibility, RectangularHoleWithTightBlockIsBlocked) {
+  FeatureGeometry slot = Face("slot", {0, 0, 1}, {0, 0, 1}, 4, 2);
+  slot.type = FeatureType::kRectangularHole;
+  slot.depth = 2;
+  slot.length_direction = {0, 1, 0};  // length along the plate's y
+  auto plate = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {10, 10, 2}, {slot}));
+  Subassembly s;
+  s.AddPart("plate", plate, At({0, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("plate", "slot").accessible());
+  auto key = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {1.9, 3.9, 2}, {}));
+  s.AddPart("key", key, At({0, 0, 0}));
+  EXPECT_EQ(s.Accessibility("plate", "slot").blocked_by, Names{"key"});
+}
+
+TEST(Accessibility, BadRequestsThrowWithTheName) {
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  try {
+    s.Accessibility("plate", "nothing");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing"), std::string::npos);
+  }
+  EXPECT_THROW(s.Accessibility("ghost", "hole"), std::invalid_argument);
+  EXPECT_THROW(s.AddPart("plate", Plate(), At({0, 0, 0})), std::invalid_argument);
+  kinematics::Pose sheared = kinematics::Pose::Identity();
+  sheared.matrix()(0, 1) = 0.5;
+  EXPECT_THROW(s.AddPart("other", Plate(), sheared), std::invalid_argument);
+  AccessOptions bad;
+  bad.contact_tolerance = 0.7;
+  EXPECT_THROW(s.Accessibility("plate", "hole", bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tenon::planner::geometry

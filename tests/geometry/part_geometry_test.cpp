@@ -1,1 +1,179 @@
-int main(){}
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "scenes.hpp"
+#include "tenon/planner/geometry/mesh_error.hpp"
+#include "tenon/planner/geometry/part_geometry.hpp"
+#include "tenon/planner/geometry/subassembly.hpp"
+
+namespace tenon::planner::geometry {
+namespace {
+
+std::filesystem::path MeshPath(const std::string& name) {
+  return std::filesystem::path(TENON_SOURCE_DIR) / "tests" / "data" / "meshes" / name;
+}
+
+// Loads `name` and returns the MeshError's message; fails the test if the
+// file loads or anything else is thrown.
+std::string LoadError(const std::string& name, const MeshLimits& limits = {}) {
+  try {
+    PartGeometry::FromMeshFile(MeshPath(name), {}, limits);
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << "message should name the file: " << e.what();
+    EXPECT_NE(e.file().find(name), std::string::npos);
+    std::printf("%s\n", e.what());
+    return e.problem();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << name << ": expected MeshError, got " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << name << ": loaded, expected MeshError";
+  return {};
+}
+
+TEST(PartGeometry, ReadsClosedMeshesInEveryFormat) {
+  for (const char* name : {"tetra.off", "tetra.ply", "tetra.stl"}) {
+    const PartGeometry part = PartGeometry::FromMeshFile(MeshPath(name), {});
+    ASSERT_EQ(part.solids().size(), 1u) << name;
+    EXPECT_EQ(part.solids()[0].vertices.size(), 4u) << name;
+    EXPECT_EQ(part.triangle_count(), 4u) << name;
+    EXPECT_TRUE(part.bounding_box().isApprox(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones())))
+        << name;
+  }
+  const PartGeometry cube = PartGeometry::FromMeshFile(MeshPath("cube.obj"), {});
+  EXPECT_EQ(cube.triangle_count(), 12u);  // quads triangulated
+}
+
+TEST(PartGeometry, RejectsMalformedMeshesWithClearErrors) {
+  EXPECT_NE(LoadError("not_closed.off").find("not closed"), std::string::npos);
+  EXPECT_NE(LoadError("non_manifold.off").find("manifold"), std::string::npos);
+  EXPECT_NE(LoadError("truncated.off").find("parsed"), std::string::npos);
+  EXPECT_FALSE(LoadError("garbage.obj").empty());
+  EXPECT_NE(LoadError("too_many_vertices.off").find("limit"), std::string::npos);
+  EXPECT_NE(LoadError("inward.off").find("inward"), std::string::npos);
+  const std::string bad_index = LoadError("bad_index.off");
+  EXPECT_TRUE(bad_index.find("vertex 7") != std::string::npos || bad_index.find("parsed") != std::string::npos)
+      << bad_index;
+  EXPECT_NE(LoadError("self_intersecting.off").find("intersects itself"), std::string::npos);
+  EXPECT_NE(LoadError("truncated_binary.stl").find("truncated"), std::string::npos);
+  EXPECT_NE(LoadError("missing.off").find("no such file"), std::string::npos);
+}
+
+TEST(PartGeometry, NanCoordinateIsRejected) {
+  const std::string problem = LoadError("nan.off");
+  EXPECT_TRUE(problem.find("non-finite") != std::string::npos || problem.find("parsed") != std::string::npos)
+      << problem;
+}
+
+TEST(PartGeometry, LimitsAreEnforced) {
+  MeshLimits tiny;
+  tiny.max_vertices = 3;
+  EXPECT_NE(LoadError("tetra.off", tiny).find("4 vertices"), std::string::npos);
+  tiny = {};
+  tiny.max_faces = 3;
+  EXPECT_NE(LoadError("cube.obj", tiny).find("6 faces"), std::string::npos);
+  tiny = {};
+  tiny.max_bytes = 10;
+  EXPECT_NE(LoadError("tetra.ply", tiny).find("bytes"), std::string::npos);
+}
+
+TEST(PartGeometry, SelfIntersectionCheckCanBeSkipped) {
+  MeshLimits lax;
+  lax.check_self_intersections = false;
+  EXPECT_NO_THROW(PartGeometry::FromMeshFile(MeshPath("self_intersecting.off"), {}, lax));
+}
+
+TEST(PartGeometry, RandomBytesNeverCrash) {
+  // Every prefix of a valid file, and the file with bytes flipped: an error
+  // or a mesh, never a crash.
+  std::ifstream in(MeshPath("tetra.off"), std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto scratch = std::filesystem::temp_directory_path() / "tenon_geometry_fuzz.off";
+  int errors = 0;
+  for (std::size_t cut = 1; cut < text.size(); cut += 3) {
+    std::string mutated = text.substr(0, cut);
+    if (cut % 2 == 0 && cut + 1 < text.size()) mutated += static_cast<char>(text[cut] ^ 0x5a) + text.substr(cut + 1);
+    std::ofstream(scratch, std::ios::binary) << mutated;
+    try {
+      PartGeometry::FromMeshFile(scratch, {});
+    } catch (const MeshError&) {
+      ++errors;
+    }
+  }
+  std::filesystem::remove(scratch);
+  EXPECT_GT(errors, 0);
+}
+
+TEST(PartGeometry, MeshFilePartAnswersQueries) {
+  // The unit cube with its top face as a feature, and a plate on top of it.
+  FeatureGeometry top;
+  top.name = "top";
+  top.type = FeatureType::kRectangularFace;
+  top.center = {0, 0, 0.5};
+  top.normal = {0, 0, 1};
+  top.length = top.width = 1.0;
+  auto cube = std::make_shared<const PartGeometry>(PartGeometry::FromMeshFile(MeshPath("cube.obj"), {top}));
+  Subassembly s;
+  s.AddPart("cube", cube, testing::At({0, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("cube", "top").accessible());
+  // A plate whose through hole is over the face leaves it accessible; a
+  // solid lid does not.
+  s.AddPart("plate", testing::Plate(), testing::At({0, 0, 1.5}));
+  EXPECT_TRUE(s.Accessibility("cube", "top").accessible());
+  s.AddPart("lid", std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {3, 3, 1}, {})),
+            testing::At({0, 0, 3}));
+  EXPECT_EQ(s.Accessibility("cube", "top").blocked_by, std::vector<std::string>{"lid"});
+}
+
+TEST(PartGeometry, PrimitiveShapes) {
+  const PartGeometry plate = PartGeometry::FromPrimitive(BaseShape::kCylinder, {10, 10, 1}, {});
+  EXPECT_NEAR(plate.bounding_box().sizes().z(), 1.0, 1e-12);
+  EXPECT_NEAR(plate.bounding_box().sizes().x(), 10.0, 1e-9);
+  const PartGeometry rod = PartGeometry::FromPrimitive(BaseShape::kCylinder, {10, 1, 1}, {});
+  EXPECT_NEAR(rod.bounding_box().sizes().x(), 10.0, 1e-12);
+  EXPECT_LE(rod.bounding_box().sizes().y(), 1.0 + 1e-12);
+  // A shaft protrudes; a hole becomes a cavity, not a solid.
+  const PartGeometry part = PartGeometry::FromPrimitive(
+      BaseShape::kBox, {4, 4, 2},
+      {testing::Shaft("s", {0, 0, 4}, {0, 0, 1}, 1, 3), testing::Hole("h", {0, 0, -1}, {0, 0, -1}, 1, 1)});
+  EXPECT_EQ(part.solids().size(), 2u);
+  EXPECT_NEAR(part.bounding_box().max().z(), 4.0, 1e-12);
+  ASSERT_EQ(part.cavities().size(), 1u);
+  EXPECT_EQ(part.cavities()[0].feature, "h");
+  EXPECT_EQ(BaseShapeFromName("circular-plate"), BaseShape::kCylinder);
+  EXPECT_EQ(BaseShapeFromName("block"), BaseShape::kBox);
+}
+
+TEST(PartGeometry, BadPrimitiveInputThrows) {
+  EXPECT_THROW(PartGeometry::FromPrimitive(BaseShape::kBox, {1, 0, 1}, {}), std::invalid_argument);
+  FeatureGeometry bad = testing::Hole("h", {0, 0, 0}, {0, 0, 1}, -1, 1);
+  try {
+    PartGeometry::FromPrimitive(BaseShape::kBox, {1, 1, 1}, {bad});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("diameter"), std::string::npos);
+  }
+}
+
+TEST(FeatureGeometry, TypeNamesRoundTrip) {
+  for (FeatureType t : {FeatureType::kCylindricalHole, FeatureType::kRectangularHole, FeatureType::kThread,
+                        FeatureType::kRectangularFace, FeatureType::kCircularFace, FeatureType::kCylindricalSurface,
+                        FeatureType::kSemiCylindricalDepression, FeatureType::kCylindricalShaft}) {
+    EXPECT_EQ(FeatureTypeFromString(ToString(t)), t);
+  }
+  EXPECT_FALSE(FeatureTypeFromString("wormhole").has_value());
+  FeatureGeometry nut;
+  nut.type = FeatureType::kThread;
+  nut.internal = true;
+  nut.width = 2;
+  EXPECT_TRUE(HasCavity(nut));
+  EXPECT_EQ(CavityDepth(nut), 2.0);
+  EXPECT_FALSE(IsHollow(FeatureType::kThread));
+}
+
+}  // namespace
+}  // namespace tenon::planner::geometry
