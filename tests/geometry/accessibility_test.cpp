@@ -134,6 +134,41 @@ TEST(Accessibility, OwnMaterialBlocksOutsideItsCavity) {
   EXPECT_TRUE(s.Accessibility("l", "post").accessible());
 }
 
+TEST(Accessibility, ThreadedBoltBlocksTheNutsThread) {
+  FeatureGeometry inner = testing::Feature("thread", FeatureType::kThread, {0, 0, 1}, {0, 0, 1});
+  inner.internal = true;
+  inner.diameter = 2;
+  inner.width = 2;
+  auto nut = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {4, 4, 2}, {inner}));
+  FeatureGeometry outer = testing::Feature("thread", FeatureType::kThread, {0, 0, -2.5}, {0, 0, -1});
+  outer.diameter = 2;
+  outer.width = 3;
+  auto bolt = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {3, 3, 1}, {outer}));
+  Subassembly s;
+  s.AddPart("nut", nut, At({0, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("nut", "thread").accessible());
+  s.AddPart("bolt", bolt, At({10, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("bolt", "thread").accessible());
+  // Screwed in: head on the nut, the thread band through it and 1 beyond.
+  s.SetPose("bolt", At({0, 0, 1.5}));
+  EXPECT_EQ(s.Accessibility("nut", "thread").blocked_by, Names{"bolt"});
+  EXPECT_TRUE(s.Accessibility("bolt", "thread").accessible());
+}
+
+TEST(Accessibility, CylindricalSurfaceIsApproachedToTheEndOfItsSpan) {
+  FeatureGeometry surface = testing::Feature("surface", FeatureType::kCylindricalSurface, {0, 0, 0}, {1, 0, 0});
+  surface.diameter = 2;
+  surface.height = 10;
+  auto rod = std::make_shared<const PartGeometry>(
+      PartGeometry::FromPrimitive(BaseShape::kCylinder, {10, 2, 2}, {surface}));
+  Subassembly s;
+  s.AddPart("rod", rod, At({0, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("rod", "surface").accessible()) << s.Accessibility("rod", "surface").reason;
+  auto wall = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {1, 5, 5}, {}));
+  s.AddPart("wall", wall, At({5.5, 0, 0}));  // flush against the rod's end
+  EXPECT_EQ(s.Accessibility("rod", "surface").blocked_by, Names{"wall"});
+}
+
 TEST(Accessibility, ZeroSizeFeatureIsUndecided) {
   FeatureGeometry flat = Hole("flat", {0, 0, 1}, {0, 0, 1}, 0.0, 1.0);
   FeatureGeometry shallow = Hole("shallow", {2, 0, 1}, {0, 0, 1}, 1.0, 0.0);

@@ -129,6 +129,18 @@ TEST(PartGeometry, MeshFilePartAnswersQueries) {
   EXPECT_EQ(s.Accessibility("cube", "top").blocked_by, std::vector<std::string>{"lid"});
 }
 
+TEST(PartGeometry, EveryComponentOfAMeshCanBlock) {
+  // The first component lies far away; the second, tiny, floats inside the
+  // hole without touching the sweep's boundary.
+  auto debris = std::make_shared<const PartGeometry>(PartGeometry::FromMeshFile(MeshPath("two_tetra.off"), {}));
+  Subassembly s;
+  s.AddPart("plate", testing::Plate(), testing::At({0, 0, 0}));
+  s.AddPart("debris", debris, testing::At({0, 0, 0}));
+  EXPECT_EQ(s.Accessibility("plate", "hole").blocked_by, std::vector<std::string>{"debris"});
+  s.SetPose("debris", testing::At({3, 0, 0}));
+  EXPECT_TRUE(s.Accessibility("plate", "hole").accessible());
+}
+
 TEST(PartGeometry, PrimitiveShapes) {
   const PartGeometry plate = PartGeometry::FromPrimitive(BaseShape::kCylinder, {10, 10, 1}, {});
   EXPECT_NEAR(plate.bounding_box().sizes().z(), 1.0, 1e-12);

@@ -5,7 +5,8 @@
 // boundary against the part's AABB tree (exact predicates: Epick), then, only
 // when no boundary meets, (2) one vertex of each solid inside the convex
 // prism, and (3) one corner of the prism inside the solid (ray parity,
-// CGAL::Side_of_triangle_mesh on the same tree).
+// CGAL::Side_of_triangle_mesh on the same tree). Test (2) takes one vertex
+// per connected component, since each component may lie inside on its own.
 
 #include "collision_model.hpp"
 
@@ -34,8 +35,33 @@ struct Solid {
   Mesh mesh;
   std::unique_ptr<Tree> tree;
   std::unique_ptr<Side> side;
-  Eigen::Vector3d any_vertex;
+  std::vector<Eigen::Vector3d> component_vertices;  // one per connected component
 };
+
+// One vertex of each connected component of `mesh` (union-find over the
+// triangles' vertices).
+std::vector<Eigen::Vector3d> OneVertexPerComponent(const TriangleMesh& mesh) {
+  std::vector<int> parent(mesh.vertices.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      x = parent[static_cast<std::size_t>(x)];
+    }
+    return x;
+  };
+  std::vector<bool> used(mesh.vertices.size(), false);
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) used[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])] = true;
+    parent[static_cast<std::size_t>(find(t[1]))] = find(t[0]);
+    parent[static_cast<std::size_t>(find(t[2]))] = find(t[0]);
+  }
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < parent.size(); ++i) {
+    if (used[i] && find(static_cast<int>(i)) == static_cast<int>(i)) out.push_back(mesh.vertices[i]);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -61,7 +87,7 @@ CollisionModel::CollisionModel(const std::vector<TriangleMesh>& solids) : impl_(
         solid.mesh.add_face(a, b, c);
       }
     }
-    solid.any_vertex = in.vertices[in.triangles.front()[0]];
+    solid.component_vertices = OneVertexPerComponent(in);
     const VertexPointMap vpm = get(CGAL::vertex_point, std::as_const(solid.mesh));
     solid.tree = std::make_unique<Tree>(faces(solid.mesh).first, faces(solid.mesh).second, solid.mesh, vpm);
     solid.tree->build();  // now, not lazily inside a const query
@@ -96,7 +122,9 @@ bool CollisionModel::Intersects(const ConvexPrism& prism) const {
     for (const Triangle& t : boundary) {
       if (solid.tree->do_intersect(t)) return true;
     }
-    if (prism.Contains(solid.any_vertex)) return true;
+    for (const Eigen::Vector3d& p : solid.component_vertices) {
+      if (prism.Contains(p)) return true;
+    }
     if ((*solid.side)(ToPoint(prism.bottom[0])) == CGAL::ON_BOUNDED_SIDE) return true;
   }
   return false;
