@@ -88,24 +88,34 @@ TEST(PartGeometry, SelfIntersectionCheckCanBeSkipped) {
 }
 
 TEST(PartGeometry, RandomBytesNeverCrash) {
-  // Every prefix of a valid file, and the file with bytes flipped: an error
-  // or a mesh, never a crash.
-  std::ifstream in(MeshPath("tetra.off"), std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto scratch = std::filesystem::temp_directory_path() / "tenon_geometry_fuzz.off";
-  int errors = 0;
-  for (std::size_t cut = 1; cut < text.size(); cut += 3) {
-    std::string mutated = text.substr(0, cut);
-    if (cut % 2 == 0 && cut + 1 < text.size()) mutated += static_cast<char>(text[cut] ^ 0x5a) + text.substr(cut + 1);
-    std::ofstream(scratch, std::ios::binary) << mutated;
-    try {
-      PartGeometry::FromMeshFile(scratch, {});
-    } catch (const MeshError&) {
-      ++errors;
+  // Prefixes of valid files in each format, some with a byte flipped: each
+  // loads or raises MeshError, never crashes or throws anything else.
+  int errors = 0, loaded = 0;
+  for (const char* name : {"tetra.off", "tetra.ply", "tetra.stl", "cube.obj"}) {
+    std::ifstream in(MeshPath(name), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto scratch = std::filesystem::temp_directory_path() /
+                         ("tenon_geometry_fuzz" + MeshPath(name).extension().string());
+    for (std::size_t cut = 1; cut <= text.size(); cut += 3) {
+      std::string mutated = text.substr(0, cut);
+      if (cut % 2 == 0 && cut + 1 < text.size()) {
+        mutated += static_cast<char>(text[cut] ^ 0x5a);
+        mutated += text.substr(cut + 1);
+      }
+      std::ofstream(scratch, std::ios::binary) << mutated;
+      try {
+        PartGeometry::FromMeshFile(scratch, {});
+        ++loaded;
+      } catch (const MeshError&) {
+        ++errors;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << name << " cut at " << cut << ": " << e.what();
+      }
     }
+    std::filesystem::remove(scratch);
   }
-  std::filesystem::remove(scratch);
-  EXPECT_GT(errors, 0);
+  EXPECT_GT(errors, 50);
+  std::printf("mutated files: %d rejected, %d loaded\n", errors, loaded);
 }
 
 TEST(PartGeometry, MeshFilePartAnswersQueries) {

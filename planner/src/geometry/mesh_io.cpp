@@ -7,7 +7,8 @@
 // coordinates before it is turned into a Surface_mesh (a soup that is not a
 // manifold, consistently oriented polygon mesh cannot be) and checked with
 // is_closed, is_outward_oriented and does_self_intersect. Nothing is repaired
-// except merging STL's duplicated corner points, which that format requires.
+// except merging STL's duplicated corner points, which that format requires,
+// and fanning polygons into triangles.
 
 #include "mesh_io.hpp"
 
@@ -29,9 +30,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/helpers.h>
 
 #include "tenon/planner/geometry/mesh_error.hpp"
 
@@ -47,6 +46,12 @@ using Polygon = std::vector<std::size_t>;
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
+}
+
+std::string Trim(const std::string& s) {
+  const auto begin = s.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return {};
+  return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
 }
 
 struct Checker {
@@ -94,27 +99,65 @@ struct Checker {
     CheckCounts(counts[0], counts[1], "OFF header declares");
   }
 
-  // PLY: "element vertex N" and "element face N" lines before "end_header".
+  // PLY: CGAL's reader trusts the header (a header without a vertex element
+  // crashes it), so the header is checked strictly here: "ply", a known
+  // format, elements with known property types, a vertex element with x, y,
+  // z and a face element with a vertex-index list, "end_header".
   void PrecheckPly(std::istream& in) const {
+    static const std::vector<std::string> kScalars = {"char",  "uchar",  "short",  "ushort", "int",
+                                                      "uint",  "float",  "double", "int8",   "uint8",
+                                                      "int16", "uint16", "int32",  "uint32", "float32",
+                                                      "float64"};
+    auto scalar = [&](const std::string& t) { return std::find(kScalars.begin(), kScalars.end(), t) != kScalars.end(); };
     std::string line;
+    if (!std::getline(in, line) || Trim(line) != "ply") Fail("does not start with the PLY magic line 'ply'");
     std::uintmax_t vertices = 0, faces = 0;
-    bool ended = false;
-    for (int lines = 0; lines < 1000 && std::getline(in, line); ++lines) {
-      std::istringstream words(line);
-      std::string keyword, element;
-      words >> keyword;
-      if (keyword == "end_header") {
+    bool format = false, ended = false, has_vertex = false, has_face = false;
+    std::string element;
+    int xyz = 0;
+    bool face_list = false;
+    for (int number = 2; number < 1000 && std::getline(in, line); ++number) {
+      std::istringstream words(Trim(line));
+      std::vector<std::string> w;
+      for (std::string word; words >> word;) w.push_back(word);
+      const std::string where = "PLY header line " + std::to_string(number) + " '" + Trim(line) + "'";
+      if (w.empty()) Fail(where + " is empty");
+      if (w[0] == "comment" || w[0] == "obj_info") continue;
+      if (w[0] == "end_header") {
         ended = true;
         break;
       }
-      if (keyword != "element") continue;
-      long double count = -1;
-      words >> element >> count;
-      if (!words || count < 0 || count > 1e18L) Fail("PLY header has a malformed line '" + line + "'");
-      if (element == "vertex") vertices = static_cast<std::uintmax_t>(count);
-      if (element == "face") faces = static_cast<std::uintmax_t>(count);
+      if (w[0] == "format") {
+        if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian")) {
+          Fail(where + ": unknown format");
+        }
+        format = true;
+      } else if (w[0] == "element") {
+        if (w.size() != 3 || w[2].empty() || w[2].size() > 18 ||
+            !std::all_of(w[2].begin(), w[2].end(), [](unsigned char c) { return std::isdigit(c); })) {
+          Fail(where + ": expected 'element NAME COUNT'");
+        }
+        element = w[1];
+        const std::uintmax_t count = std::stoull(w[2]);
+        if (element == "vertex") vertices = count, has_vertex = true;
+        if (element == "face") faces = count, has_face = true;
+      } else if (w[0] == "property") {
+        if (element.empty()) Fail(where + ": a property before any element");
+        if (w.size() == 5 && w[1] == "list" && scalar(w[2]) && scalar(w[3])) {
+          if (element == "face" && (w[4] == "vertex_indices" || w[4] == "vertex_index")) face_list = true;
+        } else if (w.size() == 3 && scalar(w[1])) {
+          if (element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z")) ++xyz;
+        } else {
+          Fail(where + ": expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+        }
+      } else {
+        Fail(where + ": unknown keyword '" + w[0] + "'");
+      }
     }
     if (!ended) Fail("PLY header has no end_header line");
+    if (!format) Fail("PLY header has no format line");
+    if (!has_vertex || xyz != 3) Fail("PLY header has no vertex element with x, y and z");
+    if (!has_face || !face_list) Fail("PLY header has no face element with a vertex_indices list");
     CheckCounts(vertices, faces, "PLY header declares");
   }
 
@@ -212,16 +255,29 @@ TriangleMesh ReadClosedMesh(const std::filesystem::path& path, const MeshLimits&
   }
   if (ext == ".stl") PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
 
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+  // Polygons are fanned into triangles here rather than by
+  // PMP::triangulate_faces, which crashes on some non-planar polygons; a fan
+  // that folds over itself is caught below as degenerate or self-intersecting.
+  std::vector<Polygon> triangles;
+  triangles.reserve(polygons.size());
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    const Polygon& p = polygons[f];
+    Polygon sorted = p;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+      check.Fail("face " + std::to_string(f) + " repeats a vertex");
+    }
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) triangles.push_back({p[0], p[i], p[i + 1]});
+  }
+  check.CheckCounts(points.size(), triangles.size(), "has, once triangulated,");
+
+  if (!PMP::is_polygon_soup_a_polygon_mesh(triangles)) {
     check.Fail(
         "is not a manifold, consistently oriented mesh: an edge is shared by more than two faces, faces "
-        "meet only at a vertex, a face repeats a vertex, or neighbouring faces disagree in orientation");
+        "meet only at a vertex, or neighbouring faces disagree in orientation");
   }
   Mesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if (!CGAL::is_triangle_mesh(mesh) && !PMP::triangulate_faces(mesh)) {
-    check.Fail("has a polygon that cannot be triangulated");
-  }
+  PMP::polygon_soup_to_polygon_mesh(points, triangles, mesh);
   std::size_t border = 0;
   for (auto h : mesh.halfedges()) border += mesh.is_border(h) ? 1 : 0;
   if (border > 0) check.Fail("is not closed: " + std::to_string(border) + " edges lie on a hole's border");
