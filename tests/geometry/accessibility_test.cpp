@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <random>
 #include <stdexcept>
 
@@ -235,6 +237,57 @@ TEST(Accessibility, RectangularHoleWithTightBlockIsBlocked) {
   auto key = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(BaseShape::kBox, {1.9, 3.9, 2}, {}));
   s.AddPart("key", key, At({0, 0, 0}));
   EXPECT_EQ(s.Accessibility("plate", "slot").blocked_by, Names{"key"});
+}
+
+// The cavity model (holes not cut, the sweep ignoring a part's material inside
+// its coaxial cavities) against a plate whose hole is really cut in the mesh,
+// in random scenes of pegs and bars around the hole.
+TEST(Accessibility, CavityModelAgreesWithACutHole) {
+  const auto mesh_path = std::filesystem::path(TENON_SOURCE_DIR) / "tests/data/meshes/plate_with_hole.off";
+  auto cut = std::make_shared<const PartGeometry>(
+      PartGeometry::FromMeshFile(mesh_path, Plate()->features(), {}, /*holes_as_cavities=*/false));
+  ASSERT_TRUE(cut->cavities().empty());
+  auto modelled = Plate();
+  auto bar = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(
+      BaseShape::kBox, {6, 1, 1}, {Face("top", {0, 0, 0.5}, {0, 0, 1}, 6, 1), Face("end", {3, 0, 0}, {1, 0, 0}, 1, 1)}));
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int queries = 0, disagreements = 0, blocked = 0;
+  for (int scene = 0; scene < 60; ++scene) {
+    kinematics::Pose world_T_plate = At({unit(rng), unit(rng), unit(rng)});
+    world_T_plate.linear() = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)).normalized())
+                                 .toRotationMatrix();
+    // A peg in the hole, lifted, offset, or tilted; a bar somewhere near.
+    kinematics::Pose plate_T_peg = PointingDown({0.6 * unit(rng), 0.6 * unit(rng), 1.0 + 4.0 * std::abs(unit(rng))});
+    if (scene % 3 == 0) plate_T_peg = PointingDown({0, 0, 1.0 + 2.0 * unit(rng)});
+    if (scene % 5 == 0) plate_T_peg.linear() = plate_T_peg.linear() * Eigen::AngleAxisd(0.3 * unit(rng), Eigen::Vector3d::UnitY()).toRotationMatrix();
+    kinematics::Pose plate_T_bar = At({3.0 * unit(rng), 3.0 * unit(rng), 1.5 + 4.0 * std::abs(unit(rng))});
+    plate_T_bar.linear() = Eigen::AngleAxisd(3.0 * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const double peg_diameter = scene % 2 ? 1.9 : 1.0;
+    Subassembly with_cavity, with_cut;
+    with_cavity.AddPart("plate", modelled, world_T_plate);
+    with_cut.AddPart("plate", cut, world_T_plate);
+    for (Subassembly* s : {&with_cavity, &with_cut}) {
+      s->AddPart("peg", Peg(peg_diameter, 4.0), world_T_plate * plate_T_peg);
+      s->AddPart("bar", bar, world_T_plate * plate_T_bar);
+    }
+    for (const auto& [part, feature] : std::vector<std::pair<std::string, std::string>>{
+             {"plate", "hole"}, {"plate", "top"}, {"plate", "bottom"}, {"plate", "side"}, {"peg", "end"},
+             {"peg", "tail"}, {"bar", "top"}, {"bar", "end"}}) {
+      const AccessResult a = with_cavity.Accessibility(part, feature);
+      const AccessResult b = with_cut.Accessibility(part, feature);
+      ++queries;
+      blocked += a.status == AccessStatus::kBlocked ? 1 : 0;
+      if (a.status != b.status || a.blocked_by != b.blocked_by) {
+        ++disagreements;
+        std::printf("scene %d: cavity model says '%s', cut hole says '%s'\n", scene, a.reason.c_str(), b.reason.c_str());
+      }
+    }
+  }
+  std::printf("cavity model vs cut hole: %d disagreements in %d queries (%d blocked)\n", disagreements, queries, blocked);
+  EXPECT_GT(blocked, queries / 10);
+  EXPECT_LT(blocked, queries * 9 / 10);
+  EXPECT_LE(disagreements, queries / 100);
 }
 
 TEST(Accessibility, BadRequestsThrowWithTheName) {

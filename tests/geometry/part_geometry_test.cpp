@@ -61,6 +61,17 @@ TEST(PartGeometry, RejectsMalformedMeshesWithClearErrors) {
   EXPECT_NE(LoadError("self_intersecting.off").find("intersects itself"), std::string::npos);
   EXPECT_NE(LoadError("truncated_binary.stl").find("truncated"), std::string::npos);
   EXPECT_NE(LoadError("missing.off").find("no such file"), std::string::npos);
+  EXPECT_NE(LoadError("empty.off").find("empty"), std::string::npos);
+  EXPECT_NE(LoadError("no_faces.off").find("no faces"), std::string::npos);
+  EXPECT_NE(LoadError("tetra.xyz").find("extension"), std::string::npos);
+  EXPECT_NE(LoadError("repeated_vertex.off").find("repeats a vertex"), std::string::npos);
+}
+
+TEST(PartGeometry, FilesThatCrashedCgalAreRejected) {
+  // CGAL's PLY reader crashed on a header without a vertex element, and
+  // PMP::triangulate_faces on this folded polygon.
+  EXPECT_NE(LoadError("no_vertex_element.ply").find("unknown keyword 'e6ement'"), std::string::npos);
+  EXPECT_FALSE(LoadError("folded_polygon.obj").empty());
 }
 
 TEST(PartGeometry, NanCoordinateIsRejected) {

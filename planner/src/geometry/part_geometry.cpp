@@ -76,13 +76,14 @@ BaseShape BaseShapeFromName(std::string_view shape) {
   return BaseShape::kBox;
 }
 
-PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features)
+PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features,
+                           bool holes_as_cavities)
     : solids_(std::move(solids)), features_(std::move(features)) {
   for (const TriangleMesh& s : solids_) {
     for (const Eigen::Vector3d& p : s.vertices) bounding_box_.extend(p);
   }
   for (const FeatureGeometry& f : features_) {
-    if (!HasCavity(f) || !f.normal.allFinite() || f.normal.norm() < 1e-12 || !f.center.allFinite()) continue;
+    if (!holes_as_cavities || !HasCavity(f) || !f.normal.allFinite() || f.normal.norm() < 1e-12 || !f.center.allFinite()) continue;
     Cavity c;
     c.feature = f.name;
     c.opening_center = f.center;
@@ -100,10 +101,10 @@ PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<Feature
 }
 
 PartGeometry PartGeometry::FromMeshFile(const std::filesystem::path& file, std::vector<FeatureGeometry> features,
-                                        const MeshLimits& limits) {
+                                        const MeshLimits& limits, bool holes_as_cavities) {
   std::vector<TriangleMesh> solids;
   solids.push_back(detail::ReadClosedMesh(file, limits));
-  return PartGeometry(std::move(solids), std::move(features));
+  return PartGeometry(std::move(solids), std::move(features), holes_as_cavities);
 }
 
 PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d& size,
@@ -138,7 +139,7 @@ PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d&
       solids.push_back(MakeCylinder(f.center - extent * n, f.center, f.diameter / 2.0, segments));
     }
   }
-  return PartGeometry(std::move(solids), std::move(features));
+  return PartGeometry(std::move(solids), std::move(features), true);
 }
 
 const FeatureGeometry* PartGeometry::FindFeature(std::string_view name) const {

@@ -1,3 +1,22 @@
+// The accessibility query of section 4.6: "verify that there is enough
+// clearance to reach the object along the normal axis of the feature".
+//
+// The mating part is modelled by its profile (the feature's disc or
+// rectangle, shrunk by the contact tolerance) swept along the feature's
+// normal axis from beyond the subassembly's bounding box down to the
+// feature's centre, and for a cavity on to its depth (section 4.7, step 4:
+// the peg ends `depth` below the opening). The feature is accessible iff that
+// convex prism shares no point with any part's solid. Holes of primitive-built
+// parts are not cut out of their meshes; instead, for each part, the stretch
+// of the sweep that runs inside one of the part's cavities (coaxial, profile
+// within the cavity's cross-section) is not tested against that part
+// (sweep.cpp). That also lets a peg reach through another part's hole.
+//
+// Broad phase: a box tree over the parts' world bounding boxes, queried with
+// the capsule around the sweep's axis. Narrow phase: the prism taken into the
+// part's frame and tested exactly against the part's AABB trees
+// (collision_model.cpp), so placed copies of one part share their trees.
+
 #include "tenon/planner/geometry/subassembly.hpp"
 
 #include <algorithm>

@@ -67,15 +67,19 @@ class PartGeometry {
  public:
   /// Reads a closed, manifold, outward-oriented triangle mesh (OFF, OBJ, STL
   /// or PLY, chosen by extension; polygons are triangulated) in the part
-  /// frame. `features` describe it; holes among them also become cavities
-  /// (harmless where the mesh already has the hole cut).
+  /// frame. `features` describe it. With `holes_as_cavities`, holes among
+  /// them also become cavities as for primitive parts: a tessellated hole is
+  /// usually an inscribed polygon, narrower than its nominal diameter, and
+  /// would otherwise block its own mating profile; pass false when the mesh's
+  /// holes are at least their nominal size and the mesh alone should decide.
   /// Throws `MeshError` naming the file and the problem: missing, too large,
   /// unparsable or truncated, too many vertices or faces, non-finite
   /// coordinates, bad indices, non-manifold, not closed, inward oriented,
   /// degenerate or self-intersecting.
   static PartGeometry FromMeshFile(const std::filesystem::path& file,
                                    std::vector<FeatureGeometry> features,
-                                   const MeshLimits& limits = {});
+                                   const MeshLimits& limits = {},
+                                   bool holes_as_cavities = true);
 
   /// Builds a part from its `size` = [length, width, height] box centred on
   /// the origin along x, y, z, or the cylinder inscribed in it (`kCylinder`:
@@ -105,7 +109,8 @@ class PartGeometry {
   const detail::CollisionModel& collision_model() const { return *model_; }
 
  private:
-  PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features);
+  PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features,
+               bool holes_as_cavities);
 
   std::vector<TriangleMesh> solids_;
   std::vector<FeatureGeometry> features_;
