@@ -17,3 +17,6 @@ target_include_directories(tenon_geometry
 target_link_libraries(tenon_geometry
   PUBLIC tenon_kinematics
   PRIVATE CGAL::CGAL fcl $<BUILD_INTERFACE:tenon_warnings>)
+# Exported with the other tenon targets, since the planner library that links
+# it is; the headers are installed with planner/include by the planner.
+install(TARGETS tenon_geometry EXPORT tenonTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
