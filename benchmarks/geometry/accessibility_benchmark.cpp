@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "tenon/planner/geometry/fcl_cross_check.hpp"
 #include "tenon/planner/geometry/subassembly.hpp"
 
 namespace tenon::planner::geometry {
@@ -108,8 +109,51 @@ void BM_Query(benchmark::State& state) {
   state.counters["blocked_fraction"] = queries ? static_cast<double>(blocked) / static_cast<double>(queries) : 0.0;
 }
 
+// The same grid with plates read from tests/data/meshes/plate_with_hole.off
+// (512 triangles, the hole really cut) instead of 12-triangle boxes.
+void BM_QueryMeshPlates(benchmark::State& state) {
+  const int parts = static_cast<int>(state.range(0));
+  const auto path = std::string(TENON_SOURCE_DIR) + "/tests/data/meshes/plate_with_hole.off";
+  auto plate = std::make_shared<const PartGeometry>(
+      PartGeometry::FromMeshFile(path, GridPlate()->features(), {}, /*holes_as_cavities=*/false));
+  Subassembly s = MakeGrid(parts, plate, GridPeg());
+  s.Build();
+  std::vector<std::string> plates;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.part(i).name.rfind("plate", 0) == 0) plates.push_back(s.part(i).name);
+  }
+  std::size_t next = 0;
+  for (auto _ : state) {
+    const AccessResult r = s.Accessibility(plates[next], "hole");
+    next = (next + 1) % plates.size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["parts"] = parts;
+}
+
+// Reference run in the same process: the FCL cross-check answers the same
+// queries with no broad phase and BVHs built per call; compare BM_Query to it.
+void BM_QueryFclReference(benchmark::State& state) {
+  const int parts = static_cast<int>(state.range(0));
+  Subassembly s = MakeGrid(parts, GridPlate(), GridPeg());
+  s.Build();
+  std::vector<std::string> plates;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.part(i).name.rfind("plate", 0) == 0) plates.push_back(s.part(i).name);
+  }
+  std::size_t next = 0;
+  for (auto _ : state) {
+    const AccessResult r = AccessibilityFcl(s, plates[next], "hole");
+    next = (next + 1) % plates.size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["parts"] = parts;
+}
+
 BENCHMARK(BM_BuildModel)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildModelDistinctGeometry)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_QueryMeshPlates)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QueryFclReference)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Query)->ArgsProduct({{10, 100, 1000}, {0, 1}})->ArgNames({"parts", "face"})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -49,7 +49,7 @@ TEST(FclCrossCheck, RandomScenesAgree) {
       BaseShape::kBox, {6, 1, 1},
       {testing::Face("top", {0, 0, 0.5}, {0, 0, 1}, 6, 1), testing::Face("end", {3, 0, 0}, {1, 0, 0}, 1, 1)}));
   int queries = 0, blocked = 0, accessible = 0, disagreements = 0;
-  for (int scene = 0; scene < 40; ++scene) {
+  for (int scene = 0; scene < 80; ++scene) {
     Subassembly s;
     std::vector<std::string> names;
     const int plates = 2 + scene % 3;
@@ -66,7 +66,8 @@ TEST(FclCrossCheck, RandomScenesAgree) {
         const double lift = mode < 0.35 ? 0.0 : 3.0 * positive(rng);
         const Eigen::Vector3d offset = mode < 0.5 ? Eigen::Vector3d::Zero()
                                                   : Eigen::Vector3d(2.0 * unit(rng), 2.0 * unit(rng), 0.0);
-        const kinematics::Pose peg = pose * PointingDown(Eigen::Vector3d(0, 0, 1 + lift) + offset);
+        kinematics::Pose peg = pose * PointingDown(Eigen::Vector3d(0, 0, 1 + lift) + offset);
+        if (positive(rng) < 0.3) peg.linear() = random_rotation();  // knocked over
         s.AddPart("peg" + std::to_string(i), Peg(1.9, 4.0), peg);
         names.push_back("peg" + std::to_string(i));
       }
@@ -96,9 +97,10 @@ TEST(FclCrossCheck, RandomScenesAgree) {
               queries, blocked, accessible);
   EXPECT_GT(blocked, queries / 10);
   EXPECT_GT(accessible, queries / 10);
-  // The CGAL profile is a 48-gon inscribed in the FCL cylinder: the two may
-  // differ only for a part grazing the rim within 0.2% of the radius.
-  EXPECT_LE(disagreements, queries / 100);
+  // Both use the exact disc, so they may differ only where a part grazes the
+  // sweep within rounding; with the disc's radius cut by 10% the count was
+  // 15, so this bound catches an error of that size.
+  EXPECT_LE(disagreements, 3);
 }
 
 }  // namespace

@@ -1,14 +1,18 @@
-// CGAL translation unit 1 of 2: AABB trees and the exact solid-vs-prism test.
+// CGAL translation unit 1 of 2: AABB trees over a part's triangles.
 //
-// Two closed solids share a point iff their boundaries intersect or one lies
-// wholly inside the other. So the test is (1) any triangle of the prism's
-// boundary against the part's AABB tree (exact predicates: Epick), then, only
-// when no boundary meets, (2) one vertex of each solid inside the convex
-// prism, and (3) one corner of the prism inside the solid (ray parity,
-// CGAL::Side_of_triangle_mesh on the same tree). Test (2) takes one vertex
-// per connected component, since each component may lie inside on its own.
+// Two closed solids share a point iff a triangle of one meets the other solid
+// or one lies wholly inside the other. So the test is (1) every triangle of
+// the part whose box meets the prism's box (found with the AABB tree) against
+// the solid prism (ConvexPrism::IntersectsTriangle: clip to the slab, project,
+// compare with the exact disc or rectangle), then (2) a point of the prism
+// inside the solid (ray parity, CGAL::Side_of_triangle_mesh on the same tree).
+// (1) also finds a solid lying wholly inside the prism. The disc is exact, not
+// a polygon, so the test agrees with FCL's cylinder.
 
 #include "collision_model.hpp"
+
+#include <array>
+#include <iterator>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -22,7 +26,6 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-using Triangle = Kernel::Triangle_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 using VertexPointMap = boost::property_map<Mesh, CGAL::vertex_point_t>::const_type;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh, VertexPointMap>;
@@ -35,33 +38,8 @@ struct Solid {
   Mesh mesh;
   std::unique_ptr<Tree> tree;
   std::unique_ptr<Side> side;
-  std::vector<Eigen::Vector3d> component_vertices;  // one per connected component
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;  // by face index
 };
-
-// One vertex of each connected component of `mesh` (union-find over the
-// triangles' vertices).
-std::vector<Eigen::Vector3d> OneVertexPerComponent(const TriangleMesh& mesh) {
-  std::vector<int> parent(mesh.vertices.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
-  auto find = [&](int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-      parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-      x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-  };
-  std::vector<bool> used(mesh.vertices.size(), false);
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) used[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])] = true;
-    parent[static_cast<std::size_t>(find(t[1]))] = find(t[0]);
-    parent[static_cast<std::size_t>(find(t[2]))] = find(t[0]);
-  }
-  std::vector<Eigen::Vector3d> out;
-  for (std::size_t i = 0; i < parent.size(); ++i) {
-    if (used[i] && find(static_cast<int>(i)) == static_cast<int>(i)) out.push_back(mesh.vertices[i]);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -87,7 +65,10 @@ CollisionModel::CollisionModel(const std::vector<TriangleMesh>& solids) : impl_(
         solid.mesh.add_face(a, b, c);
       }
     }
-    solid.component_vertices = OneVertexPerComponent(in);
+    for (const auto& t : in.triangles) {
+      solid.triangles.push_back({in.vertices[static_cast<std::size_t>(t[0])], in.vertices[static_cast<std::size_t>(t[1])],
+                                 in.vertices[static_cast<std::size_t>(t[2])]});
+    }
     const VertexPointMap vpm = get(CGAL::vertex_point, std::as_const(solid.mesh));
     solid.tree = std::make_unique<Tree>(faces(solid.mesh).first, faces(solid.mesh).second, solid.mesh, vpm);
     solid.tree->build();  // now, not lazily inside a const query
@@ -98,34 +79,19 @@ CollisionModel::CollisionModel(const std::vector<TriangleMesh>& solids) : impl_(
 CollisionModel::~CollisionModel() = default;
 
 bool CollisionModel::Intersects(const ConvexPrism& prism) const {
-  const std::size_t n = prism.bottom.size();
   const Eigen::AlignedBox3d box = prism.BoundingBox();
   const CGAL::Bbox_3 bbox(box.min().x(), box.min().y(), box.min().z(), box.max().x(), box.max().y(),
                           box.max().z());
-
-  std::vector<Triangle> boundary;
-  boundary.reserve(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    const Point b0 = ToPoint(prism.bottom[i]), b1 = ToPoint(prism.bottom[j]);
-    const Point t0 = ToPoint(prism.top[i]), t1 = ToPoint(prism.top[j]);
-    boundary.emplace_back(b0, b1, t1);
-    boundary.emplace_back(b0, t1, t0);
-  }
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    boundary.emplace_back(ToPoint(prism.bottom[0]), ToPoint(prism.bottom[i + 1]), ToPoint(prism.bottom[i]));
-    boundary.emplace_back(ToPoint(prism.top[0]), ToPoint(prism.top[i]), ToPoint(prism.top[i + 1]));
-  }
-
+  std::vector<Primitive::Id> near;
   for (const Solid& solid : impl_->solids) {
     if (!CGAL::do_overlap(solid.tree->bbox(), bbox)) continue;
-    for (const Triangle& t : boundary) {
-      if (solid.tree->do_intersect(t)) return true;
+    near.clear();
+    solid.tree->all_intersected_primitives(bbox, std::back_inserter(near));
+    for (const Primitive::Id face : near) {
+      const auto& t = solid.triangles[static_cast<std::size_t>(face.idx())];
+      if (prism.IntersectsTriangle(t[0], t[1], t[2])) return true;
     }
-    for (const Eigen::Vector3d& p : solid.component_vertices) {
-      if (prism.Contains(p)) return true;
-    }
-    if ((*solid.side)(ToPoint(prism.bottom[0])) == CGAL::ON_BOUNDED_SIDE) return true;
+    if ((*solid.side)(ToPoint(prism.InteriorPoint())) == CGAL::ON_BOUNDED_SIDE) return true;
   }
   return false;
 }

@@ -145,7 +145,6 @@ Subassembly::Impl::Query Subassembly::Impl::Prepare(std::string_view part, std::
   if (!(options.contact_tolerance >= 0.0 && options.contact_tolerance < 0.5)) {
     throw std::invalid_argument("AccessOptions::contact_tolerance must be in [0, 0.5)");
   }
-  if (options.round_segments < 3) throw std::invalid_argument("AccessOptions::round_segments must be >= 3");
   Query q;
   q.part = Require(part);
   q.feature = &RequireFeature(q.part, feature);

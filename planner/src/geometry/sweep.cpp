@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace tenon::planner::geometry::detail {
 namespace {
@@ -115,11 +114,6 @@ std::optional<Sweep> MakeSweep(const FeatureGeometry& feature, const kinematics:
                      {-sweep.half_length, sweep.half_width}};
   } else {
     sweep.radius = feature.diameter / 2.0 - tol;
-    const int n = std::max(options.round_segments, 3);
-    for (int i = 0; i < n; ++i) {
-      const double a = 2.0 * std::numbers::pi * i / n;
-      sweep.polygon.emplace_back(sweep.radius * std::cos(a), sweep.radius * std::sin(a));
-    }
   }
 
   // "From far outside": past every corner of the scene's box.
@@ -145,9 +139,17 @@ std::vector<Interval> PiecesOutsideCavities(const Sweep& sweep, const PartGeomet
     const Eigen::Vector3d cu = (world_T_part.linear() * cavity.length_direction).normalized();
     const Eigen::Vector3d cv = n.cross(cu);
     const double slack = 1e-9 * (1.0 + sweep.BoundingRadius());
-    // The cross-sections are convex, so the profile polygon lies within the
-    // cavity's when all its corners do.
+    // The cross-sections are convex, so a rectangle lies within the cavity's
+    // when all its corners do; a disc when its centre is far enough inside.
     bool inside = true;
+    if (!sweep.rectangular) {
+      Eigen::Vector3d rel = sweep.center - o;
+      rel -= n * n.dot(rel);
+      const double r = sweep.radius;
+      inside = cavity.rectangular ? std::abs(rel.dot(cu)) + r <= cavity.length / 2.0 + slack &&
+                                        std::abs(rel.dot(cv)) + r <= cavity.width / 2.0 + slack
+                                  : rel.norm() + r <= cavity.diameter / 2.0 + slack;
+    }
     for (const Eigen::Vector2d& q : sweep.polygon) {
       Eigen::Vector3d rel = sweep.center + q.x() * sweep.u + q.y() * sweep.v - o;
       rel -= n * n.dot(rel);
@@ -170,52 +172,140 @@ std::vector<Interval> PiecesOutsideCavities(const Sweep& sweep, const PartGeomet
   return pieces;
 }
 
+namespace {
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Sutherland-Hodgman: the part of `poly` where sign * (t - bound) >= 0.
+std::vector<Eigen::Vector3d> ClipSlab(const std::vector<Eigen::Vector3d>& poly, const std::vector<double>& t,
+                                      std::vector<double>& t_out, double bound, double sign) {
+  std::vector<Eigen::Vector3d> out;
+  t_out.clear();
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const double di = sign * (t[i] - bound), dj = sign * (t[j] - bound);
+    if (di >= 0.0) {
+      out.push_back(poly[i]);
+      t_out.push_back(t[i]);
+    }
+    if ((di >= 0.0) != (dj >= 0.0)) {
+      const double s = di / (di - dj);
+      out.push_back(poly[i] + s * (poly[j] - poly[i]));
+      t_out.push_back(bound);
+    }
+  }
+  return out;
+}
+
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * ab - p).norm();
+}
+
+// Separating-axis test of two convex polygons in the plane (either may be a
+// segment or a point): the edge normals of both are the candidate axes.
+bool ConvexPolygonsMeet(const std::vector<Eigen::Vector2d>& p, const std::vector<Eigen::Vector2d>& q) {
+  for (const auto* poly : {&p, &q}) {
+    const std::size_t n = poly->size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d edge = (*poly)[(i + 1) % n] - (*poly)[i];
+      if (edge.squaredNorm() == 0.0) continue;
+      const Eigen::Vector2d axis(-edge.y(), edge.x());
+      double pmin = INFINITY, pmax = -INFINITY, qmin = INFINITY, qmax = -INFINITY;
+      for (const Eigen::Vector2d& x : p) pmin = std::min(pmin, x.dot(axis)), pmax = std::max(pmax, x.dot(axis));
+      for (const Eigen::Vector2d& x : q) qmin = std::min(qmin, x.dot(axis)), qmax = std::max(qmax, x.dot(axis));
+      if (pmax < qmin || qmax < pmin) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ConvexPrism::IntersectsTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                     const Eigen::Vector3d& c) const {
+  std::vector<Eigen::Vector3d> poly = {a, b, c};
+  std::vector<double> t = {(a - origin).dot(axis), (b - origin).dot(axis), (c - origin).dot(axis)};
+  std::vector<double> t_clipped;
+  poly = ClipSlab(poly, t, t_clipped, t0, 1.0);
+  if (poly.empty()) return false;
+  poly = ClipSlab(poly, t_clipped, t, t1, -1.0);
+  if (poly.empty()) return false;
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(poly.size());
+  for (const Eigen::Vector3d& p : poly) q.emplace_back((p - origin).dot(u), (p - origin).dot(v));
+  if (!round) return ConvexPolygonsMeet(polygon, q);
+  // Disc of `radius` about (0, 0) against the convex polygon q: the centre
+  // inside q (when q has area), or an edge within the radius.
+  double area = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) area += Cross(q[i], q[(i + 1) % q.size()]);
+  if (std::abs(area) > 1e-300) {
+    bool inside = true;
+    for (std::size_t i = 0; i < q.size() && inside; ++i) {
+      const double side = Cross(q[(i + 1) % q.size()] - q[i], -q[i]);
+      inside = area > 0.0 ? side >= 0.0 : side <= 0.0;
+    }
+    if (inside) return true;
+  }
+  const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (SegmentDistance(centre, q[i], q[(i + 1) % q.size()]) <= radius) return true;
+  }
+  return false;
+}
+
 bool ConvexPrism::Contains(const Eigen::Vector3d& p) const {
-  for (const auto& [n, offset] : planes) {
-    if (n.dot(p) > offset + 1e-12 * (1.0 + std::abs(offset))) return false;
+  const Eigen::Vector3d rel = p - origin;
+  const double t = rel.dot(axis);
+  if (t < t0 || t > t1) return false;
+  const Eigen::Vector2d q(rel.dot(u), rel.dot(v));
+  if (round) return q.squaredNorm() <= radius * radius;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    if (Cross(polygon[(i + 1) % polygon.size()] - polygon[i], q - polygon[i]) < 0.0) return false;
   }
   return true;
 }
 
 Eigen::AlignedBox3d ConvexPrism::BoundingBox() const {
   Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& p : bottom) box.extend(p);
-  for (const Eigen::Vector3d& p : top) box.extend(p);
+  for (const double t : {t0, t1}) {
+    const Eigen::Vector3d centre = origin + t * axis;
+    if (round) {
+      // A disc of radius r with unit normal a reaches r sqrt(1 - a_k^2) along axis k.
+      const Eigen::Vector3d reach =
+          radius * (Eigen::Vector3d::Ones() - axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+      box.extend(centre - reach);
+      box.extend(centre + reach);
+    } else {
+      for (const Eigen::Vector2d& q : polygon) box.extend(centre + q.x() * u + q.y() * v);
+    }
+  }
   return box;
 }
 
-namespace {
-void ComputePlanes(ConvexPrism& prism) {
-  prism.planes.clear();
-  const std::size_t n = prism.bottom.size();
-  const Eigen::Vector3d axis = (prism.top[0] - prism.bottom[0]).normalized();
-  prism.planes.emplace_back(-axis, -axis.dot(prism.bottom[0]));
-  prism.planes.emplace_back(axis, axis.dot(prism.top[0]));
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d edge = prism.bottom[(i + 1) % n] - prism.bottom[i];
-    // Counter-clockwise about the axis, so edge x axis points outward.
-    const Eigen::Vector3d out = edge.cross(axis).normalized();
-    prism.planes.emplace_back(out, out.dot(prism.bottom[i]));
-  }
-}
-}  // namespace
-
 ConvexPrism MakePrism(const Sweep& sweep, const Interval& interval) {
   ConvexPrism prism;
-  for (const Eigen::Vector2d& q : sweep.polygon) {
-    const Eigen::Vector3d in_plane = q.x() * sweep.u + q.y() * sweep.v;
-    prism.bottom.push_back(sweep.PointAt(interval.begin) + in_plane);
-    prism.top.push_back(sweep.PointAt(interval.end) + in_plane);
-  }
-  ComputePlanes(prism);
+  prism.origin = sweep.center;
+  prism.axis = sweep.axis;
+  prism.u = sweep.u;
+  prism.v = sweep.v;
+  prism.t0 = interval.begin;
+  prism.t1 = interval.end;
+  prism.round = !sweep.rectangular;
+  prism.radius = sweep.radius;
+  prism.polygon = sweep.polygon;
   return prism;
 }
 
 ConvexPrism Transform(const kinematics::Pose& a_T_b, const ConvexPrism& prism_in_b) {
-  ConvexPrism prism;
-  for (const Eigen::Vector3d& p : prism_in_b.bottom) prism.bottom.push_back(a_T_b * p);
-  for (const Eigen::Vector3d& p : prism_in_b.top) prism.top.push_back(a_T_b * p);
-  ComputePlanes(prism);
+  ConvexPrism prism = prism_in_b;
+  prism.origin = a_T_b * prism_in_b.origin;
+  prism.axis = a_T_b.linear() * prism_in_b.axis;
+  prism.u = a_T_b.linear() * prism_in_b.u;
+  prism.v = a_T_b.linear() * prism_in_b.v;
   return prism;
 }
 

@@ -38,8 +38,8 @@ struct Sweep {
   double half_width = 0.0;   // rectangular profile, along v
   double tolerance = 0.0;
   Interval extent;
-  /// The profile as a convex polygon in (u, v) coordinates, counter-clockwise
-  /// about `axis`: the rectangle, or a polygon inscribed in the circle.
+  /// The rectangle as a polygon in (u, v) coordinates, counter-clockwise
+  /// about `axis`; empty for a round profile.
   std::vector<Eigen::Vector2d> polygon;
 
   /// Radius of a circle about the axis that holds the whole profile.
@@ -60,16 +60,30 @@ std::optional<Sweep> MakeSweep(const FeatureGeometry& feature, const kinematics:
 std::vector<Interval> PiecesOutsideCavities(const Sweep& sweep, const PartGeometry& part,
                                             const kinematics::Pose& world_T_part);
 
-/// A convex prism: `bottom[i]` and `top[i]` are matching corners of the two
-/// caps, counter-clockwise about the axis from bottom to top.
+/// A right prism: the sweep's profile (the exact disc, or the rectangle)
+/// between t0 and t1 along `axis`. A point is
+/// `origin + x u + y v + t axis` with (x, y) in the profile and t in [t0, t1].
 struct ConvexPrism {
-  std::vector<Eigen::Vector3d> bottom;
-  std::vector<Eigen::Vector3d> top;
-  /// Outward face planes as (normal, offset): inside when n.p <= offset.
-  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d u = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d v = Eigen::Vector3d::UnitY();
+  double t0 = 0.0;
+  double t1 = 0.0;
+  bool round = true;
+  double radius = 0.0;
+  /// The rectangle, counter-clockwise in (x, y), when not `round`.
+  std::vector<Eigen::Vector2d> polygon;
 
-  /// Whether `p` is inside or on the prism, to a relative slack of 1e-12.
+  /// Whether the solid triangle abc shares a point with the solid prism.
+  /// The triangle is clipped to the slab t0 <= t <= t1 and projected onto the
+  /// profile plane; for a right prism that projection meets the profile iff
+  /// the triangle meets the prism. Touching counts as meeting.
+  bool IntersectsTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) const;
+  /// Whether `p` is inside or on the prism.
   bool Contains(const Eigen::Vector3d& p) const;
+  /// A point inside the prism.
+  Eigen::Vector3d InteriorPoint() const { return origin + axis * ((t0 + t1) / 2.0); }
   Eigen::AlignedBox3d BoundingBox() const;
 };
 

@@ -34,8 +34,6 @@ struct AccessOptions {
   /// beside the feature, the walls of the feature's own hole) is not a
   /// collision. Must be in [0, 0.5).
   double contact_tolerance = 1e-3;
-  /// Sides of the polygon inscribed in a round profile.
-  int round_segments = 48;
   /// When true, an occupied or consumed feature is reported blocked whatever
   /// the geometry says; when false only the geometry is consulted.
   bool respect_marks = true;
