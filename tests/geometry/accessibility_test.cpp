@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "scenes.hpp"
+#include "tenon/planner/geometry/fcl_cross_check.hpp"
 #include "tenon/planner/geometry/subassembly.hpp"
 
 namespace tenon::planner::geometry {
@@ -307,6 +308,29 @@ TEST(Accessibility, BadRequestsThrowWithTheName) {
   AccessOptions bad;
   bad.contact_tolerance = 0.7;
   EXPECT_THROW(s.Accessibility("plate", "hole", bad), std::invalid_argument);
+}
+
+TEST(Accessibility, ExternalFeatureIsApproachedBySleeve) {
+  // A post of diameter 2 standing on a base; a thin pin of diameter 0.5 stands
+  // on the post's end, on its axis. A part mating with the post comes as a
+  // sleeve and takes the pin into its hollow; a cap wider than the post,
+  // resting on its end, is in the way.
+  auto post = std::make_shared<const PartGeometry>(PartGeometry::FromPrimitive(
+      BaseShape::kBox, {4, 4, 1}, {Shaft("post", {0, 0, 3.5}, {0, 0, 1}, 2.0, 3.0)}));
+  Subassembly s;
+  s.AddPart("base", post, At({0, 0, 0}));
+  s.AddPart("pin", Peg(0.5, 2.0), PointingDown({0, 0, 4.5}));
+  const AccessResult with_pin = s.Accessibility("base", "post");
+  EXPECT_TRUE(with_pin.accessible()) << with_pin.reason;
+  EXPECT_TRUE(AccessibilityFcl(s, "base", "post").accessible());
+  Subassembly t;
+  t.AddPart("base", post, At({0, 0, 0}));
+  t.AddPart("cap", Plate(), At({0, 0, 4.5 + 1e-3}));
+  EXPECT_EQ(t.Accessibility("base", "post").blocked_by, Names{"cap"});
+  EXPECT_EQ(AccessibilityFcl(t, "base", "post").blocked_by, Names{"cap"});
+  AccessOptions bad;
+  bad.sleeve_wall = 0;
+  EXPECT_THROW(s.Accessibility("base", "post", bad), std::invalid_argument);
 }
 
 }  // namespace

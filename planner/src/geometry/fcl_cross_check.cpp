@@ -79,22 +79,42 @@ AccessResult AccessibilityFcl(const Subassembly& subassembly, std::string_view p
         fcl::CollisionObjectd body(MakeBvh(solid), placed.world_T_part);
         for (const detail::Interval& piece : pieces) {
           const double length = piece.end - piece.begin;
-          std::shared_ptr<fcl::CollisionGeometryd> shape;
-          if (sweep.rectangular) {
-            shape = std::make_shared<fcl::Boxd>(2.0 * sweep.half_length, 2.0 * sweep.half_width, length);
-          } else {
-            shape = std::make_shared<fcl::Cylinderd>(sweep.radius, length);
-          }
+          // The swept shape: a box, a cylinder, or for a sleeve a ring of
+          // boxes (FCL has no annulus), each tangent to the ring's middle circle.
+          std::vector<std::pair<std::shared_ptr<fcl::CollisionGeometryd>, fcl::Transform3d>> shapes;
           fcl::Transform3d world_T_shape = fcl::Transform3d::Identity();
           world_T_shape.linear() = frame;
           world_T_shape.translation() = sweep.PointAt((piece.begin + piece.end) / 2.0);
-          fcl::CollisionObjectd swept(shape, world_T_shape);
-          fcl::CollisionRequestd request;
-          fcl::CollisionResultd result;
-          fcl::collide(&body, &swept, request, result);
-          const Eigen::Vector3d mid_in_part =
-              placed.world_T_part.inverse(Eigen::Isometry) * sweep.PointAt((piece.begin + piece.end) / 2.0);
-          if (result.isCollision() || InsideByParity(solid, mid_in_part)) {
+          Eigen::Vector3d probe = world_T_shape.translation();
+          if (sweep.rectangular) {
+            shapes.emplace_back(std::make_shared<fcl::Boxd>(2.0 * sweep.half_length, 2.0 * sweep.half_width, length),
+                                world_T_shape);
+          } else if (sweep.inner_radius > 0.0) {
+            constexpr int kSegments = 64;
+            const double mid = (sweep.inner_radius + sweep.radius) / 2.0;
+            const double thickness = sweep.radius - sweep.inner_radius;
+            const double chord = 2.0 * mid * std::tan(M_PI / kSegments);
+            for (int k = 0; k < kSegments; ++k) {
+              const double angle = 2.0 * M_PI * k / kSegments;
+              fcl::Transform3d segment = world_T_shape;
+              segment.linear() = frame * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+              segment.translation() += segment.linear() * Eigen::Vector3d(mid, 0, 0);
+              shapes.emplace_back(std::make_shared<fcl::Boxd>(thickness, chord, length), segment);
+            }
+            probe += sweep.u * mid;
+          } else {
+            shapes.emplace_back(std::make_shared<fcl::Cylinderd>(sweep.radius, length), world_T_shape);
+          }
+          bool collides = false;
+          for (const auto& [shape, pose] : shapes) {
+            fcl::CollisionObjectd swept(shape, pose);
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            fcl::collide(&body, &swept, request, result);
+            if ((collides = result.isCollision())) break;
+          }
+          const Eigen::Vector3d mid_in_part = placed.world_T_part.inverse(Eigen::Isometry) * probe;
+          if (collides || InsideByParity(solid, mid_in_part)) {
             hit = true;
             break;
           }

@@ -145,6 +145,9 @@ Subassembly::Impl::Query Subassembly::Impl::Prepare(std::string_view part, std::
   if (!(options.contact_tolerance >= 0.0 && options.contact_tolerance < 0.5)) {
     throw std::invalid_argument("AccessOptions::contact_tolerance must be in [0, 0.5)");
   }
+  if (!(options.sleeve_wall > 0.0 && std::isfinite(options.sleeve_wall))) {
+    throw std::invalid_argument("AccessOptions::sleeve_wall must be a finite number > 0");
+  }
   Query q;
   q.part = Require(part);
   q.feature = &RequireFeature(q.part, feature);

@@ -112,6 +112,13 @@ std::optional<Sweep> MakeSweep(const FeatureGeometry& feature, const kinematics:
                      {sweep.half_length, -sweep.half_width},
                      {sweep.half_length, sweep.half_width},
                      {-sweep.half_length, sweep.half_width}};
+  } else if (feature.type == FeatureType::kCylindricalShaft || feature.type == FeatureType::kCylindricalSurface ||
+             (feature.type == FeatureType::kThread && !feature.internal)) {
+    // The mating part is hollow (a hole, a nut): it comes as a sleeve, and
+    // whatever stands on the axis inside the feature's own diameter (a peg
+    // already fitted through the part, say) goes into its hollow.
+    sweep.inner_radius = feature.diameter / 2.0 + tol;
+    sweep.radius = feature.diameter / 2.0 * (1.0 + 2.0 * options.sleeve_wall) - tol;
   } else {
     sweep.radius = feature.diameter / 2.0 - tol;
   }
@@ -238,6 +245,11 @@ bool ConvexPrism::IntersectsTriangle(const Eigen::Vector3d& a, const Eigen::Vect
   q.reserve(poly.size());
   for (const Eigen::Vector3d& p : poly) q.emplace_back((p - origin).dot(u), (p - origin).dot(v));
   if (!round) return ConvexPolygonsMeet(polygon, q);
+  // An annulus: the polygon must reach the outer disc and not lie wholly in
+  // the hollow (a convex polygon does when all its vertices do).
+  if (inner_radius > 0.0 &&
+      std::all_of(q.begin(), q.end(), [&](const Eigen::Vector2d& x) { return x.squaredNorm() < inner_radius * inner_radius; }))
+    return false;
   // Disc of `radius` about (0, 0) against the convex polygon q: the centre
   // inside q (when q has area), or an edge within the radius.
   double area = 0.0;
@@ -262,7 +274,7 @@ bool ConvexPrism::Contains(const Eigen::Vector3d& p) const {
   const double t = rel.dot(axis);
   if (t < t0 || t > t1) return false;
   const Eigen::Vector2d q(rel.dot(u), rel.dot(v));
-  if (round) return q.squaredNorm() <= radius * radius;
+  if (round) return q.squaredNorm() <= radius * radius && q.squaredNorm() >= inner_radius * inner_radius;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     if (Cross(polygon[(i + 1) % polygon.size()] - polygon[i], q - polygon[i]) < 0.0) return false;
   }
@@ -296,6 +308,7 @@ ConvexPrism MakePrism(const Sweep& sweep, const Interval& interval) {
   prism.t1 = interval.end;
   prism.round = !sweep.rectangular;
   prism.radius = sweep.radius;
+  prism.inner_radius = sweep.inner_radius;
   prism.polygon = sweep.polygon;
   return prism;
 }

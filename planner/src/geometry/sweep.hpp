@@ -34,6 +34,10 @@ struct Sweep {
   Eigen::Vector3d v = Eigen::Vector3d::UnitY();
   bool rectangular = false;
   double radius = 0.0;       // round profile
+  /// Round profile of a part that slides over an external feature (a shaft,
+  /// an external thread, a cylindrical surface): the annulus between
+  /// `inner_radius` and `radius`. 0 for a solid disc.
+  double inner_radius = 0.0;
   double half_length = 0.0;  // rectangular profile, along u
   double half_width = 0.0;   // rectangular profile, along v
   double tolerance = 0.0;
@@ -72,6 +76,7 @@ struct ConvexPrism {
   double t1 = 0.0;
   bool round = true;
   double radius = 0.0;
+  double inner_radius = 0.0;  ///< round: the hollow of an annular profile, 0 for a disc
   /// The rectangle, counter-clockwise in (x, y), when not `round`.
   std::vector<Eigen::Vector2d> polygon;
 
@@ -82,8 +87,10 @@ struct ConvexPrism {
   bool IntersectsTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) const;
   /// Whether `p` is inside or on the prism.
   bool Contains(const Eigen::Vector3d& p) const;
-  /// A point inside the prism.
-  Eigen::Vector3d InteriorPoint() const { return origin + axis * ((t0 + t1) / 2.0); }
+  /// A point inside the prism (for an annulus, midway across its ring).
+  Eigen::Vector3d InteriorPoint() const {
+    return origin + axis * ((t0 + t1) / 2.0) + u * ((inner_radius + (inner_radius > 0.0 ? radius : 0.0)) / 2.0);
+  }
   Eigen::AlignedBox3d BoundingBox() const;
 };
 

@@ -34,6 +34,10 @@ struct AccessOptions {
   /// beside the feature, the walls of the feature's own hole) is not a
   /// collision. Must be in [0, 0.5).
   double contact_tolerance = 1e-3;
+  /// Radial thickness of the sleeve that approaches an external feature (a
+  /// shaft, an external thread, a cylindrical surface), as a fraction of the
+  /// feature's diameter. Must be finite and > 0.
+  double sleeve_wall = 0.1;
   /// When true, an occupied or consumed feature is reported blocked whatever
   /// the geometry says; when false only the geometry is consulted.
   bool respect_marks = true;
