@@ -1,0 +1,40 @@
+#pragma once
+// Options of `Solve`, checked by `SolverOptions::Validate`.
+
+#include <cstdint>
+
+namespace tenon::solver {
+
+/// How `Solve` searches and diagnoses. Residuals are dimensionless: lengths
+/// are divided by the problem's characteristic length (see `Summary`), angles
+/// are in radians (as differences of unit vectors).
+struct SolverOptions {
+  /// Levenberg-Marquardt iterations per start, > 0.
+  int max_iterations = 200;
+  /// Starts per independent component, >= 1: the given poses, then
+  /// deterministic seeded random perturbations of them.
+  int num_starts = 4;
+  /// Seed of the perturbations; the same input and seed give the same output.
+  std::uint64_t seed = 1;
+  /// A relation is satisfied when its scaled residual norm is <= this; in (0, 1).
+  double residual_tolerance = 1e-6;
+  /// Relative singular-value threshold of the rank test; in (0, 1).
+  double rank_tolerance = 1e-6;
+  /// Which discrete alternative to return in a component that has several
+  /// (0 = the one reached from the given poses when it solves); >= 0. A
+  /// component with fewer alternatives returns its first.
+  int alternative = 0;
+  /// Compute degrees of freedom, free motions and redundant relations.
+  bool diagnose = true;
+  /// When inconsistent, compute a smallest conflicting set of relations.
+  bool find_conflicts = true;
+  /// Components whose tangent space has more columns than this use the
+  /// sparse rank test (DOF and free motions; redundancy is not computed
+  /// there and `Summary::diagnosis_complete` is false); > 0.
+  int max_dense_columns = 600;
+
+  /// Throws `InvalidArgument` naming the first option out of range.
+  void Validate() const;
+};
+
+}  // namespace tenon::solver

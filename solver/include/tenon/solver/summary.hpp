@@ -1,0 +1,110 @@
+#pragma once
+// The outcome of `Solve`: poses, per-relation residuals and the diagnosis.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tenon/kinematics/geometry.hpp"
+
+namespace tenon::solver {
+
+/// Whether the relations could be satisfied.
+enum class SolveStatus {
+  kSolved,        ///< every relation holds within `SolverOptions::residual_tolerance`
+  kInconsistent,  ///< some relations cannot hold together (see `Summary::conflicts`)
+};
+
+/// "solved" or "inconsistent", as in the `tenon solve` JSON.
+const char* SolveStatusName(SolveStatus status);
+
+/// Kind of an elementary free motion of a body.
+enum class MotionKind {
+  kRotation,     ///< rotation about a line
+  kTranslation,  ///< translation along a direction
+  kScrew,        ///< rotation about a line coupled with translation along it (`pitch`)
+};
+
+/// One direction of the motions a body may still make without violating the
+/// relations (to first order, other bodies possibly moving along). World frame.
+struct FreeMotion {
+  MotionKind kind = MotionKind::kTranslation;
+  /// Unit axis of rotation, or unit direction of translation (world frame).
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  /// For a rotation or screw: the point of the axis nearest the body origin (world frame).
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  /// For a screw: translation along `direction` per radian (length unit).
+  double pitch = 0.0;
+  /// E.g. "rotation about (0, 0, 1) through (1, 2, 0)".
+  std::string description;
+};
+
+/// The solved pose and the freedom of one body.
+struct BodySolution {
+  std::string name;
+  /// Solved pose (the given pose for a fixed body).
+  kinematics::Pose world_T_body = kinematics::Pose::Identity();
+  bool fixed = false;
+  /// Degrees of freedom the body keeps, 0..6 (0 for a fixed body; -1 when not diagnosed).
+  int dof = 0;
+  /// A basis of the free motions, `dof` entries (translations first).
+  std::vector<FreeMotion> free_motions;
+  /// Index of the independent component the body belongs to (-1 for fixed bodies).
+  int component = -1;
+};
+
+/// How well one relation holds at the returned poses.
+struct RelationSolution {
+  /// Norm of the scaled residual (dimensionless; lengths divided by the
+  /// characteristic length, angles in radians).
+  double residual = 0.0;
+  /// residual <= `SolverOptions::residual_tolerance`.
+  bool satisfied = false;
+};
+
+/// One of several distinct solutions of a component found from the starts.
+struct Alternative {
+  /// The component it belongs to.
+  int component = -1;
+  /// Its index among the component's alternatives (the value of `SolverOptions::alternative` selecting it).
+  int index = 0;
+  /// E.g. "component 0, alternative 1 of 2: part-b rotated 180.0 deg from alternative 0".
+  std::string label;
+  /// Bodies of the component and their poses in this alternative (parallel vectors).
+  std::vector<int> bodies;
+  std::vector<kinematics::Pose> world_T_body;
+};
+
+/// Everything `Solve` found. Relation and body indices are those of the `Problem`.
+struct Summary {
+  SolveStatus status = SolveStatus::kSolved;
+  /// One entry per body of the problem, same order.
+  std::vector<BodySolution> bodies;
+  /// One entry per relation of the problem, same order.
+  std::vector<RelationSolution> relations;
+  /// Relations that are satisfied and whose removal leaves the rank of the
+  /// constraint Jacobian unchanged (sorted).
+  std::vector<int> redundant;
+  /// When inconsistent: a smallest (irreducible) set of relation indices that
+  /// cannot hold together (sorted), from the first inconsistent component.
+  std::vector<int> conflicts;
+  /// One irreducible conflicting set per inconsistent component.
+  std::vector<std::vector<int>> conflict_sets;
+  /// Distinct solutions of components that have more than one (empty otherwise).
+  std::vector<Alternative> alternatives;
+  /// Number of independent components (connected through moving bodies).
+  int num_components = 0;
+  /// False when some part of the diagnosis was skipped (large component: no
+  /// redundancy test) or `diagnose` was off.
+  bool diagnosis_complete = true;
+  /// The length lengths were divided by (problem unit).
+  double characteristic_length = 1.0;
+  /// Readable reason, naming relation labels for an inconsistency.
+  std::string message;
+
+  /// True when `status` is `kSolved`.
+  bool IsSolved() const { return status == SolveStatus::kSolved; }
+};
+
+}  // namespace tenon::solver

@@ -1,0 +1,148 @@
+#include "compiled_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tenon::solver::internal {
+namespace {
+
+ceres::Solver::Options LevenbergMarquardtOptions(int max_iterations) {
+  ceres::Solver::Options o;
+  o.minimizer_type = ceres::TRUST_REGION;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
+    o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    o.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  } else if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
+    o.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    o.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
+  } else {
+    o.linear_solver_type = ceres::DENSE_QR;
+  }
+  o.max_num_iterations = max_iterations;
+  o.function_tolerance = 1e-14;
+  o.gradient_tolerance = 1e-16;
+  o.parameter_tolerance = 1e-14;
+  o.num_threads = 1;  // determinism and the shared machine
+  o.logging_type = ceres::SILENT;
+  o.minimizer_progress_to_stdout = false;
+  return o;
+}
+
+}  // namespace
+
+CompiledProblem::CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length,
+                                 PoseState* state)
+    : problem_(problem), relations_(std::move(relations)), inv_length_(inv_length), state_(state) {
+  manifold_.reset(NewPoseManifold());
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.enable_fast_removal = false;
+  ceres_ = std::make_unique<ceres::Problem>(po);
+  const auto& bodies = problem_.bodies();
+  column_of_body_.assign(bodies.size(), -1);
+  std::vector<bool> added(bodies.size(), false);
+  auto add_block = [&](int body) {
+    const auto b = static_cast<std::size_t>(body);
+    if (added[b]) return;
+    added[b] = true;
+    double* x = (*state_)[b].data();
+    ceres_->AddParameterBlock(x, kPoseSize, manifold_.get());
+    if (bodies[b].fixed) {
+      ceres_->SetParameterBlockConstant(x);
+    } else {
+      moving_.push_back(body);
+    }
+  };
+  for (std::size_t k = 0; k < relations_.size(); ++k) {
+    const int r = relations_[k];
+    for (const Piece& piece : CompilePieces(problem_.relations()[static_cast<std::size_t>(r)], r, inv_length_)) {
+      pieces_.push_back(piece);
+      piece_relation_.push_back(static_cast<int>(k));
+      costs_.emplace_back(NewPieceCost(piece));
+      const bool a_fixed = bodies[static_cast<std::size_t>(piece.a.body)].fixed;
+      const bool b_fixed = bodies[static_cast<std::size_t>(piece.b.body)].fixed;
+      if (a_fixed && b_fixed) continue;  // constant: evaluated, never minimised
+      add_block(piece.a.body);
+      add_block(piece.b.body);
+      ceres_->AddResidualBlock(costs_.back().get(), nullptr, (*state_)[static_cast<std::size_t>(piece.a.body)].data(),
+                               (*state_)[static_cast<std::size_t>(piece.b.body)].data());
+    }
+  }
+  std::sort(moving_.begin(), moving_.end());
+  for (std::size_t i = 0; i < moving_.size(); ++i) {
+    column_of_body_[static_cast<std::size_t>(moving_[i])] = static_cast<int>(i) * kTangentSize;
+  }
+}
+
+void CompiledProblem::Minimize(const SolverOptions& options) {
+  if (moving_.empty() || ceres_->NumResidualBlocks() == 0) return;
+  ceres::Solver::Summary summary;
+  ceres::Solve(LevenbergMarquardtOptions(options.max_iterations), ceres_.get(), &summary);
+}
+
+std::vector<double> CompiledProblem::RelationResiduals() const {
+  std::vector<double> squares(relations_.size(), 0.0);
+  std::vector<double> r;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const Piece& p = pieces_[i];
+    const double* params[2] = {(*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                               (*state_)[static_cast<std::size_t>(p.b.body)].data()};
+    r.assign(static_cast<std::size_t>(NumResiduals(p)), 0.0);
+    double sq = 0.0;
+    if (costs_[i]->Evaluate(params, r.data(), nullptr)) {
+      for (double v : r) sq += v * v;
+    } else {
+      sq = HUGE_VAL;
+    }
+    squares[static_cast<std::size_t>(piece_relation_[i])] += sq;
+  }
+  for (double& s : squares) s = std::sqrt(s);
+  return squares;
+}
+
+Eigen::SparseMatrix<double> CompiledProblem::Jacobian(std::vector<std::pair<int, int>>* relation_rows) const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  if (relation_rows != nullptr) relation_rows->assign(relations_.size(), {0, 0});
+  int row = 0;
+  std::vector<double> r, ja, jb;
+  Eigen::Matrix<double, kPoseSize, kTangentSize, Eigen::RowMajor> plus;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const Piece& p = pieces_[i];
+    const int n = NumResiduals(p);
+    const int body[2] = {p.a.body, p.b.body};
+    const double* params[2] = {(*state_)[static_cast<std::size_t>(body[0])].data(),
+                               (*state_)[static_cast<std::size_t>(body[1])].data()};
+    r.assign(static_cast<std::size_t>(n), 0.0);
+    ja.assign(static_cast<std::size_t>(n * kPoseSize), 0.0);
+    jb.assign(static_cast<std::size_t>(n * kPoseSize), 0.0);
+    double* jacobians[2] = {ja.data(), jb.data()};
+    costs_[i]->Evaluate(params, r.data(), jacobians);
+    for (int k = 0; k < 2; ++k) {
+      const int col = column_of_body_[static_cast<std::size_t>(body[k])];
+      if (col < 0) continue;  // fixed body
+      manifold_->PlusJacobian(params[k], plus.data());
+      const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kPoseSize, Eigen::RowMajor>> j(jacobians[k], n,
+                                                                                                   kPoseSize);
+      Eigen::MatrixXd jt = j * plus;
+      jt.rightCols<3>() /= inv_length_;
+      for (int a = 0; a < n; ++a) {
+        for (int c = 0; c < kTangentSize; ++c) {
+          if (jt(a, c) != 0.0) triplets.emplace_back(row + a, col + c, jt(a, c));
+        }
+      }
+    }
+    if (relation_rows != nullptr) {
+      auto& range = (*relation_rows)[static_cast<std::size_t>(piece_relation_[i])];
+      if (range.first == range.second) range.first = row;
+      range.second = row + n;
+    }
+    row += n;
+  }
+  Eigen::SparseMatrix<double> jac(row, static_cast<Eigen::Index>(moving_.size()) * kTangentSize);
+  jac.setFromTriplets(triplets.begin(), triplets.end());
+  return jac;
+}
+
+}  // namespace tenon::solver::internal

@@ -1,0 +1,253 @@
+#include "diagnosis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+
+namespace tenon::solver::internal {
+namespace {
+
+// A null-space component below this (in the column-scaled, orthonormal
+// basis) is noise, not a motion of the body.
+constexpr double kMotionThreshold = 1e-6;
+
+std::string Format(const Eigen::Vector3d& v) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.6g, %.6g, %.6g)", v.x(), v.y(), v.z());
+  return buffer;
+}
+
+// Snaps numerical noise to zero and picks the sign with the largest
+// component positive, so that equal motions print equally.
+Eigen::Vector3d CleanDirection(Eigen::Vector3d d) {
+  d.normalize();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-9) d[i] = 0.0;
+  }
+  Eigen::Index arg = 0;
+  d.cwiseAbs().maxCoeff(&arg);
+  if (d[arg] < 0) d = -d;
+  return d.normalized();
+}
+
+Eigen::Vector3d CleanPoint(Eigen::Vector3d p, double length) {
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(p[i]) < 1e-9 * length) p[i] = 0.0;
+  }
+  return p;
+}
+
+FreeMotion Translation(const Eigen::Vector3d& direction) {
+  FreeMotion m;
+  m.kind = MotionKind::kTranslation;
+  m.direction = CleanDirection(direction);
+  m.description = "translation along " + Format(m.direction);
+  return m;
+}
+
+// A twist (omega, v) of a body whose origin is at `origin`: the velocity of a
+// world point x is omega x (x - origin) + v. Its axis passes through
+// origin + omega x v / |omega|^2 with pitch omega.v / |omega|^2.
+FreeMotion Rotation(const Eigen::Vector3d& omega, const Eigen::Vector3d& v, const Eigen::Vector3d& origin,
+                    double length) {
+  FreeMotion m;
+  const double w2 = omega.squaredNorm();
+  m.direction = CleanDirection(omega);
+  m.point = CleanPoint(origin + omega.cross(v) / w2, length);
+  m.pitch = omega.dot(v) / w2;
+  if (std::abs(m.pitch) < 1e-7 * length) m.pitch = 0.0;
+  if (omega.dot(m.direction) < 0) m.pitch = -m.pitch;
+  m.kind = m.pitch == 0.0 ? MotionKind::kRotation : MotionKind::kScrew;
+  m.description = (m.kind == MotionKind::kRotation ? "rotation about " : "screw about ") + Format(m.direction) +
+                  " through " + Format(m.point);
+  if (m.kind == MotionKind::kScrew) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, ", pitch %.6g per radian", m.pitch);
+    m.description += buffer;
+  }
+  return m;
+}
+
+// Names a basis of the motions spanned by the columns of `w` (6 x d, rotation
+// rows then translation rows in units of the characteristic length).
+std::vector<FreeMotion> NameMotions(const Eigen::MatrixXd& w, const Eigen::Vector3d& origin, double length) {
+  std::vector<FreeMotion> motions;
+  const Eigen::Index d = w.cols();
+  if (d == 0) return motions;
+  const Eigen::MatrixXd top = w.topRows<3>();
+  const Eigen::MatrixXd bottom = w.bottomRows<3>() * length;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_top(top, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const double top_max = std::max(svd_top.singularValues().size() > 0 ? svd_top.singularValues()[0] : 0.0, 1e-300);
+  Eigen::Index rot_rank = 0;
+  for (Eigen::Index i = 0; i < svd_top.singularValues().size(); ++i) {
+    if (svd_top.singularValues()[i] > 1e-8 * top_max && svd_top.singularValues()[i] > 1e-12) ++rot_rank;
+  }
+  // Pure translations: combinations with no rotation.
+  Eigen::MatrixXd translations(3, 0);
+  if (d > rot_rank) {
+    const Eigen::MatrixXd null_top = svd_top.matrixV().rightCols(d - rot_rank);
+    const Eigen::MatrixXd t = bottom * null_top;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd_t(t, Eigen::ComputeThinU);
+    const double tmax = svd_t.singularValues().size() > 0 ? svd_t.singularValues()[0] : 0.0;
+    Eigen::Index t_rank = 0;
+    for (Eigen::Index i = 0; i < svd_t.singularValues().size(); ++i) {
+      if (svd_t.singularValues()[i] > 1e-8 * std::max(tmax, 1e-300)) ++t_rank;
+    }
+    translations = svd_t.matrixU().leftCols(t_rank);
+    if (t_rank == 3) translations = Eigen::Matrix3d::Identity();
+    for (Eigen::Index i = 0; i < translations.cols(); ++i) motions.push_back(Translation(translations.col(i)));
+  }
+  // Rotations: omega along the rotating directions (the world axes when all
+  // three rotate), the accompanying v with free translations removed.
+  Eigen::MatrixXd omegas = svd_top.matrixU().leftCols(rot_rank);
+  if (rot_rank == 3) omegas = Eigen::Matrix3d::Identity();
+  const Eigen::MatrixXd pinv_top = svd_top.solve(Eigen::MatrixXd::Identity(3, 3));
+  for (Eigen::Index i = 0; i < omegas.cols(); ++i) {
+    const Eigen::VectorXd y = pinv_top * omegas.col(i);
+    const Eigen::Vector3d omega = top * y;
+    Eigen::Vector3d v = bottom * y;
+    for (Eigen::Index k = 0; k < translations.cols(); ++k) {
+      const Eigen::Vector3d t = translations.col(k);
+      v -= t * t.dot(v);
+    }
+    motions.push_back(Rotation(omega, v, origin, length));
+  }
+  return motions;
+}
+
+// Orthonormal basis of the null space of the column-scaled Jacobian `a`
+// (dense SVD), with rank-redundancy of each relation.
+void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, int>>& rows, double tolerance,
+                    Eigen::MatrixXd* null_basis, std::vector<bool>* redundant) {
+  const Eigen::Index n = a.cols();
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::VectorXd& s = svd.singularValues();
+  const double smax = s.size() > 0 ? s[0] : 0.0;
+  Eigen::Index rank = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    if (s[i] > tolerance * smax && s[i] > 0.0) ++rank;
+  }
+  *null_basis = svd.matrixV().rightCols(n - rank);
+  // Rows S of J = U S V^T can be removed without losing rank iff the rows S of
+  // U_r (orthonormal columns) do not reach norm 1 in any direction: the
+  // smallest singular value of the remaining rows of U_r is sqrt(1 - s_max^2),
+  // so the remaining Jacobian keeps roughly that times sigma_r.
+  redundant->assign(rows.size(), false);
+  const Eigen::MatrixXd ur = svd.matrixU().leftCols(rank);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [begin, end] = rows[k];
+    if (end <= begin || rank == 0) {
+      (*redundant)[k] = true;
+      continue;
+    }
+    const Eigen::MatrixXd block = ur.middleRows(begin, end - begin);
+    Eigen::JacobiSVD<Eigen::MatrixXd> sb(block);
+    const double top = sb.singularValues().size() > 0 ? sb.singularValues()[0] : 0.0;
+    const double remaining = std::sqrt(std::max(0.0, 1.0 - top * top));
+    (*redundant)[k] = remaining * s[rank - 1] > tolerance * smax;
+  }
+}
+
+// Null space of the column-scaled Jacobian `a` for large components, without
+// a dense factorisation. H = A^T A; its eigenvalues below tau = (tol sigma_max)^2
+// are counted by Sylvester's law of inertia on LDL^T(H - tau I), and a basis
+// of their eigenvectors comes from subspace inverse iteration with H + tau I.
+Eigen::MatrixXd SparseNullSpace(const Eigen::SparseMatrix<double>& a, double tolerance, std::uint64_t seed) {
+  const Eigen::Index n = a.cols();
+  Eigen::SparseMatrix<double> h = Eigen::SparseMatrix<double>(a.transpose()) * a;
+  // Largest eigenvalue by power iteration (a few steps suffice for a threshold).
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = normal(rng);
+  x.normalize();
+  double lambda_max = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    Eigen::VectorXd y = h * x;
+    const double norm = y.norm();
+    if (norm == 0.0) break;
+    lambda_max = norm;
+    x = y / norm;
+  }
+  if (lambda_max == 0.0) return Eigen::MatrixXd::Identity(n, n);
+  const double tau = tolerance * tolerance * lambda_max;
+  Eigen::SparseMatrix<double> identity(n, n);
+  identity.setIdentity();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_down(h - tau * identity);
+  Eigen::Index nullity = 0;
+  if (shifted_down.info() == Eigen::Success) {
+    for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
+  }
+  if (nullity == 0) return Eigen::MatrixXd(n, 0);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(h + tau * identity);
+  Eigen::MatrixXd basis(n, nullity);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
+  }
+  for (int it = 0; it < 8; ++it) {
+    basis = shifted_up.solve(basis);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
+    basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
+  }
+  return basis;
+}
+
+}  // namespace
+
+std::vector<FreeMotion> AllMotions(const kinematics::Pose& world_T_body) {
+  Eigen::MatrixXd w = Eigen::MatrixXd::Identity(6, 6);
+  return NameMotions(w, world_T_body.translation(), 1.0);
+}
+
+Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, double length,
+                   const SolverOptions& options) {
+  Diagnosis out;
+  std::vector<std::pair<int, int>> rows;
+  const Eigen::SparseMatrix<double> jac = compiled.Jacobian(&rows);
+  const Eigen::Index n = jac.cols();
+  // Column scaling: x_scaled = C x, so the null space of A = J C^-1 maps back by C^-1.
+  Eigen::VectorXd norms(n);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const double norm = jac.col(c).norm();
+    norms[c] = norm > 0.0 ? norm : 1.0;
+  }
+  const Eigen::SparseMatrix<double> a = jac * norms.cwiseInverse().asDiagonal();
+  Eigen::MatrixXd null_basis;
+  if (n <= options.max_dense_columns) {
+    std::vector<bool> redundant;
+    DenseNullSpace(Eigen::MatrixXd(a), rows, options.rank_tolerance, &null_basis, &redundant);
+    for (std::size_t k = 0; k < redundant.size(); ++k) {
+      if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
+    }
+  } else {
+    null_basis = SparseNullSpace(a, options.rank_tolerance, options.seed);
+    out.complete = false;
+  }
+  out.nullity = static_cast<int>(null_basis.cols());
+  const auto& moving = compiled.moving_bodies();
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(i) * kTangentSize;
+    const Eigen::MatrixXd block = null_basis.middleRows(c0, kTangentSize);
+    std::vector<FreeMotion> motions;
+    int dof = 0;
+    if (block.cols() > 0) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(block, Eigen::ComputeThinU);
+      for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) {
+        if (svd.singularValues()[k] > kMotionThreshold) ++dof;
+      }
+      const Eigen::MatrixXd w = norms.segment(c0, kTangentSize).cwiseInverse().asDiagonal() *
+                                svd.matrixU().leftCols(dof);
+      const kinematics::Pose pose = FromParameters(state[static_cast<std::size_t>(moving[i])].data());
+      motions = NameMotions(w, pose.translation(), length);
+    }
+    out.dof.push_back(dof);
+    out.free_motions.push_back(std::move(motions));
+  }
+  return out;
+}
+
+}  // namespace tenon::solver::internal

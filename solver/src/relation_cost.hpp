@@ -1,0 +1,57 @@
+#pragma once
+// Private: relations compiled into Ceres residual blocks over body poses.
+// Not installed; tests include it by relative path.
+
+#include <array>
+#include <vector>
+
+#include <ceres/ceres.h>
+
+#include "tenon/kinematics/geometry.hpp"
+#include "tenon/solver/relation.hpp"
+
+namespace tenon::solver::internal {
+
+/// Size of a pose parameter block: unit quaternion (x, y, z, w; Eigen's memory
+/// order) then translation.
+inline constexpr int kPoseSize = 7;
+/// Size of its tangent space: rotation vector (world frame, applied on the
+/// left) then translation.
+inline constexpr int kTangentSize = 6;
+
+/// A pose parameter block.
+using PoseParameters = std::array<double, kPoseSize>;
+
+/// world_T_body as a parameter block.
+PoseParameters ToParameters(const kinematics::Pose& world_T_body);
+/// A parameter block as a pose (the quaternion is normalised).
+kinematics::Pose FromParameters(const double* x);
+
+/// A new manifold for a pose block: EigenQuaternionManifold x EuclideanManifold<3>.
+ceres::Manifold* NewPoseManifold();
+
+/// One residual block: a relation between an entity on body `a.body` and one
+/// on body `b.body`. Colinear compiles to two on-line pieces, every other
+/// relation to one piece.
+struct Piece {
+  RelationKind kind = RelationKind::kCoincident;
+  Entity a;
+  Entity b;
+  double offset = 0.0;
+  double value = 0.0;
+  /// 1 / characteristic length: lengths are multiplied by it.
+  double inv_length = 1.0;
+  /// Index of the relation in the problem.
+  int relation = -1;
+};
+
+/// Residual count of a piece.
+int NumResiduals(const Piece& piece);
+
+/// The pieces of a validated relation.
+std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, double inv_length);
+
+/// Autodiff cost over the pose blocks of `piece.a.body` then `piece.b.body`.
+ceres::CostFunction* NewPieceCost(const Piece& piece);
+
+}  // namespace tenon::solver::internal

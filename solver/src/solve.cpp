@@ -1,0 +1,463 @@
+#include "tenon/solver/solve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "compiled_problem.hpp"
+#include "diagnosis.hpp"
+#include "tenon/solver/invalid_argument.hpp"
+
+namespace tenon::solver {
+namespace {
+
+using internal::CompiledProblem;
+using internal::PoseParameters;
+using internal::PoseState;
+
+// Lengths are divided by the size of the entities in their body frames (and
+// of the offsets, values and widths), so that residuals and tolerances do not
+// depend on the unit; the layout of the starting guesses does not enter,
+// except as a fallback when every entity sits at its body origin.
+double CharacteristicLength(const Problem& problem) {
+  double length = 0.0;
+  for (const Relation& r : problem.relations()) {
+    for (const Entity& e : r.arguments) {
+      length = std::max({length, e.point.norm(), e.width});
+    }
+    length = std::max({length, std::abs(r.offset.value_or(0.0)), std::abs(r.value.value_or(0.0))});
+  }
+  if (length > 0.0) return length;
+  Eigen::AlignedBox3d box;
+  for (const Relation& r : problem.relations()) {
+    for (const Entity& e : r.arguments) {
+      box.extend(problem.bodies()[static_cast<std::size_t>(e.body)].world_T_body * e.point);
+    }
+  }
+  if (!box.isEmpty() && box.diagonal().norm() > 0.0) return box.diagonal().norm();
+  return 1.0;
+}
+
+// A connected component of the graph whose nodes are the moving bodies and
+// whose edges are relations; fixed bodies do not connect anything.
+struct Component {
+  std::vector<int> bodies;
+  std::vector<int> relations;
+};
+
+int Find(std::vector<int>& parent, int x) {
+  while (parent[static_cast<std::size_t>(x)] != x) {
+    parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    x = parent[static_cast<std::size_t>(x)];
+  }
+  return x;
+}
+
+std::vector<int> MovingBodiesOf(const Problem& problem, int relation) {
+  std::vector<int> out;
+  for (const Entity& e : problem.relations()[static_cast<std::size_t>(relation)].arguments) {
+    if (!problem.bodies()[static_cast<std::size_t>(e.body)].fixed &&
+        std::find(out.begin(), out.end(), e.body) == out.end()) {
+      out.push_back(e.body);
+    }
+  }
+  return out;
+}
+
+// Components of `relations` in order of their smallest relation index;
+// relations touching no moving body go to `constant`.
+std::vector<Component> Components(const Problem& problem, const std::vector<int>& relations,
+                                  std::vector<int>* constant) {
+  const std::size_t nb = problem.bodies().size();
+  std::vector<int> parent(nb);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int r : relations) {
+    const std::vector<int> moving = MovingBodiesOf(problem, r);
+    for (std::size_t i = 1; i < moving.size(); ++i) {
+      parent[static_cast<std::size_t>(Find(parent, moving[i]))] = Find(parent, moving[0]);
+    }
+  }
+  std::vector<int> component_of_root(nb, -1);
+  std::vector<Component> components;
+  std::vector<bool> body_seen(nb, false);
+  for (int r : relations) {
+    const std::vector<int> moving = MovingBodiesOf(problem, r);
+    if (moving.empty()) {
+      if (constant != nullptr) constant->push_back(r);
+      continue;
+    }
+    const int root = Find(parent, moving[0]);
+    int& c = component_of_root[static_cast<std::size_t>(root)];
+    if (c < 0) {
+      c = static_cast<int>(components.size());
+      components.emplace_back();
+    }
+    Component& comp = components[static_cast<std::size_t>(c)];
+    comp.relations.push_back(r);
+    for (int b : moving) {
+      if (!body_seen[static_cast<std::size_t>(b)]) {
+        body_seen[static_cast<std::size_t>(b)] = true;
+        comp.bodies.push_back(b);
+      }
+    }
+  }
+  for (Component& comp : components) std::sort(comp.bodies.begin(), comp.bodies.end());
+  return components;
+}
+
+double MaxOf(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::isfinite(x) ? x : HUGE_VAL);
+  return m;
+}
+
+double SumOfSquares(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return s;
+}
+
+// Poses of some bodies, in the order of a component's body list.
+using Snapshot = std::vector<PoseParameters>;
+
+Snapshot Take(const PoseState& state, const std::vector<int>& bodies) {
+  Snapshot s;
+  for (int b : bodies) s.push_back(state[static_cast<std::size_t>(b)]);
+  return s;
+}
+
+void Put(PoseState* state, const std::vector<int>& bodies, const Snapshot& s) {
+  for (std::size_t i = 0; i < bodies.size(); ++i) (*state)[static_cast<std::size_t>(bodies[i])] = s[i];
+}
+
+double RotationAngle(const PoseParameters& a, const PoseParameters& b) {
+  const double dot = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  return 2.0 * std::acos(std::min(1.0, dot));
+}
+
+double ScaledTranslation(const PoseParameters& a, const PoseParameters& b, double inv_length) {
+  return std::hypot(a[4] - b[4], a[5] - b[5], a[6] - b[6]) * inv_length;
+}
+
+bool SameSolution(const Snapshot& a, const Snapshot& b, double inv_length) {
+  constexpr double kSame = 1e-4;  // radians, and fractions of the characteristic length
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (RotationAngle(a[i], b[i]) > kSame || ScaledTranslation(a[i], b[i], inv_length) > kSame) return false;
+  }
+  return true;
+}
+
+// Start k > 0: every body of the component turned to a uniformly random
+// orientation and shifted by a quarter of the characteristic length. The
+// generator is seeded from the option seed, the component's first body and
+// k, so the run is reproducible.
+void Perturb(Snapshot* s, std::uint64_t seed, int first_body, int k, double length) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(first_body), static_cast<std::uint32_t>(k)};
+  std::mt19937_64 rng(seq);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (PoseParameters& p : *s) {
+    Eigen::Vector4d q;
+    for (int i = 0; i < 4; ++i) q[i] = normal(rng);
+    q.normalize();
+    for (int i = 0; i < 4; ++i) p[static_cast<std::size_t>(i)] = q[i];
+    for (int i = 4; i < 7; ++i) p[static_cast<std::size_t>(i)] += 0.25 * length * normal(rng);
+  }
+}
+
+struct StartsOutcome {
+  bool solved = false;
+  std::vector<Snapshot> solutions;  // distinct solved snapshots, in start order
+  Snapshot best;                    // lowest residual (the first solution when solved)
+};
+
+// Multi-start Levenberg-Marquardt on one compiled component. Leaves `state`
+// at the first solution, or at the best point when none solves.
+StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const SolverOptions& options, double length,
+                        bool stop_when_solved) {
+  StartsOutcome out;
+  const std::vector<int>& bodies = compiled.moving_bodies();
+  const Snapshot base = Take(*state, bodies);
+  double best_score = HUGE_VAL;
+  const double inv_length = 1.0 / length;
+  for (int k = 0; k < options.num_starts; ++k) {
+    Snapshot start = base;
+    if (k > 0) Perturb(&start, options.seed, bodies.empty() ? 0 : bodies.front(), k, length);
+    Put(state, bodies, start);
+    compiled.Minimize(options);
+    const std::vector<double> residuals = compiled.RelationResiduals();
+    const bool solved = MaxOf(residuals) <= options.residual_tolerance;
+    Snapshot result = Take(*state, bodies);
+    const double score = SumOfSquares(residuals);
+    if (solved) {
+      bool is_new = true;
+      for (const Snapshot& s : out.solutions) is_new = is_new && !SameSolution(s, result, inv_length);
+      if (is_new) out.solutions.push_back(result);
+      if (!out.solved) {
+        out.solved = true;
+        out.best = result;
+      }
+      if (stop_when_solved) break;
+    } else if (!out.solved && score < best_score) {
+      best_score = score;
+      out.best = result;
+    }
+  }
+  Put(state, bodies, out.best);
+  return out;
+}
+
+struct Context {
+  const Problem& problem;
+  const SolverOptions& options;
+  double length;
+};
+
+// The relations of the first part of `subset` that cannot be satisfied from
+// `start` (nor from the perturbed starts), or nothing if all of it solves.
+std::optional<std::vector<int>> FirstInconsistent(const Context& ctx, const std::vector<int>& subset,
+                                                  const PoseState& start) {
+  std::vector<int> constant;
+  const std::vector<Component> comps = Components(ctx.problem, subset, &constant);
+  for (int r : constant) {
+    PoseState s = start;
+    CompiledProblem compiled(ctx.problem, {r}, 1.0 / ctx.length, &s);
+    if (compiled.RelationResiduals()[0] > ctx.options.residual_tolerance) return std::vector<int>{r};
+  }
+  for (const Component& comp : comps) {
+    PoseState s = start;
+    CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s);
+    if (!RunStarts(compiled, &s, ctx.options, ctx.length, true).solved) return comp.relations;
+  }
+  return std::nullopt;
+}
+
+// An irreducible conflicting subset of an inconsistent component, by the
+// deletion filter. To keep it cheap on large components the filter does not
+// start from the whole component: relations are taken in breadth-first order
+// from the one with the largest residual at the least-squares point, in
+// growing prefixes (1, 2, 4, ...) until a prefix is itself inconsistent, and
+// every test solves only the inconsistent component of what is left.
+std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relations,
+                              const std::vector<double>& residuals, const PoseState& best) {
+  const std::size_t n = relations.size();
+  std::size_t seed = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (residuals[i] > residuals[seed]) seed = i;
+  }
+  // Breadth-first order over relations sharing a moving body.
+  std::vector<std::vector<int>> by_body(ctx.problem.bodies().size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int b : MovingBodiesOf(ctx.problem, relations[i])) by_body[static_cast<std::size_t>(b)].push_back(static_cast<int>(i));
+  }
+  std::vector<int> order;
+  std::vector<bool> seen(n, false);
+  order.push_back(static_cast<int>(seed));
+  seen[seed] = true;
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    for (int b : MovingBodiesOf(ctx.problem, relations[static_cast<std::size_t>(order[head])])) {
+      for (int j : by_body[static_cast<std::size_t>(b)]) {
+        if (!seen[static_cast<std::size_t>(j)]) {
+          seen[static_cast<std::size_t>(j)] = true;
+          order.push_back(j);
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!seen[i]) order.push_back(static_cast<int>(i));
+  }
+  std::vector<int> conflict;
+  for (std::size_t k = 1;; k = std::min(2 * k, n)) {
+    std::vector<int> prefix;
+    for (std::size_t i = 0; i < k; ++i) prefix.push_back(relations[static_cast<std::size_t>(order[i])]);
+    std::sort(prefix.begin(), prefix.end());
+    if (auto failing = FirstInconsistent(ctx, prefix, best)) {
+      conflict = *failing;
+      break;
+    }
+    if (k == n) {
+      conflict = relations;  // the re-solves all failed to reproduce it: report the component
+      return conflict;
+    }
+  }
+  // Deletion filter, last-added relations first: they are the least likely to
+  // be part of the conflict, and dropping them shrinks the tests fastest.
+  std::vector<int> candidates = conflict;
+  std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+    auto pos = [&](int r) {
+      return std::find(relations.begin(), relations.end(), r) - relations.begin();
+    };
+    const auto ra = std::find(order.begin(), order.end(), static_cast<int>(pos(a))) - order.begin();
+    const auto rb = std::find(order.begin(), order.end(), static_cast<int>(pos(b))) - order.begin();
+    return ra > rb;
+  });
+  for (int r : candidates) {
+    if (std::find(conflict.begin(), conflict.end(), r) == conflict.end()) continue;
+    std::vector<int> rest;
+    for (int x : conflict) {
+      if (x != r) rest.push_back(x);
+    }
+    if (rest.empty()) break;
+    if (auto failing = FirstInconsistent(ctx, rest, best)) conflict = *failing;
+  }
+  std::sort(conflict.begin(), conflict.end());
+  return conflict;
+}
+
+std::string Labels(const Problem& problem, const std::vector<int>& relations) {
+  std::string out;
+  for (int r : relations) {
+    if (!out.empty()) out += ", ";
+    out += "#" + std::to_string(r) + " '" + problem.relations()[static_cast<std::size_t>(r)].label + "'";
+  }
+  return out;
+}
+
+std::string AlternativeLabel(const Problem& problem, int component, int index, int count,
+                             const std::vector<int>& bodies, const Snapshot& first, const Snapshot& mine) {
+  std::string label = "component " + std::to_string(component) + ", alternative " + std::to_string(index) +
+                      " of " + std::to_string(count);
+  if (index == 0) return label;
+  std::size_t most = 0;
+  double angle = -1.0;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const double a = RotationAngle(first[i], mine[i]);
+    if (a > angle) {
+      angle = a;
+      most = i;
+    }
+  }
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, " rotated %.1f deg from alternative 0", angle * 180.0 / M_PI);
+  return label + ": " + problem.bodies()[static_cast<std::size_t>(bodies[most])].name + buffer;
+}
+
+Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
+  Summary summary;
+  const double length = CharacteristicLength(problem);
+  const double inv_length = 1.0 / length;
+  summary.characteristic_length = length;
+  const Context ctx{problem, options, length};
+  const auto& bodies = problem.bodies();
+  const std::size_t nr = problem.relations().size();
+
+  PoseState state;
+  for (const Body& b : bodies) state.push_back(internal::ToParameters(b.world_T_body));
+  summary.bodies.resize(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    BodySolution& bs = summary.bodies[i];
+    bs.name = bodies[i].name;
+    bs.fixed = bodies[i].fixed;
+    bs.dof = bodies[i].fixed ? 0 : 6;
+    if (!bodies[i].fixed && options.diagnose) bs.free_motions = internal::AllMotions(bodies[i].world_T_body);
+    if (!options.diagnose && !bodies[i].fixed) bs.dof = -1;
+  }
+  summary.diagnosis_complete = options.diagnose;
+
+  std::vector<int> all(nr);
+  std::iota(all.begin(), all.end(), 0);
+  std::vector<int> constant;
+  const std::vector<Component> comps = Components(problem, all, &constant);
+  summary.num_components = static_cast<int>(comps.size());
+  std::vector<int> redundant_candidates;
+
+  for (std::size_t c = 0; c < comps.size(); ++c) {
+    const Component& comp = comps[c];
+    CompiledProblem compiled(problem, comp.relations, inv_length, &state);
+    StartsOutcome starts = RunStarts(compiled, &state, options, length, false);
+    for (int b : comp.bodies) summary.bodies[static_cast<std::size_t>(b)].component = static_cast<int>(c);
+
+    std::optional<internal::Diagnosis> diagnosis;
+    if (options.diagnose) diagnosis = internal::Diagnose(compiled, state, length, options);
+    // Several solutions are discrete alternatives only where the relations
+    // leave no continuous freedom; otherwise they are points of one family.
+    if (starts.solved && starts.solutions.size() > 1 && (!diagnosis || diagnosis->nullity == 0)) {
+      const int count = static_cast<int>(starts.solutions.size());
+      for (int k = 0; k < count; ++k) {
+        Alternative alt;
+        alt.component = static_cast<int>(c);
+        alt.index = k;
+        alt.bodies = comp.bodies;
+        alt.label = AlternativeLabel(problem, static_cast<int>(c), k, count, comp.bodies, starts.solutions[0],
+                                     starts.solutions[static_cast<std::size_t>(k)]);
+        for (const PoseParameters& p : starts.solutions[static_cast<std::size_t>(k)]) {
+          alt.world_T_body.push_back(internal::FromParameters(p.data()));
+        }
+        summary.alternatives.push_back(std::move(alt));
+      }
+      if (options.alternative > 0 && options.alternative < count) {
+        Put(&state, compiled.moving_bodies(), starts.solutions[static_cast<std::size_t>(options.alternative)]);
+        if (options.diagnose) diagnosis = internal::Diagnose(compiled, state, length, options);
+      }
+    }
+    if (diagnosis) {
+      const auto& moving = compiled.moving_bodies();
+      for (std::size_t i = 0; i < moving.size(); ++i) {
+        BodySolution& bs = summary.bodies[static_cast<std::size_t>(moving[i])];
+        bs.dof = diagnosis->dof[i];
+        bs.free_motions = diagnosis->free_motions[i];
+      }
+      summary.diagnosis_complete = summary.diagnosis_complete && diagnosis->complete;
+      redundant_candidates.insert(redundant_candidates.end(), diagnosis->rank_redundant.begin(),
+                                  diagnosis->rank_redundant.end());
+    }
+    if (!starts.solved && options.find_conflicts) {
+      const std::vector<double> residuals = compiled.RelationResiduals();
+      summary.conflict_sets.push_back(FindConflict(ctx, comp.relations, residuals, state));
+    } else if (!starts.solved) {
+      summary.conflict_sets.push_back({});
+    }
+  }
+
+  // Relations between fixed bodies only: nothing can change them.
+  for (int r : constant) {
+    CompiledProblem compiled(problem, {r}, inv_length, &state);
+    if (compiled.RelationResiduals()[0] > options.residual_tolerance) summary.conflict_sets.push_back({r});
+  }
+
+  CompiledProblem everything(problem, all, inv_length, &state);
+  const std::vector<double> residuals = everything.RelationResiduals();
+  summary.relations.resize(nr);
+  bool all_satisfied = true;
+  for (std::size_t r = 0; r < nr; ++r) {
+    summary.relations[r].residual = residuals[r];
+    summary.relations[r].satisfied = residuals[r] <= options.residual_tolerance;
+    all_satisfied = all_satisfied && summary.relations[r].satisfied;
+  }
+  for (int r : redundant_candidates) {
+    if (summary.relations[static_cast<std::size_t>(r)].satisfied) summary.redundant.push_back(r);
+  }
+  std::sort(summary.redundant.begin(), summary.redundant.end());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    summary.bodies[i].world_T_body = internal::FromParameters(state[i].data());
+  }
+
+  if (all_satisfied) {
+    summary.status = SolveStatus::kSolved;
+    summary.conflict_sets.clear();
+    summary.message = "solved: all " + std::to_string(nr) + " relations hold";
+  } else {
+    summary.status = SolveStatus::kInconsistent;
+    std::sort(summary.conflict_sets.begin(), summary.conflict_sets.end(),
+              [](const auto& a, const auto& b) { return !a.empty() && (b.empty() || a.front() < b.front()); });
+    if (!summary.conflict_sets.empty()) summary.conflicts = summary.conflict_sets.front();
+    summary.message = summary.conflicts.empty()
+                          ? "inconsistent: the relations cannot all hold"
+                          : "inconsistent: relations " + Labels(problem, summary.conflicts) + " cannot hold together";
+  }
+  return summary;
+}
+
+}  // namespace
+
+Summary Solve(const Problem& problem, const SolverOptions& options) {
+  options.Validate();
+  return SolveValidated(problem, options);
+}
+
+}  // namespace tenon::solver

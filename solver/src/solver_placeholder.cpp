@@ -1,1 +1,0 @@
-// The solver library; see solver/include/tenon/solver.

@@ -1,0 +1,15 @@
+#include "tenon/solver/summary.hpp"
+
+namespace tenon::solver {
+
+const char* SolveStatusName(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved:
+      return "solved";
+    case SolveStatus::kInconsistent:
+      return "inconsistent";
+  }
+  return "?";
+}
+
+}  // namespace tenon::solver
