@@ -102,7 +102,8 @@ std::vector<double> CompiledProblem::RelationResiduals() const {
   return squares;
 }
 
-Eigen::SparseMatrix<double> CompiledProblem::Jacobian(std::vector<std::pair<int, int>>* relation_rows) const {
+Eigen::SparseMatrix<double> CompiledProblem::Jacobian(std::vector<std::pair<int, int>>* relation_rows,
+                                                  double inactive_below) const {
   std::vector<Eigen::Triplet<double>> triplets;
   if (relation_rows != nullptr) relation_rows->assign(relations_.size(), {0, 0});
   int row = 0;
@@ -126,7 +127,14 @@ Eigen::SparseMatrix<double> CompiledProblem::Jacobian(std::vector<std::pair<int,
       const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kPoseSize, Eigen::RowMajor>> j(jacobians[k], n,
                                                                                                    kPoseSize);
       Eigen::MatrixXd jt = j * plus;
+      // Ceres' quaternion tangent delta rotates by 2|delta|: halve the columns
+      // so that they are per radian of rotation vector, and multiply the
+      // translation columns by L so that they are per characteristic length.
+      jt.leftCols<3>() *= 0.5;
       jt.rightCols<3>() /= inv_length_;
+      // The band-overlap hinge of `engaged` is an inequality: while it holds
+      // it constrains nothing to first order, even on its boundary.
+      if (p.kind == RelationKind::kEngaged && r[6] <= inactive_below) jt.row(6).setZero();
       for (int a = 0; a < n; ++a) {
         for (int c = 0; c < kTangentSize; ++c) {
           if (jt(a, c) != 0.0) triplets.emplace_back(row + a, col + c, jt(a, c));

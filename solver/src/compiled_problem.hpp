@@ -40,8 +40,11 @@ class CompiledProblem {
   /// residual, 6 columns per moving body (rotation vector, then translation
   /// divided by the characteristic length so that every column is
   /// dimensionless). `relation_rows`, if given, receives the [begin, end) row
-  /// range of each relation.
-  Eigen::SparseMatrix<double> Jacobian(std::vector<std::pair<int, int>>* relation_rows = nullptr) const;
+  /// range of each relation. Rotation columns are per radian (rotation
+  /// vector in the world frame about the body origin). An inequality row
+  /// (engaged's band overlap) whose residual is <= `inactive_below` is zero.
+  Eigen::SparseMatrix<double> Jacobian(std::vector<std::pair<int, int>>* relation_rows = nullptr,
+                                       double inactive_below = 0.0) const;
 
  private:
   const Problem& problem_;

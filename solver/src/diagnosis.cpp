@@ -207,7 +207,7 @@ Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, doub
                    const SolverOptions& options) {
   Diagnosis out;
   std::vector<std::pair<int, int>> rows;
-  const Eigen::SparseMatrix<double> jac = compiled.Jacobian(&rows);
+  const Eigen::SparseMatrix<double> jac = compiled.Jacobian(&rows, options.residual_tolerance);
   const Eigen::Index n = jac.cols();
   // Column scaling: x_scaled = C x, so the null space of A = J C^-1 maps back by C^-1.
   Eigen::VectorXd norms(n);

@@ -1,0 +1,398 @@
+// Solve: known answers for degrees of freedom, redundancy, conflicts,
+// robustness to bad starting poses, alternatives and determinism.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tenon/solver/solve.hpp"
+
+namespace tenon::solver {
+namespace {
+
+using kinematics::Axis;
+using kinematics::Plane;
+using kinematics::Pose;
+using Eigen::Vector3d;
+
+const Vector3d kX = Vector3d::UnitX();
+const Vector3d kY = Vector3d::UnitY();
+const Vector3d kZ = Vector3d::UnitZ();
+
+Pose MakePose(const Vector3d& t, double angle = 0.0, const Vector3d& axis = kZ) {
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+  p.translation() = t;
+  return p;
+}
+
+// Small problem builder: each call adds one relation and returns its index.
+struct Builder {
+  Problem p;
+  int Add(RelationKind kind, std::vector<Entity> args, const std::string& label, std::optional<double> offset = {},
+          std::optional<double> value = {}) {
+    Relation r;
+    r.kind = kind;
+    r.arguments = std::move(args);
+    r.label = label;
+    r.offset = offset;
+    r.value = value;
+    return p.AddRelation(r);
+  }
+  // Part's bottom face (origin, -z) against the plane `top` of `base`.
+  int Against(int part, int base, const Plane& top = {}, std::optional<double> offset = {},
+              const std::string& label = "against") {
+    return Add(RelationKind::kAgainst, {Entity::MakePlane(part, {Vector3d::Zero(), -kZ}), Entity::MakePlane(base, top)},
+               label, offset);
+  }
+  // Part's axis (origin, -z) opposed to `hole` of `base`.
+  int Opposed(int part, int base, const Axis& hole = {}, const std::string& label = "opposed") {
+    return Add(RelationKind::kOpposed, {Entity::MakeAxis(part, {Vector3d::Zero(), -kZ}), Entity::MakeAxis(base, hole)},
+               label);
+  }
+};
+
+// The free motions of a body, by kind.
+int CountKind(const BodySolution& b, MotionKind kind) {
+  int n = 0;
+  for (const FreeMotion& m : b.free_motions) n += m.kind == kind ? 1 : 0;
+  return n;
+}
+
+void ExpectAllSatisfied(const Summary& s) {
+  ASSERT_EQ(s.status, SolveStatus::kSolved) << s.message;
+  for (std::size_t r = 0; r < s.relations.size(); ++r) {
+    EXPECT_TRUE(s.relations[r].satisfied) << "relation " << r << " residual " << s.relations[r].residual;
+  }
+}
+
+TEST(Solve, AgainstAloneLeavesThree) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({0.3, 0.2, 1.0}, 0.2, Vector3d(1, 1, 0)));
+  b.Against(part, base);
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  const BodySolution& ps = s.bodies[static_cast<std::size_t>(part)];
+  EXPECT_EQ(ps.dof, 3);
+  EXPECT_EQ(CountKind(ps, MotionKind::kTranslation), 2);
+  EXPECT_EQ(CountKind(ps, MotionKind::kRotation), 1);
+  for (const FreeMotion& m : ps.free_motions) {
+    if (m.kind == MotionKind::kTranslation) EXPECT_NEAR(m.direction.dot(kZ), 0.0, 1e-6) << m.description;
+    if (m.kind == MotionKind::kRotation) EXPECT_NEAR(std::abs(m.direction.dot(kZ)), 1.0, 1e-6) << m.description;
+  }
+  // The bottom face lies on z = 0 facing down.
+  EXPECT_NEAR(ps.world_T_body.translation().z(), 0.0, 1e-6);
+  EXPECT_NEAR((ps.world_T_body.linear() * -kZ).dot(-kZ), 1.0, 1e-9);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(base)].dof, 0);
+  EXPECT_TRUE(s.redundant.empty());
+}
+
+TEST(Solve, OpposedAxesAloneLeaveTwo) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({0.5, -0.4, 2.0}, 0.3, kX));
+  b.Opposed(part, base, Axis{Vector3d(1, 1, 0), kZ});
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  const BodySolution& ps = s.bodies[static_cast<std::size_t>(part)];
+  EXPECT_EQ(ps.dof, 2);
+  EXPECT_EQ(CountKind(ps, MotionKind::kTranslation), 1);
+  EXPECT_EQ(CountKind(ps, MotionKind::kRotation), 1);
+  EXPECT_NEAR(ps.world_T_body.translation().x(), 1.0, 1e-6);
+  EXPECT_NEAR(ps.world_T_body.translation().y(), 1.0, 1e-6);
+}
+
+TEST(Solve, AgainstPlusOpposedLeavesRotationAboutTheAxis) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({0.9, 1.3, 0.5}, 0.4, kY));
+  b.Against(part, base, Plane{Vector3d(0, 0, 0.25), kZ});
+  b.Opposed(part, base, Axis{Vector3d(1, 1, 0), kZ});
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  const BodySolution& ps = s.bodies[static_cast<std::size_t>(part)];
+  ASSERT_EQ(ps.dof, 1);
+  ASSERT_EQ(ps.free_motions.size(), 1u);
+  const FreeMotion& m = ps.free_motions[0];
+  EXPECT_EQ(m.kind, MotionKind::kRotation) << m.description;
+  EXPECT_NEAR(std::abs(m.direction.dot(kZ)), 1.0, 1e-9);
+  EXPECT_NEAR(m.point.x(), 1.0, 1e-6) << m.description;
+  EXPECT_NEAR(m.point.y(), 1.0, 1e-6) << m.description;
+  EXPECT_NEAR(ps.world_T_body.translation().z(), 0.25, 1e-6);
+  EXPECT_TRUE(s.redundant.empty());
+}
+
+TEST(Solve, CoincidentLeavesThreeRotations) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({2, 0, 0}));
+  b.Add(RelationKind::kCoincident,
+        {Entity::MakePoint(part, Vector3d(0.5, 0, 0)), Entity::MakePoint(base, Vector3d(0, 1, 0))}, "ball joint");
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  const BodySolution& ps = s.bodies[static_cast<std::size_t>(part)];
+  EXPECT_EQ(ps.dof, 3);
+  EXPECT_EQ(CountKind(ps, MotionKind::kRotation), 3);
+  for (const FreeMotion& m : ps.free_motions) {
+    EXPECT_NEAR((m.point - Vector3d(0, 1, 0)).cross(m.direction).norm(), 0.0, 1e-6) << m.description;
+  }
+}
+
+// Against + opposed + a point of the part in a plane through the axis: no
+// freedom left, nothing redundant.
+Builder FullyConstrained(const Pose& start) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", start);
+  b.Against(part, base);
+  b.Opposed(part, base);
+  b.Add(RelationKind::kOnPlane, {Entity::MakePoint(part, Vector3d(1, 0, 0)), Entity::MakePlane(base, {Vector3d::Zero(), kY})},
+        "key in slot");
+  return b;
+}
+
+TEST(Solve, FullyConstrainedLeavesZero) {
+  const Builder b = FullyConstrained(MakePose({0.2, 0.1, 0.3}, 0.3, kZ));
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_EQ(s.bodies[1].dof, 0);
+  EXPECT_TRUE(s.bodies[1].free_motions.empty());
+  EXPECT_TRUE(s.redundant.empty());
+  EXPECT_NEAR(std::abs((s.bodies[1].world_T_body.linear() * kX).dot(kX)), 1.0, 1e-6);
+}
+
+TEST(Solve, BadInitialPoseStillSolves) {
+  const Builder b = FullyConstrained(MakePose({3.0, -2.0, 4.0}, 170.0 * M_PI / 180.0, kX));
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_NEAR(s.bodies[1].world_T_body.translation().norm(), 0.0, 1e-6);
+  EXPECT_EQ(s.bodies[1].dof, 0);
+}
+
+TEST(Solve, FlippableKeyReportsTwoAlternativesAndHonoursTheChoice) {
+  const Builder b = FullyConstrained(MakePose({0.1, 0.1, 0.1}, 0.2, kZ));
+  SolverOptions o;
+  o.num_starts = 12;
+  const Summary first = Solve(b.p, o);
+  ExpectAllSatisfied(first);
+  ASSERT_EQ(first.alternatives.size(), 2u);
+  EXPECT_EQ(first.alternatives[0].index, 0);
+  EXPECT_EQ(first.alternatives[1].index, 1);
+  EXPECT_NE(first.alternatives[1].label.find("part rotated 180.0 deg"), std::string::npos)
+      << first.alternatives[1].label;
+  // Alternative 0 is the one reached from the given pose: key at +x.
+  EXPECT_NEAR((first.bodies[1].world_T_body.linear() * kX).dot(kX), 1.0, 1e-6);
+  o.alternative = 1;
+  const Summary second = Solve(b.p, o);
+  ExpectAllSatisfied(second);
+  EXPECT_NEAR((second.bodies[1].world_T_body.linear() * kX).dot(kX), -1.0, 1e-6);
+}
+
+TEST(Solve, ChainKeepsKnownFreedom) {
+  // base -> b1 hinged on the base's axis at the origin -> b2 hinged on an
+  // axis of b1 one unit off b1's axis: b1 keeps 1, b2 keeps 2 (its own hinge
+  // and being carried round b1's).
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int b1 = b.p.AddBody("b1", MakePose({0.1, 0.0, 0.2}));
+  const int b2 = b.p.AddBody("b2", MakePose({1.0, 0.1, 1.3}));
+  b.Against(b1, base);
+  b.Opposed(b1, base);
+  b.Against(b2, b1, Plane{Vector3d(0, 0, 1), kZ});
+  b.Opposed(b2, b1, Axis{Vector3d(1, 0, 1), kZ});
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(b1)].dof, 1);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(b2)].dof, 2);
+  EXPECT_EQ(s.num_components, 1);
+  EXPECT_TRUE(s.redundant.empty());
+}
+
+TEST(Solve, LoopKeepsKnownFreedom) {
+  // base - b1 - b2 - base: b1 hinged on the base axis; b2 sits against b1's
+  // top and is also on the base axis. Each keeps its rotation about the axis.
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int b1 = b.p.AddBody("b1", MakePose({0.1, -0.1, 0.2}));
+  const int b2 = b.p.AddBody("b2", MakePose({0.0, 0.2, 1.4}, 0.5, kZ));
+  b.Against(b1, base);
+  b.Opposed(b1, base);
+  b.Against(b2, b1, Plane{Vector3d(0, 0, 1), kZ});
+  b.Opposed(b2, base, Axis{Vector3d(0, 0, 0), kZ});
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(b1)].dof, 1);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(b2)].dof, 1);
+  EXPECT_NEAR(s.bodies[static_cast<std::size_t>(b2)].world_T_body.translation().z(), 1.0, 1e-6);
+}
+
+TEST(Solve, RepeatedRelationIsReportedRedundant) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({0.3, 0.3, 0.7}, 0.1, kX));
+  b.Against(part, base, {}, {}, "against once");
+  b.Opposed(part, base);
+  b.Against(part, base, {}, {}, "against again");
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_EQ(s.redundant, (std::vector<int>{0, 2}));
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(part)].dof, 1);
+}
+
+TEST(Solve, IncompatibleOffsetsAreInconsistentWithExactlyTheConflictingPair) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({0.1, 0.1, 0.5}));
+  const int other = b.p.AddBody("other", MakePose({5, 0, 0}));
+  b.Add(RelationKind::kCoincident, {Entity::MakePoint(other, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(5, 0, 0))},
+        "other at 5");
+  b.Against(part, base, {}, 0.0, "flush");
+  b.Opposed(part, base);
+  b.Against(part, base, {}, 1.0, "gap of 1");
+  const Summary s = Solve(b.p);
+  EXPECT_EQ(s.status, SolveStatus::kInconsistent);
+  EXPECT_EQ(s.conflicts, (std::vector<int>{1, 3}));
+  EXPECT_NE(s.message.find("'flush'"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("'gap of 1'"), std::string::npos) << s.message;
+  EXPECT_TRUE(s.relations[0].satisfied);
+  EXPECT_FALSE(s.relations[1].satisfied && s.relations[3].satisfied);
+}
+
+TEST(Solve, OpposedAndAlignedOnTheSameAxesConflict) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int part = b.p.AddBody("part", MakePose({0.1, 0.1, 0.5}));
+  b.Opposed(part, base, {}, "opposed");
+  b.Add(RelationKind::kAligned, {Entity::MakeAxis(part, {Vector3d::Zero(), -kZ}), Entity::MakeAxis(base, {})},
+        "aligned");
+  const Summary s = Solve(b.p);
+  EXPECT_EQ(s.status, SolveStatus::kInconsistent);
+  EXPECT_EQ(s.conflicts, (std::vector<int>{0, 1}));
+}
+
+TEST(Solve, ConflictDeepInALongChainIsFoundExactly) {
+  // 40 hinged bodies in a chain; relation 2k and 2k+1 join body k+1 to k.
+  // One extra against with a different offset on body 30 conflicts.
+  Builder b;
+  int prev = b.p.AddBody("b0", Pose::Identity(), true);
+  for (int k = 1; k <= 40; ++k) {
+    const int body = b.p.AddBody("b" + std::to_string(k), MakePose({0.05, 0.0, 1.0 * k + 0.1}));
+    b.Against(body, prev, Plane{Vector3d(0, 0, k == 1 ? 0.0 : 1.0), kZ});
+    b.Opposed(body, prev, Axis{Vector3d(0, 0, k == 1 ? 0.0 : 1.0), kZ});
+    prev = body;
+  }
+  const int bad = b.Against(31, 30, Plane{Vector3d(0, 0, 1.0), kZ}, 0.5, "bad gap");
+  const Summary s = Solve(b.p);
+  EXPECT_EQ(s.status, SolveStatus::kInconsistent);
+  EXPECT_EQ(s.conflicts, (std::vector<int>{60, bad}));
+}
+
+TEST(Solve, EngagedThreadsKeepRotationAndTravel) {
+  Builder b;
+  const int nut = b.p.AddBody("nut", Pose::Identity(), true);
+  const int bolt = b.p.AddBody("bolt", MakePose({0.1, 0.0, 0.5}, 0.1, kX));
+  b.Add(RelationKind::kEngaged,
+        {Entity::MakeThread(bolt, {Vector3d::Zero(), -kZ}, 2.0), Entity::MakeThread(nut, {Vector3d::Zero(), kZ}, 1.0)},
+        "bolt in nut");
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(bolt)].dof, 2);
+}
+
+TEST(Solve, DisjointThreadsAreBroughtTogether) {
+  Builder b;
+  const int nut = b.p.AddBody("nut", Pose::Identity(), true);
+  const int bolt = b.p.AddBody("bolt", MakePose({0.0, 0.0, 5.0}));
+  b.Add(RelationKind::kEngaged,
+        {Entity::MakeThread(bolt, {Vector3d::Zero(), -kZ}, 1.0), Entity::MakeThread(nut, {Vector3d::Zero(), kZ}, 1.0)},
+        "bolt in nut");
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  // The bolt band [z, z + 1] meets the nut band [-1, 0].
+  const double z = s.bodies[static_cast<std::size_t>(bolt)].world_T_body.translation().z();
+  EXPECT_LE(z, 1e-6);
+  EXPECT_GE(z, -2.0 - 1e-6);
+}
+
+TEST(Solve, UnrelatedBodyKeepsSixAndFixedRelationMismatchIsAConflict) {
+  Builder b;
+  const int a = b.p.AddBody("a", Pose::Identity(), true);
+  const int c = b.p.AddBody("c", MakePose({1, 0, 0}), true);
+  const int free_body = b.p.AddBody("free", MakePose({0, 3, 0}));
+  b.Add(RelationKind::kCoincident, {Entity::MakePoint(a, Vector3d::Zero()), Entity::MakePoint(c, Vector3d::Zero())},
+        "fixed apart");
+  const Summary s = Solve(b.p);
+  EXPECT_EQ(s.status, SolveStatus::kInconsistent);
+  EXPECT_EQ(s.conflicts, (std::vector<int>{0}));
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(free_body)].dof, 6);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(free_body)].free_motions.size(), 6u);
+}
+
+TEST(Solve, IsDeterministic) {
+  const Builder b = FullyConstrained(MakePose({3.0, -2.0, 4.0}, 2.0, Vector3d(1, 2, 3)));
+  const Summary s1 = Solve(b.p);
+  const Summary s2 = Solve(b.p);
+  ASSERT_EQ(s1.bodies.size(), s2.bodies.size());
+  for (std::size_t i = 0; i < s1.bodies.size(); ++i) {
+    EXPECT_EQ(s1.bodies[i].world_T_body.matrix(), s2.bodies[i].world_T_body.matrix());
+  }
+  for (std::size_t r = 0; r < s1.relations.size(); ++r) EXPECT_EQ(s1.relations[r].residual, s2.relations[r].residual);
+}
+
+TEST(Solve, DofDoesNotDependOnTheUnitOfLength) {
+  for (double scale : {1e-3, 1.0, 1e3}) {
+    Builder b;
+    const int base = b.p.AddBody("base", Pose::Identity(), true);
+    const int part = b.p.AddBody("part", MakePose(scale * Vector3d(0.9, 1.3, 0.5), 0.4, kY));
+    b.Against(part, base, Plane{scale * Vector3d(0, 0, 0.25), kZ});
+    b.Opposed(part, base, Axis{scale * Vector3d(1, 1, 0), kZ});
+    b.Add(RelationKind::kDistance,
+          {Entity::MakePoint(part, scale * Vector3d(2, 0, 0)), Entity::MakePoint(base, scale * Vector3d(3, 3, 0.25))},
+          "reach", {}, scale * std::sqrt(5.0));
+    const Summary s = Solve(b.p);
+    ExpectAllSatisfied(s);
+    EXPECT_EQ(s.bodies[static_cast<std::size_t>(part)].dof, 0) << "scale " << scale;
+    EXPECT_NEAR(s.characteristic_length, scale * Vector3d(3, 3, 0.25).norm(), 1e-9 * scale);  // largest entity point
+  }
+}
+
+TEST(Solve, SparseRankTestAgreesWithDense) {
+  // A chain of hinges whose every second body also floats (against only):
+  // the sparse null-space path must count what the dense one counts.
+  Builder b;
+  int prev = b.p.AddBody("b0", Pose::Identity(), true);
+  for (int k = 1; k <= 12; ++k) {
+    const int body = b.p.AddBody("b" + std::to_string(k), MakePose({0.02 * k, 0.0, 1.0 * k}, 0.05, kX));
+    b.Against(body, prev, Plane{Vector3d(0, 0, k == 1 ? 0.0 : 1.0), kZ});
+    if (k % 2 == 0) b.Opposed(body, prev, Axis{Vector3d(0.5, 0, k == 1 ? 0.0 : 1.0), kZ});
+    prev = body;
+  }
+  SolverOptions dense;
+  SolverOptions sparse;
+  sparse.max_dense_columns = 6;
+  const Summary sd = Solve(b.p, dense);
+  const Summary ss = Solve(b.p, sparse);
+  ExpectAllSatisfied(sd);
+  ExpectAllSatisfied(ss);
+  EXPECT_TRUE(sd.diagnosis_complete);
+  EXPECT_FALSE(ss.diagnosis_complete);
+  for (std::size_t i = 0; i < sd.bodies.size(); ++i) {
+    EXPECT_EQ(sd.bodies[i].dof, ss.bodies[i].dof) << sd.bodies[i].name;
+  }
+  EXPECT_EQ(sd.bodies[1].dof, 3);
+  EXPECT_GE(sd.bodies[12].dof, 3);
+}
+
+TEST(Solve, EmptyProblemIsSolved) {
+  Problem p;
+  const Summary s = Solve(p);
+  EXPECT_EQ(s.status, SolveStatus::kSolved);
+  EXPECT_TRUE(s.relations.empty());
+  EXPECT_STREQ(SolveStatusName(s.status), "solved");
+}
+
+}  // namespace
+}  // namespace tenon::solver
