@@ -124,7 +124,16 @@ std::vector<FreeMotion> NameMotions(const Eigen::MatrixXd& w, const Eigen::Vecto
 void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, int>>& rows, double tolerance,
                     Eigen::MatrixXd* null_basis, std::vector<bool>* redundant) {
   const Eigen::Index n = a.cols();
-  Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  // A tall Jacobian is first reduced to its triangular factor (same singular
+  // values and right vectors), which makes the SVD several times cheaper.
+  Eigen::MatrixXd reduced;
+  if (a.rows() > n) {
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+    reduced = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+  } else {
+    reduced = a;
+  }
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(reduced, Eigen::ComputeFullV);
   const Eigen::VectorXd& s = svd.singularValues();
   const double smax = s.size() > 0 ? s[0] : 0.0;
   Eigen::Index rank = 0;
@@ -137,16 +146,20 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
   // smallest singular value of the remaining rows of U_r is sqrt(1 - s_max^2),
   // so the remaining Jacobian keeps roughly that times sigma_r.
   redundant->assign(rows.size(), false);
-  const Eigen::MatrixXd ur = svd.matrixU().leftCols(rank);
+  // U_r = A V_r / sigma_r: the left singular vectors of the rank part.
+  const Eigen::MatrixXd ur =
+      (a * svd.matrixV().leftCols(rank)) * s.head(rank).cwiseInverse().asDiagonal();
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto [begin, end] = rows[k];
     if (end <= begin || rank == 0) {
       (*redundant)[k] = true;
       continue;
     }
+    // Largest singular value of the rows, from their small Gram matrix.
     const Eigen::MatrixXd block = ur.middleRows(begin, end - begin);
-    Eigen::JacobiSVD<Eigen::MatrixXd> sb(block);
-    const double top = sb.singularValues().size() > 0 ? sb.singularValues()[0] : 0.0;
+    const Eigen::MatrixXd gram = block * block.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram, Eigen::EigenvaluesOnly);
+    const double top = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
     const double remaining = std::sqrt(std::max(0.0, 1.0 - top * top));
     (*redundant)[k] = remaining * s[rank - 1] > tolerance * smax;
   }
