@@ -1,3 +1,4 @@
 tenon_add_test(tenon_solver_relation_cost_test SOURCES relation_cost_test.cpp LIBS tenon_solver Ceres::ceres)
 tenon_add_test(tenon_solver_problem_test SOURCES problem_test.cpp LIBS tenon_solver)
 tenon_add_test(tenon_solver_solve_test SOURCES solve_test.cpp LIBS tenon_solver)
+tenon_add_test(tenon_solver_predicate_test SOURCES predicate_test.cpp LIBS tenon_solver)

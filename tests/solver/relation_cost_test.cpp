@@ -72,9 +72,9 @@ void ExpectGradientMatches(const Piece& piece, PoseParameters xa, PoseParameters
   const std::vector<const ceres::Manifold*> manifolds = {manifold.get(), manifold.get()};
   // GradientChecker differentiates by Ridders' method from a relative step
   // of 1e-2, which straddles the kinks of the engaged hinge; start smaller.
-  ceres::NumericDiffOptions numeric;
-  numeric.ridders_relative_initial_step_size = 1e-5;
-  ceres::GradientChecker checker(cost.get(), &manifolds, numeric);
+  ceres::NumericDiffOptions numeric_options;
+  numeric_options.ridders_relative_initial_step_size = 1e-5;
+  ceres::GradientChecker checker(cost.get(), &manifolds, numeric_options);
   ceres::GradientChecker::ProbeResults results;
   const double* params[2] = {xa.data(), xb.data()};
   // Probe's own verdict is a purely relative test, which fails on entries

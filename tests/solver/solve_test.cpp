@@ -80,8 +80,12 @@ TEST(Solve, AgainstAloneLeavesThree) {
   EXPECT_EQ(CountKind(ps, MotionKind::kTranslation), 2);
   EXPECT_EQ(CountKind(ps, MotionKind::kRotation), 1);
   for (const FreeMotion& m : ps.free_motions) {
-    if (m.kind == MotionKind::kTranslation) EXPECT_NEAR(m.direction.dot(kZ), 0.0, 1e-6) << m.description;
-    if (m.kind == MotionKind::kRotation) EXPECT_NEAR(std::abs(m.direction.dot(kZ)), 1.0, 1e-6) << m.description;
+    if (m.kind == MotionKind::kTranslation) {
+      EXPECT_NEAR(m.direction.dot(kZ), 0.0, 1e-6) << m.description;
+    } else {
+      EXPECT_EQ(m.kind, MotionKind::kRotation) << m.description;
+      EXPECT_NEAR(std::abs(m.direction.dot(kZ)), 1.0, 1e-6) << m.description;
+    }
   }
   // The bottom face lies on z = 0 facing down.
   EXPECT_NEAR(ps.world_T_body.translation().z(), 0.0, 1e-6);

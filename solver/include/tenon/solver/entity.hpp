@@ -23,6 +23,7 @@ const char* EntityKindName(EntityKind kind);
 /// length unit. `Problem::AddRelation` checks that the numbers are finite, the
 /// direction non-zero (it is normalised there) and a thread's width positive.
 struct Entity {
+  /// What the entity is; decides which fields are used.
   EntityKind kind = EntityKind::kPoint;
   /// Index of the body, as returned by `Problem::AddBody`.
   int body = -1;

@@ -34,6 +34,7 @@ std::optional<RelationKind> RelationKindFromName(std::string_view name);
 
 /// One spatial relation to satisfy.
 struct Relation {
+  /// The predicate.
   RelationKind kind = RelationKind::kCoincident;
   /// The arguments in the order of the workspace format (three for colinear,
   /// two otherwise). A thread is accepted where an axis is expected, and any

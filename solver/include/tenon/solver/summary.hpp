@@ -42,9 +42,11 @@ struct FreeMotion {
 
 /// The solved pose and the freedom of one body.
 struct BodySolution {
+  /// The body's name, as given to `Problem::AddBody`.
   std::string name;
   /// Solved pose (the given pose for a fixed body).
   kinematics::Pose world_T_body = kinematics::Pose::Identity();
+  /// Whether the body was fixed.
   bool fixed = false;
   /// Degrees of freedom the body keeps, 0..6 (0 for a fixed body; -1 when not diagnosed).
   int dof = 0;
@@ -73,11 +75,13 @@ struct Alternative {
   std::string label;
   /// Bodies of the component and their poses in this alternative (parallel vectors).
   std::vector<int> bodies;
+  /// world_T_body of each of `bodies` in this alternative.
   std::vector<kinematics::Pose> world_T_body;
 };
 
 /// Everything `Solve` found. Relation and body indices are those of the `Problem`.
 struct Summary {
+  /// Solved, or inconsistent (see `conflicts` and `message`).
   SolveStatus status = SolveStatus::kSolved;
   /// One entry per body of the problem, same order.
   std::vector<BodySolution> bodies;
