@@ -169,9 +169,20 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
 // a dense factorisation. H = A^T A; its eigenvalues below tau = (tol sigma_max)^2
 // are counted by Sylvester's law of inertia on LDL^T(H - tau I), and a basis
 // of their eigenvectors comes from subspace inverse iteration with H + tau I.
-Eigen::MatrixXd SparseNullSpace(const Eigen::SparseMatrix<double>& a, double tolerance, std::uint64_t seed) {
+//
+// Redundancy uses the same identity as the dense path: the rows S of A can go
+// without losing rank iff the largest eigenvalue of A_S H^+ A_S^T (the squared
+// largest singular value of the rows S of U_r) is below 1. H^+ is applied as
+// (H + tau I)^-1 with the null space projected out; the shift biases that
+// eigenvalue down by about tau / lambda, so the sparse test calls a relation
+// redundant only when the eigenvalue is below 1 - kSparseLeverageGap.
+constexpr double kSparseLeverageGap = 1e-6;
+
+void SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
+                     double tolerance, std::uint64_t seed, bool want_redundancy, Eigen::MatrixXd* null_basis,
+                     std::vector<bool>* redundant) {
   const Eigen::Index n = a.cols();
-  Eigen::SparseMatrix<double> h = Eigen::SparseMatrix<double>(a.transpose()) * a;
+  const Eigen::SparseMatrix<double> h = Eigen::SparseMatrix<double>(a.transpose()) * a;
   // Largest eigenvalue by power iteration (a few steps suffice for a threshold).
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -186,7 +197,12 @@ Eigen::MatrixXd SparseNullSpace(const Eigen::SparseMatrix<double>& a, double tol
     lambda_max = norm;
     x = y / norm;
   }
-  if (lambda_max == 0.0) return Eigen::MatrixXd::Identity(n, n);
+  redundant->assign(rows.size(), false);
+  if (lambda_max == 0.0) {
+    *null_basis = Eigen::MatrixXd::Identity(n, n);
+    redundant->assign(rows.size(), true);
+    return;
+  }
   const double tau = tolerance * tolerance * lambda_max;
   Eigen::SparseMatrix<double> identity(n, n);
   identity.setIdentity();
@@ -195,18 +211,34 @@ Eigen::MatrixXd SparseNullSpace(const Eigen::SparseMatrix<double>& a, double tol
   if (shifted_down.info() == Eigen::Success) {
     for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
   }
-  if (nullity == 0) return Eigen::MatrixXd(n, 0);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(h + tau * identity);
   Eigen::MatrixXd basis(n, nullity);
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
   }
-  for (int it = 0; it < 8; ++it) {
-    basis = shifted_up.solve(basis);
-    Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
-    basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
+  if (nullity > 0) {
+    for (int it = 0; it < 8; ++it) {
+      basis = shifted_up.solve(basis);
+      Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
+      basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
+    }
   }
-  return basis;
+  *null_basis = basis;
+  if (!want_redundancy) return;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [begin, end] = rows[k];
+    if (end <= begin) {
+      (*redundant)[k] = true;
+      continue;
+    }
+    const Eigen::MatrixXd block_t = Eigen::MatrixXd(by_rows.middleRows(begin, end - begin).transpose());
+    Eigen::MatrixXd y = shifted_up.solve(block_t);
+    if (nullity > 0) y -= basis * (basis.transpose() * y);
+    const Eigen::MatrixXd leverage = block_t.transpose() * y;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(leverage, Eigen::EigenvaluesOnly);
+    (*redundant)[k] = eig.eigenvalues().maxCoeff() < 1.0 - kSparseLeverageGap;
+  }
 }
 
 }  // namespace
@@ -237,8 +269,13 @@ Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, doub
       if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
     }
   } else {
-    null_basis = SparseNullSpace(a, options.rank_tolerance, options.seed);
-    out.complete = false;
+    std::vector<bool> redundant;
+    SparseNullSpace(a, rows, options.rank_tolerance, options.seed, options.sparse_redundancy, &null_basis,
+                    &redundant);
+    for (std::size_t k = 0; k < redundant.size(); ++k) {
+      if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
+    }
+    out.complete = options.sparse_redundancy;
   }
   out.nullity = static_cast<int>(null_basis.cols());
   const auto& moving = compiled.moving_bodies();

@@ -374,20 +374,34 @@ TEST(Solve, SparseRankTestAgreesWithDense) {
     if (k % 2 == 0) b.Opposed(body, prev, Axis{Vector3d(0.5, 0, k == 1 ? 0.0 : 1.0), kZ});
     prev = body;
   }
+  // A repeated against (redundant with relation 0) and a perpendicular that
+  // only restates what the two against relations of body 2 already imply.
+  const int again = b.Against(1, 0, Plane{Vector3d(0, 0, 0), kZ}, {}, "again");
+  const int implied = b.Add(RelationKind::kParallel,
+                            {Entity::MakeAxis(2, {Vector3d::Zero(), kZ}), Entity::MakeAxis(0, {Vector3d::Zero(), kZ})},
+                            "implied parallel");
   SolverOptions dense;
   SolverOptions sparse;
   sparse.max_dense_columns = 6;
+  SolverOptions sparse_no_redundancy = sparse;
+  sparse_no_redundancy.sparse_redundancy = false;
   const Summary sd = Solve(b.p, dense);
   const Summary ss = Solve(b.p, sparse);
+  const Summary sn = Solve(b.p, sparse_no_redundancy);
   ExpectAllSatisfied(sd);
   ExpectAllSatisfied(ss);
   EXPECT_TRUE(sd.diagnosis_complete);
-  EXPECT_FALSE(ss.diagnosis_complete);
+  EXPECT_TRUE(ss.diagnosis_complete);
+  EXPECT_FALSE(sn.diagnosis_complete);
+  EXPECT_TRUE(sn.redundant.empty());
   for (std::size_t i = 0; i < sd.bodies.size(); ++i) {
     EXPECT_EQ(sd.bodies[i].dof, ss.bodies[i].dof) << sd.bodies[i].name;
+    EXPECT_EQ(sd.bodies[i].free_motions.size(), ss.bodies[i].free_motions.size()) << sd.bodies[i].name;
   }
   EXPECT_EQ(sd.bodies[1].dof, 3);
   EXPECT_GE(sd.bodies[12].dof, 3);
+  EXPECT_EQ(sd.redundant, (std::vector<int>{0, again, implied}));
+  EXPECT_EQ(ss.redundant, sd.redundant);
 }
 
 TEST(Solve, EmptyProblemIsSolved) {

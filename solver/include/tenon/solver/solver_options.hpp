@@ -28,10 +28,14 @@ struct SolverOptions {
   bool diagnose = true;
   /// When inconsistent, compute a smallest conflicting set of relations.
   bool find_conflicts = true;
-  /// Components whose tangent space has more columns than this use the
-  /// sparse rank test (DOF and free motions; redundancy is not computed
-  /// there and `Summary::diagnosis_complete` is false); > 0.
+  /// Components whose tangent space has more columns than this (6 per
+  /// moving body) use the sparse rank test instead of a dense SVD; > 0.
   int max_dense_columns = 600;
+  /// Whether the sparse rank test also finds redundant relations (one sparse
+  /// solve per relation: several times the cost of the solve itself on long
+  /// chains). When false, large components report no redundancy and
+  /// `Summary::diagnosis_complete` is false.
+  bool sparse_redundancy = true;
 
   /// Throws `InvalidArgument` naming the first option out of range.
   void Validate() const;

@@ -99,8 +99,9 @@ struct Summary {
   std::vector<Alternative> alternatives;
   /// Number of independent components (connected through moving bodies).
   int num_components = 0;
-  /// False when some part of the diagnosis was skipped (large component: no
-  /// redundancy test) or `diagnose` was off.
+  /// False when some part of the diagnosis was skipped (a large component
+  /// with `SolverOptions::sparse_redundancy` off: no redundancy test) or
+  /// `diagnose` was off.
   bool diagnosis_complete = true;
   /// The length lengths were divided by (problem unit).
   double characteristic_length = 1.0;
