@@ -225,17 +225,27 @@ void SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
   }
   *null_basis = basis;
   if (!want_redundancy) return;
+  // With P (H + tau I) P^T = L D L^T and B = A_S^T (a few sparse columns):
+  // B^T (H + tau I)^-1 B = Z^T D^-1 Z with Z = L^-1 P B: one triangular
+  // solve instead of two. The null directions (eigenvalue ~0, so weighted
+  // 1/tau in the inverse) are taken out as (N^T B)^T (N^T B) / tau; B lies in range(A^T), so N^T B is
+  // rounding noise and this only removes its amplification.
   const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
+  const Eigen::VectorXd inv_d = shifted_up.vectorD().cwiseInverse();
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto [begin, end] = rows[k];
     if (end <= begin) {
       (*redundant)[k] = true;
       continue;
     }
-    const Eigen::MatrixXd block_t = Eigen::MatrixXd(by_rows.middleRows(begin, end - begin).transpose());
-    Eigen::MatrixXd y = shifted_up.solve(block_t);
-    if (nullity > 0) y -= basis * (basis.transpose() * y);
-    const Eigen::MatrixXd leverage = block_t.transpose() * y;
+    const Eigen::SparseMatrix<double> block_t = by_rows.middleRows(begin, end - begin).transpose();
+    Eigen::MatrixXd z = shifted_up.permutationP() * Eigen::MatrixXd(block_t);
+    shifted_up.matrixL().solveInPlace(z);
+    Eigen::MatrixXd leverage = z.transpose() * inv_d.asDiagonal() * z;
+    if (nullity > 0) {
+      const Eigen::MatrixXd nb = basis.transpose() * block_t;
+      leverage -= nb.transpose() * nb / tau;
+    }
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(leverage, Eigen::EigenvaluesOnly);
     (*redundant)[k] = eig.eigenvalues().maxCoeff() < 1.0 - kSparseLeverageGap;
   }

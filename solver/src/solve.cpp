@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -176,9 +177,11 @@ struct StartsOutcome {
 };
 
 // Multi-start Levenberg-Marquardt on one compiled component. Leaves `state`
-// at the first solution, or at the best point when none solves.
+// at the first solution, or at the best point when none solves. Once a start
+// solves, `keep_searching` (called with `state` at that solution) decides
+// whether the remaining starts run, to look for discrete alternatives.
 StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const SolverOptions& options, double length,
-                        bool stop_when_solved) {
+                        const std::function<bool()>& keep_searching) {
   StartsOutcome out;
   const std::vector<int>& bodies = compiled.moving_bodies();
   const Snapshot base = Take(*state, bodies);
@@ -200,8 +203,8 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Solve
       if (!out.solved) {
         out.solved = true;
         out.best = result;
+        if (!keep_searching()) break;
       }
-      if (stop_when_solved) break;
     } else if (!out.solved && score < best_score) {
       best_score = score;
       out.best = result;
@@ -231,7 +234,7 @@ std::optional<std::vector<int>> FirstInconsistent(const Context& ctx, const std:
   for (const Component& comp : comps) {
     PoseState s = start;
     CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s);
-    if (!RunStarts(compiled, &s, ctx.options, ctx.length, true).solved) return comp.relations;
+    if (!RunStarts(compiled, &s, ctx.options, ctx.length, [] { return false; }).solved) return comp.relations;
   }
   return std::nullopt;
 }
@@ -369,11 +372,20 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
   for (std::size_t c = 0; c < comps.size(); ++c) {
     const Component& comp = comps[c];
     CompiledProblem compiled(problem, comp.relations, inv_length, &state);
-    StartsOutcome starts = RunStarts(compiled, &state, options, length, false);
-    for (int b : comp.bodies) summary.bodies[static_cast<std::size_t>(b)].component = static_cast<int>(c);
-
+    // The remaining starts only matter for alternatives, and there are
+    // discrete alternatives only where the first solution is rigid.
     std::optional<internal::Diagnosis> diagnosis;
-    if (options.diagnose) diagnosis = internal::Diagnose(compiled, state, length, options);
+    auto keep_searching = [&] {
+      if (!options.diagnose) return true;
+      diagnosis = internal::Diagnose(compiled, state, length, options);
+      return diagnosis->nullity == 0;
+    };
+    StartsOutcome starts = RunStarts(compiled, &state, options, length, keep_searching);
+    for (int b : comp.bodies) summary.bodies[static_cast<std::size_t>(b)].component = static_cast<int>(c);
+    // Diagnose at the returned poses (the first solution, or the best point).
+    if (options.diagnose && (!diagnosis || !starts.solved)) {
+      diagnosis = internal::Diagnose(compiled, state, length, options);
+    }
     // Several solutions are discrete alternatives only where the relations
     // leave no continuous freedom; otherwise they are points of one family.
     if (starts.solved && starts.solutions.size() > 1 && (!diagnosis || diagnosis->nullity == 0)) {

@@ -30,7 +30,7 @@ struct SolverOptions {
   bool find_conflicts = true;
   /// Components whose tangent space has more columns than this (6 per
   /// moving body) use the sparse rank test instead of a dense SVD; > 0.
-  int max_dense_columns = 600;
+  int max_dense_columns = 120;
   /// Whether the sparse rank test also finds redundant relations (one sparse
   /// solve per relation: several times the cost of the solve itself on long
   /// chains). When false, large components report no redundancy and
