@@ -20,6 +20,12 @@ ceres::Solver::Options LevenbergMarquardtOptions(int max_iterations) {
     o.linear_solver_type = ceres::DENSE_QR;
   }
   o.max_num_iterations = max_iterations;
+  // Relations leave whole families of poses free, so J^T J is singular and
+  // LM's damping is the only thing bounding steps along the free motions.
+  // Ceres' default floor on the damping diagonal (1e-6) lets those steps
+  // grow huge and noisy on long chains (a 200-body chain then needs over
+  // 200 iterations); 1e-2 keeps them tame without slowing the rest.
+  o.min_lm_diagonal = 1e-2;
   o.function_tolerance = 1e-14;
   o.gradient_tolerance = 1e-16;
   o.parameter_tolerance = 1e-14;

@@ -14,6 +14,8 @@ namespace {
 // A null-space component below this (in the column-scaled, orthonormal
 // basis) is noise, not a motion of the body.
 constexpr double kMotionThreshold = 1e-6;
+// A Jacobian column this much smaller than the largest is rounding noise.
+constexpr double kNegligibleColumn = 1e-12;
 
 std::string Format(const Eigen::Vector3d& v) {
   char buffer[96];
@@ -178,7 +180,7 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
 // redundant only when the eigenvalue is below 1 - kSparseLeverageGap.
 constexpr double kSparseLeverageGap = 1e-6;
 
-void SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
+bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
                      double tolerance, std::uint64_t seed, bool want_redundancy, Eigen::MatrixXd* null_basis,
                      std::vector<bool>* redundant) {
   const Eigen::Index n = a.cols();
@@ -201,17 +203,19 @@ void SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
   if (lambda_max == 0.0) {
     *null_basis = Eigen::MatrixXd::Identity(n, n);
     redundant->assign(rows.size(), true);
-    return;
+    return true;
   }
   const double tau = tolerance * tolerance * lambda_max;
   Eigen::SparseMatrix<double> identity(n, n);
   identity.setIdentity();
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_down(h - tau * identity);
+  // Without pivoting the indefinite factorisation can break down on an exact
+  // zero pivot; the caller then falls back to the dense SVD.
+  if (shifted_down.info() != Eigen::Success || !shifted_down.vectorD().allFinite()) return false;
   Eigen::Index nullity = 0;
-  if (shifted_down.info() == Eigen::Success) {
-    for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
-  }
+  for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(h + tau * identity);
+  if (shifted_up.info() != Eigen::Success) return false;
   Eigen::MatrixXd basis(n, nullity);
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
@@ -224,7 +228,7 @@ void SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
     }
   }
   *null_basis = basis;
-  if (!want_redundancy) return;
+  if (!want_redundancy) return true;
   // With P (H + tau I) P^T = L D L^T and B = A_S^T (a few sparse columns):
   // B^T (H + tau I)^-1 B = Z^T D^-1 Z with Z = L^-1 P B: one triangular
   // solve instead of two. The null directions (eigenvalue ~0, so weighted
@@ -249,6 +253,7 @@ void SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(leverage, Eigen::EigenvaluesOnly);
     (*redundant)[k] = eig.eigenvalues().maxCoeff() < 1.0 - kSparseLeverageGap;
   }
+  return true;
 }
 
 }  // namespace
@@ -264,28 +269,32 @@ Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, doub
   std::vector<std::pair<int, int>> rows;
   const Eigen::SparseMatrix<double> jac = compiled.Jacobian(&rows, options.residual_tolerance);
   const Eigen::Index n = jac.cols();
-  // Column scaling: x_scaled = C x, so the null space of A = J C^-1 maps back by C^-1.
-  Eigen::VectorXd norms(n);
+  // Column scaling: x_scaled = C x, so the null space of A = J C^-1 maps back
+  // by C^-1. A column that is rounding noise (a motion no relation sees, up
+  // to 1e-17) must not be blown up to unit norm: it is zeroed instead.
+  Eigen::VectorXd col_norms(n);
+  for (Eigen::Index c = 0; c < n; ++c) col_norms[c] = jac.col(c).norm();
+  const double largest = n > 0 ? col_norms.maxCoeff() : 0.0;
+  Eigen::VectorXd scale(n);  // applied to the columns of J
+  Eigen::VectorXd norms(n);  // C: scaled coordinates back to tangent coordinates divide by it
   for (Eigen::Index c = 0; c < n; ++c) {
-    const double norm = jac.col(c).norm();
-    norms[c] = norm > 0.0 ? norm : 1.0;
+    const bool negligible = !(col_norms[c] > kNegligibleColumn * largest);
+    scale[c] = negligible ? 0.0 : 1.0 / col_norms[c];
+    norms[c] = negligible ? 1.0 : col_norms[c];
   }
-  const Eigen::SparseMatrix<double> a = jac * norms.cwiseInverse().asDiagonal();
+  const Eigen::SparseMatrix<double> a = jac * scale.asDiagonal();
   Eigen::MatrixXd null_basis;
-  if (n <= options.max_dense_columns) {
-    std::vector<bool> redundant;
-    DenseNullSpace(Eigen::MatrixXd(a), rows, options.rank_tolerance, &null_basis, &redundant);
-    for (std::size_t k = 0; k < redundant.size(); ++k) {
-      if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
-    }
-  } else {
-    std::vector<bool> redundant;
-    SparseNullSpace(a, rows, options.rank_tolerance, options.seed, options.sparse_redundancy, &null_basis,
-                    &redundant);
-    for (std::size_t k = 0; k < redundant.size(); ++k) {
-      if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
-    }
+  std::vector<bool> redundant;
+  const bool sparse = n > options.max_dense_columns &&
+                      SparseNullSpace(a, rows, options.rank_tolerance, options.seed, options.sparse_redundancy,
+                                      &null_basis, &redundant);
+  if (sparse) {
     out.complete = options.sparse_redundancy;
+  } else {
+    DenseNullSpace(Eigen::MatrixXd(a), rows, options.rank_tolerance, &null_basis, &redundant);
+  }
+  for (std::size_t k = 0; k < redundant.size(); ++k) {
+    if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
   }
   out.nullity = static_cast<int>(null_basis.cols());
   const auto& moving = compiled.moving_bodies();

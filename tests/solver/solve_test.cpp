@@ -66,6 +66,12 @@ void ExpectAllSatisfied(const Summary& s) {
   for (std::size_t r = 0; r < s.relations.size(); ++r) {
     EXPECT_TRUE(s.relations[r].satisfied) << "relation " << r << " residual " << s.relations[r].residual;
   }
+  // Every degree of freedom is named.
+  for (const BodySolution& b : s.bodies) {
+    if (b.dof >= 0) {
+      EXPECT_EQ(b.free_motions.size(), static_cast<std::size_t>(b.dof)) << b.name;
+    }
+  }
 }
 
 TEST(Solve, AgainstAloneLeavesThree) {
@@ -402,6 +408,33 @@ TEST(Solve, SparseRankTestAgreesWithDense) {
   EXPECT_GE(sd.bodies[12].dof, 3);
   EXPECT_EQ(sd.redundant, (std::vector<int>{0, again, implied}));
   EXPECT_EQ(ss.redundant, sd.redundant);
+}
+
+// Regression: in a stack of bodies each merely against the one below, the
+// Jacobian columns of the free motions are rounding noise (1e-19), which
+// column scaling once blew up into spurious freedom.
+TEST(Solve, StackOfAgainstKeepsThreeEachDenseAndSparse) {
+  for (int n : {3, 30}) {
+    Builder b;
+    int prev = b.p.AddBody("b0", Pose::Identity(), true);
+    for (int k = 1; k < n; ++k) {
+      const int body = b.p.AddBody("b" + std::to_string(k), MakePose({0.01 * k, 0.0, k + 0.1}));
+      b.Against(body, prev, Plane{Vector3d(0, 0, k == 1 ? 0.0 : 1.0), kZ});
+      prev = body;
+    }
+    for (int columns : {100000, 6}) {
+      SolverOptions o;
+      o.max_dense_columns = columns;
+      const Summary s = Solve(b.p, o);
+      ExpectAllSatisfied(s);
+      for (int k = 1; k < n; ++k) {
+        const BodySolution& bs = s.bodies[static_cast<std::size_t>(k)];
+        EXPECT_EQ(bs.dof, 3) << bs.name << " of " << n << ", max_dense_columns " << columns;
+        EXPECT_EQ(CountKind(bs, MotionKind::kTranslation), 2) << bs.name;
+        EXPECT_NEAR(bs.world_T_body.translation().z(), k - 1.0, 1e-6) << bs.name;
+      }
+    }
+  }
 }
 
 TEST(Solve, EmptyProblemIsSolved) {
