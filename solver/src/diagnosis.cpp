@@ -14,6 +14,9 @@ namespace {
 // A null-space component below this (in the column-scaled, orthonormal
 // basis) is noise, not a motion of the body.
 constexpr double kMotionThreshold = 1e-6;
+// A relation is redundant only if no direction depends on it for more than
+// 1 - kLeverageGap of its constraint (its rows' leverage stays below that).
+constexpr double kLeverageGap = 1e-6;
 // A Jacobian column this much smaller than the largest is rounding noise.
 constexpr double kNegligibleColumn = 1e-12;
 
@@ -146,7 +149,9 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
   // Rows S of J = U S V^T can be removed without losing rank iff the rows S of
   // U_r (orthonormal columns) do not reach norm 1 in any direction: the
   // smallest singular value of the remaining rows of U_r is sqrt(1 - s_max^2),
-  // so the remaining Jacobian keeps roughly that times sigma_r.
+  // so the remaining Jacobian keeps roughly that times sigma_r, which must stay
+  // above the rank threshold. The leverage gap 1 - s_max^2 must also reach
+  // kLeverageGap, the test the sparse path can make, so that both agree.
   redundant->assign(rows.size(), false);
   // U_r = A V_r / sigma_r: the left singular vectors of the rank part.
   const Eigen::MatrixXd ur =
@@ -162,8 +167,8 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
     const Eigen::MatrixXd gram = block * block.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram, Eigen::EigenvaluesOnly);
     const double top = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
-    const double remaining = std::sqrt(std::max(0.0, 1.0 - top * top));
-    (*redundant)[k] = remaining * s[rank - 1] > tolerance * smax;
+    const double gap = std::max(0.0, 1.0 - top * top);
+    (*redundant)[k] = gap >= kLeverageGap && std::sqrt(gap) * s[rank - 1] > tolerance * smax;
   }
 }
 
@@ -177,8 +182,7 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
 // largest singular value of the rows S of U_r) is below 1. H^+ is applied as
 // (H + tau I)^-1 with the null space projected out; the shift biases that
 // eigenvalue down by about tau / lambda, so the sparse test calls a relation
-// redundant only when the eigenvalue is below 1 - kSparseLeverageGap.
-constexpr double kSparseLeverageGap = 1e-6;
+// redundant only when the eigenvalue is below 1 - kLeverageGap.
 
 bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
                      double tolerance, std::uint64_t seed, bool want_redundancy, Eigen::MatrixXd* null_basis,
@@ -251,7 +255,7 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
       leverage -= nb.transpose() * nb / tau;
     }
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(leverage, Eigen::EigenvaluesOnly);
-    (*redundant)[k] = eig.eigenvalues().maxCoeff() < 1.0 - kSparseLeverageGap;
+    (*redundant)[k] = eig.eigenvalues().maxCoeff() <= 1.0 - kLeverageGap;
   }
   return true;
 }
