@@ -182,6 +182,19 @@ TEST(Solve, BadInitialPoseStillSolves) {
   EXPECT_EQ(s.bodies[1].dof, 0);
 }
 
+// Upside down exactly, the against and opposed residuals are stationary in
+// the rotation (n1 + n2 = 2n, its gradient n1 x n2 = 0): Levenberg-Marquardt
+// from the given pose cannot turn the part over, the perturbed starts can.
+TEST(Solve, ExactlyUpsideDownStartIsRescuedByTheOtherStarts) {
+  const Builder b = FullyConstrained(MakePose({0.0, 0.0, 2.0}, M_PI, kX));
+  SolverOptions one;
+  one.num_starts = 1;
+  EXPECT_EQ(Solve(b.p, one).status, SolveStatus::kInconsistent);
+  const Summary s = Solve(b.p);
+  ExpectAllSatisfied(s);
+  EXPECT_NEAR((s.bodies[1].world_T_body.linear() * kZ).dot(kZ), 1.0, 1e-6);
+}
+
 TEST(Solve, FlippableKeyReportsTwoAlternativesAndHonoursTheChoice) {
   const Builder b = FullyConstrained(MakePose({0.1, 0.1, 0.1}, 0.2, kZ));
   SolverOptions o;
