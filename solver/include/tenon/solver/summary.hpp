@@ -52,7 +52,8 @@ struct BodySolution {
   int dof = 0;
   /// A basis of the free motions, `dof` entries (translations first).
   std::vector<FreeMotion> free_motions;
-  /// Index of the independent component the body belongs to (-1 for fixed bodies).
+  /// Index of the independent component the body belongs to (-1 for fixed
+  /// bodies and for bodies in no relation).
   int component = -1;
 };
 
