@@ -1,0 +1,326 @@
+#include "diagnosis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+
+namespace tenon::solver::internal {
+namespace {
+
+// A null-space component below this (in the column-scaled, orthonormal
+// basis) is noise, not a motion of the body.
+constexpr double kMotionThreshold = 1e-6;
+// A relation is redundant only if no direction depends on it for more than
+// 1 - kLeverageGap of its constraint (its rows' leverage stays below that).
+constexpr double kLeverageGap = 1e-6;
+// A Jacobian column this much smaller than the largest is rounding noise.
+constexpr double kNegligibleColumn = 1e-12;
+
+std::string Format(const Eigen::Vector3d& v) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.6g, %.6g, %.6g)", v.x(), v.y(), v.z());
+  return buffer;
+}
+
+// Snaps numerical noise to zero and picks the sign with the largest
+// component positive, so that equal motions print equally.
+Eigen::Vector3d CleanDirection(Eigen::Vector3d d) {
+  d.normalize();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-9) d[i] = 0.0;
+  }
+  Eigen::Index arg = 0;
+  d.cwiseAbs().maxCoeff(&arg);
+  if (d[arg] < 0) d = -d;
+  return d.normalized();
+}
+
+Eigen::Vector3d CleanPoint(Eigen::Vector3d p, double length) {
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(p[i]) < 1e-9 * length) p[i] = 0.0;
+  }
+  return p;
+}
+
+FreeMotion Translation(const Eigen::Vector3d& direction) {
+  FreeMotion m;
+  m.kind = MotionKind::kTranslation;
+  m.direction = CleanDirection(direction);
+  m.description = "translation along " + Format(m.direction);
+  return m;
+}
+
+// A twist (omega, v) of a body whose origin is at `origin`: the velocity of a
+// world point x is omega x (x - origin) + v. Its axis passes through
+// origin + omega x v / |omega|^2 with pitch omega.v / |omega|^2.
+FreeMotion Rotation(const Eigen::Vector3d& omega, const Eigen::Vector3d& v, const Eigen::Vector3d& origin,
+                    double length) {
+  FreeMotion m;
+  const double w2 = omega.squaredNorm();
+  m.direction = CleanDirection(omega);
+  m.point = CleanPoint(origin + omega.cross(v) / w2, length);
+  m.pitch = omega.dot(v) / w2;
+  if (std::abs(m.pitch) < 1e-7 * length) m.pitch = 0.0;
+  if (omega.dot(m.direction) < 0) m.pitch = -m.pitch;
+  m.kind = m.pitch == 0.0 ? MotionKind::kRotation : MotionKind::kScrew;
+  m.description = (m.kind == MotionKind::kRotation ? "rotation about " : "screw about ") + Format(m.direction) +
+                  " through " + Format(m.point);
+  if (m.kind == MotionKind::kScrew) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, ", pitch %.6g per radian", m.pitch);
+    m.description += buffer;
+  }
+  return m;
+}
+
+// Names a basis of the motions spanned by the columns of `w` (6 x d, rotation
+// rows then translation rows in units of the characteristic length).
+std::vector<FreeMotion> NameMotions(const Eigen::MatrixXd& w, const Eigen::Vector3d& origin, double length) {
+  std::vector<FreeMotion> motions;
+  const Eigen::Index d = w.cols();
+  if (d == 0) return motions;
+  const Eigen::MatrixXd top = w.topRows<3>();
+  const Eigen::MatrixXd bottom = w.bottomRows<3>() * length;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_top(top, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const double top_max = std::max(svd_top.singularValues().size() > 0 ? svd_top.singularValues()[0] : 0.0, 1e-300);
+  Eigen::Index rot_rank = 0;
+  for (Eigen::Index i = 0; i < svd_top.singularValues().size(); ++i) {
+    if (svd_top.singularValues()[i] > 1e-8 * top_max && svd_top.singularValues()[i] > 1e-12) ++rot_rank;
+  }
+  // Pure translations: combinations with no rotation.
+  Eigen::MatrixXd translations(3, 0);
+  if (d > rot_rank) {
+    const Eigen::MatrixXd null_top = svd_top.matrixV().rightCols(d - rot_rank);
+    const Eigen::MatrixXd t = bottom * null_top;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd_t(t, Eigen::ComputeThinU);
+    const double tmax = svd_t.singularValues().size() > 0 ? svd_t.singularValues()[0] : 0.0;
+    Eigen::Index t_rank = 0;
+    for (Eigen::Index i = 0; i < svd_t.singularValues().size(); ++i) {
+      if (svd_t.singularValues()[i] > 1e-8 * std::max(tmax, 1e-300)) ++t_rank;
+    }
+    translations = svd_t.matrixU().leftCols(t_rank);
+    if (t_rank == 3) translations = Eigen::Matrix3d::Identity();
+    for (Eigen::Index i = 0; i < translations.cols(); ++i) motions.push_back(Translation(translations.col(i)));
+  }
+  // Rotations: omega along the rotating directions (the world axes when all
+  // three rotate), the accompanying v with free translations removed.
+  Eigen::MatrixXd omegas = svd_top.matrixU().leftCols(rot_rank);
+  if (rot_rank == 3) omegas = Eigen::Matrix3d::Identity();
+  const Eigen::MatrixXd pinv_top = svd_top.solve(Eigen::MatrixXd::Identity(3, 3));
+  for (Eigen::Index i = 0; i < omegas.cols(); ++i) {
+    const Eigen::VectorXd y = pinv_top * omegas.col(i);
+    const Eigen::Vector3d omega = top * y;
+    Eigen::Vector3d v = bottom * y;
+    for (Eigen::Index k = 0; k < translations.cols(); ++k) {
+      const Eigen::Vector3d t = translations.col(k);
+      v -= t * t.dot(v);
+    }
+    motions.push_back(Rotation(omega, v, origin, length));
+  }
+  return motions;
+}
+
+// Orthonormal basis of the null space of the column-scaled Jacobian `a`
+// (dense SVD), with rank-redundancy of each relation.
+void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, int>>& rows, double tolerance,
+                    Eigen::MatrixXd* null_basis, std::vector<bool>* redundant) {
+  const Eigen::Index n = a.cols();
+  // A tall Jacobian is first reduced to its triangular factor (same singular
+  // values and right vectors), which makes the SVD several times cheaper.
+  Eigen::MatrixXd reduced;
+  if (a.rows() > n) {
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+    reduced = qr.matrixQR().topRows(n).triangularView<Eigen::Upper>();
+  } else {
+    reduced = a;
+  }
+  Eigen::BDCSVD<Eigen::MatrixXd> svd(reduced, Eigen::ComputeFullV);
+  const Eigen::VectorXd& s = svd.singularValues();
+  const double smax = s.size() > 0 ? s[0] : 0.0;
+  Eigen::Index rank = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    if (s[i] > tolerance * smax && s[i] > 0.0) ++rank;
+  }
+  *null_basis = svd.matrixV().rightCols(n - rank);
+  // Rows S of J = U S V^T can be removed without losing rank iff the rows S of
+  // U_r (orthonormal columns) do not reach norm 1 in any direction: the
+  // smallest singular value of the remaining rows of U_r is sqrt(1 - s_max^2),
+  // so the remaining Jacobian keeps roughly that times sigma_r, which must stay
+  // above the rank threshold. The leverage gap 1 - s_max^2 must also reach
+  // kLeverageGap, the test the sparse path can make, so that both agree.
+  redundant->assign(rows.size(), false);
+  // U_r = A V_r / sigma_r: the left singular vectors of the rank part.
+  const Eigen::MatrixXd ur =
+      (a * svd.matrixV().leftCols(rank)) * s.head(rank).cwiseInverse().asDiagonal();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [begin, end] = rows[k];
+    if (end <= begin || rank == 0) {
+      (*redundant)[k] = true;
+      continue;
+    }
+    // Largest singular value of the rows, from their small Gram matrix.
+    const Eigen::MatrixXd block = ur.middleRows(begin, end - begin);
+    const Eigen::MatrixXd gram = block * block.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram, Eigen::EigenvaluesOnly);
+    const double top = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
+    const double gap = std::max(0.0, 1.0 - top * top);
+    (*redundant)[k] = gap >= kLeverageGap && std::sqrt(gap) * s[rank - 1] > tolerance * smax;
+  }
+}
+
+// Null space of the column-scaled Jacobian `a` for large components, without
+// a dense factorisation. H = A^T A; its eigenvalues below tau = (tol sigma_max)^2
+// are counted by Sylvester's law of inertia on LDL^T(H - tau I), and a basis
+// of their eigenvectors comes from subspace inverse iteration with H + tau I.
+//
+// Redundancy uses the same identity as the dense path: the rows S of A can go
+// without losing rank iff the largest eigenvalue of A_S H^+ A_S^T (the squared
+// largest singular value of the rows S of U_r) is below 1. H^+ is applied as
+// (H + tau I)^-1 with the null space projected out; the shift biases that
+// eigenvalue down by about tau / lambda, so the sparse test calls a relation
+// redundant only when the eigenvalue is below 1 - kLeverageGap.
+
+bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
+                     double tolerance, std::uint64_t seed, bool want_redundancy, Eigen::MatrixXd* null_basis,
+                     std::vector<bool>* redundant) {
+  const Eigen::Index n = a.cols();
+  const Eigen::SparseMatrix<double> h = Eigen::SparseMatrix<double>(a.transpose()) * a;
+  // Largest eigenvalue by power iteration (a few steps suffice for a threshold).
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x[i] = normal(rng);
+  x.normalize();
+  double lambda_max = 0.0;
+  for (int it = 0; it < 50; ++it) {
+    Eigen::VectorXd y = h * x;
+    const double norm = y.norm();
+    if (norm == 0.0) break;
+    lambda_max = norm;
+    x = y / norm;
+  }
+  redundant->assign(rows.size(), false);
+  if (lambda_max == 0.0) {
+    *null_basis = Eigen::MatrixXd::Identity(n, n);
+    redundant->assign(rows.size(), true);
+    return true;
+  }
+  const double tau = tolerance * tolerance * lambda_max;
+  Eigen::SparseMatrix<double> identity(n, n);
+  identity.setIdentity();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_down(h - tau * identity);
+  // Without pivoting the indefinite factorisation can break down on an exact
+  // zero pivot; the caller then falls back to the dense SVD.
+  if (shifted_down.info() != Eigen::Success || !shifted_down.vectorD().allFinite()) return false;
+  Eigen::Index nullity = 0;
+  for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(h + tau * identity);
+  if (shifted_up.info() != Eigen::Success) return false;
+  Eigen::MatrixXd basis(n, nullity);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
+  }
+  if (nullity > 0) {
+    for (int it = 0; it < 8; ++it) {
+      basis = shifted_up.solve(basis);
+      Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
+      basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
+    }
+  }
+  *null_basis = basis;
+  if (!want_redundancy) return true;
+  // With P (H + tau I) P^T = L D L^T and B = A_S^T (a few sparse columns):
+  // B^T (H + tau I)^-1 B = Z^T D^-1 Z with Z = L^-1 P B: one triangular
+  // solve instead of two. The null directions (eigenvalue ~0, so weighted
+  // 1/tau in the inverse) are taken out as (N^T B)^T (N^T B) / tau; B lies in range(A^T), so N^T B is
+  // rounding noise and this only removes its amplification.
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
+  const Eigen::VectorXd inv_d = shifted_up.vectorD().cwiseInverse();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [begin, end] = rows[k];
+    if (end <= begin) {
+      (*redundant)[k] = true;
+      continue;
+    }
+    const Eigen::SparseMatrix<double> block_t = by_rows.middleRows(begin, end - begin).transpose();
+    Eigen::MatrixXd z = shifted_up.permutationP() * Eigen::MatrixXd(block_t);
+    shifted_up.matrixL().solveInPlace(z);
+    Eigen::MatrixXd leverage = z.transpose() * inv_d.asDiagonal() * z;
+    if (nullity > 0) {
+      const Eigen::MatrixXd nb = basis.transpose() * block_t;
+      leverage -= nb.transpose() * nb / tau;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(leverage, Eigen::EigenvaluesOnly);
+    (*redundant)[k] = eig.eigenvalues().maxCoeff() <= 1.0 - kLeverageGap;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<FreeMotion> AllMotions(const kinematics::Pose& world_T_body) {
+  Eigen::MatrixXd w = Eigen::MatrixXd::Identity(6, 6);
+  return NameMotions(w, world_T_body.translation(), 1.0);
+}
+
+Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, double length,
+                   const SolverOptions& options) {
+  Diagnosis out;
+  std::vector<std::pair<int, int>> rows;
+  const Eigen::SparseMatrix<double> jac = compiled.Jacobian(&rows, options.residual_tolerance);
+  const Eigen::Index n = jac.cols();
+  // Column scaling: x_scaled = C x, so the null space of A = J C^-1 maps back
+  // by C^-1. A column that is rounding noise (a motion no relation sees, up
+  // to 1e-17) must not be blown up to unit norm: it is zeroed instead.
+  Eigen::VectorXd col_norms(n);
+  for (Eigen::Index c = 0; c < n; ++c) col_norms[c] = jac.col(c).norm();
+  const double largest = n > 0 ? col_norms.maxCoeff() : 0.0;
+  Eigen::VectorXd scale(n);  // applied to the columns of J
+  Eigen::VectorXd norms(n);  // C: scaled coordinates back to tangent coordinates divide by it
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const bool negligible = !(col_norms[c] > kNegligibleColumn * largest);
+    scale[c] = negligible ? 0.0 : 1.0 / col_norms[c];
+    norms[c] = negligible ? 1.0 : col_norms[c];
+  }
+  const Eigen::SparseMatrix<double> a = jac * scale.asDiagonal();
+  Eigen::MatrixXd null_basis;
+  std::vector<bool> redundant;
+  const bool sparse = n > options.max_dense_columns &&
+                      SparseNullSpace(a, rows, options.rank_tolerance, options.seed, options.sparse_redundancy,
+                                      &null_basis, &redundant);
+  if (sparse) {
+    out.complete = options.sparse_redundancy;
+  } else {
+    DenseNullSpace(Eigen::MatrixXd(a), rows, options.rank_tolerance, &null_basis, &redundant);
+  }
+  for (std::size_t k = 0; k < redundant.size(); ++k) {
+    if (redundant[k]) out.rank_redundant.push_back(compiled.relations()[k]);
+  }
+  out.nullity = static_cast<int>(null_basis.cols());
+  const auto& moving = compiled.moving_bodies();
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const Eigen::Index c0 = static_cast<Eigen::Index>(i) * kTangentSize;
+    const Eigen::MatrixXd block = null_basis.middleRows(c0, kTangentSize);
+    std::vector<FreeMotion> motions;
+    int dof = 0;
+    if (block.cols() > 0) {
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(block, Eigen::ComputeThinU);
+      for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) {
+        if (svd.singularValues()[k] > kMotionThreshold) ++dof;
+      }
+      const Eigen::MatrixXd w = norms.segment(c0, kTangentSize).cwiseInverse().asDiagonal() *
+                                svd.matrixU().leftCols(dof);
+      const kinematics::Pose pose = FromParameters(state[static_cast<std::size_t>(moving[i])].data());
+      motions = NameMotions(w, pose.translation(), length);
+    }
+    out.dof.push_back(dof);
+    out.free_motions.push_back(std::move(motions));
+  }
+  return out;
+}
+
+}  // namespace tenon::solver::internal
