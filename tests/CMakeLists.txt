@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_subdirectory(src)
 add_subdirectory(planner)
 add_subdirectory(geometry)
+add_subdirectory(solver)
 add_subdirectory(cli)
 if(NOT TENON_SANITIZE)
   # The installed package works from another project (find_package(tenon)).
