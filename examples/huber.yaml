@@ -7,6 +7,9 @@
 #   B4's height of 3.1 can only run along w, so its normal is w-axis (the
 #   appendix writes h-axis).
 # - A1 (depth 2.4) runs through A; B2 (depth 2.7) runs through B.
+# B is "an assembly of two subparts, one shaped like a cuboid and another
+# shaped like a cylinder": its mesh has both, so that the geometric model
+# knows what of B stands out of A3 once it is fitted.
 # The flanges inside A3, the grooves beside B1 and the lip of D1 are hidden:
 # the planner learns of them only through the (simulated) sensor of the
 # distinguishing-feature heuristic.
@@ -69,6 +72,7 @@ objects:
   part-b:
     shape: box-plus-cylinder
     size: [3.4, 3.1, 2.6]
+    mesh: meshes/part-b.off   # the cuboid and the cylinder (meshes/make_meshes.py)
     pose: {position: [6, 0, 1.3]}
     features:
       b1:   # box end of B

@@ -5,7 +5,11 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 scripts/setup.sh
 for example in huber arbib torras; do
   echo "== tenon plan examples/$example.yaml"
-  # Huber's example asks whether A4 stays accessible; without the geometric
-  # model of the subassembly in this build, the answer is given here.
-  build/src/cli/tenon plan "examples/$example.yaml" --answers yes
+  # Huber's question (is A4 still accessible once B1 is in A3?) is answered
+  # on the geometric model of the subassembly: nobody is asked.
+  build/src/cli/tenon plan "examples/$example.yaml" </dev/null
 done
+echo "== tenon access examples/huber.yaml --after 1 --feature part-a.a4"
+build/src/cli/tenon access examples/huber.yaml --after 1 --feature part-a.a4 </dev/null
+echo "== tenon solve examples/peg-in-block.yaml"
+build/src/cli/tenon solve examples/peg-in-block.yaml

@@ -5,6 +5,9 @@
 
 #include <string>
 
+#include "tenon/planner/geometric_model.hpp"
+#include "tenon/planner/planner.hpp"
+
 namespace tenon::cli {
 
 struct Options {
@@ -14,9 +17,17 @@ struct Options {
   std::string answers;  ///< "", "yes", "no" or "ask"
   std::string search = "fast";
   long max_steps = 0;   ///< 0: the planner's default budget
+  bool geometry = true; ///< answer questions and check plans on the solid model
+  std::string geometry_flag = "on";
   int after = 0;
   std::string feature;
 };
+
+/// Plans a loaded workspace with the command's options; `model` (may be
+/// null) answers questions and checks the plan on the solid model.
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const planner::GeometricModel* model);
+/// The exit status of a planning outcome.
+int ExitStatus(planner::PlanStatus status);
 
 int Validate(const Options& options);
 int Plan(const Options& options);

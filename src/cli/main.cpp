@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   plan->add_option("--search", options.search,
                    "search strategy: fast (conflict-directed, default) or chronological (the paper's)")
       ->check(CLI::IsMember({"fast", "chronological"}));
+  plan->add_option("--geometry", options.geometry_flag,
+                   "check accessibility on the solid model of the subassembly: on (default) or off")
+      ->check(CLI::IsMember({"on", "off"}));
   plan->add_option("--max-steps", options.max_steps,
                    "give up (exit 3) after this many search steps")
       ->check(CLI::PositiveNumber);
@@ -55,6 +58,8 @@ int main(int argc, char** argv) {
   access->add_flag("--json", options.json, "print one JSON document");
   access->add_option("--answers", options.answers, "answers to the planner's questions: yes, no or ask")
       ->check(CLI::IsMember({"yes", "no", "ask"}));
+  access->add_option("--search", options.search, "search strategy: fast or chronological")
+      ->check(CLI::IsMember({"fast", "chronological"}));
 
   try {
     app.parse(argc, argv);
@@ -69,6 +74,7 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  options.geometry = options.geometry_flag != "off";
   try {
     if (validate->parsed()) return tenon::cli::Validate(options);
     if (plan->parsed()) return tenon::cli::Plan(options);

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "format.hpp"
 #include "tenon/loader.hpp"
+#include "tenon/planner/geometric_model.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tenon::cli {
@@ -44,22 +45,38 @@ int ExitStatus(planner::PlanStatus status) {
   return 3;
 }
 
-int Plan(const Options& options) {
-  const Workspace ws = LoadWorkspace(options.file);
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const planner::GeometricModel* model) {
   planner::PlanOptions plan_options;
   plan_options.trace = options.trace;
   plan_options.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
                                                           : planner::SearchStrategy::kConflictDirected;
   if (options.max_steps > 0) plan_options.max_steps = options.max_steps;
-  std::unique_ptr<planner::Answerer> answerer;
+  // Questions go to the geometry first, then to the user or the flag.
+  std::unique_ptr<planner::Answerer> fallback;
   const std::string mode = options.answers.empty() && isatty(STDIN_FILENO) ? "ask" : options.answers;
   if (mode == "yes" || mode == "no")
-    answerer = std::make_unique<planner::FixedAnswerer>(mode == "yes");
+    fallback = std::make_unique<planner::FixedAnswerer>(mode == "yes");
   else if (mode == "ask")
-    answerer = std::make_unique<planner::UserAnswerer>(AskOnTerminal);
-  plan_options.answerer = answerer.get();
+    fallback = std::make_unique<planner::UserAnswerer>(AskOnTerminal);
+  planner::ChainAnswerer chain;
+  std::unique_ptr<planner::GeometryAnswerer> by_geometry;
+  std::unique_ptr<planner::GeometryValidator> validator;
+  if (model) {
+    by_geometry = std::make_unique<planner::GeometryAnswerer>(*model);
+    validator = std::make_unique<planner::GeometryValidator>(*model);
+    chain.Add(by_geometry.get());
+    plan_options.validator = validator.get();
+  }
+  if (fallback) chain.Add(fallback.get());
+  plan_options.answerer = &chain;
+  return planner::Plan(ws, plan_options);
+}
 
-  const planner::PlanResult result = planner::Plan(ws, plan_options);
+int Plan(const Options& options) {
+  const Workspace ws = LoadWorkspace(options.file);
+  std::optional<planner::GeometricModel> model;
+  if (options.geometry) model.emplace(ws);
+  const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr);
   if (options.json) {
     Json goals = Json::array();
     for (const auto& g : result.goals) {
@@ -87,6 +104,11 @@ int Plan(const Options& options) {
                 {"goals", goals},
                 {"questions", questions}};
     if (!result.explanation.empty()) out["explanation"] = result.explanation;
+    if (!result.nogoods.empty()) {
+      Json rejected = Json::array();
+      for (const auto& g : result.nogoods) rejected.push_back(g.reason);
+      out["geometry_rejections"] = rejected;
+    }
     out["search"] = {{"strategy", options.search},
                      {"steps", result.stats.steps},
                      {"backtracks", result.stats.backtracks},

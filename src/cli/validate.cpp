@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "format.hpp"
 #include "tenon/loader.hpp"
+#include "tenon/planner/geometric_model.hpp"
 
 namespace tenon::cli {
 
@@ -152,6 +153,8 @@ std::string WorkspaceText(const Workspace& ws) {
 
 int Validate(const Options& options) {
   const Workspace ws = LoadWorkspace(options.file);
+  // Building the solid model checks every mesh (closed, manifold, oriented).
+  const planner::GeometricModel model(ws);
   if (options.json)
     std::cout << WorkspaceJson(ws).dump(2) << "\n";
   else

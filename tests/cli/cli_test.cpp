@@ -95,7 +95,7 @@ TEST(Cli, BadInputExitsTwoWithLocatedMessageAndNoOutput) {
 }
 
 TEST(Cli, PlanJsonFollowsTheSpec) {
-  const Outcome r = Tenon("plan --json --answers yes " + Example("huber.yaml"));
+  const Outcome r = Tenon("plan --json --geometry off --answers yes " + Example("huber.yaml"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc["status"], "planned");
@@ -113,7 +113,7 @@ TEST(Cli, PlanJsonFollowsTheSpec) {
 }
 
 TEST(Cli, UnansweredQuestionWithoutTerminalExitsThree) {
-  const Outcome r = Tenon("plan " + Example("huber.yaml"));
+  const Outcome r = Tenon("plan --geometry off " + Example("huber.yaml"));
   EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("part-a.a4"), std::string::npos) << r.err;
 }
@@ -151,4 +151,54 @@ TEST(Cli, SameInputSameOutputByteForByte) {
   ASSERT_EQ(a.status, 0);
   EXPECT_EQ(a.out, b.out);
   EXPECT_FALSE(a.out.empty());
+}
+
+TEST(Cli, PlanAnswersHubersQuestionByGeometry) {
+  const Outcome r = Tenon("plan --json " + Example("huber.yaml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["questions"][0]["by"], "geometry");
+  EXPECT_EQ(doc["questions"][0]["answer"], "yes");
+  // Without the model the question has nobody to answer it.
+  EXPECT_EQ(Tenon("plan --geometry off " + Example("huber.yaml")).status, 3);
+}
+
+TEST(Cli, AccessSaysWhatBlocksAFeature) {
+  const Outcome a = Tenon("access --json --after 1 --feature part-a.a4 " + Example("huber.yaml"));
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["accessible"], true);
+  const Outcome b = Tenon("access --json --after 1 --feature part-e.e2 " + Example("arbib.yaml"));
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto doc = nlohmann::json::parse(b.out);
+  EXPECT_EQ(doc["accessible"], false);
+  EXPECT_EQ(doc["blocked_by"], nlohmann::json::array({"part-f"}));
+  EXPECT_EQ(Tenon("access --after 0 --feature part-e.e2 " + Example("arbib.yaml")).status, 0);
+  const Outcome bad = Tenon("access --after 1 --feature part-e.nothing " + Example("arbib.yaml"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--feature part-e.nothing: no such feature"), std::string::npos) << bad.err;
+  EXPECT_EQ(Tenon("access --after 9 --feature part-e.e2 " + Example("arbib.yaml")).status, 2);
+}
+
+TEST(Cli, SolveFindsPosesAndNamesTheFreedomLeft) {
+  const Outcome r = Tenon("solve --json " + Example("peg-in-block.yaml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["status"], "solved");
+  EXPECT_EQ(doc["dof"]["peg"], 1);
+  EXPECT_NEAR(doc["poses"]["peg"]["position"][2].get<double>(), 10.0, 1e-6);
+  EXPECT_EQ(doc["poses"]["peg"]["matrix"][3], nlohmann::json::array({0.0, 0.0, 0.0, 1.0}));
+  EXPECT_NE(doc["free_motions"]["peg"][0].get<std::string>().find("rotation about (0, 0, 1)"), std::string::npos);
+  EXPECT_FALSE(doc.contains("conflicts"));
+}
+
+TEST(Cli, SolveNamesContradictoryRelations) {
+  std::ifstream in(Example("peg-in-block.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string path = WriteTemp("tenon_cli_conflict.yaml", text + "  - {against: [peg.collar, block.top], offset: 3}\n");
+  const Outcome r = Tenon("solve --json " + path);
+  EXPECT_EQ(r.status, 1) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["status"], "inconsistent");
+  EXPECT_EQ(doc["conflicts"], nlohmann::json::array({1, 2}));
+  EXPECT_NE(r.err.find("relation 2 (against: peg.collar block.top)"), std::string::npos) << r.err;
 }

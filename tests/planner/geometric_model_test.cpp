@@ -1,0 +1,142 @@
+// The planner with the geometric model of the subassembly: questions answered
+// by geometry, and every accessibility precondition checked on the model.
+
+#include <gtest/gtest.h>
+
+#include "tenon/loader.hpp"
+#include "tenon/planner/geometric_model.hpp"
+#include "tenon/planner/planner.hpp"
+
+namespace tp = tenon::planner;
+
+namespace {
+
+tenon::Workspace Example(const std::string& name) {
+  return tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/examples/" + name);
+}
+
+tp::PlanResult PlanWithGeometry(const tenon::Workspace& ws, const tp::GeometricModel& model) {
+  tp::GeometryAnswerer answerer(model);
+  tp::GeometryValidator validator(model);
+  tp::PlanOptions options;
+  options.answerer = &answerer;
+  options.validator = &validator;
+  return tp::Plan(ws, options);
+}
+
+// A plate with a snug hole h1 and a looser h2; a peg to fit; a bar lying on
+// the plate across h1 (and, when `both`, across h2 too).
+tenon::Workspace BarAcross(bool both) {
+  const std::string bar_y = both ? "0" : "-2";
+  const std::string bar_len = both ? "10" : "3";
+  return tenon::ParseWorkspace(R"(tenon: 1
+objects:
+  plate:
+    size: [10, 6, 1]
+    fixed: true
+    features:
+      h1: {type: cylindrical-hole, diameter: 1.0, depth: 1, center: [-2, 0, 0.5]}
+      h2: {type: cylindrical-hole, diameter: 1.2, depth: 1, center: [2, 0, 0.5]}
+  peg:
+    size: [2, 1, 1]
+    pose: {position: [0, 10, 1]}
+    features:
+      s: {type: cylindrical-shaft, diameter: 1.0, height: 2, center: [0, 0, -0.5], normal: neg-h-axis}
+  bar:
+    size: [)" + bar_len + R"(, 1, 1]
+    pose: {position: [)" + bar_y + R"(, 0, 1.0]}
+    features:
+      end: {type: rectangular-face, length: 1, width: 1, center: [0.5, 0, 0], normal: l-axis}
+tasks:
+  - fit peg into plate
+)", "bar.yaml");
+}
+
+}  // namespace
+
+TEST(GeometricModel, HuberPlansWithNoQuestionToTheUser) {
+  const auto ws = Example("huber.yaml");
+  const tp::GeometricModel model(ws);
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
+  EXPECT_EQ(r.goals[0].mating_names[0], (std::pair<std::string, std::string>{"part-b.b1", "part-a.a3"}));
+  EXPECT_EQ(r.goals[1].mating_names[0], (std::pair<std::string, std::string>{"part-c.c2", "part-a.a4"}));
+  EXPECT_EQ(r.goals[2].mating_names[0], (std::pair<std::string, std::string>{"part-d.d4", "part-b.b3"}));
+  ASSERT_EQ(r.questions.size(), 1u);
+  EXPECT_TRUE(r.questions[0].accessible);
+  EXPECT_EQ(r.questions[0].by, tp::AnswerSource::kGeometry);
+  EXPECT_EQ(r.stats.rejected_plans, 0);
+}
+
+TEST(GeometricModel, HuberA4IsAccessibleAfterB1IsFittedIntoA3) {
+  const auto ws = Example("huber.yaml");
+  const tp::GeometricModel model(ws);
+  tp::AssemblyState state = model.Initial();
+  const tp::FeatureId b1{1, 0}, a3{0, 2}, a4{0, 3};
+  model.Execute(state, 0, -1, {{b1, a3}});
+  const tp::Accessibility a = model.Check(state, a4);
+  EXPECT_EQ(a.status, tp::Accessibility::Status::kAccessible) << a.reason;
+  // And A3 itself is now taken by B.
+  const tp::Accessibility hole = model.Check(state, a3);
+  EXPECT_EQ(hole.status, tp::Accessibility::Status::kBlocked);
+  EXPECT_EQ(hole.blocked_by, std::vector<std::string>{"part-b"});
+}
+
+TEST(GeometricModel, PlacementPutsTheMatingFeaturesTogether) {
+  const auto ws = Example("torras.yaml");
+  const tp::GeometricModel model(ws);
+  tp::AssemblyState state = model.Initial();
+  const tp::FeatureId j3{2, 2}, h3{0, 2}, j1{2, 0}, h4{0, 3};
+  model.Execute(state, 1, -1, {{j3, h3}, {j1, h4}});
+  auto world = [&](tp::FeatureId f) {
+    return Eigen::Vector3d(state.world_T_object[static_cast<std::size_t>(f.object)] *
+                           ws.objects[static_cast<std::size_t>(f.object)].features[static_cast<std::size_t>(f.feature)].center);
+  };
+  // Both pegs a depth of 1.0 down their holes, on the holes' axes.
+  EXPECT_NEAR((world(j3) - (world(h3) - Eigen::Vector3d(0, 0, 1))).norm(), 0, 1e-9);
+  EXPECT_NEAR((world(j1) - (world(h4) - Eigen::Vector3d(0, 0, 1))).norm(), 0, 1e-9);
+  EXPECT_EQ(state.group[2], state.group[0]) << "J joins H's subassembly";
+}
+
+TEST(GeometricModel, BarAcrossTheBestHoleMakesThePlannerChooseAnother) {
+  const auto ws = BarAcross(false);
+  const tp::GeometricModel model(ws);
+  const tp::PlanResult without = tp::Plan(ws, {});
+  ASSERT_EQ(without.status, tp::PlanStatus::kPlanned);
+  EXPECT_EQ(without.goals[0].mating_names[0].second, "plate.h1") << "closeness of fit prefers h1";
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
+  EXPECT_EQ(r.goals[0].mating_names[0].second, "plate.h2");
+  ASSERT_EQ(r.nogoods.size(), 1u);
+  EXPECT_NE(r.nogoods[0].reason.find("plate.h1 is not accessible"), std::string::npos) << r.nogoods[0].reason;
+  EXPECT_NE(r.nogoods[0].reason.find("bar"), std::string::npos);
+}
+
+TEST(GeometricModel, BarAcrossEveryHoleIsProvedInfeasibleAndNamed) {
+  const auto ws = BarAcross(true);
+  const tp::GeometricModel model(ws);
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kInfeasible);
+  EXPECT_NE(r.explanation.find("plate.h1 is not accessible"), std::string::npos) << r.explanation;
+  EXPECT_NE(r.explanation.find("plate.h2 is not accessible"), std::string::npos) << r.explanation;
+  EXPECT_NE(r.explanation.find("blocked by bar"), std::string::npos) << r.explanation;
+}
+
+TEST(GeometricModel, BrokenMeshIsReportedAtTheObject) {
+  const std::string dir = std::string(TENON_SOURCE_DIR) + "/tests/data/meshes";
+  const auto ws = tenon::ParseWorkspace(R"(tenon: 1
+objects:
+  a:
+    size: [1, 1, 1]
+    mesh: not_closed.off
+    features: {f: {type: circular-face, diameter: 0.5}}
+)", "m.yaml", dir);
+  try {
+    tp::GeometricModel model(ws);
+    FAIL() << "a mesh with a hole in its surface was accepted";
+  } catch (const tenon::InvalidInput& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("error: m.yaml:3:3: object a: mesh"), std::string::npos) << what;
+    EXPECT_NE(what.find("not closed"), std::string::npos) << what;
+  }
+}
