@@ -13,6 +13,7 @@
 #include "tenon/planner/geometry/mesh_error.hpp"
 #include "tenon/planner/geometry/part_geometry.hpp"
 #include "tenon/planner/geometry/subassembly.hpp"
+#include "tenon/solver/solve.hpp"
 
 namespace tenon::planner {
 
@@ -53,8 +54,8 @@ void AddUnique(std::vector<std::pair<int, int>>& to, const std::vector<std::pair
 
 }  // namespace
 
-GeometricModel::GeometricModel(const Workspace& workspace)
-    : workspace_(&workspace), impl_(std::make_unique<Impl>()) {
+GeometricModel::GeometricModel(const Workspace& workspace, bool solve_placements)
+    : workspace_(&workspace), solve_placements_(solve_placements), impl_(std::make_unique<Impl>()) {
   std::vector<Diagnostic> problems;
   for (const Object& o : workspace.objects) {
     std::vector<g::FeatureGeometry> features;
@@ -132,6 +133,41 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
   kinematics::Pose new_T = kinematics::Pose::Identity();
   new_T.linear() = rotation;
   new_T.translation() = r_center - r_normal * depth - rotation * m.center;
+  if (solve_placements_) {
+    // The operation's spatial relations (section 4.7), the receiver held
+    // still: every pair's axes opposed, and the first pair's moving feature
+    // at the depth the operation takes it to on the receiver's axis; the
+    // other pairs' centres on their receivers' axes.
+    solver::Problem problem;
+    const kinematics::Pose receiver_T = state.world_T_object[static_cast<std::size_t>(mating[0].second.object)];
+    const int rb = problem.AddBody("receiver", receiver_T, true);
+    const int mb = problem.AddBody("mover", new_T, false);
+    for (std::size_t i = 0; i < mating.size(); ++i) {
+      const Feature& mi = feature(mating[i].first);
+      const Feature& ri = feature(mating[i].second);
+      problem.AddRelation({solver::RelationKind::kOpposed,
+                           {solver::Entity::MakeAxis(mb, {mi.center, mi.normal}),
+                            solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
+                           std::nullopt, std::nullopt, "opposed " + std::to_string(i)});
+      if (i == 0)
+        problem.AddRelation({solver::RelationKind::kCoincident,
+                             {solver::Entity::MakePoint(mb, mi.center),
+                              solver::Entity::MakePoint(rb, ri.center - ri.normal.normalized() * depth)},
+                             std::nullopt, std::nullopt, "inserted"});
+      else
+        problem.AddRelation({solver::RelationKind::kOnLine,
+                             {solver::Entity::MakePoint(mb, mi.center),
+                              solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
+                             std::nullopt, std::nullopt, "on axis " + std::to_string(i)});
+    }
+    solver::SolverOptions options;
+    options.num_starts = 1;
+    options.diagnose = false;
+    options.find_conflicts = false;
+    // A least-squares compromise is the placement even when the relations
+    // hold only nearly (distances within the nearly-equal tolerance).
+    new_T = solver::Solve(problem, options).bodies[static_cast<std::size_t>(mb)].world_T_body;
+  }
   // The mover carries the parts mated to it; then they all join the receiver.
   const kinematics::Pose delta = new_T * old_T.inverse();
   const int from = state.group[static_cast<std::size_t>(mover)];

@@ -140,3 +140,68 @@ objects:
     EXPECT_NE(what.find("not closed"), std::string::npos) << what;
   }
 }
+
+TEST(GeometricModel, SolverPlacementAgreesWithTheClosedFormWhereBothAreExact) {
+  for (const char* name : {"huber.yaml", "arbib.yaml", "torras.yaml"}) {
+    const auto ws = Example(name);
+    const tp::GeometricModel solved(ws, true), closed(ws, false);
+    tp::FixedAnswerer yes(true);
+    tp::PlanOptions options;
+    options.answerer = &yes;
+    const auto plan = tp::Plan(ws, options);
+    ASSERT_EQ(plan.status, tp::PlanStatus::kPlanned) << name;
+    tp::AssemblyState a = solved.Initial(), b = closed.Initial();
+    for (int step : plan.sequence) {
+      const auto& goal = plan.goals[static_cast<std::size_t>(step - 1)];
+      solved.Execute(a, step - 1, -1, goal.mating);
+      closed.Execute(b, step - 1, -1, goal.mating);
+    }
+    for (std::size_t o = 0; o < ws.objects.size(); ++o) {
+      EXPECT_NEAR((a.world_T_object[o].translation() - b.world_T_object[o].translation()).norm(), 0, 1e-5)
+          << name << " " << ws.objects[o].name;
+      // Rotation about the insertion axis is free: compare where the axes go.
+      for (const auto& f : ws.objects[o].features)
+        EXPECT_NEAR((a.world_T_object[o].linear() * f.normal - b.world_T_object[o].linear() * f.normal).norm(), 0, 1e-5)
+            << name << " " << ws.objects[o].name << "." << f.name;
+    }
+  }
+}
+
+TEST(GeometricModel, SolverSharesTheMismatchOfANearlyEqualDoubleInsert) {
+  // Pegs 2.0 apart into holes 2.06 apart (nearly equal at 5%).
+  const auto ws = tenon::ParseWorkspace(R"(tenon: 1
+objects:
+  plate:
+    size: [6, 3, 1]
+    fixed: true
+    features:
+      a: {type: cylindrical-hole, diameter: 0.6, depth: 1, center: [-1.03, 0, 0.5]}
+      b: {type: cylindrical-hole, diameter: 0.6, depth: 1, center: [1.03, 0, 0.5]}
+  fork:
+    size: [3, 1, 1]
+    pose: {position: [0, 5, 1]}
+    features:
+      p: {type: cylindrical-shaft, diameter: 0.5, height: 1, center: [-1, 0, -0.5], normal: neg-h-axis}
+      q: {type: cylindrical-shaft, diameter: 0.5, height: 1, center: [1, 0, -0.5], normal: neg-h-axis}
+tasks: [double-insert fork into plate]
+)", "fork.yaml");
+  const auto plan = tp::Plan(ws, {});
+  ASSERT_EQ(plan.status, tp::PlanStatus::kPlanned);
+  const auto& mating = plan.goals[0].mating;
+  auto worst_offset = [&](const tp::GeometricModel& model) {
+    tp::AssemblyState s = model.Initial();
+    model.Execute(s, 0, -1, mating);
+    double worst = 0;
+    for (const auto& pair : mating) {
+      const auto& m = ws.objects[1].features[static_cast<std::size_t>(pair.first.feature)];
+      const auto& r = ws.objects[0].features[static_cast<std::size_t>(pair.second.feature)];
+      const Eigen::Vector3d pm = s.world_T_object[1] * m.center, pr = s.world_T_object[0] * r.center;
+      worst = std::max(worst, std::hypot(pm.x() - pr.x(), pm.y() - pr.y()));
+    }
+    return worst;
+  };
+  const double closed = worst_offset(tp::GeometricModel(ws, false));
+  const double solved = worst_offset(tp::GeometricModel(ws, true));
+  EXPECT_NEAR(closed, 0.06, 1e-9) << "the closed form puts all the mismatch on the second peg";
+  EXPECT_LT(solved, 0.04) << "the solver shares it between the two";
+}

@@ -40,7 +40,11 @@ class GeometricModel {
   /// features (shafts and threads as cylinders, holes as cavities). A mesh
   /// that cannot be used raises tenon::InvalidInput naming the object, the
   /// file and the problem. The workspace must outlive the model.
-  explicit GeometricModel(const Workspace& workspace);
+  /// With `solve_placements`, each step's pose is the one the solver
+  /// finds for the operation's spatial relations, started from the closed
+  /// form (it differs when a double-insert's distances are only nearly
+  /// equal); without, the closed form alone.
+  explicit GeometricModel(const Workspace& workspace, bool solve_placements = true);
   ~GeometricModel();
   GeometricModel(GeometricModel&&) noexcept;
   GeometricModel& operator=(GeometricModel&&) noexcept;
@@ -65,6 +69,7 @@ class GeometricModel {
  private:
   struct Impl;
   const Workspace* workspace_;
+  bool solve_placements_ = true;
   std::unique_ptr<Impl> impl_;
 };
 
