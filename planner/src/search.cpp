@@ -110,7 +110,11 @@ class Search {
 
   std::optional<FeatureId> Shared(int a, int b) const;
   PairCheck Check(int a, int b);
-  void TraceClash(int earlier, int later, const PairCheck& check);
+  /// Traces the propagation of the later goal's preconditions to the
+  /// earlier goal; returns whether any were propagated.
+  bool TracePropagation(int earlier, int later);
+  /// Traces why the earlier goal's choice violates a postcondition.
+  void TraceVerdict(int earlier, const PairCheck& check);
   bool Assign(int d, std::set<int>& conflict);
   bool ForwardCheck(int d, int node, std::set<int>& conflict);
   void Undo(int d);
@@ -155,21 +159,29 @@ std::optional<FeatureId> Search::Shared(int a, int b) const {
   return std::nullopt;
 }
 
-void Search::TraceClash(int earlier, int later, const PairCheck& check) {
-  if (!trace_.enabled()) return;
+bool Search::TracePropagation(int earlier, int later) {
+  // ACCESSIBLE f of the later goal goes to the earlier goal's postconditions
+  // when the earlier goal works on f's object at f or next to it.
   const GoalNode& e = Node(earlier);
-  const GoalNode& l = Node(later);
-  const std::string goal = Goal(e.task).description;
+  bool any = false;
   for (FeatureId f : Features(later)) {
     if (!Operand(e.task, f.object)) continue;
     bool touches = false;
     for (FeatureId g : Features(earlier)) touches |= g == f || db_.AreRelated(f, g);
-    if (touches)
-      trace_.Line("The accessibility condition (ACCESSIBLE " + db_.Name(f) + ") is propagated forward from goal " +
-                  l.description + " and gets added to the set of postconditions of goal " + goal + ".");
+    if (!touches) continue;
+    any = true;
+    trace_.Line("The accessibility condition (ACCESSIBLE " + db_.Name(f) + ") is propagated forward from goal " +
+                Node(later).description + " and gets added to the set of postconditions of goal " +
+                Goal(e.task).description + ".");
   }
-  trace_.Line("The planner checks to see if the execution of " + e.description +
-              " will violate any of the postconditions associated with " + goal + ".");
+  if (any)
+    trace_.Line("The planner checks to see if the execution of " + e.description +
+                " will violate any of the postconditions associated with " + Goal(e.task).description + ".");
+  return any;
+}
+
+void Search::TraceVerdict(int earlier, const PairCheck& check) {
+  const GoalNode& e = Node(earlier);
   if (check.clash == Clash::kShared) {
     bool consumed = false;
     for (const MatingPair& p : e.mating)
@@ -193,9 +205,10 @@ PairCheck Search::Check(int a, int b) {
   const auto key = std::make_pair(earlier, later);
   if (auto it = record_.find(key); it != record_.end()) return it->second;
   PairCheck check;
+  const bool traced = trace_.enabled() && TracePropagation(earlier, later);
   // A feature occupied by the earlier goal is gone for the later one.
-  if (auto f = Shared(earlier, later)) {
-    check = {Clash::kShared, *f};
+  if (auto shared = Shared(earlier, later)) {
+    check = {Clash::kShared, *shared};
   } else {
     // ACCESSIBLE f, a precondition of the later goal, propagated to the
     // earlier goal when that goal works on f's object next to f: the rules
@@ -239,14 +252,7 @@ PairCheck Search::Check(int a, int b) {
     ++out_.stats.conflicts;
     if (check.clash != Clash::kShared) out_.order_dependent = true;
   }
-  // The trace reports the propagation when it led somewhere, or held a question.
-  bool propagated = false;
-  for (FeatureId f : Features(later)) {
-    if (!trace_.enabled()) break;
-    if (!Operand(Node(earlier).task, f.object)) continue;
-    for (FeatureId g : Features(earlier)) propagated |= g == f || db_.AreRelated(f, g);
-  }
-  if (propagated) TraceClash(earlier, later, check);
+  if (traced) TraceVerdict(earlier, check);
   record_[key] = check;
   return check;
 }

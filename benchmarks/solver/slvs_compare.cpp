@@ -1,0 +1,668 @@
+// Tenon's spatial-relation solver against SolveSpace's libslvs, side by side
+// in one process, on the same randomized chains of rigid bodies.
+//
+//   tenon_solver_slvs_compare [--quick] [--seeds K] [--max-n N] [--markdown FILE]
+//
+// Problems. A chain of N bodies, body 0 fixed at the identity. Every body-fixed
+// entity lies in its body's z = 0 plane (so SolveSpace can hold it as a 2D
+// point of the body's workplane, see below). Link k (child k on parent k-1):
+//   coincident  a_k (child) = b_k (parent)                         3 equations
+//   parallel    in-plane line L_k (child) || in-plane line M_k     2 equations
+//   on-plane    key point r_k (child) at height h_k above the
+//               parent's z = 0 plane (normal +z)                   1 equation
+// The true relative pose turns L_k onto M_k and tilts the child by a random
+// angle about M_k (so the chain leaves the plane); h_k is then read off the
+// true pose. Six independent equations per link: the chain is well constrained.
+// Variants (m = N/2 is the "middle" link):
+//   full       as above                                     known DOF 0
+//   under      the key of link m dropped                    bodies >= m: DOF 1 (rotation about M_m); total 1
+//   redundant  the parallel of link m given twice           DOF 0; redundant = the two copies
+//   conflict   + distance(r_m, b_m) = true + 0.3            planted conflict {coincident_m, distance}
+//              (|r_m - a_m| is rigid and a_m = b_m, so the pair is the only minimal conflict)
+// Starting poses: the true world poses, each perturbed by a rotation of angle
+// uniform in [0, A] about a random axis and a translation uniform in a ball of
+// radius T (link lengths are ~1): small A = 0.01 rad, T = 0.01; medium A = 0.3,
+// T = 0.1; large A = 1.0, T = 0.3.
+//
+// SolveSpace encoding (faithful and simplest): each body is a workplane --
+// origin POINT_IN_3D (x, y, z) and NORMAL_IN_3D (quaternion w, x, y, z): the
+// body pose itself, 7 parameters, in the solved group (body 0 in a constant
+// group). A body-fixed point is a POINT_IN_2D of that workplane whose (u, v)
+// parameters live in the constant group: SolveSpace evaluates it as
+// origin + u U + v V, so it moves rigidly with the body and adds no unknown.
+// A body-fixed in-plane direction is a LINE_SEGMENT between two such points.
+// Then: coincident = POINTS_COINCIDENT (free in 3D), parallel = PERPENDICULAR
+// (child line, parent normal) + PARALLEL of the two lines in the parent's
+// workplane (see ToSlvs: 3D PARALLEL aborts in libslvs 3.1), key = PT_PLANE_DISTANCE of the 2D point from
+// the parent's workplane, distance = PT_PT_DISTANCE. No extra unknowns and no
+// auxiliary constraints tie anything to a body, so both solvers see the same
+// 6 (N-1) degrees of freedom and the same equations. (Points off the z = 0
+// plane would need 3D points plus tying constraints in SolveSpace: more
+// unknowns, and an encoding no longer equivalent; hence the planar entities.)
+//
+// Verdicts are computed by this harness from the returned poses, not trusted
+// from either solver: "converged" = every relation of the problem holds within
+// 1e-6 (length unit ~1) at the poses the solver returned. For SolveSpace
+// we also tally its result code (OKAY / INCONSISTENT / DIDNT_CONVERGE /
+// TOO_MANY_UNKNOWNS).
+//
+// Tenon is run twice per problem: with num_starts = 1 (one Levenberg-Marquardt
+// descent from the given poses, with the DOF diagnosis and conflict search on:
+// the fair comparison, since Slvs_Solve makes one Newton descent from the given
+// parameters and always computes the rank/DOF, and with calculateFaileds the
+// failing constraints), and with default SolverOptions (4 starts).
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>  // slvs.h uses memset
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <slvs.h>
+
+#include "tenon/solver/solve.hpp"
+
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using tenon::kinematics::Pose;
+using tenon::solver::Entity;
+using tenon::solver::Problem;
+using tenon::solver::Relation;
+using tenon::solver::RelationKind;
+using tenon::solver::SolverOptions;
+using tenon::solver::Summary;
+
+enum class Variant { kFull, kUnder, kRedundant, kConflict };
+const char* VariantName(Variant v) {
+  switch (v) {
+    case Variant::kFull: return "full";
+    case Variant::kUnder: return "under";
+    case Variant::kRedundant: return "redundant";
+    case Variant::kConflict: return "conflict";
+  }
+  return "?";
+}
+
+struct Noise {
+  const char* name;
+  double angle;
+  double length;
+};
+const Noise kNoises[] = {{"small", 0.01, 0.01}, {"medium", 0.3, 0.1}, {"large", 1.0, 0.3}};
+
+// One relation of the shared problem, in body-frame 2D coordinates (z = 0).
+struct Rel {
+  enum Kind { kCoincident, kParallel, kPlaneDist, kDistance } kind;
+  int child = 0;   // body of the first argument
+  int parent = 0;  // body of the second argument
+  Vector2d p = Vector2d::Zero();   // coincident/distance/plane: on child
+  Vector2d q = Vector2d::Zero();   // coincident/distance: on parent
+  Vector2d p2 = Vector2d::Zero();  // parallel: segment p -> p2 on child
+  Vector2d q2 = Vector2d::Zero();  // parallel: segment q -> q2 on parent
+  double value = 0.0;  // plane: height above parent z = 0 plane; distance: distance
+};
+
+struct Chain {
+  int n = 0;
+  std::vector<Pose> truth, start;
+  std::vector<Rel> rels;
+  std::vector<int> known_dof;      // per body
+  int known_total_dof = 0;
+  std::vector<int> planted_conflict;   // sorted relation indices
+  std::vector<int> planted_redundant;  // sorted relation indices
+};
+
+Vector3d P3(const Vector2d& v) { return Vector3d(v.x(), v.y(), 0.0); }
+
+Chain MakeChain(int n, Variant variant, const Noise& noise, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(n));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Chain c;
+  c.n = n;
+  c.truth.assign(static_cast<std::size_t>(n), Pose::Identity());
+  const int mid = std::max(1, n / 2);
+  int par_mid = -1, coinc_mid = -1;
+  for (int k = 1; k < n; ++k) {
+    const Vector2d a(0.3 * u(rng), 0.3 * u(rng));
+    Vector2d b;
+    do { b = Vector2d(u(rng), u(rng)); } while (b.norm() < 0.5);
+    const double alpha = M_PI * u(rng), beta = M_PI * u(rng);
+    const Vector2d L(std::cos(alpha), std::sin(alpha)), M(std::cos(beta), std::sin(beta));
+    const double psi = (0.2 + 0.6 * u01(rng)) * (u(rng) < 0 ? -1.0 : 1.0);
+    Pose parent_T_child = Pose::Identity();
+    parent_T_child.linear() = (Eigen::AngleAxisd(psi, P3(M)) * Eigen::AngleAxisd(beta - alpha, Vector3d::UnitZ()))
+                                  .toRotationMatrix();
+    parent_T_child.translation() = P3(b) - parent_T_child.linear() * P3(a);
+    c.truth[static_cast<std::size_t>(k)] = c.truth[static_cast<std::size_t>(k - 1)] * parent_T_child;
+    // Key point: away from the line L through a (so the tilt lifts it) and
+    // from a, so the key is well conditioned.
+    Vector2d r;
+    do { r = Vector2d(0.6 * u(rng), 0.6 * u(rng)); } while (std::abs((r - a).x() * L.y() - (r - a).y() * L.x()) < 0.25);
+    const Vector3d r_in_parent = parent_T_child * P3(r);
+
+    Rel coinc{Rel::kCoincident, k, k - 1, a, b, Vector2d::Zero(), Vector2d::Zero(), 0.0};
+    Rel par{Rel::kParallel, k, k - 1, a, b, a + L, b + M, 0.0};
+    Rel key{Rel::kPlaneDist, k, k - 1, r, Vector2d::Zero(), Vector2d::Zero(), Vector2d::Zero(), r_in_parent.z()};
+    if (k == mid) coinc_mid = static_cast<int>(c.rels.size());
+    c.rels.push_back(coinc);
+    if (k == mid) par_mid = static_cast<int>(c.rels.size());
+    c.rels.push_back(par);
+    if (!(variant == Variant::kUnder && k == mid)) c.rels.push_back(key);
+    if (k == mid && variant == Variant::kRedundant) {
+      c.planted_redundant = {par_mid, static_cast<int>(c.rels.size())};
+      c.rels.push_back(par);
+    }
+    if (k == mid && variant == Variant::kConflict) {
+      const double d = (r_in_parent - P3(b)).norm();
+      c.planted_conflict = {coinc_mid, static_cast<int>(c.rels.size())};
+      c.rels.push_back(Rel{Rel::kDistance, k, k - 1, r, b, Vector2d::Zero(), Vector2d::Zero(), d + 0.3});
+    }
+  }
+  c.known_dof.assign(static_cast<std::size_t>(n), 0);
+  if (variant == Variant::kUnder) {
+    for (int k = mid; k < n; ++k) c.known_dof[static_cast<std::size_t>(k)] = 1;
+    c.known_total_dof = 1;
+  }
+  // Starting poses.
+  std::normal_distribution<double> g(0.0, 1.0);
+  c.start = c.truth;
+  for (int k = 1; k < n; ++k) {
+    Pose& s = c.start[static_cast<std::size_t>(k)];
+    Vector3d w(g(rng), g(rng), g(rng));
+    s.linear() = Eigen::AngleAxisd(noise.angle * u01(rng), w.normalized()).toRotationMatrix() * s.linear();
+    Vector3d t(g(rng), g(rng), g(rng));
+    s.translation() += noise.length * std::cbrt(u01(rng)) * t.normalized();
+  }
+  return c;
+}
+
+// Residuals of the shared relations at given poses (harness's own check).
+double MaxResidual(const Chain& c, const std::vector<Pose>& pose) {
+  double worst = 0.0;
+  for (const Rel& r : c.rels) {
+    const Pose& C = pose[static_cast<std::size_t>(r.child)];
+    const Pose& P = pose[static_cast<std::size_t>(r.parent)];
+    double res = 0.0;
+    switch (r.kind) {
+      case Rel::kCoincident: res = (C * P3(r.p) - P * P3(r.q)).norm(); break;
+      case Rel::kParallel: {
+        const Vector3d dl = (C.linear() * P3(r.p2 - r.p)).normalized();
+        const Vector3d dm = (P.linear() * P3(r.q2 - r.q)).normalized();
+        res = dl.cross(dm).norm();
+        break;
+      }
+      case Rel::kPlaneDist:
+        res = std::abs((P.linear() * Vector3d::UnitZ()).dot(C * P3(r.p) - P.translation()) - r.value);
+        break;
+      case Rel::kDistance: res = std::abs((C * P3(r.p) - P * P3(r.q)).norm() - r.value); break;
+    }
+    if (!std::isfinite(res)) return INFINITY;
+    worst = std::max(worst, res);
+  }
+  return worst;
+}
+
+// ---------------------------------------------------------------- Tenon side
+
+Problem ToTenon(const Chain& c) {
+  Problem p;
+  for (int i = 0; i < c.n; ++i) p.AddBody("b" + std::to_string(i), c.start[static_cast<std::size_t>(i)], i == 0);
+  for (const Rel& r : c.rels) {
+    Relation t;
+    switch (r.kind) {
+      case Rel::kCoincident:
+        t.kind = RelationKind::kCoincident;
+        t.arguments = {Entity::MakePoint(r.child, P3(r.p)), Entity::MakePoint(r.parent, P3(r.q))};
+        break;
+      case Rel::kParallel:
+        t.kind = RelationKind::kParallel;
+        t.arguments = {Entity::MakeAxis(r.child, {P3(r.p), P3(r.p2 - r.p)}),
+                       Entity::MakeAxis(r.parent, {P3(r.q), P3(r.q2 - r.q)})};
+        break;
+      case Rel::kPlaneDist:
+        t.kind = RelationKind::kOnPlane;
+        t.arguments = {Entity::MakePoint(r.child, P3(r.p)),
+                       Entity::MakePlane(r.parent, {Vector3d::Zero(), Vector3d::UnitZ()})};
+        t.offset = r.value;
+        break;
+      case Rel::kDistance:
+        t.kind = RelationKind::kDistance;
+        t.arguments = {Entity::MakePoint(r.child, P3(r.p)), Entity::MakePoint(r.parent, P3(r.q))};
+        t.value = r.value;
+        break;
+    }
+    p.AddRelation(t);
+  }
+  return p;
+}
+
+struct Outcome {
+  double ms = 0.0;
+  bool converged = false;   // harness check: all relations hold at the returned poses
+  bool says_ok = false;     // the solver's own verdict: solved / OKAY
+  bool dof_ok = false;      // DOF reported == known (per body for Tenon, total for Slvs)
+  bool conflict_ok = false; // reported conflict set == planted
+  bool conflict_contains = false;  // reported set contains the planted one
+  bool redundant_ok = false;       // Tenon: redundant == planted pair
+  int result = -1;          // Slvs result code
+  int dof = -99;            // total dof (Slvs) or sum of per-body (Tenon)
+  std::string note;
+};
+
+Outcome RunTenon(const Chain& c, const SolverOptions& options) {
+  Outcome o;
+  const Problem p = ToTenon(c);
+  Summary s;
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    s = tenon::solver::Solve(p, options);
+    const auto t1 = std::chrono::steady_clock::now();
+    o.ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  } catch (const std::exception& e) {
+    o.note = std::string("exception: ") + e.what();
+    return o;
+  }
+  std::vector<Pose> poses;
+  for (const auto& b : s.bodies) poses.push_back(b.world_T_body);
+  o.says_ok = s.IsSolved();
+  o.converged = MaxResidual(c, poses) < 1e-6;
+  o.dof_ok = true;
+  o.dof = 0;
+  for (int i = 0; i < c.n; ++i) {
+    const int d = s.bodies[static_cast<std::size_t>(i)].dof;
+    o.dof += d;
+    if (d != c.known_dof[static_cast<std::size_t>(i)]) o.dof_ok = false;
+  }
+  o.conflict_ok = !s.IsSolved() && s.conflicts == c.planted_conflict;
+  o.conflict_contains = !s.IsSolved() && std::includes(s.conflicts.begin(), s.conflicts.end(),
+                                                       c.planted_conflict.begin(), c.planted_conflict.end());
+  o.redundant_ok = s.redundant == c.planted_redundant;
+  if (!c.planted_conflict.empty() && !o.conflict_ok) {
+    std::ostringstream m;
+    m << "conflicts {";
+    for (int r : s.conflicts) m << ' ' << r;
+    m << " } planted {" << c.planted_conflict[0] << ' ' << c.planted_conflict[1] << "}";
+    o.note = m.str();
+  }
+  return o;
+}
+
+// ------------------------------------------------------------ SolveSpace side
+
+struct SlvsModel {
+  std::vector<Slvs_Param> params;
+  std::vector<Slvs_Entity> entities;
+  std::vector<Slvs_Constraint> constraints;
+  std::vector<int> workplane;          // per body
+  std::vector<Slvs_hParam> pose_param;  // per body: first of x y z qw qx qy qz
+  std::map<Slvs_hConstraint, int> relation_of;
+};
+
+constexpr Slvs_hGroup kConstGroup = 1, kSolveGroup = 2;
+
+SlvsModel ToSlvs(const Chain& c) {
+  SlvsModel m;
+  auto param = [&](Slvs_hGroup g, double v) {
+    const Slvs_hParam h = static_cast<Slvs_hParam>(m.params.size() + 1);
+    m.params.push_back(Slvs_MakeParam(h, g, v));
+    return h;
+  };
+  auto entity = [&](Slvs_Entity e) {
+    e.h = static_cast<Slvs_hEntity>(m.entities.size() + 1);
+    m.entities.push_back(e);
+    return e.h;
+  };
+  for (int i = 0; i < c.n; ++i) {
+    const Slvs_hGroup g = i == 0 ? kConstGroup : kSolveGroup;
+    const Pose& s = c.start[static_cast<std::size_t>(i)];
+    const Eigen::Quaterniond q(s.linear());
+    const Slvs_hParam x = param(g, s.translation().x());
+    param(g, s.translation().y());
+    param(g, s.translation().z());
+    param(g, q.w());
+    param(g, q.x());
+    param(g, q.y());
+    param(g, q.z());
+    m.pose_param.push_back(x);
+    const Slvs_hEntity origin = entity(Slvs_MakePoint3d(0, g, x, x + 1, x + 2));
+    const Slvs_hEntity normal = entity(Slvs_MakeNormal3d(0, g, x + 3, x + 4, x + 5, x + 6));
+    m.workplane.push_back(static_cast<int>(entity(Slvs_MakeWorkplane(0, g, origin, normal))));
+  }
+  // A body-fixed point: 2D point in the body's workplane, (u, v) constant.
+  auto point = [&](int body, const Vector2d& uv) {
+    const Slvs_hGroup g = body == 0 ? kConstGroup : kSolveGroup;
+    const Slvs_hParam pu = param(kConstGroup, uv.x());
+    const Slvs_hParam pv = param(kConstGroup, uv.y());
+    return entity(Slvs_MakePoint2d(0, g, static_cast<Slvs_hEntity>(m.workplane[static_cast<std::size_t>(body)]), pu, pv));
+  };
+  auto line = [&](int body, const Vector2d& a, const Vector2d& b) {
+    const Slvs_hGroup g = body == 0 ? kConstGroup : kSolveGroup;
+    const Slvs_hEntity wp = static_cast<Slvs_hEntity>(m.workplane[static_cast<std::size_t>(body)]);
+    return entity(Slvs_MakeLineSegment(0, g, wp, point(body, a), point(body, b)));
+  };
+  for (std::size_t k = 0; k < c.rels.size(); ++k) {
+    const Rel& r = c.rels[k];
+    const Slvs_hConstraint h = static_cast<Slvs_hConstraint>(m.constraints.size() + 1);
+    Slvs_Constraint con{};
+    switch (r.kind) {
+      case Rel::kCoincident:
+        con = Slvs_MakeConstraint(h, kSolveGroup, SLVS_C_POINTS_COINCIDENT, SLVS_FREE_IN_3D, 0.0, point(r.child, r.p),
+                                  point(r.parent, r.q), 0, 0);
+        break;
+      case Rel::kParallel: {
+        // PARALLEL free in 3D aborts inside libslvs 3.1 (it adds a scale
+        // parameter and then asserts "Expected constraint to generate a single
+        // equation" in ModifyToSatisfy). The same condition as two one-equation
+        // constraints: L perpendicular to the parent's normal (3D), and L
+        // parallel to M projected into the parent's workplane. Since L then has
+        // no component along the normal, its projection is L itself, so the
+        // pair holds exactly when L is parallel to M in 3D.
+        const Slvs_hEntity wp = static_cast<Slvs_hEntity>(m.workplane[static_cast<std::size_t>(r.parent)]);
+        const Slvs_hEntity lc = line(r.child, r.p, r.p2);
+        const Slvs_hEntity lp = line(r.parent, r.q, r.q2);
+        m.constraints.push_back(Slvs_MakeConstraint(h, kSolveGroup, SLVS_C_PERPENDICULAR, SLVS_FREE_IN_3D, 0.0, 0, 0, lc,
+                                                    m.entities[wp - 1].normal));
+        m.relation_of[h] = static_cast<int>(k);
+        con = Slvs_MakeConstraint(h + 1, kSolveGroup, SLVS_C_PARALLEL, wp, 0.0, 0, 0, lc, lp);
+        break;
+      }
+      case Rel::kPlaneDist:
+        con = Slvs_MakeConstraint(h, kSolveGroup, SLVS_C_PT_PLANE_DISTANCE, SLVS_FREE_IN_3D, r.value,
+                                  point(r.child, r.p), 0,
+                                  static_cast<Slvs_hEntity>(m.workplane[static_cast<std::size_t>(r.parent)]), 0);
+        break;
+      case Rel::kDistance:
+        con = Slvs_MakeConstraint(h, kSolveGroup, SLVS_C_PT_PT_DISTANCE, SLVS_FREE_IN_3D, r.value, point(r.child, r.p),
+                                  point(r.parent, r.q), 0, 0);
+        break;
+    }
+    m.relation_of[con.h] = static_cast<int>(k);
+    m.constraints.push_back(con);
+  }
+  return m;
+}
+
+Outcome RunSlvs(const Chain& c, std::vector<int>* failed_relations = nullptr) {
+  Outcome o;
+  SlvsModel m = ToSlvs(c);
+  std::vector<Slvs_hConstraint> failed(m.constraints.size() + 1);
+  Slvs_System sys{};
+  sys.param = m.params.data();
+  sys.params = static_cast<int>(m.params.size());
+  sys.entity = m.entities.data();
+  sys.entities = static_cast<int>(m.entities.size());
+  sys.constraint = m.constraints.data();
+  sys.constraints = static_cast<int>(m.constraints.size());
+  sys.failed = failed.data();
+  sys.faileds = static_cast<int>(failed.size());
+  sys.calculateFaileds = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  Slvs_Solve(&sys, kSolveGroup);
+  const auto t1 = std::chrono::steady_clock::now();
+  o.ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  o.result = sys.result;
+  o.dof = sys.dof;
+  o.says_ok = sys.result == SLVS_RESULT_OKAY;
+  std::vector<Pose> poses;
+  for (int i = 0; i < c.n; ++i) {
+    const Slvs_hParam x = m.pose_param[static_cast<std::size_t>(i)];
+    auto val = [&](Slvs_hParam h) { return m.params[h - 1].val; };
+    poses.push_back(tenon::kinematics::PoseFromPositionQuaternion(
+        Vector3d(val(x), val(x + 1), val(x + 2)), Eigen::Vector4d(val(x + 3), val(x + 4), val(x + 5), val(x + 6))));
+  }
+  o.converged = sys.result != SLVS_RESULT_TOO_MANY_UNKNOWNS && MaxResidual(c, poses) < 1e-6;
+  o.dof_ok = sys.result == SLVS_RESULT_OKAY && sys.dof == c.known_total_dof;
+  std::vector<int> rels;
+  for (int i = 0; i < sys.faileds; ++i) rels.push_back(m.relation_of[failed[static_cast<std::size_t>(i)]]);
+  std::sort(rels.begin(), rels.end());
+  rels.erase(std::unique(rels.begin(), rels.end()), rels.end());
+  o.conflict_ok = sys.result != SLVS_RESULT_OKAY && rels == c.planted_conflict;
+  o.conflict_contains = sys.result != SLVS_RESULT_OKAY && !rels.empty() &&
+                        std::includes(rels.begin(), rels.end(), c.planted_conflict.begin(), c.planted_conflict.end());
+  o.redundant_ok = c.planted_redundant.empty() ? (sys.result == SLVS_RESULT_OKAY)
+                                               : (sys.result == SLVS_RESULT_INCONSISTENT &&
+                                                  std::includes(rels.begin(), rels.end(), c.planted_redundant.begin(),
+                                                                c.planted_redundant.end()));
+  o.note = std::to_string(rels.size()) + " failed";
+  if (failed_relations) *failed_relations = rels;
+  return o;
+}
+
+const char* SlvsResultName(int r) {
+  switch (r) {
+    case SLVS_RESULT_OKAY: return "OKAY";
+    case SLVS_RESULT_INCONSISTENT: return "INCONSISTENT";
+    case SLVS_RESULT_DIDNT_CONVERGE: return "DIDNT_CONVERGE";
+    case SLVS_RESULT_TOO_MANY_UNKNOWNS: return "TOO_MANY_UNKNOWNS";
+  }
+  return "?";
+}
+
+// ------------------------------------------------------------------ report
+
+struct Cell {
+  std::vector<double> ms;
+  int runs = 0, converged = 0, says_ok = 0, dof_ok = 0, conflict_ok = 0, conflict_contains = 0, redundant_ok = 0;
+  std::map<std::string, int> results;
+  void Add(const Outcome& o, bool slvs) {
+    ms.push_back(o.ms);
+    ++runs;
+    converged += o.converged;
+    says_ok += o.says_ok;
+    dof_ok += o.dof_ok;
+    conflict_ok += o.conflict_ok;
+    conflict_contains += o.conflict_contains;
+    redundant_ok += o.redundant_ok;
+    if (slvs) ++results[SlvsResultName(o.result)];
+  }
+  double Median() const {
+    if (ms.empty()) return NAN;
+    std::vector<double> v = ms;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  }
+};
+
+std::string Frac(int a, int b) { return std::to_string(a) + "/" + std::to_string(b); }
+std::string Ms(double v) {
+  char buf[32];
+  if (!std::isfinite(v)) return "-";
+  std::snprintf(buf, sizeof buf, v < 10 ? "%.3f" : (v < 1000 ? "%.1f" : "%.0f"), v);
+  return buf;
+}
+std::string Ratio(double a, double b) {
+  char buf[32];
+  if (!std::isfinite(a) || !std::isfinite(b) || b <= 0) return "-";
+  std::snprintf(buf, sizeof buf, "%.1fx", a / b);
+  return buf;
+}
+std::string Pct(int a, int b) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f%%", b ? 100.0 * a / b : 0.0);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes = {10, 30, 100, 300, 1000};
+  int seeds_override = -1;
+  int max_n = 1000000;
+  std::string markdown;
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--seeds" && i + 1 < argc) seeds_override = std::stoi(argv[++i]);
+    else if (a == "--max-n" && i + 1 < argc) max_n = std::stoi(argv[++i]);
+    else if (a == "--markdown" && i + 1 < argc) markdown = argv[++i];
+    else if (a == "--quick") max_n = 100, seeds_override = 2;
+    else if (a == "--verbose") verbose = true;
+    else {
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--markdown FILE] [--verbose]\n";
+      return 2;
+    }
+  }
+  // Seeds per size: capped so the whole run stays well under 5 minutes on 2 cores.
+  auto seeds_for = [&](int n) {
+    if (seeds_override > 0) return seeds_override;
+    return n <= 30 ? 10 : (n <= 100 ? 6 : (n <= 300 ? 3 : 2));
+  };
+  const Variant variants[] = {Variant::kFull, Variant::kUnder, Variant::kRedundant, Variant::kConflict};
+
+  SolverOptions one;
+  one.num_starts = 1;
+  const SolverOptions defaults;
+
+  struct Key {
+    int n;
+    int variant;
+    int noise;
+    bool operator<(const Key& o) const {
+      return std::tie(n, variant, noise) < std::tie(o.n, o.variant, o.noise);
+    }
+  };
+  std::map<Key, Cell> slvs, t1, td;
+  std::vector<std::string> anomalies;
+  const auto run_start = std::chrono::steady_clock::now();
+  for (int n : sizes) {
+    if (n > max_n) continue;
+    for (int vi = 0; vi < 4; ++vi) {
+      for (int ni = 0; ni < 3; ++ni) {
+        for (int seed = 1; seed <= seeds_for(n); ++seed) {
+          const Chain c = MakeChain(n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed));
+          const Outcome os = RunSlvs(c);
+          const Outcome o1 = RunTenon(c, one);
+          const Outcome od = RunTenon(c, defaults);
+          slvs[{n, vi, ni}].Add(os, true);
+          t1[{n, vi, ni}].Add(o1, false);
+          td[{n, vi, ni}].Add(od, false);
+          const bool consistent = variants[vi] != Variant::kConflict;
+          auto flag = [&](const char* who, const Outcome& o) {
+            std::ostringstream m;
+            m << who << " N=" << n << " " << VariantName(variants[vi]) << " " << kNoises[ni].name << " seed=" << seed
+              << ": ";
+            bool bad = false;
+            if (!o.note.empty() && o.note.rfind("exception", 0) == 0) m << o.note << "; ", bad = true;
+            if (consistent && o.converged && !o.says_ok) m << "converged but reported unsolved; ", bad = true;
+            if (consistent && !o.converged && o.says_ok) m << "reported solved but residual > 1e-6; ", bad = true;
+            if (consistent && o.converged && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
+            if (variants[vi] == Variant::kRedundant && o.converged && !o.redundant_ok) m << "redundant set wrong; ", bad = true;
+            if (!consistent && !o.conflict_ok) m << "conflict wrong: " << o.note << "; ", bad = true;
+            if (bad) anomalies.push_back(m.str());
+          };
+          flag("tenon(1 start)", o1);
+          flag("tenon(default)", od);
+          if (verbose) {
+            std::printf("N=%d %s %s seed=%d  slvs %s %.3f ms conv=%d dof=%d | t1 %.3f ms conv=%d dof=%d dofok=%d conf=%d | td %.3f ms conv=%d\n", n,
+                        VariantName(variants[vi]), kNoises[ni].name, seed, SlvsResultName(os.result), os.ms,
+                        os.converged, os.dof, o1.ms, o1.converged, o1.dof, o1.dof_ok, o1.conflict_ok, od.ms,
+                        od.converged);
+            std::fflush(stdout);
+          }
+        }
+      }
+    }
+    std::fprintf(stderr, "N=%d done at %.1f s\n", n,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count());
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+
+  std::ostringstream out;
+  out << "### Per problem class (median wall time per solve; conv = all relations within 1e-6 at the returned poses)\n\n";
+  out << "T1 = Tenon num_starts=1 (diagnose + conflict search on: the fair comparison); TD = Tenon default options (4 starts).\n";
+  out << "DOF: SolveSpace sys->dof == known total with result OKAY; Tenon every body's dof == known.\n";
+  out << "Check: full/under: DOF; redundant: Tenon redundant == planted pair, SolveSpace failed[] contains it; "
+         "conflict: reported conflict set == planted pair (SolveSpace: exact / contains).\n\n";
+  out << "| N | variant | noise | runs | SLVS ms | T1 ms | TD ms | SLVS/T1 | SLVS conv | T1 conv | TD conv | SLVS DOF | T1 DOF | "
+         "SLVS check | T1 check | TD check | SLVS results |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, s] : slvs) {
+    const Cell& a = t1[key];
+    const Cell& d = td[key];
+    const Variant v = variants[key.variant];
+    std::string sc, ac, dc;
+    if (v == Variant::kConflict) {
+      sc = Frac(s.conflict_ok, s.runs) + " (" + Frac(s.conflict_contains, s.runs) + ")";
+      ac = Frac(a.conflict_ok, a.runs);
+      dc = Frac(d.conflict_ok, d.runs);
+    } else if (v == Variant::kRedundant) {
+      sc = Frac(s.redundant_ok, s.runs);
+      ac = Frac(a.redundant_ok, a.runs);
+      dc = Frac(d.redundant_ok, d.runs);
+    } else {
+      sc = Frac(s.dof_ok, s.runs);
+      ac = Frac(a.dof_ok, a.runs);
+      dc = Frac(d.dof_ok, d.runs);
+    }
+    std::string res;
+    for (const auto& [name, count] : s.results) res += (res.empty() ? "" : ", ") + name + " " + std::to_string(count);
+    const bool consistent = v != Variant::kConflict;
+    out << "| " << key.n << " | " << VariantName(v) << " | " << kNoises[key.noise].name << " | " << s.runs << " | "
+        << Ms(s.Median()) << " | " << Ms(a.Median()) << " | " << Ms(d.Median()) << " | " << Ratio(s.Median(), a.Median())
+        << " | " << (consistent ? Frac(s.converged, s.runs) : "-") << " | " << (consistent ? Frac(a.converged, a.runs) : "-")
+        << " | " << (consistent ? Frac(d.converged, d.runs) : "-") << " | "
+        << (consistent ? Frac(s.dof_ok, s.runs) : "-") << " | " << (consistent ? Frac(a.dof_ok, a.runs) : "-") << " | "
+        << sc << " | " << ac << " | " << dc << " | " << res << " |\n";
+  }
+
+  out << "\n### Per N (all variants and noise levels pooled)\n\n";
+  out << "Time ratio = median SolveSpace time / median Tenon time over the consistent well-constrained ('full') runs.\n\n";
+  out << "| N | runs | SLVS full ms | T1 full ms | TD full ms | SLVS/T1 | SLVS/TD | SLVS conv | T1 conv | TD conv | "
+         "SLVS DOF ok | T1 DOF ok | SLVS conflict exact (contains) | T1 conflict | TD conflict | SLVS TOO_MANY |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (int n : sizes) {
+    if (n > max_n) continue;
+    Cell sf, af, df;
+    int runs = 0, sconv = 0, aconv = 0, dconv = 0, cruns = 0, sce = 0, scc = 0, ace = 0, dce = 0, druns = 0, sdof = 0,
+        adof = 0, too_many = 0;
+    for (int vi = 0; vi < 4; ++vi) {
+      for (int ni = 0; ni < 3; ++ni) {
+        const Cell& s = slvs[{n, vi, ni}];
+        const Cell& a = t1[{n, vi, ni}];
+        const Cell& d = td[{n, vi, ni}];
+        auto it = s.results.find("TOO_MANY_UNKNOWNS");
+        if (it != s.results.end()) too_many += it->second;
+        if (variants[vi] == Variant::kFull) {
+          sf.ms.insert(sf.ms.end(), s.ms.begin(), s.ms.end());
+          af.ms.insert(af.ms.end(), a.ms.begin(), a.ms.end());
+          df.ms.insert(df.ms.end(), d.ms.begin(), d.ms.end());
+        }
+        if (variants[vi] == Variant::kConflict) {
+          cruns += s.runs, sce += s.conflict_ok, scc += s.conflict_contains, ace += a.conflict_ok, dce += d.conflict_ok;
+        } else {
+          runs += s.runs, sconv += s.converged, aconv += a.converged, dconv += d.converged;
+        }
+        if (variants[vi] == Variant::kFull || variants[vi] == Variant::kUnder) {
+          druns += s.runs, sdof += s.dof_ok, adof += a.dof_ok;
+        }
+      }
+    }
+    out << "| " << n << " | " << runs + cruns << " | " << Ms(sf.Median()) << " | " << Ms(af.Median()) << " | "
+        << Ms(df.Median()) << " | " << Ratio(sf.Median(), af.Median()) << " | " << Ratio(sf.Median(), df.Median())
+        << " | " << Pct(sconv, runs) << " | " << Pct(aconv, runs) << " | " << Pct(dconv, runs) << " | "
+        << Frac(sdof, druns) << " | " << Frac(adof, druns) << " | " << Frac(sce, cruns) << " (" << Frac(scc, cruns)
+        << ") | " << Frac(ace, cruns) << " | " << Frac(dce, cruns) << " | " << too_many << " |\n";
+  }
+  out << "\nConvergence pooled over full, under and redundant runs; DOF over full and under runs.\n";
+  out << "\n### Tenon anomalies (" << anomalies.size() << ")\n\n";
+  for (std::size_t i = 0; i < anomalies.size() && i < 40; ++i) out << "- " << anomalies[i] << "\n";
+  if (anomalies.size() > 40) out << "- ... " << anomalies.size() - 40 << " more\n";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f", total_s);
+  out << "\nTotal run time: " << buf << " s\n";
+
+  std::cout << out.str();
+  if (!markdown.empty()) std::ofstream(markdown) << out.str();
+  return 0;
+}
