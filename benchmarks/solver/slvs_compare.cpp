@@ -257,6 +257,7 @@ struct Outcome {
   bool redundant_ok = false;       // Tenon: redundant == planted pair
   int result = -1;          // Slvs result code
   int dof = -99;            // total dof (Slvs) or sum of per-body (Tenon)
+  int failed_size = 0;      // Slvs: number of relations named in failed[]
   std::string note;
 };
 
@@ -434,7 +435,11 @@ Outcome RunSlvs(const Chain& c, std::vector<int>* failed_relations = nullptr) {
                                                : (sys.result == SLVS_RESULT_INCONSISTENT &&
                                                   std::includes(rels.begin(), rels.end(), c.planted_redundant.begin(),
                                                                 c.planted_redundant.end()));
-  o.note = std::to_string(rels.size()) + " failed";
+  o.note = "failed {";
+  for (std::size_t i = 0; i < rels.size() && i < 8; ++i) o.note += " " + std::to_string(rels[i]);
+  if (rels.size() > 8) o.note += " ... (" + std::to_string(rels.size()) + " of " + std::to_string(c.rels.size()) + ")";
+  o.note += " }";
+  o.failed_size = static_cast<int>(rels.size());
   if (failed_relations) *failed_relations = rels;
   return o;
 }
@@ -505,11 +510,12 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) seeds_override = std::stoi(argv[++i]);
     else if (a == "--max-n" && i + 1 < argc) max_n = std::stoi(argv[++i]);
+    else if (a == "--n" && i + 1 < argc) sizes = {std::stoi(argv[++i])};
     else if (a == "--markdown" && i + 1 < argc) markdown = argv[++i];
     else if (a == "--quick") max_n = 100, seeds_override = 2;
     else if (a == "--verbose") verbose = true;
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--markdown FILE] [--verbose]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--markdown FILE] [--verbose]\n";
       return 2;
     }
   }
@@ -568,6 +574,8 @@ int main(int argc, char** argv) {
                         VariantName(variants[vi]), kNoises[ni].name, seed, SlvsResultName(os.result), os.ms,
                         os.converged, os.dof, o1.ms, o1.converged, o1.dof, o1.dof_ok, o1.conflict_ok, od.ms,
                         od.converged);
+            if (variants[vi] == Variant::kConflict || variants[vi] == Variant::kRedundant)
+              std::printf("    slvs %s; tenon(1) %s\n", os.note.c_str(), o1.note.c_str());
             std::fflush(stdout);
           }
         }

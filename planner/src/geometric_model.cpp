@@ -28,7 +28,7 @@ namespace {
 g::FeatureGeometry ToGeometry(const Feature& f) {
   g::FeatureGeometry out;
   out.name = f.name;
-  out.type = *g::FeatureTypeFromString(ToString(f.type));
+  out.type = f.type;
   out.internal = f.internal;
   out.center = f.center;
   out.normal = f.normal;

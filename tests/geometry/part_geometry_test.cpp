@@ -196,9 +196,9 @@ TEST(FeatureGeometry, TypeNamesRoundTrip) {
   for (FeatureType t : {FeatureType::kCylindricalHole, FeatureType::kRectangularHole, FeatureType::kThread,
                         FeatureType::kRectangularFace, FeatureType::kCircularFace, FeatureType::kCylindricalSurface,
                         FeatureType::kSemiCylindricalDepression, FeatureType::kCylindricalShaft}) {
-    EXPECT_EQ(FeatureTypeFromString(ToString(t)), t);
+    EXPECT_EQ(tenon::ParseFeatureType(ToString(t)), t);
   }
-  EXPECT_FALSE(FeatureTypeFromString("wormhole").has_value());
+  EXPECT_FALSE(tenon::ParseFeatureType("wormhole").has_value());
   FeatureGeometry nut;
   nut.type = FeatureType::kThread;
   nut.internal = true;

@@ -15,7 +15,7 @@ target_include_directories(tenon_geometry
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/../../include>
   PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(tenon_geometry
-  PUBLIC tenon_kinematics
+  PUBLIC tenon_kinematics tenon_workspace
   PRIVATE CGAL::CGAL fcl $<BUILD_INTERFACE:tenon_warnings>)
 # Exported with the other tenon targets, since the planner library that links
 # it is; the headers are installed with planner/include by the planner.

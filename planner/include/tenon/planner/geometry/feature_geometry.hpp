@@ -9,27 +9,15 @@
 
 #include <Eigen/Core>
 
+#include "tenon/workspace.hpp"
+
 namespace tenon::planner::geometry {
 
-/// The feature types of the paper's table 1 plus the shaft of the workspace
-/// format. A thread is one type; `FeatureGeometry::internal` tells which side.
-enum class FeatureType {
-  kCylindricalHole,
-  kRectangularHole,
-  kThread,
-  kRectangularFace,
-  kCircularFace,
-  kCylindricalSurface,
-  kSemiCylindricalDepression,
-  kCylindricalShaft,
-};
-
-/// The workspace-format spelling of a type, e.g. "cylindrical-hole".
-std::string_view ToString(FeatureType type);
-
-/// The type spelled `name` in the workspace format ("thread" for both kinds of
-/// thread), or nothing when the name is unknown.
-std::optional<FeatureType> FeatureTypeFromString(std::string_view name);
+/// The feature types are the workspace model's (tenon/workspace.hpp); a
+/// thread is one type and `FeatureGeometry::internal` tells which side.
+using ::tenon::FeatureType;
+using ::tenon::IsHollow;
+using ::tenon::ToString;
 
 /// Geometry of one feature, in the frame of the part that carries it.
 ///
@@ -62,11 +50,6 @@ struct FeatureGeometry {
   double width = 0.0;
   double height = 0.0;
 };
-
-/// Whether features of this type are hollow: a cavity that can receive a fit
-/// (holes and depressions), as in the workspace format's table. Internal
-/// threads are cavities too for the geometric model (see `HasCavity`).
-bool IsHollow(FeatureType type);
 
 /// Whether the feature is a cavity in its part: a hollow type or an internal
 /// thread. The cavity runs `CavityDepth(feature)` against the normal.
