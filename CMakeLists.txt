@@ -26,6 +26,15 @@ if(TENON_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(TENON_SANITIZE OR TENON_BUILD_FUZZERS)
+  # Under AddressSanitizer Eigen stops trusting malloc's alignment and
+  # switches to its own aligned allocator, while Debian's Ceres, built
+  # without the sanitizer, uses malloc: a matrix allocated on one side and
+  # freed on the other is then reported as a heap-buffer-overflow. Keep
+  # every translation unit on the system libraries' allocator (glibc's
+  # malloc is 16-byte aligned on x86-64).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 if(TENON_SANITIZE)
   add_compile_options(-fsanitize=${TENON_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TENON_SANITIZE})
