@@ -20,9 +20,9 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 echo "== fuzzing" >&2
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DTENON_BUILD_FUZZERS=ON -DTENON_BUILD_TESTS=OFF -DTENON_BUILD_BENCHMARKS=OFF >&2
-cmake --build build-fuzz -j "$jobs" --target tenon_fuzz_loader tenon_fuzz_tasks >&2
+cmake --build build-fuzz -j "$jobs" --target tenon_fuzz_loader tenon_fuzz_tasks tenon_fuzz_mesh >&2
 fuzz_seconds=${TENON_FUZZ_SECONDS:-60}
-for target in loader tasks; do
+for target in loader tasks mesh; do
   corpus=$(mktemp -d)
   cp fuzz/corpus/"$target"/* "$corpus"/
   build-fuzz/fuzz/tenon_fuzz_$target -max_total_time="$fuzz_seconds" -max_len=65536 -rss_limit_mb=2048 \

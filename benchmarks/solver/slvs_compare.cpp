@@ -289,6 +289,16 @@ Outcome RunTenon(const Chain& c, const SolverOptions& options) {
   o.conflict_contains = !s.IsSolved() && std::includes(s.conflicts.begin(), s.conflicts.end(),
                                                        c.planted_conflict.begin(), c.planted_conflict.end());
   o.redundant_ok = s.redundant == c.planted_redundant;
+  if (!c.planted_redundant.empty() && !o.redundant_ok) {
+    std::ostringstream m;
+    m << "redundant {";
+    for (std::size_t i = 0; i < s.redundant.size() && i < 8; ++i) m << ' ' << s.redundant[i];
+    if (s.redundant.size() > 8) m << " ... (" << s.redundant.size() << ")";
+    m << " } planted {" << c.planted_redundant[0] << ' ' << c.planted_redundant[1] << "}"
+      << (s.diagnosis_complete ? "" : " diagnosis_complete=false");
+    o.note = m.str();
+  }
+  if (c.planted_conflict.empty() && !o.converged) o.note += " status " + std::string(tenon::solver::SolveStatusName(s.status)) + ", conflicts " + std::to_string(s.conflicts.size());
   if (!c.planted_conflict.empty() && !o.conflict_ok) {
     std::ostringstream m;
     m << "conflicts {";
@@ -471,6 +481,10 @@ struct Cell {
     redundant_ok += o.redundant_ok;
     if (slvs) ++results[SlvsResultName(o.result)];
   }
+  bool AllTooMany() const {
+    auto it = results.find("TOO_MANY_UNKNOWNS");
+    return it != results.end() && it->second == runs;
+  }
   double Median() const {
     if (ms.empty()) return NAN;
     std::vector<double> v = ms;
@@ -506,23 +520,26 @@ int main(int argc, char** argv) {
   int max_n = 1000000;
   std::string markdown;
   bool verbose = false;
+  std::string only_variant, only_noise;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) seeds_override = std::stoi(argv[++i]);
     else if (a == "--max-n" && i + 1 < argc) max_n = std::stoi(argv[++i]);
     else if (a == "--n" && i + 1 < argc) sizes = {std::stoi(argv[++i])};
+    else if (a == "--variant" && i + 1 < argc) only_variant = argv[++i];
+    else if (a == "--noise" && i + 1 < argc) only_noise = argv[++i];
     else if (a == "--markdown" && i + 1 < argc) markdown = argv[++i];
     else if (a == "--quick") max_n = 100, seeds_override = 2;
     else if (a == "--verbose") verbose = true;
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--markdown FILE] [--verbose]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose]\n";
       return 2;
     }
   }
   // Seeds per size: capped so the whole run stays well under 5 minutes on 2 cores.
   auto seeds_for = [&](int n) {
     if (seeds_override > 0) return seeds_override;
-    return n <= 30 ? 10 : (n <= 100 ? 6 : (n <= 300 ? 3 : 2));
+    return n <= 10 ? 6 : (n <= 30 ? 4 : (n <= 300 ? 2 : 1));
   };
   const Variant variants[] = {Variant::kFull, Variant::kUnder, Variant::kRedundant, Variant::kConflict};
 
@@ -539,16 +556,32 @@ int main(int argc, char** argv) {
     }
   };
   std::map<Key, Cell> slvs, t1, td;
-  std::vector<std::string> anomalies;
+  std::vector<std::string> anomalies, skipped;
   const auto run_start = std::chrono::steady_clock::now();
   for (int n : sizes) {
     if (n > max_n) continue;
     for (int vi = 0; vi < 4; ++vi) {
       for (int ni = 0; ni < 3; ++ni) {
+        if (!only_variant.empty() && only_variant != VariantName(variants[vi])) continue;
+        if (!only_noise.empty() && only_noise != kNoises[ni].name) continue;
+        // Tenon (num_starts = 1) runs for more than a minute on the
+        // under-constrained 1000-body chain from large noise (see SLVS.md):
+        // skipped by default so the run stays within its budget.
+        if (n >= 1000 && ni == 2 && variants[vi] != Variant::kFull && only_variant.empty()) {
+          skipped.push_back("N=" + std::to_string(n) + " " + VariantName(variants[vi]) + " large");
+          continue;
+        }
         for (int seed = 1; seed <= seeds_for(n); ++seed) {
+          if (verbose) std::fprintf(stderr, "N=%d %s %s seed=%d ...\n", n, VariantName(variants[vi]), kNoises[ni].name, seed);
           const Chain c = MakeChain(n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed));
+          auto stage = [&](const char* what) {
+            if (verbose) std::fprintf(stderr, "  %s\n", what);
+          };
+          stage("solvespace");
           const Outcome os = RunSlvs(c);
+          stage("tenon num_starts=1");
           const Outcome o1 = RunTenon(c, one);
+          stage("tenon default");
           const Outcome od = RunTenon(c, defaults);
           slvs[{n, vi, ni}].Add(os, true);
           t1[{n, vi, ni}].Add(o1, false);
@@ -563,7 +596,8 @@ int main(int argc, char** argv) {
             if (consistent && o.converged && !o.says_ok) m << "converged but reported unsolved; ", bad = true;
             if (consistent && !o.converged && o.says_ok) m << "reported solved but residual > 1e-6; ", bad = true;
             if (consistent && o.converged && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
-            if (variants[vi] == Variant::kRedundant && o.converged && !o.redundant_ok) m << "redundant set wrong; ", bad = true;
+            if (consistent && !o.converged) m << "consistent problem not solved:" << o.note << "; ", bad = true;
+            if (variants[vi] == Variant::kRedundant && o.converged && !o.redundant_ok) m << "redundant set wrong: " << o.note << "; ", bad = true;
             if (!consistent && !o.conflict_ok) m << "conflict wrong: " << o.note << "; ", bad = true;
             if (bad) anomalies.push_back(m.str());
           };
@@ -617,7 +651,8 @@ int main(int argc, char** argv) {
     for (const auto& [name, count] : s.results) res += (res.empty() ? "" : ", ") + name + " " + std::to_string(count);
     const bool consistent = v != Variant::kConflict;
     out << "| " << key.n << " | " << VariantName(v) << " | " << kNoises[key.noise].name << " | " << s.runs << " | "
-        << Ms(s.Median()) << " | " << Ms(a.Median()) << " | " << Ms(d.Median()) << " | " << Ratio(s.Median(), a.Median())
+        << Ms(s.Median()) << " | " << Ms(a.Median()) << " | " << Ms(d.Median()) << " | "
+        << (s.AllTooMany() ? std::string("n/a") : Ratio(s.Median(), a.Median()))
         << " | " << (consistent ? Frac(s.converged, s.runs) : "-") << " | " << (consistent ? Frac(a.converged, a.runs) : "-")
         << " | " << (consistent ? Frac(d.converged, d.runs) : "-") << " | "
         << (consistent ? Frac(s.dof_ok, s.runs) : "-") << " | " << (consistent ? Frac(a.dof_ok, a.runs) : "-") << " | "
@@ -625,7 +660,8 @@ int main(int argc, char** argv) {
   }
 
   out << "\n### Per N (all variants and noise levels pooled)\n\n";
-  out << "Time ratio = median SolveSpace time / median Tenon time over the consistent well-constrained ('full') runs.\n\n";
+  out << "Time ratio = median SolveSpace time / median Tenon time over the consistent well-constrained ('full') runs; "
+         "n/a where SolveSpace refused the system (TOO_MANY_UNKNOWNS: its time is then only the refusal).\n\n";
   out << "| N | runs | SLVS full ms | T1 full ms | TD full ms | SLVS/T1 | SLVS/TD | SLVS conv | T1 conv | TD conv | "
          "SLVS DOF ok | T1 DOF ok | SLVS conflict exact (contains) | T1 conflict | TD conflict | SLVS TOO_MANY |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -657,7 +693,8 @@ int main(int argc, char** argv) {
       }
     }
     out << "| " << n << " | " << runs + cruns << " | " << Ms(sf.Median()) << " | " << Ms(af.Median()) << " | "
-        << Ms(df.Median()) << " | " << Ratio(sf.Median(), af.Median()) << " | " << Ratio(sf.Median(), df.Median())
+        << Ms(df.Median()) << " | " << (too_many ? std::string("n/a") : Ratio(sf.Median(), af.Median())) << " | "
+        << (too_many ? std::string("n/a") : Ratio(sf.Median(), df.Median()))
         << " | " << Pct(sconv, runs) << " | " << Pct(aconv, runs) << " | " << Pct(dconv, runs) << " | "
         << Frac(sdof, druns) << " | " << Frac(adof, druns) << " | " << Frac(sce, cruns) << " (" << Frac(scc, cruns)
         << ") | " << Frac(ace, cruns) << " | " << Frac(dce, cruns) << " | " << too_many << " |\n";
@@ -666,6 +703,11 @@ int main(int argc, char** argv) {
   out << "\n### Tenon anomalies (" << anomalies.size() << ")\n\n";
   for (std::size_t i = 0; i < anomalies.size() && i < 40; ++i) out << "- " << anomalies[i] << "\n";
   if (anomalies.size() > 40) out << "- ... " << anomalies.size() - 40 << " more\n";
+  if (!skipped.empty()) {
+    out << "\nSkipped (run them with --n 1000 --variant V --noise large):";
+    for (const std::string& k : skipped) out << " " << k << ";";
+    out << "\n";
+  }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1f", total_s);
   out << "\nTotal run time: " << buf << " s\n";

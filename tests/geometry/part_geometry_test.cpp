@@ -51,7 +51,11 @@ TEST(PartGeometry, ReadsClosedMeshesInEveryFormat) {
 TEST(PartGeometry, RejectsMalformedMeshesWithClearErrors) {
   EXPECT_NE(LoadError("not_closed.off").find("not closed"), std::string::npos);
   EXPECT_NE(LoadError("non_manifold.off").find("manifold"), std::string::npos);
-  EXPECT_NE(LoadError("truncated.off").find("parsed"), std::string::npos);
+  EXPECT_NE(LoadError("truncated.off").find("OFF face 2 claims 3 vertices but lists 2 indices"), std::string::npos)
+      << LoadError("truncated.off");
+  // Found by the mesh fuzzer: CGAL reserved a billion indices for this face.
+  EXPECT_NE(LoadError("huge_face.off").find("OFF face 4 claims 1000000000 vertices"), std::string::npos)
+      << LoadError("huge_face.off");
   EXPECT_FALSE(LoadError("garbage.obj").empty());
   EXPECT_NE(LoadError("too_many_vertices.off").find("limit"), std::string::npos);
   EXPECT_NE(LoadError("inward.off").find("inward"), std::string::npos);

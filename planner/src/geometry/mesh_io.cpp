@@ -97,6 +97,33 @@ struct Checker {
       counts[i] = std::stoull(t);
     }
     CheckCounts(counts[0], counts[1], "OFF header declares");
+    // A face line gives its vertex count first; CGAL's reader reserves that
+    // many indices before reading them, so a count larger than the line's
+    // indices (or than the mesh's vertices) is refused here. Vertex lines
+    // come first, one a line; the header line may have carried more tokens.
+    const std::size_t header_tokens = first + 3;
+    std::uintmax_t skip = counts[0];
+    std::uintmax_t face = 0;
+    if (tokens.size() > header_tokens) skip = skip > 0 ? skip - 1 : 0;  // a vertex on the header's line
+    while (face < counts[1] && std::getline(in, line)) {
+      line = line.substr(0, line.find('#'));
+      std::istringstream words(line);
+      std::vector<std::string> w;
+      while (words >> token) w.push_back(token);
+      if (w.empty()) continue;
+      if (skip > 0) {
+        --skip;
+        continue;
+      }
+      ++face;
+      const std::string& k = w[0];
+      if (k.size() > 18 || !std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isdigit(c); }))
+        Fail("OFF face " + std::to_string(face) + " does not start with its vertex count");
+      const std::uintmax_t n = std::stoull(k);
+      if (n + 1 > w.size() || n > counts[0])
+        Fail("OFF face " + std::to_string(face) + " claims " + k + " vertices but lists " +
+             std::to_string(w.size() - 1) + " indices");
+    }
   }
 
   // PLY: CGAL's reader trusts the header (a header without a vertex element
