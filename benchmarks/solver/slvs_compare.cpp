@@ -289,13 +289,14 @@ Outcome RunTenon(const Chain& c, const SolverOptions& options) {
   o.conflict_contains = !s.IsSolved() && std::includes(s.conflicts.begin(), s.conflicts.end(),
                                                        c.planted_conflict.begin(), c.planted_conflict.end());
   o.redundant_ok = s.redundant == c.planted_redundant;
-  if (!c.planted_redundant.empty() && !o.redundant_ok) {
+  if (c.planted_conflict.empty() && !o.redundant_ok) {
     std::ostringstream m;
     m << "redundant {";
     for (std::size_t i = 0; i < s.redundant.size() && i < 8; ++i) m << ' ' << s.redundant[i];
     if (s.redundant.size() > 8) m << " ... (" << s.redundant.size() << ")";
-    m << " } planted {" << c.planted_redundant[0] << ' ' << c.planted_redundant[1] << "}"
-      << (s.diagnosis_complete ? "" : " diagnosis_complete=false");
+    m << " } planted {";
+    for (int r : c.planted_redundant) m << ' ' << r;
+    m << " }" << (s.diagnosis_complete ? "" : " diagnosis_complete=false");
     o.note = m.str();
   }
   if (c.planted_conflict.empty() && !o.converged) o.note += " status " + std::string(tenon::solver::SolveStatusName(s.status)) + ", conflicts " + std::to_string(s.conflicts.size());
@@ -597,7 +598,7 @@ int main(int argc, char** argv) {
             if (consistent && !o.converged && o.says_ok) m << "reported solved but residual > 1e-6; ", bad = true;
             if (consistent && o.converged && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
             if (consistent && !o.converged) m << "consistent problem not solved:" << o.note << "; ", bad = true;
-            if (variants[vi] == Variant::kRedundant && o.converged && !o.redundant_ok) m << "redundant set wrong: " << o.note << "; ", bad = true;
+            if (consistent && o.converged && !o.redundant_ok) m << "redundant set wrong: " << o.note << "; ", bad = true;
             if (!consistent && !o.conflict_ok) m << "conflict wrong: " << o.note << "; ", bad = true;
             if (bad) anomalies.push_back(m.str());
           };
@@ -701,8 +702,8 @@ int main(int argc, char** argv) {
   }
   out << "\nConvergence pooled over full, under and redundant runs; DOF over full and under runs.\n";
   out << "\n### Tenon anomalies (" << anomalies.size() << ")\n\n";
-  for (std::size_t i = 0; i < anomalies.size() && i < 40; ++i) out << "- " << anomalies[i] << "\n";
-  if (anomalies.size() > 40) out << "- ... " << anomalies.size() - 40 << " more\n";
+  for (std::size_t i = 0; i < anomalies.size() && i < 200; ++i) out << "- " << anomalies[i] << "\n";
+  if (anomalies.size() > 200) out << "- ... " << anomalies.size() - 200 << " more\n";
   if (!skipped.empty()) {
     out << "\nSkipped (run them with --n 1000 --variant V --noise large):";
     for (const std::string& k : skipped) out << " " << k << ";";
