@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <tuple>
 #include <stdexcept>
 
 #include "tenon/planner/geometry/mesh_error.hpp"
@@ -180,7 +182,64 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
     state.group[o] = to;
     AddUnique(state.placed_by[o], decided);
   }
-  for (const MatingPair& p : mating) state.occupied.insert(state.occupied.end(), {p.first, p.second});
+  for (const MatingPair& p : mating) {
+    state.occupied.insert(state.occupied.end(), {p.first, p.second});
+    // A close fit or a threading makes its features disappear (section 4.6).
+    const bool consumed = Consumes(t.operation, feature(p.first), feature(p.second), workspace_->tolerances);
+    if (consumed) state.consumed.insert(state.consumed.end(), {p.first, p.second});
+    state.joints.emplace_back(p, consumed);
+  }
+}
+
+SubassemblyGraph GeometricModel::FeatureGraph(const AssemblyState& state, int object) const {
+  SubassemblyGraph g;
+  const int group = state.group[static_cast<std::size_t>(object)];
+  std::map<FeatureId, int> index;
+  auto gone = [&](FeatureId f) { return std::find(state.consumed.begin(), state.consumed.end(), f) != state.consumed.end(); };
+  for (std::size_t o = 0; o < workspace_->objects.size(); ++o) {
+    if (state.group[o] != group) continue;
+    const Object& obj = workspace_->objects[o];
+    g.parts.push_back(obj.name);
+    for (std::size_t f = 0; f < obj.features.size(); ++f) {
+      const FeatureId id{static_cast<int>(o), static_cast<int>(f)};
+      if (gone(id)) continue;
+      index[id] = static_cast<int>(g.features.size());
+      g.features.push_back(id);
+      g.names.push_back(obj.name + "." + obj.features[f].name);
+    }
+  }
+  std::set<std::tuple<int, int, int>> seen;
+  auto add = [&](FeatureRelation r, FeatureId a, FeatureId b) {
+    auto ia = index.find(a), ib = index.find(b);
+    if (ia == index.end() || ib == index.end() || a == b) return;
+    int x = ia->second, y = ib->second;
+    if (r != FeatureRelation::kInclusive && x > y) std::swap(x, y);
+    if (seen.insert({static_cast<int>(r), x, y}).second) g.edges.push_back({r, x, y});
+  };
+  // Each part's own relations among the features still there.
+  for (const FeatureId id : g.features) {
+    const Object& obj = workspace_->objects[static_cast<std::size_t>(id.object)];
+    const Feature& f = obj.features[static_cast<std::size_t>(id.feature)];
+    auto other = [&](const std::string& n) { return FeatureId{id.object, obj.FeatureIndex(n)}; };
+    for (const auto& n : f.adjacent) add(FeatureRelation::kAdjacent, id, other(n));
+    for (const auto& n : f.overlapping) add(FeatureRelation::kOverlapping, id, other(n));
+    for (const auto& n : f.inclusive) add(FeatureRelation::kInclusive, id, other(n));
+  }
+  // The joints: a loose fit's features overlap; the neighbours of the two
+  // mating features meet across the joint.
+  for (const auto& [pair, consumed] : state.joints) {
+    if (!consumed) add(FeatureRelation::kOverlapping, pair.first, pair.second);
+    auto neighbours = [&](FeatureId f) {
+      std::vector<FeatureId> out;
+      const Object& obj = workspace_->objects[static_cast<std::size_t>(f.object)];
+      for (const std::string& n : obj.features[static_cast<std::size_t>(f.feature)].Related())
+        out.push_back({f.object, obj.FeatureIndex(n)});
+      return out;
+    };
+    for (FeatureId a : neighbours(pair.first))
+      for (FeatureId b : neighbours(pair.second)) add(FeatureRelation::kAdjacent, a, b);
+  }
+  return g;
 }
 
 Accessibility GeometricModel::Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore) const {

@@ -319,9 +319,13 @@ std::string Describe(const GoalNode& subgoal, const Database& db) {
 }
 
 bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol) {
+  return Consumes(op, db.feature(pair.first), db.feature(pair.second), tol);
+}
+
+bool Consumes(Operation op, const Feature& first, const Feature& second, const Tolerances& tol) {
   if (op == Operation::kThread) return true;
-  const double inserted = db.feature(pair.first).ProfileSize();
-  const double receiver = db.feature(pair.second).ProfileSize();
+  const double inserted = first.ProfileSize();
+  const double receiver = second.ProfileSize();
   return receiver - inserted <= tol.close_fit * receiver;
 }
 

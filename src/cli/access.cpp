@@ -42,6 +42,12 @@ int Access(const Options& options) {
   const bool accessible = a.status == planner::Accessibility::Status::kAccessible;
   if (options.json) {
     nlohmann::ordered_json out = {{"accessible", accessible}, {"blocked_by", a.blocked_by}};
+    // The feature graph of the subassembly that holds the feature.
+    const planner::SubassemblyGraph g = model.FeatureGraph(state, id.object);
+    nlohmann::ordered_json relations = nlohmann::ordered_json::array();
+    for (const auto& e : g.edges)
+      relations.push_back({ToString(e.relation), g.names[static_cast<std::size_t>(e.a)], g.names[static_cast<std::size_t>(e.b)]});
+    out["subassembly"] = {{"parts", g.parts}, {"features", g.names}, {"relations", relations}};
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << options.feature << (accessible ? " is accessible" : " is not accessible") << " after " << options.after

@@ -205,3 +205,54 @@ tasks: [double-insert fork into plate]
   EXPECT_NEAR(closed, 0.06, 1e-9) << "the closed form puts all the mismatch on the second peg";
   EXPECT_LT(solved, 0.04) << "the solver shares it between the two";
 }
+
+namespace {
+
+bool HasEdge(const tp::SubassemblyGraph& g, tenon::FeatureRelation r, const std::string& a, const std::string& b) {
+  for (const auto& e : g.edges) {
+    const std::string& x = g.names[static_cast<std::size_t>(e.a)];
+    const std::string& y = g.names[static_cast<std::size_t>(e.b)];
+    if (e.relation == r && ((x == a && y == b) || (x == b && y == a))) return true;
+  }
+  return false;
+}
+
+bool HasFeature(const tp::SubassemblyGraph& g, const std::string& name) {
+  return std::find(g.names.begin(), g.names.end(), name) != g.names.end();
+}
+
+}  // namespace
+
+TEST(SubassemblyGraph, CloseFitConsumesItsFeaturesAndJoinsTheirNeighbours) {
+  const auto ws = Example("arbib.yaml");
+  const tp::GeometricModel model(ws);
+  tp::AssemblyState s = model.Initial();
+  const tp::FeatureId f3{1, 2}, e2{0, 1};
+  model.Execute(s, 0, -1, {{f3, e2}});
+  const tp::SubassemblyGraph g = model.FeatureGraph(s, 0);
+  EXPECT_EQ(g.parts, (std::vector<std::string>{"part-e", "part-f"}));
+  EXPECT_FALSE(HasFeature(g, "part-e.e2")) << "the peg fills the hole";
+  EXPECT_FALSE(HasFeature(g, "part-f.f3"));
+  EXPECT_TRUE(HasFeature(g, "part-e.e3"));
+  EXPECT_TRUE(HasEdge(g, tenon::FeatureRelation::kInclusive, "part-e.e1", "part-e.e3"));
+  EXPECT_TRUE(HasEdge(g, tenon::FeatureRelation::kAdjacent, "part-e.e1", "part-f.f1"))
+      << "the plate's face now meets the peg's side";
+  // Part G is not in the subassembly.
+  EXPECT_FALSE(HasFeature(g, "part-g.g1"));
+}
+
+TEST(SubassemblyGraph, LooseFitOverlapsAndThreadingConsumes) {
+  const auto ws = Example("huber.yaml");
+  const tp::GeometricModel model(ws);
+  tp::AssemblyState s = model.Initial();
+  model.Execute(s, 0, -1, {{{1, 0}, {0, 2}}});  // B1 into A3: 3.4 in 3.6, not close
+  tp::SubassemblyGraph g = model.FeatureGraph(s, 1);
+  EXPECT_TRUE(HasEdge(g, tenon::FeatureRelation::kOverlapping, "part-b.b1", "part-a.a3"));
+  EXPECT_TRUE(HasEdge(g, tenon::FeatureRelation::kAdjacent, "part-a.a4", "part-b.b5"));
+  model.Execute(s, 1, -1, {{{2, 1}, {0, 3}}});  // C2 threaded onto A4
+  g = model.FeatureGraph(s, 0);
+  EXPECT_FALSE(HasFeature(g, "part-a.a4"));
+  EXPECT_FALSE(HasFeature(g, "part-c.c2"));
+  EXPECT_TRUE(HasEdge(g, tenon::FeatureRelation::kAdjacent, "part-c.c1", "part-a.a3"));
+  EXPECT_EQ(g.parts.size(), 3u);
+}

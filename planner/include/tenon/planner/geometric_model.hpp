@@ -24,6 +24,27 @@ struct AssemblyState {
   std::vector<std::vector<std::pair<int, int>>> placed_by;
   /// Mating features used by the steps so far.
   std::vector<FeatureId> occupied;
+  /// Those among them that a close fit or a threading made disappear.
+  std::vector<FeatureId> consumed;
+  /// The mating pairs of the steps so far, with whether each was consumed.
+  std::vector<std::pair<MatingPair, bool>> joints;
+};
+
+/// The feature graph of a subassembly (the paper's section 6 and its
+/// reference [17]): the features of its parts that are still there, named
+/// `part.feature`, with each part's own relations among them, and the
+/// relations the operations made between parts: a loose fit leaves its two
+/// features overlapping (one inside the other), and what was next to the two
+/// mating features of a step is now next to each other across the joint.
+struct SubassemblyGraph {
+  std::vector<std::string> parts;     ///< object names, workspace order
+  std::vector<FeatureId> features;    ///< workspace order
+  std::vector<std::string> names;     ///< `part.feature`, parallel to `features`
+  struct Edge {
+    FeatureRelation relation;
+    int a, b;  ///< indices into `features`; for kInclusive, b lies inside a
+  };
+  std::vector<Edge> edges;
 };
 
 /// The answer to "is this feature accessible?" on the model.
@@ -60,6 +81,9 @@ class GeometricModel {
   /// the hole; THREAD: engaged over the threads' width; DOUBLE-INSERT: both
   /// pairs, to the smaller depth), the receiver staying where it is.
   void Execute(AssemblyState& state, int task, int node, const std::vector<MatingPair>& mating) const;
+
+  /// The feature graph of the subassembly that holds `object` in `state`.
+  SubassemblyGraph FeatureGraph(const AssemblyState& state, int object) const;
 
   /// Whether `feature` can be reached in `state`: the mating part's profile
   /// swept along the feature's normal axis meets none of the parts, leaving

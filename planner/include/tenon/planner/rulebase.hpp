@@ -96,5 +96,7 @@ std::string Describe(const GoalNode& subgoal, const Database& db);
 
 /// Whether a pair is a close fit (or a threading): its features are consumed.
 bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol);
+/// The same, for the two features themselves: [moving or enclosing, receiving or enclosed].
+bool Consumes(Operation op, const Feature& first, const Feature& second, const Tolerances& tol);
 
 }  // namespace tenon::planner
