@@ -250,12 +250,26 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
     Eigen::MatrixXd z = shifted_up.permutationP() * Eigen::MatrixXd(block_t);
     shifted_up.matrixL().solveInPlace(z);
     Eigen::MatrixXd leverage = z.transpose() * inv_d.asDiagonal() * z;
+    Eigen::MatrixXd nb;
     if (nullity > 0) {
-      const Eigen::MatrixXd nb = basis.transpose() * block_t;
+      nb = basis.transpose() * block_t;
       leverage -= nb.transpose() * nb / tau;
     }
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(leverage, Eigen::EigenvaluesOnly);
-    (*redundant)[k] = eig.eigenvalues().maxCoeff() <= 1.0 - kLeverageGap;
+    auto largest = [](const Eigen::MatrixXd& m) {
+      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+    };
+    if (largest(leverage) > 1.0 - kLeverageGap) continue;  // needed: the shift only lowers the estimate
+    // The shift biases each eigen-direction of H by a factor lambda / (lambda
+    // + tau): for a long chain, whose small eigenvalues come near tau, enough
+    // to pass a needed relation for a redundant one. Two Neumann terms,
+    // H^+ ~ R + tau R^2 + tau^2 R^3 with R = (H + tau I)^-1, leave a bias of
+    // (tau / (lambda + tau))^3; they cost two more solves, spent only on the
+    // relations the first estimate calls redundant.
+    const Eigen::MatrixXd y1 = shifted_up.solve(Eigen::MatrixXd(block_t));
+    const Eigen::MatrixXd y2 = shifted_up.solve(y1);
+    leverage += tau * (y1.transpose() * y1) + tau * tau * (y1.transpose() * y2);
+    if (nullity > 0) leverage -= 2.0 * nb.transpose() * nb / tau;  // the null directions, once more in each term
+    (*redundant)[k] = largest(leverage) <= 1.0 - kLeverageGap;
   }
   return true;
 }

@@ -2,6 +2,7 @@
 // robustness to bad starting poses, alternatives and determinism.
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -311,6 +312,49 @@ TEST(Solve, ConflictDeepInALongChainIsFoundExactly) {
   const Summary s = Solve(b.p);
   EXPECT_EQ(s.status, SolveStatus::kInconsistent);
   EXPECT_EQ(s.conflicts, (std::vector<int>{60, bad}));
+}
+
+TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
+  // 300 bodies (so the sparse rank test decides), each held to the last by a
+  // coincident point, parallel lines and a key point at a height above the
+  // last's plane, every link tilted so that the chain winds through space
+  // (the chains of benchmarks/solver/slvs_compare.cpp). Nothing is
+  // redundant; the shifted inverse of the sparse test once called dozens
+  // of the keys redundant here.
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Builder b;
+  std::vector<int> bodies = {b.p.AddBody("b0", Pose::Identity(), true)};
+  Pose world_T_prev = Pose::Identity();
+  for (int k = 1; k < 300; ++k) {
+    const Vector3d a(0.3 * u(rng), 0.3 * u(rng), 0), at(u(rng), u(rng), 0);
+    const double alpha = M_PI * u(rng), beta = M_PI * u(rng), psi = 0.2 + 0.6 * std::abs(u(rng));
+    const Vector3d l(std::cos(alpha), std::sin(alpha), 0), m(std::cos(beta), std::sin(beta), 0);
+    Pose prev_T_body = Pose::Identity();
+    prev_T_body.linear() = (Eigen::AngleAxisd(psi, m) * Eigen::AngleAxisd(beta - alpha, kZ)).toRotationMatrix();
+    prev_T_body.translation() = at - prev_T_body.linear() * a;
+    const Pose world_T_body = world_T_prev * prev_T_body;
+    const int body = b.p.AddBody("b" + std::to_string(k), world_T_body * MakePose({0.005, -0.005, 0.005}, 0.005, kX));
+    const int prev = bodies.back();
+    // The key stands off the line of the parallel pair, or it would not
+    // hold the turn about that line.
+    Vector3d key;
+    do key = Vector3d(0.6 * u(rng), 0.6 * u(rng), 0);
+    while (std::abs((key - a).x() * l.y() - (key - a).y() * l.x()) < 0.25);
+    b.Add(RelationKind::kCoincident, {Entity::MakePoint(body, a), Entity::MakePoint(prev, at)}, "joint");
+    b.Add(RelationKind::kParallel, {Entity::MakeAxis(body, {a, l}), Entity::MakeAxis(prev, {at, m})}, "lines");
+    b.Add(RelationKind::kOnPlane, {Entity::MakePoint(body, key), Entity::MakePlane(prev, {Vector3d::Zero(), kZ})}, "key",
+          (prev_T_body * key).z());
+    bodies.push_back(body);
+    world_T_prev = world_T_body;
+  }
+  SolverOptions options;
+  options.num_starts = 1;
+  const Summary s = Solve(b.p, options);
+  ASSERT_EQ(s.status, SolveStatus::kSolved) << s.message;
+  for (const BodySolution& body : s.bodies) EXPECT_EQ(body.dof, 0) << body.name;
+  EXPECT_TRUE(s.redundant.empty()) << s.redundant.size() << " relations called redundant, the first "
+                                   << (s.redundant.empty() ? -1 : s.redundant[0]);
 }
 
 TEST(Solve, EngagedThreadsKeepRotationAndTravel) {
