@@ -184,9 +184,9 @@ TEST(PlannerProperty, PlansAreValidAndInfeasibleAgreesWithExhaustiveSearch) {
       ++infeasible;
       continue;
     }
-    for (int t = 0; t < static_cast<int>(ws.tasks.size()); ++t)
-      if (!r.network.nodes.empty() && r.network.nodes.size() > ws.tasks.size())
-        EXPECT_EQ(r.network.Candidates(t).size(), CountValidPairings(ws, t)) << "seed " << seed << " task " << t + 1;
+    for (int t = 0; t < static_cast<int>(ws.tasks.size()); ++t) {
+      EXPECT_EQ(r.network.Candidates(t).size(), CountValidPairings(ws, t)) << "seed " << seed << " task " << t + 1;
+    }
     const bool feasible = ExhaustivelyFeasible(ws, r.network, accessible);
     EXPECT_EQ(r.status == tp::PlanStatus::kPlanned, feasible) << "seed " << seed << ": " << r.explanation;
     if (r.status == tp::PlanStatus::kPlanned) {
