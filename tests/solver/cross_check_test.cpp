@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -100,28 +101,37 @@ Relation RandomHoldingRelation(int a, int b, const std::vector<Pose>& truth, std
   return r;
 }
 
+/// A random consistent problem: 2 to `max_bodies` bodies, body 0 fixed, the
+/// others started near their true poses, and between `min_relations` (0:
+/// one a body) and three a body relations that hold at the truth. Each
+/// relation joins body 1 + k % (n - 1) to another, so the graph is connected.
+std::pair<Problem, std::vector<Pose>> RandomConsistentProblem(std::mt19937_64& rng, int max_bodies, int min_relations) {
+  std::uniform_int_distribution<int> bodies_count(2, max_bodies);
+  const int nb = bodies_count(rng);
+  std::vector<Pose> truth;
+  Problem p;
+  for (int i = 0; i < nb; ++i) {
+    truth.push_back(i == 0 ? Pose::Identity() : RandomPose(rng, 2.0));
+    p.AddBody("b" + std::to_string(i), i == 0 ? truth.back() : Perturbed(truth.back(), rng), i == 0);
+  }
+  std::uniform_int_distribution<int> relations_count(min_relations > 0 ? min_relations : nb, 3 * nb);
+  const int nr = relations_count(rng);
+  for (int k = 0; k < nr; ++k) {
+    std::uniform_int_distribution<int> other(0, nb - 1);
+    const int a = 1 + k % (nb - 1);
+    int b = other(rng);
+    if (b == a) b = (a + 1) % nb;
+    p.AddRelation(RandomHoldingRelation(a, b, truth, rng, k));
+  }
+  return {std::move(p), std::move(truth)};
+}
+
 TEST(CrossCheck, DenseAndSparseRankTestsAgreeOnRandomConsistentProblems) {
   std::mt19937_64 rng(2024);
   int compared = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    std::uniform_int_distribution<int> bodies_count(2, 6);
-    const int nb = bodies_count(rng);
-    std::vector<Pose> truth;
-    Problem p;
-    for (int i = 0; i < nb; ++i) {
-      truth.push_back(i == 0 ? Pose::Identity() : RandomPose(rng, 2.0));
-      p.AddBody("b" + std::to_string(i), i == 0 ? truth.back() : Perturbed(truth.back(), rng), i == 0);
-    }
-    std::uniform_int_distribution<int> relations_count(1, 3 * nb);
-    const int nr = relations_count(rng);
-    for (int k = 0; k < nr; ++k) {
-      // Body k % nb - 1 to a lower one keeps the graph connected.
-      std::uniform_int_distribution<int> other(0, nb - 1);
-      int a = 1 + k % (nb - 1);
-      int b = other(rng);
-      if (b == a) b = (a + 1) % nb;
-      p.AddRelation(RandomHoldingRelation(a, b, truth, rng, k));
-    }
+    auto [p, truth] = RandomConsistentProblem(rng, 6, 1);
+    const int nb = static_cast<int>(truth.size());
     SolverOptions dense;
     dense.num_starts = 1;  // start at the perturbed truth: a generic point of the solution set
     SolverOptions sparse = dense;
@@ -160,23 +170,8 @@ TEST(CrossCheck, ConflictsAreIrreducibleOnRandomProblems) {
   std::mt19937_64 rng(99);
   int checked = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    std::uniform_int_distribution<int> bodies_count(2, 5);
-    const int nb = bodies_count(rng);
-    std::vector<Pose> truth;
-    Problem p;
-    for (int i = 0; i < nb; ++i) {
-      truth.push_back(i == 0 ? Pose::Identity() : RandomPose(rng, 2.0));
-      p.AddBody("b" + std::to_string(i), i == 0 ? truth.back() : Perturbed(truth.back(), rng), i == 0);
-    }
-    std::uniform_int_distribution<int> relations_count(nb, 3 * nb);
-    const int nr = relations_count(rng);
-    for (int k = 0; k < nr; ++k) {
-      std::uniform_int_distribution<int> other(0, nb - 1);
-      const int a = 1 + k % (nb - 1);
-      int b = other(rng);
-      if (b == a) b = (a + 1) % nb;
-      p.AddRelation(RandomHoldingRelation(a, b, truth, rng, k));
-    }
+    auto [p, truth] = RandomConsistentProblem(rng, 5, 0);
+    const int nb = static_cast<int>(truth.size());
     // The intruder: two points that the truth keeps 0.5 apart asked to be 0.3
     // apart, next to a relation pinning them at 0.5.
     std::uniform_int_distribution<int> body(1, nb - 1);
