@@ -233,6 +233,10 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
   }
   *null_basis = basis;
   if (!want_redundancy) return true;
+  // Rows as many as the rank: every row is independent of the others, so no
+  // relation can go without losing rank and none is redundant (the usual
+  // case of a well-posed assembly, and the costly one to test row by row).
+  if (a.rows() == n - nullity) return true;
   // With P (H + tau I) P^T = L D L^T and B = A_S^T (a few sparse columns):
   // B^T (H + tau I)^-1 B = Z^T D^-1 Z with Z = L^-1 P B: one triangular
   // solve instead of two. The null directions (eigenvalue ~0, so weighted
