@@ -110,6 +110,11 @@ class Search {
 
   std::optional<FeatureId> Shared(int a, int b) const;
   PairCheck Check(int a, int b);
+  /// Section 4.6: ACCESSIBLE f, a precondition of a later goal, goes to the
+  /// postconditions of the earlier goal whose choice is `earlier` when that
+  /// goal has f's object as an operand and its choice uses f or a feature
+  /// related to f.
+  bool Propagates(int earlier, FeatureId f) const;
   /// Traces the propagation of the later goal's preconditions to the
   /// earlier goal; returns whether any were propagated.
   bool TracePropagation(int earlier, int later);
@@ -159,16 +164,18 @@ std::optional<FeatureId> Search::Shared(int a, int b) const {
   return std::nullopt;
 }
 
+bool Search::Propagates(int earlier, FeatureId f) const {
+  if (!Operand(Node(earlier).task, f.object)) return false;
+  for (FeatureId g : Features(earlier))
+    if (g == f || db_.AreRelated(f, g)) return true;
+  return false;
+}
+
 bool Search::TracePropagation(int earlier, int later) {
-  // ACCESSIBLE f of the later goal goes to the earlier goal's postconditions
-  // when the earlier goal works on f's object at f or next to it.
   const GoalNode& e = Node(earlier);
   bool any = false;
   for (FeatureId f : Features(later)) {
-    if (!Operand(e.task, f.object)) continue;
-    bool touches = false;
-    for (FeatureId g : Features(earlier)) touches |= g == f || db_.AreRelated(f, g);
-    if (!touches) continue;
+    if (!Propagates(earlier, f)) continue;
     any = true;
     trace_.Line("The accessibility condition (ACCESSIBLE " + db_.Name(f) + ") is propagated forward from goal " +
                 Node(later).description + " and gets added to the set of postconditions of goal " +
@@ -502,12 +509,8 @@ std::vector<std::vector<Condition>> Search::Postconditions() const {
     for (int l = 0; l < n_; ++l) {
       if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) continue;
       const int ce = choice_[static_cast<std::size_t>(e)], cl = choice_[static_cast<std::size_t>(l)];
-      for (FeatureId f : Features(cl)) {
-        if (!Operand(e, f.object)) continue;
-        bool touches = false;
-        for (FeatureId g : Features(ce)) touches |= g == f || db_.AreRelated(f, g);
-        if (touches) post[static_cast<std::size_t>(e)].push_back({Condition::Kind::kAccessible, f, l});
-      }
+      for (FeatureId f : Features(cl))
+        if (Propagates(ce, f)) post[static_cast<std::size_t>(e)].push_back({Condition::Kind::kAccessible, f, l});
     }
   return post;
 }

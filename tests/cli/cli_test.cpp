@@ -65,6 +65,13 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty());
   EXPECT_NE(r.err.find("error:"), std::string::npos);
+  for (const char* flag : {"--geometry maybe", "--search sideways", "--max-steps 0"}) {
+    const Outcome bad = Tenon("plan " + Example("huber.yaml") + " " + flag);
+    EXPECT_EQ(bad.status, 2) << flag;
+    EXPECT_TRUE(bad.out.empty()) << flag;
+    EXPECT_NE(bad.err.find("error: --" + std::string(flag).substr(2, std::string(flag).find(' ') - 2)), std::string::npos)
+        << flag << ": " << bad.err;
+  }
 }
 
 TEST(Cli, ValidatePrintsTheObjectDatabase) {
