@@ -494,7 +494,7 @@ struct Cell {
   }
 };
 
-std::string Frac(int a, int b) { return std::to_string(a) + "/" + std::to_string(b); }
+std::string Frac(int a, int b) { return b == 0 ? "-" : std::to_string(a) + "/" + std::to_string(b); }
 std::string Ms(double v) {
   char buf[32];
   if (!std::isfinite(v)) return "-";
@@ -509,7 +509,8 @@ std::string Ratio(double a, double b) {
 }
 std::string Pct(int a, int b) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f%%", b ? 100.0 * a / b : 0.0);
+  if (b == 0) return "-";
+  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * a / b);
   return buf;
 }
 
@@ -521,6 +522,7 @@ int main(int argc, char** argv) {
   int max_n = 1000000;
   std::string markdown;
   bool verbose = false;
+  bool with_defaults = true;
   std::string only_variant, only_noise;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -532,8 +534,9 @@ int main(int argc, char** argv) {
     else if (a == "--markdown" && i + 1 < argc) markdown = argv[++i];
     else if (a == "--quick") max_n = 100, seeds_override = 2;
     else if (a == "--verbose") verbose = true;
+    else if (a == "--t1-only") with_defaults = false;
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only]\n";
       return 2;
     }
   }
@@ -557,7 +560,7 @@ int main(int argc, char** argv) {
     }
   };
   std::map<Key, Cell> slvs, t1, td;
-  std::vector<std::string> anomalies, skipped;
+  std::vector<std::string> anomalies;
   const auto run_start = std::chrono::steady_clock::now();
   for (int n : sizes) {
     if (n > max_n) continue;
@@ -565,13 +568,6 @@ int main(int argc, char** argv) {
       for (int ni = 0; ni < 3; ++ni) {
         if (!only_variant.empty() && only_variant != VariantName(variants[vi])) continue;
         if (!only_noise.empty() && only_noise != kNoises[ni].name) continue;
-        // Tenon (num_starts = 1) runs for more than a minute on the
-        // under-constrained 1000-body chain from large noise (see SLVS.md):
-        // skipped by default so the run stays within its budget.
-        if (n >= 1000 && ni == 2 && variants[vi] != Variant::kFull && only_variant.empty()) {
-          skipped.push_back("N=" + std::to_string(n) + " " + VariantName(variants[vi]) + " large");
-          continue;
-        }
         for (int seed = 1; seed <= seeds_for(n); ++seed) {
           if (verbose) std::fprintf(stderr, "N=%d %s %s seed=%d ...\n", n, VariantName(variants[vi]), kNoises[ni].name, seed);
           const Chain c = MakeChain(n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed));
@@ -583,10 +579,10 @@ int main(int argc, char** argv) {
           stage("tenon num_starts=1");
           const Outcome o1 = RunTenon(c, one);
           stage("tenon default");
-          const Outcome od = RunTenon(c, defaults);
+          const Outcome od = with_defaults ? RunTenon(c, defaults) : Outcome{};
           slvs[{n, vi, ni}].Add(os, true);
           t1[{n, vi, ni}].Add(o1, false);
-          td[{n, vi, ni}].Add(od, false);
+          if (with_defaults) td[{n, vi, ni}].Add(od, false);
           const bool consistent = variants[vi] != Variant::kConflict;
           auto flag = [&](const char* who, const Outcome& o) {
             std::ostringstream m;
@@ -603,7 +599,7 @@ int main(int argc, char** argv) {
             if (bad) anomalies.push_back(m.str());
           };
           flag("tenon(1 start)", o1);
-          flag("tenon(default)", od);
+          if (with_defaults) flag("tenon(default)", od);
           if (verbose) {
             std::printf("N=%d %s %s seed=%d  slvs %s %.3f ms conv=%d dof=%d | t1 %.3f ms conv=%d dof=%d dofok=%d conf=%d | td %.3f ms conv=%d\n", n,
                         VariantName(variants[vi]), kNoises[ni].name, seed, SlvsResultName(os.result), os.ms,
@@ -704,11 +700,6 @@ int main(int argc, char** argv) {
   out << "\n### Tenon anomalies (" << anomalies.size() << ")\n\n";
   for (std::size_t i = 0; i < anomalies.size() && i < 200; ++i) out << "- " << anomalies[i] << "\n";
   if (anomalies.size() > 200) out << "- ... " << anomalies.size() - 200 << " more\n";
-  if (!skipped.empty()) {
-    out << "\nSkipped (run them with --n 1000 --variant V --noise large):";
-    for (const std::string& k : skipped) out << " " << k << ";";
-    out << "\n";
-  }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.1f", total_s);
   out << "\nTotal run time: " << buf << " s\n";

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <set>
+
+#include <Eigen/Geometry>
 
 namespace tenon::solver::internal {
 namespace {
@@ -79,6 +83,107 @@ CompiledProblem::CompiledProblem(const Problem& problem, std::vector<int> relati
   std::sort(moving_.begin(), moving_.end());
   for (std::size_t i = 0; i < moving_.size(); ++i) {
     column_of_body_[static_cast<std::size_t>(moving_[i])] = static_cast<int>(i) * kTangentSize;
+  }
+}
+
+namespace {
+
+// Starts of one body's placement: its pose, its three half turns, then
+// random orientations.
+constexpr int kPlacementStarts = 12;
+
+PoseParameters PlacementStart(const PoseParameters& given, int k, std::mt19937_64* rng) {
+  if (k == 0) return given;
+  const Eigen::Quaterniond q0(given[3], given[0], given[1], given[2]);
+  Eigen::Quaterniond q;
+  if (k <= 3) {
+    q = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::Unit(k - 1)));
+  } else {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    Eigen::Vector4d v;
+    for (int i = 0; i < 4; ++i) v[i] = normal(*rng);
+    q = Eigen::Quaterniond(v[0], v[1], v[2], v[3]);
+  }
+  q.normalize();
+  PoseParameters x = given;
+  x[0] = q.x();
+  x[1] = q.y();
+  x[2] = q.z();
+  x[3] = q.w();
+  return x;
+}
+
+}  // namespace
+
+void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
+  const auto& bodies = problem_.bodies();
+  const std::size_t nb = bodies.size();
+  const double length = 1.0 / inv_length_;
+  std::vector<std::vector<int>> pieces_of(nb);
+  auto moving = [&](int body) { return column_of_body_[static_cast<std::size_t>(body)] >= 0; };
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    for (int body : {pieces_[i].a.body, pieces_[i].b.body}) {
+      if (moving(body)) pieces_of[static_cast<std::size_t>(body)].push_back(static_cast<int>(i));
+    }
+  }
+  auto other = [&](int piece, int body) {
+    const Piece& p = pieces_[static_cast<std::size_t>(piece)];
+    return p.a.body == body ? p.b.body : p.a.body;
+  };
+  std::vector<bool> placed(nb, true);
+  for (int body : moving_) placed[static_cast<std::size_t>(body)] = false;
+  // Unplaced bodies with rows to placed ones, most rows first, then by index.
+  std::vector<int> rows(nb, 0);
+  std::set<std::pair<int, int>> ready;
+  auto count = [&](int body, int piece) {
+    const auto b = static_cast<std::size_t>(body);
+    if (rows[b] > 0) ready.erase({-rows[b], body});
+    rows[b] += NumResiduals(pieces_[static_cast<std::size_t>(piece)]);
+    ready.insert({-rows[b], body});
+  };
+  for (int body : moving_) {
+    for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
+      if (placed[static_cast<std::size_t>(other(piece, body))]) count(body, piece);
+    }
+  }
+  std::vector<const Piece*> local;
+  std::size_t next_anchor = 0;
+  for (std::size_t done = 0; done < moving_.size(); ++done) {
+    int body = -1;
+    if (!ready.empty()) {
+      body = ready.begin()->second;
+      ready.erase(ready.begin());
+      local.clear();
+      for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
+        if (placed[static_cast<std::size_t>(other(piece, body))]) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
+      }
+      PoseParameters& pose = (*state_)[static_cast<std::size_t>(body)];
+      std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                        static_cast<std::uint32_t>(body)};
+      std::mt19937_64 rng(seq);
+      const PoseParameters given = pose;
+      PoseParameters best = given;
+      double best_cost = HUGE_VAL;
+      const double enough = options.residual_tolerance * options.residual_tolerance;
+      for (int k = 0; k < kPlacementStarts && best_cost > enough; ++k) {
+        PoseParameters x = PlacementStart(given, k, &rng);
+        const double cost = PlaceBody(local, body, *state_, length, options.residual_tolerance, &x);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = x;
+        }
+      }
+      pose = best;
+    } else {
+      // No body is tied to a placed one: anchor the first unplaced where it is.
+      while (placed[static_cast<std::size_t>(moving_[next_anchor])]) ++next_anchor;
+      body = moving_[next_anchor];
+    }
+    placed[static_cast<std::size_t>(body)] = true;
+    for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
+      const int o = other(piece, body);
+      if (!placed[static_cast<std::size_t>(o)]) count(o, piece);
+    }
   }
 }
 

@@ -30,6 +30,16 @@ class CompiledProblem {
   /// Non-fixed bodies the relations touch, sorted.
   const std::vector<int>& moving_bodies() const { return moving_; }
 
+  /// Places the moving bodies one at a time, from their poses in `*state`:
+  /// next is always the body with the most residual rows to bodies already
+  /// placed (fixed bodies are placed from the start; a component without one
+  /// keeps its first body where it is), and it is moved to satisfy those
+  /// relations alone, from its pose, then half turns about its own axes,
+  /// then seeded random orientations (`seed`), until one start does. Each
+  /// body is a six-parameter problem, so a start far from the solution costs
+  /// microseconds per body instead of failing a long chain's global descent.
+  void Place(const SolverOptions& options, std::uint64_t seed);
+
   /// Levenberg-Marquardt from the current poses in `*state`.
   void Minimize(const SolverOptions& options);
 

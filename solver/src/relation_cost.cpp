@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include <ceres/rotation.h>
+#include <ceres/tiny_solver.h>
+#include <ceres/tiny_solver_autodiff_function.h>
+
 namespace tenon::solver::internal {
 namespace {
 
@@ -35,84 +39,136 @@ T Min(const T& a, const T& b) {
 // order) and lengths times 1/L. Each predicate uses residuals whose Jacobian
 // keeps full rank at a solution (cross products and projections rather than
 // squared norms), so the rank test at the solution sees every constraint.
+template <typename T>
+bool PieceResiduals(const Piece& piece, const T* xa, const T* xb, T* r) {
+  const Entity& ea = piece.a;
+  const Entity& eb = piece.b;
+  const T s(piece.inv_length);
+  const Vec3<T> pa = TransformPoint(xa, ea.point);
+  const Vec3<T> pb = TransformPoint(xb, eb.point);
+  const Vec3<T> da = Rotate(xa, ea.direction);
+  const Vec3<T> db = Rotate(xb, eb.direction);
+  auto put3 = [&r](int at, const Vec3<T>& v) {
+    r[at] = v[0];
+    r[at + 1] = v[1];
+    r[at + 2] = v[2];
+  };
+  switch (piece.kind) {
+    case RelationKind::kOpposed:
+      put3(0, da + db);
+      put3(3, (pa - pb).cross(db) * s);
+      return true;
+    case RelationKind::kAligned:
+      put3(0, da - db);
+      put3(3, (pa - pb).cross(db) * s);
+      return true;
+    case RelationKind::kParallel:
+      put3(0, da.cross(db));
+      return true;
+    case RelationKind::kPerpendicular:
+      r[0] = da.dot(db);
+      return true;
+    case RelationKind::kCoincident:
+      put3(0, (pa - pb) * s);
+      return true;
+    case RelationKind::kColinear:  // compiled to on-line pieces
+    case RelationKind::kOnLine:
+      put3(0, (pa - pb).cross(db) * s);
+      return true;
+    case RelationKind::kOnPlane:
+      r[0] = ((pa - pb).dot(db) - T(piece.offset)) * s;
+      if (ea.kind == EntityKind::kAxis || ea.kind == EntityKind::kThread) r[1] = da.dot(db);
+      return true;
+    case RelationKind::kCoplanar:
+      put3(0, da - db);
+      r[3] = ((pa - pb).dot(db) - T(piece.offset)) * s;
+      return true;
+    case RelationKind::kAgainst:
+      put3(0, da + db);
+      r[3] = ((pa - pb).dot(db) - T(piece.offset)) * s;
+      return true;
+    case RelationKind::kEngaged: {
+      put3(0, da + db);
+      put3(3, (pa - pb).cross(db) * s);
+      // Bands as intervals of the coordinate along b's axis. Band a runs from
+      // pa back along -da; band b from pb back along -db. The hinge on the gap
+      // between the intervals is zero (with zero gradient) while they overlap.
+      const T a0 = pa.dot(db);
+      const T a1 = (pa - da * T(ea.width)).dot(db);
+      const T b1 = pb.dot(db);
+      const T b0 = b1 - T(eb.width);
+      const T lo = Max(Min(a0, a1), b0);
+      const T hi = Min(Max(a0, a1), b1);
+      r[6] = Max(T(lo - hi), T(0)) * s;
+      return true;
+    }
+    case RelationKind::kDistance: {
+      // sqrt is smoothed at 0 so that the Jacobian stays finite when the
+      // points meet; the bias (1e-15 relative) is far below any tolerance.
+      const Vec3<T> d = (pa - pb) * s;
+      using std::sqrt;
+      r[0] = sqrt(d.squaredNorm() + T(1e-30)) - T(piece.value * piece.inv_length);
+      return true;
+    }
+  }
+  return false;
+}
+
 struct PieceFunctor {
   Piece piece;
 
   template <typename T>
   bool operator()(const T* xa, const T* xb, T* r) const {
-    const Entity& ea = piece.a;
-    const Entity& eb = piece.b;
-    const T s(piece.inv_length);
-    const Vec3<T> pa = TransformPoint(xa, ea.point);
-    const Vec3<T> pb = TransformPoint(xb, eb.point);
-    const Vec3<T> da = Rotate(xa, ea.direction);
-    const Vec3<T> db = Rotate(xb, eb.direction);
-    auto put3 = [&r](int at, const Vec3<T>& v) {
-      r[at] = v[0];
-      r[at + 1] = v[1];
-      r[at + 2] = v[2];
-    };
-    switch (piece.kind) {
-      case RelationKind::kOpposed:
-        put3(0, da + db);
-        put3(3, (pa - pb).cross(db) * s);
-        return true;
-      case RelationKind::kAligned:
-        put3(0, da - db);
-        put3(3, (pa - pb).cross(db) * s);
-        return true;
-      case RelationKind::kParallel:
-        put3(0, da.cross(db));
-        return true;
-      case RelationKind::kPerpendicular:
-        r[0] = da.dot(db);
-        return true;
-      case RelationKind::kCoincident:
-        put3(0, (pa - pb) * s);
-        return true;
-      case RelationKind::kColinear:  // compiled to on-line pieces
-      case RelationKind::kOnLine:
-        put3(0, (pa - pb).cross(db) * s);
-        return true;
-      case RelationKind::kOnPlane:
-        r[0] = ((pa - pb).dot(db) - T(piece.offset)) * s;
-        if (ea.kind == EntityKind::kAxis || ea.kind == EntityKind::kThread) r[1] = da.dot(db);
-        return true;
-      case RelationKind::kCoplanar:
-        put3(0, da - db);
-        r[3] = ((pa - pb).dot(db) - T(piece.offset)) * s;
-        return true;
-      case RelationKind::kAgainst:
-        put3(0, da + db);
-        r[3] = ((pa - pb).dot(db) - T(piece.offset)) * s;
-        return true;
-      case RelationKind::kEngaged: {
-        put3(0, da + db);
-        put3(3, (pa - pb).cross(db) * s);
-        // Bands as intervals of the coordinate along b's axis. Band a runs from
-        // pa back along -da; band b from pb back along -db. The hinge on the gap
-        // between the intervals is zero (with zero gradient) while they overlap.
-        const T a0 = pa.dot(db);
-        const T a1 = (pa - da * T(ea.width)).dot(db);
-        const T b1 = pb.dot(db);
-        const T b0 = b1 - T(eb.width);
-        const T lo = Max(Min(a0, a1), b0);
-        const T hi = Min(Max(a0, a1), b1);
-        r[6] = Max(T(lo - hi), T(0)) * s;
-        return true;
-      }
-      case RelationKind::kDistance: {
-        // sqrt is smoothed at 0 so that the Jacobian stays finite when the
-        // points meet; the bias (1e-15 relative) is far below any tolerance.
-        const Vec3<T> d = (pa - pb) * s;
-        using std::sqrt;
-        r[0] = sqrt(d.squaredNorm() + T(1e-30)) - T(piece.value * piece.inv_length);
-        return true;
-      }
-    }
-    return false;
+    return PieceResiduals(piece, xa, xb, r);
   }
 };
+
+// The pieces of one body as a function of a step in a chart centred on its
+// pose: the pose is exp(omega) * q, t + L v for the step (omega, v), so the
+// chart is Euclidean (what TinySolver needs) out to a half turn, and every
+// parameter is dimensionless like the residuals.
+struct BodyChart {
+  const std::vector<const Piece*>& pieces;
+  const std::vector<PoseParameters>& poses;
+  int body = -1;
+  PoseParameters centre{};
+  double length = 1.0;
+  int residuals = 0;
+
+  int NumResiduals() const { return residuals; }
+
+  template <typename T>
+  void Pose(const T* step, T* x) const {
+    T q[4];  // (w, x, y, z)
+    ceres::AngleAxisToQuaternion(step, q);
+    const double w0 = centre[3], x0 = centre[0], y0 = centre[1], z0 = centre[2];
+    x[3] = q[0] * w0 - q[1] * x0 - q[2] * y0 - q[3] * z0;
+    x[0] = q[0] * x0 + q[1] * w0 + q[2] * z0 - q[3] * y0;
+    x[1] = q[0] * y0 - q[1] * z0 + q[2] * w0 + q[3] * x0;
+    x[2] = q[0] * z0 + q[1] * y0 - q[2] * x0 + q[3] * w0;
+    for (int i = 0; i < 3; ++i) x[4 + i] = centre[static_cast<std::size_t>(4 + i)] + length * step[3 + i];
+  }
+
+  template <typename T>
+  bool operator()(const T* step, T* r) const {
+    T x[kPoseSize];
+    Pose(step, x);
+    T other[kPoseSize];
+    int at = 0;
+    for (const Piece* piece : pieces) {
+      const bool first = piece->a.body == body;
+      const PoseParameters& p = poses[static_cast<std::size_t>(first ? piece->b.body : piece->a.body)];
+      for (int i = 0; i < kPoseSize; ++i) other[i] = T(p[static_cast<std::size_t>(i)]);
+      if (!(first ? PieceResiduals(*piece, x, other, r + at) : PieceResiduals(*piece, other, x, r + at))) {
+        return false;
+      }
+      at += internal::NumResiduals(*piece);
+    }
+    return true;
+  }
+};
+
+using BodyFunction = ceres::TinySolverAutoDiffFunction<BodyChart, Eigen::Dynamic, kTangentSize>;
 
 }  // namespace
 
@@ -181,6 +237,36 @@ std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, d
     make(relation.kind, relation.arguments[0], relation.arguments[1]);
   }
   return pieces;
+}
+
+double PlaceBody(const std::vector<const Piece*>& pieces, int body, const std::vector<PoseParameters>& poses,
+                 double length, double tolerance, PoseParameters* x) {
+  BodyChart chart{pieces, poses, body, *x, length, 0};
+  for (const Piece* p : pieces) chart.residuals += NumResiduals(*p);
+  if (chart.residuals == 0) return 0.0;
+  const BodyFunction function(chart);
+  ceres::TinySolver<BodyFunction> solver;
+  // Stop well inside the tolerance (the whole problem is checked against it
+  // later), and never on a small absolute change of an already small cost.
+  solver.options.cost_threshold = 0.5 * (1e-3 * tolerance) * (1e-3 * tolerance);
+  solver.options.function_tolerance = 1e-30;
+  solver.options.gradient_tolerance = 1e-20;
+  solver.options.parameter_tolerance = 1e-14;
+  solver.options.max_num_iterations = 50;
+  double cost = HUGE_VAL;
+  // A few rounds, each recentring the chart where the last one ended, so a
+  // long rotation does not run off the chart's half turn.
+  for (int round = 0; round < 3; ++round) {
+    Eigen::Matrix<double, kTangentSize, 1> step = Eigen::Matrix<double, kTangentSize, 1>::Zero();
+    const auto& summary = solver.Solve(function, &step);
+    if (!std::isfinite(summary.final_cost) || !step.allFinite()) break;
+    chart.Pose(step.data(), x->data());
+    chart.centre = *x;
+    const double previous = cost;
+    cost = 2.0 * summary.final_cost;
+    if (summary.status == decltype(solver)::COST_TOO_SMALL || !(cost < 0.5 * previous)) break;
+  }
+  return cost;
 }
 
 ceres::CostFunction* NewPieceCost(const Piece& piece) {

@@ -51,6 +51,15 @@ int NumResiduals(const Piece& piece);
 /// The pieces of a validated relation.
 std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, double inv_length);
 
+/// Moves `*x`, the pose of `body`, to minimise the residuals of `pieces`
+/// (each has `body` as one of its two bodies) with every other body held at
+/// its pose in `poses`: Levenberg-Marquardt over the one body
+/// (ceres::TinySolver), which costs microseconds where a Ceres problem costs
+/// a setup. `length` is the characteristic length; the solve stops once the
+/// residual norm is far below `tolerance`. Returns the final sum of squares.
+double PlaceBody(const std::vector<const Piece*>& pieces, int body, const std::vector<PoseParameters>& poses,
+                 double length, double tolerance, PoseParameters* x);
+
 /// Autodiff cost over the pose blocks of `piece.a.body` then `piece.b.body`.
 ceres::CostFunction* NewPieceCost(const Piece& piece);
 

@@ -152,6 +152,15 @@ bool SameSolution(const Snapshot& a, const Snapshot& b, double inv_length) {
   return true;
 }
 
+// The seed of start k of the component whose first body is `first_body`.
+std::uint64_t StartSeed(std::uint64_t seed, int first_body, int k) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(first_body), static_cast<std::uint32_t>(k)};
+  std::uint32_t out[2];
+  seq.generate(out, out + 2);
+  return (static_cast<std::uint64_t>(out[0]) << 32) | out[1];
+}
+
 // Start k > 0: every body of the component turned to a uniformly random
 // orientation and shifted by a quarter of the characteristic length. The
 // generator is seeded from the option seed, the component's first body and
@@ -191,8 +200,15 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Solve
     Snapshot start = base;
     if (k > 0) Perturb(&start, options.seed, bodies.empty() ? 0 : bodies.front(), k, length);
     Put(state, bodies, start);
-    compiled.Minimize(options);
-    const std::vector<double> residuals = compiled.RelationResiduals();
+    std::vector<double> residuals;
+    if (options.place_sequentially) {
+      compiled.Place(options, StartSeed(options.seed, bodies.empty() ? 0 : bodies.front(), k));
+      residuals = compiled.RelationResiduals();
+    }
+    if (residuals.empty() || MaxOf(residuals) > options.residual_tolerance) {
+      compiled.Minimize(options);
+      residuals = compiled.RelationResiduals();
+    }
     const bool solved = MaxOf(residuals) <= options.residual_tolerance;
     Snapshot result = Take(*state, bodies);
     const double score = SumOfSquares(residuals);
@@ -316,7 +332,11 @@ std::string Labels(const Problem& problem, const std::vector<int>& relations) {
   std::string out;
   for (int r : relations) {
     if (!out.empty()) out += ", ";
-    out += "#" + std::to_string(r) + " '" + problem.relations()[static_cast<std::size_t>(r)].label + "'";
+    out += '#';
+    out += std::to_string(r);
+    out += " '";
+    out += problem.relations()[static_cast<std::size_t>(r)].label;
+    out += '\'';
   }
   return out;
 }

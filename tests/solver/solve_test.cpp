@@ -185,15 +185,26 @@ TEST(Solve, BadInitialPoseStillSolves) {
 
 // Upside down exactly, the against and opposed residuals are stationary in
 // the rotation (n1 + n2 = 2n, its gradient n1 x n2 = 0): Levenberg-Marquardt
-// from the given pose cannot turn the part over, the perturbed starts can.
-TEST(Solve, ExactlyUpsideDownStartIsRescuedByTheOtherStarts) {
+// from the given pose cannot turn the part over. The half turns of the
+// body-by-body placement do, within the one start; without the placement
+// the perturbed starts must.
+TEST(Solve, ExactlyUpsideDownStartIsRescuedByTheHalfTurnsOrTheOtherStarts) {
   const Builder b = FullyConstrained(MakePose({0.0, 0.0, 2.0}, M_PI, kX));
   SolverOptions one;
   one.num_starts = 1;
+  one.place_sequentially = false;
   EXPECT_EQ(Solve(b.p, one).status, SolveStatus::kInconsistent);
-  const Summary s = Solve(b.p);
-  ExpectAllSatisfied(s);
-  EXPECT_NEAR((s.bodies[1].world_T_body.linear() * kZ).dot(kZ), 1.0, 1e-6);
+  SolverOptions starts;
+  starts.place_sequentially = false;
+  for (const SolverOptions& o : {starts, SolverOptions{}}) {
+    const Summary s = Solve(b.p, o);
+    ExpectAllSatisfied(s);
+    EXPECT_NEAR((s.bodies[1].world_T_body.linear() * kZ).dot(kZ), 1.0, 1e-6);
+  }
+  one.place_sequentially = true;
+  const Summary placed = Solve(b.p, one);
+  ExpectAllSatisfied(placed);
+  EXPECT_NEAR((placed.bodies[1].world_T_body.linear() * kZ).dot(kZ), 1.0, 1e-6);
 }
 
 TEST(Solve, FlippableKeyReportsTwoAlternativesAndHonoursTheChoice) {
@@ -314,19 +325,18 @@ TEST(Solve, ConflictDeepInALongChainIsFoundExactly) {
   EXPECT_EQ(s.conflicts, (std::vector<int>{60, bad}));
 }
 
-TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
-  // 300 bodies (so the sparse rank test decides), each held to the last by a
-  // coincident point, parallel lines and a key point at a height above the
-  // last's plane, every link tilted so that the chain winds through space
-  // (the chains of benchmarks/solver/slvs_compare.cpp). Nothing is
-  // redundant; the shifted inverse of the sparse test once called dozens
-  // of the keys redundant here.
+// A chain of n bodies, each held to the last by a coincident point, parallel
+// lines and a key point at a height above the last's plane, every link
+// tilted so that the chain winds through space (the chains of
+// benchmarks/solver/slvs_compare.cpp). Each body starts turned by `turn`
+// radians about a random axis and moved by up to `shift` from its true pose.
+Builder WindingChain(int n, double turn, double shift) {
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Builder b;
   std::vector<int> bodies = {b.p.AddBody("b0", Pose::Identity(), true)};
   Pose world_T_prev = Pose::Identity();
-  for (int k = 1; k < 300; ++k) {
+  for (int k = 1; k < n; ++k) {
     const Vector3d a(0.3 * u(rng), 0.3 * u(rng), 0), at(u(rng), u(rng), 0);
     const double alpha = M_PI * u(rng), beta = M_PI * u(rng), psi = 0.2 + 0.6 * std::abs(u(rng));
     const Vector3d l(std::cos(alpha), std::sin(alpha), 0), m(std::cos(beta), std::sin(beta), 0);
@@ -334,7 +344,9 @@ TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
     prev_T_body.linear() = (Eigen::AngleAxisd(psi, m) * Eigen::AngleAxisd(beta - alpha, kZ)).toRotationMatrix();
     prev_T_body.translation() = at - prev_T_body.linear() * a;
     const Pose world_T_body = world_T_prev * prev_T_body;
-    const int body = b.p.AddBody("b" + std::to_string(k), world_T_body * MakePose({0.005, -0.005, 0.005}, 0.005, kX));
+    const Vector3d axis(u(rng), u(rng), u(rng));
+    const Vector3d offset(shift * u(rng), shift * u(rng), shift * u(rng));
+    const int body = b.p.AddBody("b" + std::to_string(k), world_T_body * MakePose(offset, turn, axis));
     const int prev = bodies.back();
     // The key stands off the line of the parallel pair, or it would not
     // hold the turn about that line.
@@ -348,6 +360,14 @@ TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
     bodies.push_back(body);
     world_T_prev = world_T_body;
   }
+  return b;
+}
+
+TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
+  // 300 bodies, so the sparse rank test decides. Nothing is redundant; the
+  // shifted inverse of the sparse test once called dozens of the keys
+  // redundant here.
+  const Builder b = WindingChain(300, 0.005, 0.005);
   SolverOptions options;
   options.num_starts = 1;
   const Summary s = Solve(b.p, options);
@@ -355,6 +375,69 @@ TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
   for (const BodySolution& body : s.bodies) EXPECT_EQ(body.dof, 0) << body.name;
   EXPECT_TRUE(s.redundant.empty()) << s.redundant.size() << " relations called redundant, the first "
                                    << (s.redundant.empty() ? -1 : s.redundant[0]);
+}
+
+// Two and a half radians off at every one of 200 links, in one start.
+TEST(Solve, LongChainFarFromItsSolutionSolvesInOneStart) {
+  const Builder b = WindingChain(200, 2.5, 0.5);
+  SolverOptions options;
+  options.num_starts = 1;
+  const Summary s = Solve(b.p, options);
+  ExpectAllSatisfied(s);
+  for (const BodySolution& body : s.bodies) EXPECT_EQ(body.dof, 0) << body.name;
+  EXPECT_TRUE(s.redundant.empty());
+}
+
+// Thirty parts stacked, each held like `FullyConstrained` on the one below,
+// and each given exactly upside down: a stationary point of the descent over
+// the whole stack. Placed one at a time, each part is turned over by its
+// half turns.
+TEST(Solve, StackOfUpsideDownPartsIsTurnedOverBodyByBody) {
+  Builder b;
+  int prev = b.p.AddBody("p0", Pose::Identity(), true);
+  for (int k = 1; k <= 30; ++k) {
+    const int part = b.p.AddBody("p" + std::to_string(k), MakePose({0.0, 0.0, 1.0 * k}, M_PI, kX));
+    const Vector3d top(0, 0, k == 1 ? 0.0 : 1.0);
+    b.Against(part, prev, Plane{top, kZ});
+    b.Opposed(part, prev, Axis{top, kZ});
+    b.Add(RelationKind::kOnPlane, {Entity::MakePoint(part, Vector3d(1, 0, 0)), Entity::MakePlane(prev, {top, kY})},
+          "key in slot");
+    prev = part;
+  }
+  SolverOptions options;
+  options.num_starts = 1;
+  options.place_sequentially = false;
+  EXPECT_EQ(Solve(b.p, options).status, SolveStatus::kInconsistent);
+  options.place_sequentially = true;
+  const Summary s = Solve(b.p, options);
+  ExpectAllSatisfied(s);
+  for (std::size_t k = 1; k < s.bodies.size(); ++k) {
+    EXPECT_EQ(s.bodies[k].dof, 0);
+    EXPECT_NEAR((s.bodies[k].world_T_body.linear() * kZ).dot(kZ), 1.0, 1e-6) << s.bodies[k].name;
+  }
+}
+
+// A loop the placement cannot close by itself: b1 is placed first, turned
+// far round its hinge, and b2 must then meet both b1 and the base; the
+// descent over both bodies closes it.
+TEST(Solve, LoopFarFromItsSolutionIsClosedByTheJointDescent) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int b1 = b.p.AddBody("b1", MakePose({0.4, -0.3, 0.6}, 2.0, Vector3d(0.2, 0.3, 1)));
+  const int b2 = b.p.AddBody("b2", MakePose({-0.5, 0.7, 2.0}, 1.5, Vector3d(0, 1, 1)));
+  b.Against(b1, base);
+  b.Opposed(b1, base);
+  b.Against(b2, b1, Plane{Vector3d(0, 0, 1), kZ});
+  b.Opposed(b2, b1, Axis{Vector3d(1, 0, 1), kZ});
+  b.Add(RelationKind::kOnPlane, {Entity::MakePoint(b2, Vector3d(0, 0, 0)), Entity::MakePlane(base, {Vector3d::Zero(), kY})},
+        "b2 on the base's xz plane");
+  SolverOptions options;
+  options.num_starts = 1;
+  const Summary s = Solve(b.p, options);
+  ExpectAllSatisfied(s);
+  EXPECT_NEAR(std::abs(s.bodies[static_cast<std::size_t>(b2)].world_T_body.translation().y()), 0.0, 1e-6);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(b1)].dof, 0);
+  EXPECT_EQ(s.bodies[static_cast<std::size_t>(b2)].dof, 1);
 }
 
 TEST(Solve, EngagedThreadsKeepRotationAndTravel) {

@@ -14,6 +14,10 @@ struct SolverOptions {
   /// Starts per independent component, >= 1: the given poses, then
   /// deterministic seeded random perturbations of them.
   int num_starts = 4;
+  /// Whether each start is first refined body by body (see `Solve`): every
+  /// moving body in turn is solved against the relations to the bodies
+  /// before it, so that starts far from the solution still converge.
+  bool place_sequentially = true;
   /// Seed of the perturbations; the same input and seed give the same output.
   std::uint64_t seed = 1;
   /// A relation is satisfied when its scaled residual norm is <= this; in (0, 1).
