@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 
 #include <Eigen/Dense>
@@ -172,6 +173,60 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
   }
 }
 
+// Explicit zeros, for an n x n matrix like A^T A, at every two columns of
+// `a` that the rows of one relation reach.
+Eigen::SparseMatrix<double> RelationCouplings(const Eigen::SparseMatrix<double>& a,
+                                              const std::vector<std::pair<int, int>>& rows) {
+  std::vector<int> relation_of_row(static_cast<std::size_t>(a.rows()), -1);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (int r = rows[k].first; r < rows[k].second; ++r) {
+      relation_of_row[static_cast<std::size_t>(r)] = static_cast<int>(k);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> reaches;
+  for (Eigen::Index c = 0; c < a.cols(); ++c) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
+      const int k = relation_of_row[static_cast<std::size_t>(it.row())];
+      if (k >= 0) reaches.emplace_back(k, static_cast<int>(c), 1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> incidence(static_cast<Eigen::Index>(rows.size()), a.cols());
+  incidence.setFromTriplets(reaches.begin(), reaches.end());
+  Eigen::SparseMatrix<double> couplings = Eigen::SparseMatrix<double>(incidence.transpose()) * incidence;
+  couplings.coeffs().setZero();
+  return couplings;
+}
+
+// B^T (H + tau I)^-1 B for B = `block_t`, from the selected inverse Z of
+// P (H + tau I) P^T (P moves index c to `permuted[c]`): B_C^T Z(P C, P C) B_C
+// over the columns C where B has entries. Nothing when an entry of Z is
+// missing from `inverse`.
+std::optional<Eigen::MatrixXd> SelectedLeverage(const SparseInverse& inverse, const Eigen::VectorXi& permuted,
+                                                const Eigen::SparseMatrix<double>& block_t) {
+  std::vector<Eigen::Index> columns;
+  for (Eigen::Index r = 0; r < block_t.cols(); ++r) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(block_t, r); it; ++it) columns.push_back(it.index());
+  }
+  std::sort(columns.begin(), columns.end());
+  columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  const auto size = static_cast<Eigen::Index>(columns.size());
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(size, block_t.cols());
+  for (Eigen::Index r = 0; r < block_t.cols(); ++r) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(block_t, r); it; ++it) {
+      b(std::lower_bound(columns.begin(), columns.end(), it.index()) - columns.begin(), r) = it.value();
+    }
+  }
+  Eigen::MatrixXd z(size, size);
+  for (Eigen::Index i = 0; i < size; ++i) {
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      const std::optional<double> entry = inverse.Entry(permuted[columns[i]], permuted[columns[j]]);
+      if (!entry) return std::nullopt;
+      z(i, j) = z(j, i) = *entry;
+    }
+  }
+  return b.transpose() * z * b;
+}
+
 // Null space of the column-scaled Jacobian `a` for large components, without
 // a dense factorisation. H = A^T A; its eigenvalues below tau = (tol sigma_max)^2
 // are counted by Sylvester's law of inertia on LDL^T(H - tau I), and a basis
@@ -218,7 +273,17 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
   if (shifted_down.info() != Eigen::Success || !shifted_down.vectorD().allFinite()) return false;
   Eigen::Index nullity = 0;
   for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(h + tau * identity);
+  // Rows as many as the rank: every row is independent of the others, so no
+  // relation can go without losing rank and none is redundant (the usual
+  // case of a well-posed assembly, and the costly one to test row by row).
+  const bool test_relations = want_redundancy && a.rows() != n - nullity;
+  // The test of each relation reads the selected inverse at every two
+  // columns its rows reach (below). The Jacobian stores no exact zeros, so
+  // two such columns need not share a row (an axis-aligned hinge has many);
+  // explicit zeros there put every such pair in the pattern of L.
+  Eigen::SparseMatrix<double> shifted = h + tau * identity;
+  if (test_relations) shifted += RelationCouplings(a, rows);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(shifted);
   if (shifted_up.info() != Eigen::Success) return false;
   Eigen::MatrixXd basis(n, nullity);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -232,17 +297,23 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
     }
   }
   *null_basis = basis;
-  if (!want_redundancy) return true;
-  // Rows as many as the rank: every row is independent of the others, so no
-  // relation can go without losing rank and none is redundant (the usual
-  // case of a well-posed assembly, and the costly one to test row by row).
-  if (a.rows() == n - nullity) return true;
-  // With P (H + tau I) P^T = L D L^T and B = A_S^T (a few sparse columns):
-  // B^T (H + tau I)^-1 B = Z^T D^-1 Z with Z = L^-1 P B: one triangular
-  // solve instead of two. The null directions (eigenvalue ~0, so weighted
-  // 1/tau in the inverse) are taken out as (N^T B)^T (N^T B) / tau; B lies in range(A^T), so N^T B is
+  if (!test_relations) return true;
+  // With P (H + tau I) P^T = L D L^T and B = A_S^T, which has entries only in
+  // the columns C of the bodies the relation joins: B^T (H + tau I)^-1 B =
+  // B_C^T Z(P C, P C) B_C with Z = (L D L^T)^-1. The couplings added above
+  // put these entries of Z in the pattern of L, so its selected inverse,
+  // computed once, has them all. (A triangular solve per relation walks the
+  // elimination tree from the relation's columns to the root each time:
+  // quadratic in a long chain.) Should an entry still be missing (that rests
+  // on Eigen keeping every symbolic entry of L), the relation falls back to
+  // that solve, B^T (H + tau I)^-1 B = W^T D^-1 W with W = L^-1 P B. The null
+  // directions (eigenvalue ~0, so weighted 1/tau in the inverse) are taken
+  // out as (N^T B)^T (N^T B) / tau; B lies in range(A^T), so N^T B is
   // rounding noise and this only removes its amplification.
   const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
+  const std::optional<SparseInverse> inverse =
+      SelectedInverse(shifted_up.matrixL().nestedExpression(), shifted_up.vectorD());
+  const Eigen::VectorXi& permuted = shifted_up.permutationP().indices();
   const Eigen::VectorXd inv_d = shifted_up.vectorD().cwiseInverse();
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto [begin, end] = rows[k];
@@ -251,9 +322,16 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
       continue;
     }
     const Eigen::SparseMatrix<double> block_t = by_rows.middleRows(begin, end - begin).transpose();
-    Eigen::MatrixXd z = shifted_up.permutationP() * Eigen::MatrixXd(block_t);
-    shifted_up.matrixL().solveInPlace(z);
-    Eigen::MatrixXd leverage = z.transpose() * inv_d.asDiagonal() * z;
+    std::optional<Eigen::MatrixXd> selected;
+    if (inverse) selected = SelectedLeverage(*inverse, permuted, block_t);
+    Eigen::MatrixXd leverage;
+    if (selected) {
+      leverage = *std::move(selected);
+    } else {
+      Eigen::MatrixXd w = shifted_up.permutationP() * Eigen::MatrixXd(block_t);
+      shifted_up.matrixL().solveInPlace(w);
+      leverage = w.transpose() * inv_d.asDiagonal() * w;
+    }
     Eigen::MatrixXd nb;
     if (nullity > 0) {
       nb = basis.transpose() * block_t;
@@ -268,17 +346,79 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
     // to pass a needed relation for a redundant one. Two Neumann terms,
     // H^+ ~ R + tau R^2 + tau^2 R^3 with R = (H + tau I)^-1, leave a bias of
     // (tau / (lambda + tau))^3; they cost two more solves, spent only on the
-    // relations the first estimate calls redundant.
+    // relations the first estimate calls redundant. Their first term is taken
+    // again from the solve, as B^T y1: the selected inverse's quadratic form
+    // cancels entries of Z as large as 1/tau, and on a 1000-body chain was off
+    // by up to 4e-8 (the solve by 5e-9) against the gap of 1e-6, so the
+    // decision near the threshold is left to the more accurate one.
     const Eigen::MatrixXd y1 = shifted_up.solve(Eigen::MatrixXd(block_t));
     const Eigen::MatrixXd y2 = shifted_up.solve(y1);
-    leverage += tau * (y1.transpose() * y1) + tau * tau * (y1.transpose() * y2);
-    if (nullity > 0) leverage -= 2.0 * nb.transpose() * nb / tau;  // the null directions, once more in each term
+    const Eigen::MatrixXd first = block_t.transpose() * y1;
+    leverage = 0.5 * (first + first.transpose()) + tau * (y1.transpose() * y1) + tau * tau * (y1.transpose() * y2);
+    if (nullity > 0) leverage -= 3.0 * nb.transpose() * nb / tau;  // the null directions, once in each term
     (*redundant)[k] = largest(leverage) <= 1.0 - kLeverageGap;
   }
   return true;
 }
 
 }  // namespace
+
+std::optional<double> SparseInverse::Entry(Eigen::Index i, Eigen::Index j) const {
+  if (i == j) return diagonal[i];
+  const Eigen::Index column = std::min(i, j);
+  const Eigen::Index row = std::max(i, j);
+  const int* first = lower.innerIndexPtr() + lower.outerIndexPtr()[column];
+  const int* last = lower.innerIndexPtr() + lower.outerIndexPtr()[column + 1];
+  const int* found = std::lower_bound(first, last, row);
+  if (found == last || *found != row) return std::nullopt;
+  return lower.valuePtr()[found - lower.innerIndexPtr()];
+}
+
+// Takahashi's recurrence. L^T Z = D^-1 L^-1, whose right side is lower
+// triangular with diagonal 1 / D, so on and above the diagonal Z = D^-1 +
+// (I - L^T) Z: row j of Z there (column j, by symmetry) needs only L(:, j)
+// and the rows of Z below j. At the rows J of L(:, j) and on the diagonal:
+//   Z(i, j) = -sum_{k in J} Z(i, k) L(k, j)  (i in J),
+//   Z(j, j) = 1 / D(j) - sum_{k in J} L(k, j) Z(k, j),
+// where Z(i, k), i != k, lies in column min(i, k) of the pattern. Going from
+// the last column to the first, each column of L is overwritten by the same
+// column of Z once it is done.
+std::optional<SparseInverse> SelectedInverse(const Eigen::SparseMatrix<double>& l, const Eigen::VectorXd& d) {
+  SparseInverse z;
+  z.lower = l;
+  z.lower.makeCompressed();
+  z.diagonal.resize(d.size());
+  const int* outer = z.lower.outerIndexPtr();
+  const int* inner = z.lower.innerIndexPtr();
+  double* values = z.lower.valuePtr();
+  std::vector<double> column;  // Z(J, j) while L(J, j) is still needed
+  for (Eigen::Index j = d.size() - 1; j >= 0; --j) {
+    const int begin = outer[j];
+    const int count = outer[j + 1] - begin;
+    const int* rows_j = inner + begin;
+    const double* l_j = values + begin;
+    column.assign(static_cast<std::size_t>(count), 0.0);
+    // Each pair p < q of J once: Z(J[q], J[p]) is in column J[p], which in
+    // a closed pattern holds the rest of J, ascending like J, so one merge
+    // along it finds them all.
+    for (int p = 0; p < count; ++p) {
+      const int k = rows_j[p];
+      column[p] -= z.diagonal[k] * l_j[p];
+      int at = outer[k];
+      for (int q = p + 1; q < count; ++q) {
+        while (at < outer[k + 1] && inner[at] < rows_j[q]) ++at;
+        if (at == outer[k + 1] || inner[at] != rows_j[q]) return std::nullopt;
+        column[q] -= values[at] * l_j[p];
+        column[p] -= values[at] * l_j[q];
+      }
+    }
+    double diagonal = 1.0 / d[j];
+    for (int p = 0; p < count; ++p) diagonal -= l_j[p] * column[p];
+    z.diagonal[j] = diagonal;
+    std::copy(column.begin(), column.end(), values + begin);
+  }
+  return z;
+}
 
 std::vector<FreeMotion> AllMotions(const kinematics::Pose& world_T_body) {
   Eigen::MatrixXd w = Eigen::MatrixXd::Identity(6, 6);

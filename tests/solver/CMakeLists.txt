@@ -3,3 +3,4 @@ tenon_add_test(tenon_solver_problem_test SOURCES problem_test.cpp LIBS tenon_sol
 tenon_add_test(tenon_solver_solve_test SOURCES solve_test.cpp LIBS tenon_solver)
 tenon_add_test(tenon_solver_predicate_test SOURCES predicate_test.cpp LIBS tenon_solver)
 tenon_add_test(tenon_solver_cross_check_test SOURCES cross_check_test.cpp LIBS tenon_solver)
+tenon_add_test(tenon_solver_diagnosis_test SOURCES diagnosis_test.cpp LIBS tenon_solver Ceres::ceres)

@@ -297,36 +297,35 @@ TEST(Solve, OpposedAndAlignedOnTheSameAxesConflict) {
   EXPECT_EQ(s.conflicts, (std::vector<int>{0, 1}));
 }
 
-TEST(Solve, ConflictDeepInALongChainIsFoundExactly) {
-  // 40 hinged bodies in a chain; relation 2k and 2k+1 join body k+1 to k.
-  // One extra against with a different offset on body 30 conflicts.
+// `links` hinged bodies stacked on the fixed b0, all on one axis: body k
+// against the top of body k - 1 and on its axis, relations 2k - 2 and
+// 2k - 1. The against and the opposed both hold the axis direction, so the
+// rows outnumber the rank and nothing is redundant.
+Builder HingeChain(int links) {
   Builder b;
   int prev = b.p.AddBody("b0", Pose::Identity(), true);
-  for (int k = 1; k <= 40; ++k) {
+  for (int k = 1; k <= links; ++k) {
     const int body = b.p.AddBody("b" + std::to_string(k), MakePose({0.05, 0.0, 1.0 * k + 0.1}));
     b.Against(body, prev, Plane{Vector3d(0, 0, k == 1 ? 0.0 : 1.0), kZ});
     b.Opposed(body, prev, Axis{Vector3d(0, 0, k == 1 ? 0.0 : 1.0), kZ});
     prev = body;
   }
-  const int bad = b.Against(31, 30, Plane{Vector3d(0, 0, 1.0), kZ}, 0.5, "bad gap");
-  const Summary s = Solve(b.p);
-  EXPECT_EQ(s.status, SolveStatus::kInconsistent);
-  EXPECT_EQ(s.conflicts, (std::vector<int>{60, bad}));
+  return b;
 }
 
-TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
-  // 300 bodies (so the sparse rank test decides), each held to the last by a
-  // coincident point, parallel lines and a key point at a height above the
-  // last's plane, every link tilted so that the chain winds through space
-  // (the chains of benchmarks/solver/slvs_compare.cpp). Nothing is
-  // redundant; the shifted inverse of the sparse test once called dozens
-  // of the keys redundant here.
-  std::mt19937_64 rng(20261214);
+// `links` bodies after the fixed b0, each held to the last by a coincident
+// point, parallel lines and a key point at a height above the last's plane
+// (relations 3k - 3, 3k - 2 and 3k - 1 for body k), every link tilted so
+// that the chain winds through space (the chains of
+// benchmarks/solver/slvs_compare.cpp). Fully constrained, nothing redundant,
+// rows as many as the rank; started a little off the solution.
+Builder WindingChain(int links, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Builder b;
   std::vector<int> bodies = {b.p.AddBody("b0", Pose::Identity(), true)};
   Pose world_T_prev = Pose::Identity();
-  for (int k = 1; k < 300; ++k) {
+  for (int k = 1; k <= links; ++k) {
     const Vector3d a(0.3 * u(rng), 0.3 * u(rng), 0), at(u(rng), u(rng), 0);
     const double alpha = M_PI * u(rng), beta = M_PI * u(rng), psi = 0.2 + 0.6 * std::abs(u(rng));
     const Vector3d l(std::cos(alpha), std::sin(alpha), 0), m(std::cos(beta), std::sin(beta), 0);
@@ -348,6 +347,22 @@ TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
     bodies.push_back(body);
     world_T_prev = world_T_body;
   }
+  return b;
+}
+
+TEST(Solve, ConflictDeepInALongChainIsFoundExactly) {
+  // One extra against of body 31 on body 30, with a different offset, conflicts.
+  Builder b = HingeChain(40);
+  const int bad = b.Against(31, 30, Plane{Vector3d(0, 0, 1.0), kZ}, 0.5, "bad gap");
+  const Summary s = Solve(b.p);
+  EXPECT_EQ(s.status, SolveStatus::kInconsistent);
+  EXPECT_EQ(s.conflicts, (std::vector<int>{60, bad}));
+}
+
+// 300 bodies, so the sparse rank test decides; the shifted inverse of the
+// sparse test once called dozens of the keys redundant here.
+TEST(Solve, LongFullyConstrainedChainHasNoRedundantRelation) {
+  const Builder b = WindingChain(299, 20261214);
   SolverOptions options;
   options.num_starts = 1;
   const Summary s = Solve(b.p, options);
@@ -465,6 +480,48 @@ TEST(Solve, SparseRankTestAgreesWithDense) {
   EXPECT_GE(sd.bodies[12].dof, 3);
   EXPECT_EQ(sd.redundant, (std::vector<int>{0, again, implied}));
   EXPECT_EQ(ss.redundant, sd.redundant);
+}
+
+// The sparse redundancy test (a selected inverse, then two Neumann terms for
+// the relations it flags) against the dense SVD on long chains, with and
+// without a relation repeated half way along (the copy and the original are
+// then the redundant pair). Without the repeat, only the hinge chain has
+// more rows than rank, which is when the per-relation test runs.
+TEST(Solve, SparseRedundancyAgreesWithDenseOnLongChains) {
+  struct Chain {
+    std::string name;
+    Builder builder;
+    int repeated;  // a relation of body 40
+  };
+  const std::vector<Chain> chains = {{"hinges", HingeChain(80), 2 * 39},
+                                     {"winding", WindingChain(80, 20261215), 3 * 39 + 2}};
+  for (const Chain& chain : chains) {
+    for (bool repeat : {false, true}) {
+      Builder b = chain.builder;
+      std::vector<int> expected;
+      if (repeat) {
+        Relation copy = b.p.relations()[static_cast<std::size_t>(chain.repeated)];
+        copy.label = "repeated";
+        expected = {chain.repeated, b.p.AddRelation(copy)};
+      }
+      SolverOptions dense;
+      dense.num_starts = 1;
+      dense.max_dense_columns = 100000;
+      SolverOptions sparse = dense;
+      sparse.max_dense_columns = 12;
+      const Summary sd = Solve(b.p, dense);
+      const Summary ss = Solve(b.p, sparse);
+      const std::string what = chain.name + (repeat ? " with a repeat" : "");
+      ASSERT_EQ(sd.status, SolveStatus::kSolved) << what << ": " << sd.message;
+      ASSERT_EQ(ss.status, SolveStatus::kSolved) << what << ": " << ss.message;
+      EXPECT_TRUE(ss.diagnosis_complete) << what;
+      EXPECT_EQ(sd.redundant, expected) << what;
+      EXPECT_EQ(ss.redundant, sd.redundant) << what;
+      for (std::size_t i = 0; i < sd.bodies.size(); ++i) {
+        EXPECT_EQ(ss.bodies[i].dof, sd.bodies[i].dof) << what << ", " << sd.bodies[i].name;
+      }
+    }
+  }
 }
 
 // Regression: in a stack of bodies each merely against the one below, the
