@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <random>
 
 #include <Eigen/Dense>
@@ -15,8 +17,12 @@ namespace {
 // basis) is noise, not a motion of the body.
 constexpr double kMotionThreshold = 1e-6;
 // A relation is redundant only if no direction depends on it for more than
-// 1 - kLeverageGap of its constraint (its rows' leverage stays below that).
-constexpr double kLeverageGap = 1e-6;
+// 1 - kLeverageGap of its constraint (its rows' leverage stays below that):
+// without it, every direction keeps at least 1% of its strength. A needed
+// relation has leverage 1, so the sparse test's estimates need only be
+// good to about this gap to decide; a relation repeated has 1/2, and one of
+// the k relations around a loop that closes redundantly about 1 - 1/k.
+constexpr double kLeverageGap = 1e-4;
 // A Jacobian column this much smaller than the largest is rounding noise.
 constexpr double kNegligibleColumn = 1e-12;
 
@@ -172,21 +178,164 @@ void DenseNullSpace(const Eigen::MatrixXd& a, const std::vector<std::pair<int, i
   }
 }
 
+// Explicit zeros, for an n x n matrix like A^T A, at every two columns of
+// `a` that the rows of one relation reach.
+Eigen::SparseMatrix<double> RelationCouplings(const Eigen::SparseMatrix<double>& a,
+                                              const std::vector<std::pair<int, int>>& rows) {
+  std::vector<int> relation_of_row(static_cast<std::size_t>(a.rows()), -1);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (int r = rows[k].first; r < rows[k].second; ++r) {
+      relation_of_row[static_cast<std::size_t>(r)] = static_cast<int>(k);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> reaches;
+  for (Eigen::Index c = 0; c < a.cols(); ++c) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
+      const int k = relation_of_row[static_cast<std::size_t>(it.row())];
+      if (k >= 0) reaches.emplace_back(k, static_cast<int>(c), 1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> incidence(static_cast<Eigen::Index>(rows.size()), a.cols());
+  incidence.setFromTriplets(reaches.begin(), reaches.end());
+  Eigen::SparseMatrix<double> couplings = Eigen::SparseMatrix<double>(incidence.transpose()) * incidence;
+  couplings.coeffs().setZero();
+  return couplings;
+}
+
+// B^T H^-1 B for B = `block_t`, from the selected inverse Z of P H P^T (P
+// moves index c to `permuted[c]`): B_C^T Z(P C, P C) B_C over the columns C
+// where B has entries. `*rounding` receives a bound on the error of that
+// form's eigenvalues, from |B_C|^T |Z| |B_C|: Z's entries can be far larger
+// than the result and cancel in the sum. Nothing when an entry of Z is
+// missing from `inverse`.
+std::optional<Eigen::MatrixXd> SelectedLeverage(const SparseInverse& inverse, const Eigen::VectorXi& permuted,
+                                                const Eigen::SparseMatrix<double>& block_t, double* rounding) {
+  std::vector<Eigen::Index> columns;
+  for (Eigen::Index r = 0; r < block_t.cols(); ++r) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(block_t, r); it; ++it) columns.push_back(it.index());
+  }
+  std::sort(columns.begin(), columns.end());
+  columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  const auto size = static_cast<Eigen::Index>(columns.size());
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(size, block_t.cols());
+  for (Eigen::Index r = 0; r < block_t.cols(); ++r) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(block_t, r); it; ++it) {
+      b(std::lower_bound(columns.begin(), columns.end(), it.index()) - columns.begin(), r) = it.value();
+    }
+  }
+  Eigen::MatrixXd z(size, size);
+  for (Eigen::Index i = 0; i < size; ++i) {
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      const std::optional<double> entry = inverse.Entry(permuted[columns[i]], permuted[columns[j]]);
+      if (!entry) return std::nullopt;
+      z(i, j) = z(j, i) = *entry;
+    }
+  }
+  // The largest row sum of the (symmetric) absolute form bounds its 2-norm.
+  // The factor covers the products and sums of the form and the rounding of
+  // the recurrence that made Z, both growing with the magnitude of Z.
+  const Eigen::MatrixXd magnitude = b.cwiseAbs().transpose() * z.cwiseAbs() * b.cwiseAbs();
+  *rounding = 64.0 * static_cast<double>(size + 1) * std::numeric_limits<double>::epsilon() *
+              magnitude.rowwise().sum().maxCoeff();
+  return b.transpose() * z * b;
+}
+
+using SparseLdlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+
+// Redundancy for the sparse path, by the identity of the dense one: the rows
+// S of A can go without losing rank iff the largest eigenvalue of
+// A_S H^+ A_S^T (the squared largest singular value of the rows S of U_r) is
+// below 1, and the test calls a relation redundant below 1 - kLeverageGap.
+//
+// The null directions N (n x d) are first taken out by dropping the d
+// columns J where N is best conditioned (pivoted QR of N^T). That keeps the
+// rank of A, and of A without any rows: N lies in the null space of both, so
+// with N_J invertible the columns J are combinations of the others. A' = A
+// without J then has full column rank, H' = A'^T A' is nonsingular, and the
+// leverage is A'_S H'^-1 A'_S^T exactly, with no shift to bias it.
+//
+// Its entries come from the selected inverse Z of H' (one pass over L): a
+// relation's rows reach only the columns C of its two bodies, so the form is
+// B_C^T Z(C, C) B_C. Explicit zeros at every two columns of one relation put
+// all of Z(C, C) in the pattern of L (the Jacobian stores no exact zeros, so
+// two such columns need not share a row; an axis-aligned hinge has many).
+// Where the rounding bound of that form leaves the decision open, a
+// triangular solve decides: W = L^-1 P B, the form W^T D^-1 W is a sum of
+// squares with no cancellation. (A solve for every relation walks the
+// elimination tree from the relation's columns to the root each time:
+// quadratic in a long chain.) Nothing is called redundant, and the test
+// reports false, if H' is not positive definite in floating point.
+//
+// TestRelations makes the test given the factorisation of H' for A' =
+// `reduced`, with the couplings of `RelationCouplings`.
+bool TestRelations(const SparseLdlt& ldlt, const Eigen::SparseMatrix<double>& reduced,
+                   const std::vector<std::pair<int, int>>& rows, std::vector<bool>* redundant) {
+  redundant->assign(rows.size(), false);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return false;
+  const std::optional<SparseInverse> inverse = SelectedInverse(ldlt.matrixL().nestedExpression(), ldlt.vectorD());
+  const Eigen::VectorXi& permuted = ldlt.permutationP().indices();
+  const Eigen::VectorXd inv_d = ldlt.vectorD().cwiseInverse();
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = reduced;
+  auto largest = [](const Eigen::MatrixXd& m) {
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  };
+  constexpr double kThreshold = 1.0 - kLeverageGap;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto [begin, end] = rows[k];
+    if (end <= begin) {
+      (*redundant)[k] = true;
+      continue;
+    }
+    const Eigen::SparseMatrix<double> block_t = by_rows.middleRows(begin, end - begin).transpose();
+    std::optional<double> leverage;
+    double rounding = 0.0;
+    if (inverse) {
+      if (const auto form = SelectedLeverage(*inverse, permuted, block_t, &rounding)) {
+        const double estimate = largest(*form);
+        if (std::abs(estimate - kThreshold) > rounding) leverage = estimate;
+      }
+    }
+    if (!leverage) {
+      Eigen::MatrixXd w = ldlt.permutationP() * Eigen::MatrixXd(block_t);
+      ldlt.matrixL().solveInPlace(w);
+      leverage = largest(w.transpose() * inv_d.asDiagonal() * w);
+    }
+    (*redundant)[k] = *leverage <= kThreshold;
+  }
+  return true;
+}
+
+// `SparseRedundancy` where A has null directions N: drops their columns J
+// and tests the relations on the rest.
+bool SparseRedundancy(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
+                      const Eigen::MatrixXd& null_basis, std::vector<bool>* redundant) {
+  const Eigen::Index n = a.cols();
+  std::vector<bool> dropped(static_cast<std::size_t>(n), false);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(null_basis.transpose());
+  for (Eigen::Index i = 0; i < null_basis.cols(); ++i) {
+    dropped[static_cast<std::size_t>(qr.colsPermutation().indices()[i])] = true;
+  }
+  std::vector<Eigen::Triplet<double>> kept;
+  for (Eigen::Index c = 0; c < n; ++c) {
+    if (!dropped[static_cast<std::size_t>(c)]) kept.emplace_back(c, static_cast<int>(kept.size()), 1.0);
+  }
+  Eigen::SparseMatrix<double> select(n, static_cast<Eigen::Index>(kept.size()));
+  select.setFromTriplets(kept.begin(), kept.end());
+  const Eigen::SparseMatrix<double> reduced = a * select;
+  const SparseLdlt ldlt(Eigen::SparseMatrix<double>(reduced.transpose()) * reduced + RelationCouplings(reduced, rows));
+  return TestRelations(ldlt, reduced, rows, redundant);
+}
+
 // Null space of the column-scaled Jacobian `a` for large components, without
 // a dense factorisation. H = A^T A; its eigenvalues below tau = (tol sigma_max)^2
 // are counted by Sylvester's law of inertia on LDL^T(H - tau I), and a basis
 // of their eigenvectors comes from subspace inverse iteration with H + tau I.
-//
-// Redundancy uses the same identity as the dense path: the rows S of A can go
-// without losing rank iff the largest eigenvalue of A_S H^+ A_S^T (the squared
-// largest singular value of the rows S of U_r) is below 1. H^+ is applied as
-// (H + tau I)^-1 with the null space projected out; the shift biases that
-// eigenvalue down by about tau / lambda, so the sparse test calls a relation
-// redundant only when the eigenvalue is below 1 - kLeverageGap.
-
+// Redundancy, if wanted, by `SparseRedundancy`; `*tested` says whether it
+// was decided. Returns false, for the dense path to take over, if a
+// factorisation breaks down.
 bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std::pair<int, int>>& rows,
                      double tolerance, std::uint64_t seed, bool want_redundancy, Eigen::MatrixXd* null_basis,
-                     std::vector<bool>* redundant) {
+                     std::vector<bool>* redundant, bool* tested) {
   const Eigen::Index n = a.cols();
   const Eigen::SparseMatrix<double> h = Eigen::SparseMatrix<double>(a.transpose()) * a;
   // Largest eigenvalue by power iteration (a few steps suffice for a threshold).
@@ -207,78 +356,111 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
   if (lambda_max == 0.0) {
     *null_basis = Eigen::MatrixXd::Identity(n, n);
     redundant->assign(rows.size(), true);
+    *tested = want_redundancy;
     return true;
   }
   const double tau = tolerance * tolerance * lambda_max;
   Eigen::SparseMatrix<double> identity(n, n);
   identity.setIdentity();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_down(h - tau * identity);
+  // Every factorisation below has the pattern of H, with the couplings the
+  // redundancy test needs and the whole diagonal: one symbolic analysis.
+  Eigen::SparseMatrix<double> pattern = h + 0.0 * identity;
+  if (want_redundancy) pattern += RelationCouplings(a, rows);
+  SparseLdlt ldlt;
+  ldlt.analyzePattern(pattern);
+  ldlt.factorize(pattern - tau * identity);
   // Without pivoting the indefinite factorisation can break down on an exact
   // zero pivot; the caller then falls back to the dense SVD.
-  if (shifted_down.info() != Eigen::Success || !shifted_down.vectorD().allFinite()) return false;
+  if (ldlt.info() != Eigen::Success || !ldlt.vectorD().allFinite()) return false;
   Eigen::Index nullity = 0;
-  for (Eigen::Index i = 0; i < n; ++i) nullity += shifted_down.vectorD()[i] < 0.0 ? 1 : 0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> shifted_up(h + tau * identity);
-  if (shifted_up.info() != Eigen::Success) return false;
+  for (Eigen::Index i = 0; i < n; ++i) nullity += ldlt.vectorD()[i] < 0.0 ? 1 : 0;
   Eigen::MatrixXd basis(n, nullity);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
-  }
   if (nullity > 0) {
+    ldlt.factorize(pattern + tau * identity);
+    if (ldlt.info() != Eigen::Success) return false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
+    }
     for (int it = 0; it < 8; ++it) {
-      basis = shifted_up.solve(basis);
+      basis = ldlt.solve(basis);
       Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
       basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
     }
   }
   *null_basis = basis;
+  *tested = want_redundancy;
   if (!want_redundancy) return true;
   // Rows as many as the rank: every row is independent of the others, so no
   // relation can go without losing rank and none is redundant (the usual
   // case of a well-posed assembly, and the costly one to test row by row).
   if (a.rows() == n - nullity) return true;
-  // With P (H + tau I) P^T = L D L^T and B = A_S^T (a few sparse columns):
-  // B^T (H + tau I)^-1 B = Z^T D^-1 Z with Z = L^-1 P B: one triangular
-  // solve instead of two. The null directions (eigenvalue ~0, so weighted
-  // 1/tau in the inverse) are taken out as (N^T B)^T (N^T B) / tau; B lies in range(A^T), so N^T B is
-  // rounding noise and this only removes its amplification.
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
-  const Eigen::VectorXd inv_d = shifted_up.vectorD().cwiseInverse();
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const auto [begin, end] = rows[k];
-    if (end <= begin) {
-      (*redundant)[k] = true;
-      continue;
-    }
-    const Eigen::SparseMatrix<double> block_t = by_rows.middleRows(begin, end - begin).transpose();
-    Eigen::MatrixXd z = shifted_up.permutationP() * Eigen::MatrixXd(block_t);
-    shifted_up.matrixL().solveInPlace(z);
-    Eigen::MatrixXd leverage = z.transpose() * inv_d.asDiagonal() * z;
-    Eigen::MatrixXd nb;
-    if (nullity > 0) {
-      nb = basis.transpose() * block_t;
-      leverage -= nb.transpose() * nb / tau;
-    }
-    auto largest = [](const Eigen::MatrixXd& m) {
-      return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
-    };
-    if (largest(leverage) > 1.0 - kLeverageGap) continue;  // needed: the shift only lowers the estimate
-    // The shift biases each eigen-direction of H by a factor lambda / (lambda
-    // + tau): for a long chain, whose small eigenvalues come near tau, enough
-    // to pass a needed relation for a redundant one. Two Neumann terms,
-    // H^+ ~ R + tau R^2 + tau^2 R^3 with R = (H + tau I)^-1, leave a bias of
-    // (tau / (lambda + tau))^3; they cost two more solves, spent only on the
-    // relations the first estimate calls redundant.
-    const Eigen::MatrixXd y1 = shifted_up.solve(Eigen::MatrixXd(block_t));
-    const Eigen::MatrixXd y2 = shifted_up.solve(y1);
-    leverage += tau * (y1.transpose() * y1) + tau * tau * (y1.transpose() * y2);
-    if (nullity > 0) leverage -= 2.0 * nb.transpose() * nb / tau;  // the null directions, once more in each term
-    (*redundant)[k] = largest(leverage) <= 1.0 - kLeverageGap;
+  if (nullity > 0) {
+    *tested = SparseRedundancy(a, rows, basis, redundant);
+  } else {
+    ldlt.factorize(pattern);  // H itself is positive definite: A' = A
+    *tested = TestRelations(ldlt, a, rows, redundant);
   }
   return true;
 }
 
 }  // namespace
+
+std::optional<double> SparseInverse::Entry(Eigen::Index i, Eigen::Index j) const {
+  if (i == j) return diagonal[i];
+  const Eigen::Index column = std::min(i, j);
+  const Eigen::Index row = std::max(i, j);
+  const int* first = lower.innerIndexPtr() + lower.outerIndexPtr()[column];
+  const int* last = lower.innerIndexPtr() + lower.outerIndexPtr()[column + 1];
+  const int* found = std::lower_bound(first, last, row);
+  if (found == last || *found != row) return std::nullopt;
+  return lower.valuePtr()[found - lower.innerIndexPtr()];
+}
+
+// Takahashi's recurrence. L^T Z = D^-1 L^-1, whose right side is lower
+// triangular with diagonal 1 / D, so on and above the diagonal Z = D^-1 +
+// (I - L^T) Z: row j of Z there (column j, by symmetry) needs only L(:, j)
+// and the rows of Z below j. At the rows J of L(:, j) and on the diagonal:
+//   Z(i, j) = -sum_{k in J} Z(i, k) L(k, j)  (i in J),
+//   Z(j, j) = 1 / D(j) - sum_{k in J} L(k, j) Z(k, j),
+// where Z(i, k), i != k, lies in column min(i, k) of the pattern. Going from
+// the last column to the first, each column of L is overwritten by the same
+// column of Z once it is done.
+std::optional<SparseInverse> SelectedInverse(const Eigen::SparseMatrix<double>& l, const Eigen::VectorXd& d) {
+  SparseInverse z;
+  z.lower = l;
+  z.lower.makeCompressed();
+  z.diagonal.resize(d.size());
+  const int* outer = z.lower.outerIndexPtr();
+  const int* inner = z.lower.innerIndexPtr();
+  double* values = z.lower.valuePtr();
+  std::vector<double> column;  // Z(J, j) while L(J, j) is still needed
+  for (Eigen::Index j = d.size() - 1; j >= 0; --j) {
+    const int begin = outer[j];
+    const int count = outer[j + 1] - begin;
+    const int* rows_j = inner + begin;
+    const double* l_j = values + begin;
+    column.assign(static_cast<std::size_t>(count), 0.0);
+    // Each pair p < q of J once: Z(J[q], J[p]) is in column J[p], which in
+    // a closed pattern holds the rest of J, ascending like J, so one merge
+    // along it finds them all.
+    for (int p = 0; p < count; ++p) {
+      const int k = rows_j[p];
+      column[p] -= z.diagonal[k] * l_j[p];
+      int at = outer[k];
+      for (int q = p + 1; q < count; ++q) {
+        while (at < outer[k + 1] && inner[at] < rows_j[q]) ++at;
+        if (at == outer[k + 1] || inner[at] != rows_j[q]) return std::nullopt;
+        column[q] -= values[at] * l_j[p];
+        column[p] -= values[at] * l_j[q];
+      }
+    }
+    double diagonal = 1.0 / d[j];
+    for (int p = 0; p < count; ++p) diagonal -= l_j[p] * column[p];
+    z.diagonal[j] = diagonal;
+    std::copy(column.begin(), column.end(), values + begin);
+  }
+  return z;
+}
 
 std::vector<FreeMotion> AllMotions(const kinematics::Pose& world_T_body) {
   Eigen::MatrixXd w = Eigen::MatrixXd::Identity(6, 6);
@@ -307,11 +489,12 @@ Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, doub
   const Eigen::SparseMatrix<double> a = jac * scale.asDiagonal();
   Eigen::MatrixXd null_basis;
   std::vector<bool> redundant;
+  bool tested = false;
   const bool sparse = n > options.max_dense_columns &&
                       SparseNullSpace(a, rows, options.rank_tolerance, options.seed, options.sparse_redundancy,
-                                      &null_basis, &redundant);
+                                      &null_basis, &redundant, &tested);
   if (sparse) {
-    out.complete = options.sparse_redundancy;
+    out.complete = tested;
   } else {
     DenseNullSpace(Eigen::MatrixXd(a), rows, options.rank_tolerance, &null_basis, &redundant);
   }

@@ -35,10 +35,11 @@ struct SolverOptions {
   /// Components whose tangent space has more columns than this (6 per
   /// moving body) use the sparse rank test instead of a dense SVD; > 0.
   int max_dense_columns = 120;
-  /// Whether the sparse rank test also finds redundant relations (one sparse
-  /// solve per relation: several times the cost of the solve itself on long
-  /// chains). When false, large components report no redundancy and
-  /// `Summary::diagnosis_complete` is false.
+  /// Whether the sparse rank test also finds redundant relations (a
+  /// factorisation with the free motions taken out and its selected
+  /// inverse: about the cost of the rank test again). When false, large
+  /// components report no redundancy and `Summary::diagnosis_complete` is
+  /// false.
   bool sparse_redundancy = true;
 
   /// Throws `InvalidArgument` naming the first option out of range.

@@ -101,8 +101,9 @@ struct Summary {
   /// Number of independent components (connected through moving bodies).
   int num_components = 0;
   /// False when some part of the diagnosis was skipped (a large component
-  /// with `SolverOptions::sparse_redundancy` off: no redundancy test) or
-  /// `diagnose` was off.
+  /// with `SolverOptions::sparse_redundancy` off, or whose reduced normal
+  /// matrix was not positive definite in floating point: no redundancy
+  /// test) or `diagnose` was off.
   bool diagnosis_complete = true;
   /// The length lengths were divided by (problem unit).
   double characteristic_length = 1.0;
