@@ -92,16 +92,19 @@ namespace {
 // random orientations.
 constexpr int kPlacementStarts = 12;
 
-PoseParameters PlacementStart(const PoseParameters& given, int k, std::mt19937_64* rng) {
+PoseParameters PlacementStart(const PoseParameters& given, int k, std::uint64_t seed, int body) {
   if (k == 0) return given;
   const Eigen::Quaterniond q0(given[3], given[0], given[1], given[2]);
   Eigen::Quaterniond q;
   if (k <= 3) {
     q = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::Unit(k - 1)));
   } else {
+    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                      static_cast<std::uint32_t>(body), static_cast<std::uint32_t>(k)};
+    std::mt19937_64 rng(seq);
     std::normal_distribution<double> normal(0.0, 1.0);
     Eigen::Vector4d v;
-    for (int i = 0; i < 4; ++i) v[i] = normal(*rng);
+    for (int i = 0; i < 4; ++i) v[i] = normal(rng);
     q = Eigen::Quaterniond(v[0], v[1], v[2], v[3]);
   }
   q.normalize();
@@ -158,15 +161,12 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
         if (placed[static_cast<std::size_t>(other(piece, body))]) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
       }
       PoseParameters& pose = (*state_)[static_cast<std::size_t>(body)];
-      std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                        static_cast<std::uint32_t>(body)};
-      std::mt19937_64 rng(seq);
       const PoseParameters given = pose;
       PoseParameters best = given;
       double best_cost = HUGE_VAL;
       const double enough = options.residual_tolerance * options.residual_tolerance;
       for (int k = 0; k < kPlacementStarts && best_cost > enough; ++k) {
-        PoseParameters x = PlacementStart(given, k, &rng);
+        PoseParameters x = PlacementStart(given, k, seed, body);
         const double cost = PlaceBody(local, body, *state_, length, options.residual_tolerance, &x);
         if (cost < best_cost) {
           best_cost = cost;

@@ -377,7 +377,6 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     bs.name = bodies[i].name;
     bs.fixed = bodies[i].fixed;
     bs.dof = bodies[i].fixed ? 0 : 6;
-    if (!bodies[i].fixed && options.diagnose) bs.free_motions = internal::AllMotions(bodies[i].world_T_body);
     if (!options.diagnose && !bodies[i].fixed) bs.dof = -1;
   }
   summary.diagnosis_complete = options.diagnose;
@@ -466,7 +465,10 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
   }
   std::sort(summary.redundant.begin(), summary.redundant.end());
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    summary.bodies[i].world_T_body = internal::FromParameters(state[i].data());
+    BodySolution& bs = summary.bodies[i];
+    bs.world_T_body = internal::FromParameters(state[i].data());
+    // A moving body no relation reaches keeps all six motions.
+    if (!bs.fixed && bs.component < 0 && options.diagnose) bs.free_motions = internal::AllMotions(bs.world_T_body);
   }
 
   if (all_satisfied) {
