@@ -692,9 +692,10 @@ int main(int argc, char** argv) {
     out << "| " << n << " | " << runs + cruns << " | " << Ms(sf.Median()) << " | " << Ms(af.Median()) << " | "
         << Ms(df.Median()) << " | " << (too_many ? std::string("n/a") : Ratio(sf.Median(), af.Median())) << " | "
         << (too_many ? std::string("n/a") : Ratio(sf.Median(), df.Median()))
-        << " | " << Pct(sconv, runs) << " | " << Pct(aconv, runs) << " | " << Pct(dconv, runs) << " | "
-        << Frac(sdof, druns) << " | " << Frac(adof, druns) << " | " << Frac(sce, cruns) << " (" << Frac(scc, cruns)
-        << ") | " << Frac(ace, cruns) << " | " << Frac(dce, cruns) << " | " << too_many << " |\n";
+        << " | " << Pct(sconv, runs) << " | " << Pct(aconv, runs) << " | " << (with_defaults ? Pct(dconv, runs) : "-")
+        << " | " << Frac(sdof, druns) << " | " << Frac(adof, druns) << " | " << Frac(sce, cruns) << " ("
+        << Frac(scc, cruns) << ") | " << Frac(ace, cruns) << " | " << (with_defaults ? Frac(dce, cruns) : "-") << " | "
+        << too_many << " |\n";
   }
   out << "\nConvergence pooled over full, under and redundant runs; DOF over full and under runs.\n";
   out << "\n### Tenon anomalies (" << anomalies.size() << ")\n\n";

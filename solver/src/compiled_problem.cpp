@@ -99,9 +99,9 @@ PoseParameters PlacementStart(const PoseParameters& given, int k, std::uint64_t 
   if (k <= 3) {
     q = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::Unit(k - 1)));
   } else {
-    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                      static_cast<std::uint32_t>(body), static_cast<std::uint32_t>(k)};
-    std::mt19937_64 rng(seq);
+    // One integer seed (a seed_seq costs more than the descent it starts).
+    std::mt19937_64 rng(seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(body + 1)) ^
+                        (0xC2B2AE3D27D4EB4FULL * static_cast<std::uint64_t>(k)));
     std::normal_distribution<double> normal(0.0, 1.0);
     Eigen::Vector4d v;
     for (int i = 0; i < 4; ++i) v[i] = normal(rng);

@@ -247,12 +247,14 @@ double PlaceBody(const std::vector<const Piece*>& pieces, int body, const std::v
   const BodyFunction function(chart);
   ceres::TinySolver<BodyFunction> solver;
   // Stop well inside the tolerance (the whole problem is checked against it
-  // later), and never on a small absolute change of an already small cost.
+  // later), never on a small absolute change of an already small cost, and
+  // soon at a minimum that is not a solution (a vanishing gradient), which is
+  // where a body whose relations conflict ends.
   solver.options.cost_threshold = 0.5 * (1e-3 * tolerance) * (1e-3 * tolerance);
   solver.options.function_tolerance = 1e-30;
-  solver.options.gradient_tolerance = 1e-20;
-  solver.options.parameter_tolerance = 1e-14;
-  solver.options.max_num_iterations = 50;
+  solver.options.gradient_tolerance = 1e-3 * tolerance * 1e-3 * tolerance;
+  solver.options.parameter_tolerance = 1e-12;
+  solver.options.max_num_iterations = 20;
   double cost = HUGE_VAL;
   // A few rounds, each recentring the chart where the last one ended, so a
   // long rotation does not run off the chart's half turn.

@@ -559,11 +559,12 @@ TEST(Solve, SparseRankTestAgreesWithDense) {
   EXPECT_EQ(ss.redundant, sd.redundant);
 }
 
-// The sparse redundancy test (a selected inverse, then two Neumann terms for
-// the relations it flags) against the dense SVD on long chains, with and
-// without a relation repeated half way along (the copy and the original are
-// then the redundant pair). Without the repeat, only the hinge chain has
-// more rows than rank, which is when the per-relation test runs.
+// The sparse redundancy test (the free motions' columns dropped, then a
+// selected inverse of the rest) against the dense SVD on long chains, with
+// and without a relation repeated half way along (the copy and the original
+// are then the redundant pair). The hinge chain keeps a free turn per body;
+// both have more rows than rank (an axis's cross product is three rows for
+// two constraints), so the per-relation test runs.
 TEST(Solve, SparseRedundancyAgreesWithDenseOnLongChains) {
   struct Chain {
     std::string name;
