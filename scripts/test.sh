@@ -11,7 +11,10 @@ echo "== tests" >&2
 ctest --test-dir build --output-on-failure -j "$jobs"
 
 echo "== tests under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTENON_SANITIZE=address,undefined \
+# Debug keeps Eigen's and our assertions; -O1 inlines the expression
+# templates of Eigen and of Ceres' Jets, without which the solver's tests run
+# some fifteen times slower under the sanitizers.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 -DTENON_SANITIZE=address,undefined \
       -DTENON_BUILD_BENCHMARKS=OFF >&2
 cmake --build build-asan -j "$jobs" >&2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -6,10 +6,9 @@
 // random (seeded), the starting poses are the truth perturbed by up to ~0.15
 // rad and ~0.1 length units per body.
 //
-// A comparison against SolveSpace's libslvs on the same chains is out of
-// scope here (libslvs is not a dependency of the project); the generator
-// below is the one such a comparison should share, and the figures should
-// then be reported as ratios against this solver run in the same process.
+// The side-by-side comparison with SolveSpace's libslvs, on chains of
+// another family (coincident points, parallel lines, keys), is
+// slvs_compare.cpp.
 
 #include <cmath>
 #include <random>
