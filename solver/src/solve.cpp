@@ -152,22 +152,23 @@ bool SameSolution(const Snapshot& a, const Snapshot& b, double inv_length) {
   return true;
 }
 
-// The seed of start k of the component whose first body is `first_body`.
-std::uint64_t StartSeed(std::uint64_t seed, int first_body, int k) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(first_body), static_cast<std::uint32_t>(k)};
+// The seed sequence of start k of the component whose first body is
+// `first_body`, so that every run is reproducible.
+std::seed_seq StartSequence(std::uint64_t seed, int first_body, int k) {
+  return std::seed_seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                       static_cast<std::uint32_t>(first_body), static_cast<std::uint32_t>(k)};
+}
+
+// One 64-bit seed drawn from `seq`.
+std::uint64_t SeedFrom(std::seed_seq& seq) {
   std::uint32_t out[2];
   seq.generate(out, out + 2);
   return (static_cast<std::uint64_t>(out[0]) << 32) | out[1];
 }
 
 // Start k > 0: every body of the component turned to a uniformly random
-// orientation and shifted by a quarter of the characteristic length. The
-// generator is seeded from the option seed, the component's first body and
-// k, so the run is reproducible.
-void Perturb(Snapshot* s, std::uint64_t seed, int first_body, int k, double length) {
-  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                    static_cast<std::uint32_t>(first_body), static_cast<std::uint32_t>(k)};
+// orientation and shifted by a quarter of the characteristic length.
+void Perturb(Snapshot* s, std::seed_seq& seq, double length) {
   std::mt19937_64 rng(seq);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (PoseParameters& p : *s) {
@@ -198,11 +199,12 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Solve
   const double inv_length = 1.0 / length;
   for (int k = 0; k < options.num_starts; ++k) {
     Snapshot start = base;
-    if (k > 0) Perturb(&start, options.seed, bodies.empty() ? 0 : bodies.front(), k, length);
+    std::seed_seq seq = StartSequence(options.seed, bodies.empty() ? 0 : bodies.front(), k);
+    if (k > 0) Perturb(&start, seq, length);
     Put(state, bodies, start);
     std::vector<double> residuals;
     if (options.place_sequentially) {
-      compiled.Place(options, StartSeed(options.seed, bodies.empty() ? 0 : bodies.front(), k));
+      compiled.Place(options, SeedFrom(seq));
       residuals = compiled.RelationResiduals();
     }
     if (residuals.empty() || MaxOf(residuals) > options.residual_tolerance) {
