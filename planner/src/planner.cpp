@@ -11,8 +11,8 @@
 #include <map>
 #include <numeric>
 #include <set>
-#include <sstream>
 
+#include "number_text.hpp"
 #include "search.hpp"
 
 namespace tenon::planner {
@@ -27,13 +27,6 @@ std::string ToString(PlanStatus status) {
 }
 
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 std::string Upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));

@@ -6,21 +6,15 @@
 #include <map>
 #include <numeric>
 #include <set>
-#include <sstream>
 #include <tuple>
 
 #include "tenon/planner/rulebase.hpp"
 
+#include "number_text.hpp"
+
 namespace tenon::planner {
 
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 GoalNode& Node(GoalNetwork& net, int i) { return net.nodes[static_cast<std::size_t>(i)]; }
 
