@@ -101,6 +101,24 @@ TEST(Cli, BadInputExitsTwoWithLocatedMessageAndNoOutput) {
   EXPECT_NE(missing.err.find("error: /nonexistent/file.yaml: cannot read"), std::string::npos) << missing.err;
 }
 
+TEST(Cli, PlyMeshWithAnIntegerCoordinateExitsTwoNamingObjectAndFile) {
+  // The mesh fuzzer's crash (exit 139 before the fix): the mesh is checked
+  // before CGAL reads it, and the error points at the object.
+  const std::string mesh = std::string(TENON_SOURCE_DIR) + "/tests/data/meshes/integer_coordinate.ply";
+  const std::string path = WriteTemp("tenon_cli_ply.yaml",
+                                     "tenon: 1\nobjects:\n  peg:\n    mesh: " + mesh +
+                                         "\n    features:\n      end: {type: cylindrical-shaft, diameter: 1, height: 1}\n"
+                                         "  block:\n    size: [4, 4, 4]\n    features:\n"
+                                         "      hole: {type: cylindrical-hole, diameter: 2, depth: 2}\n"
+                                         "tasks: [fit peg into block]\n");
+  const Outcome r = Tenon("plan " + path);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("error: " + path + ":3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("object peg: mesh"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("vertex coordinate 'z' must be a float or double"), std::string::npos) << r.err;
+}
+
 TEST(Cli, PlanJsonFollowsTheSpec) {
   const Outcome r = Tenon("plan --json --geometry off --answers yes " + Example("huber.yaml"));
   ASSERT_EQ(r.status, 0) << r.err;

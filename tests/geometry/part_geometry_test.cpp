@@ -78,6 +78,30 @@ TEST(PartGeometry, FilesThatCrashedCgalAreRejected) {
   EXPECT_FALSE(LoadError("folded_polygon.obj").empty());
 }
 
+TEST(PartGeometry, PlyThatCgalWouldMisreadIsRejectedBeforeCgalReadsIt) {
+  // The mesh fuzzer's crash: CGAL 5.5 casts an integer coordinate to a float
+  // property without a check and dereferences null.
+  EXPECT_NE(LoadError("integer_coordinate.ply").find("vertex coordinate 'z' must be a float or double"),
+            std::string::npos);
+  EXPECT_NE(LoadError("short_coordinate.ply").find("vertex coordinate 'y' must be a float or double"),
+            std::string::npos);
+  // An element CGAL reads with unchecked casts of its own.
+  EXPECT_NE(LoadError("halfedge_element.ply").find("element 'halfedge' is not one Tenon reads"), std::string::npos);
+  // Face lists that would make CGAL allocate billions of indices.
+  EXPECT_NE(LoadError("huge_list.ply").find("PLY face 1 claims 4000000000 vertices of the mesh's 4"),
+            std::string::npos);
+  EXPECT_NE(LoadError("huge_list_binary.ply").find("PLY face 1 claims 2147483647 vertices of the mesh's 4"),
+            std::string::npos);
+  // The same class in OFF: an n-dimensional OFF with a dimension of a billion.
+  EXPECT_NE(LoadError("four_dimensional.off").find("keyword 'nOFF' is not one Tenon reads"), std::string::npos);
+}
+
+TEST(PartGeometry, BinaryPlyWithColoursLoads) {
+  const PartGeometry part = PartGeometry::FromMeshFile(MeshPath("tetra_binary.ply"), {});
+  EXPECT_EQ(part.triangle_count(), 4u);
+  EXPECT_TRUE(part.bounding_box().isApprox(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones())));
+}
+
 TEST(PartGeometry, NanCoordinateIsRejected) {
   const std::string problem = LoadError("nan.off");
   EXPECT_TRUE(problem.find("non-finite") != std::string::npos || problem.find("parsed") != std::string::npos)
@@ -106,7 +130,7 @@ TEST(PartGeometry, RandomBytesNeverCrash) {
   // Prefixes of valid files in each format, some with a byte flipped: each
   // loads or raises MeshError, never crashes or throws anything else.
   int errors = 0, loaded = 0;
-  for (const char* name : {"tetra.off", "tetra.ply", "tetra.stl", "cube.obj"}) {
+  for (const char* name : {"tetra.off", "tetra.ply", "tetra.stl", "cube.obj", "tetra_binary.ply", "huge_list_binary.ply"}) {
     std::ifstream in(MeshPath(name), std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const auto scratch = std::filesystem::temp_directory_path() /

@@ -81,9 +81,17 @@ struct Checker {
       std::istringstream words(line);
       while (words >> token) tokens.push_back(token);
     }
+    // CGAL also reads 4OFF (homogeneous), nOFF (n-dimensional), SKEL and
+    // binary OFF; a dimension of a billion makes it read a billion
+    // coordinates a vertex. A solid is three-dimensional: only the plain
+    // keyword with its texture, colour and normal prefixes is accepted.
+    static const std::vector<std::string> kKeywords = {"OFF",  "COFF",  "NOFF",   "CNOFF",
+                                                       "STOFF", "STCOFF", "STNOFF", "STCNOFF"};
     std::size_t first = 0;
-    if (!tokens.empty() && tokens[0].size() >= 3 &&
-        tokens[0].compare(tokens[0].size() - 3, 3, "OFF") == 0) {
+    if (!tokens.empty() && !tokens[0].empty() && !std::isdigit(static_cast<unsigned char>(tokens[0][0]))) {
+      if (std::find(kKeywords.begin(), kKeywords.end(), tokens[0]) == kKeywords.end()) {
+        Fail("OFF header keyword '" + tokens[0] + "' is not one Tenon reads (OFF, COFF, NOFF, CNOFF, STOFF, ...)");
+      }
       first = 1;
     }
     if (tokens.size() < first + 2) Fail("OFF header is missing its vertex and face counts");
@@ -126,23 +134,52 @@ struct Checker {
     }
   }
 
-  // PLY: CGAL's reader trusts the header (a header without a vertex element
-  // crashes it), so the header is checked strictly here: "ply", a known
-  // format, elements with known property types, a vertex element with x, y,
-  // z and a face element with a vertex-index list, "end_header".
+  // PLY. CGAL 5.5's reader trusts the file: it casts each property it reads
+  // to the type it expects without checking (an integer coordinate crashed
+  // it, and a `halfedge` element with a float `source` would too), and it
+  // resizes a face's index list to whatever count the body gives. So the
+  // header is checked strictly against what CGAL reads safely, and the body
+  // is walked once, ascii or binary, to check every list count, before CGAL
+  // sees the file:
+  //   - elements: `vertex` and `face` only, each once;
+  //   - vertex: x, y and z once each, float or double; other scalars allowed
+  //     (normals, colours), which CGAL reads and ignores;
+  //   - face: one list `vertex_indices` (or `vertex_index`) with an integer
+  //     count type and an int or uint index type; other scalars allowed;
+  //   - body: every count within the mesh's vertices and the file's data.
+  struct PlyProperty {
+    std::string name;
+    bool list = false;
+    std::string count_type;  // lists only
+    std::string type;        // the scalar's type, or a list's element type
+  };
+  struct PlyElement {
+    std::string name;
+    std::uintmax_t count = 0;
+    std::vector<PlyProperty> properties;
+  };
+
+  // Bytes of a PLY scalar type, 0 for a name that is none.
+  static std::size_t PlyTypeSize(const std::string& t) {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 0;
+  }
+  static bool PlyIsFloat(const std::string& t) {
+    return t == "float" || t == "float32" || t == "double" || t == "float64";
+  }
+  static bool PlyIsSigned(const std::string& t) {
+    return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
+  }
+
   void PrecheckPly(std::istream& in) const {
-    static const std::vector<std::string> kScalars = {"char",  "uchar",  "short",  "ushort", "int",
-                                                      "uint",  "float",  "double", "int8",   "uint8",
-                                                      "int16", "uint16", "int32",  "uint32", "float32",
-                                                      "float64"};
-    auto scalar = [&](const std::string& t) { return std::find(kScalars.begin(), kScalars.end(), t) != kScalars.end(); };
     std::string line;
     if (!std::getline(in, line) || Trim(line) != "ply") Fail("does not start with the PLY magic line 'ply'");
-    std::uintmax_t vertices = 0, faces = 0;
-    bool format = false, ended = false, has_vertex = false, has_face = false;
-    std::string element;
-    int xyz = 0;
-    bool face_list = false;
+    std::string format;
+    bool ended = false;
+    std::vector<PlyElement> elements;
     for (int number = 2; number < 1000 && std::getline(in, line); ++number) {
       std::istringstream words(Trim(line));
       std::vector<std::string> w;
@@ -155,37 +192,140 @@ struct Checker {
         break;
       }
       if (w[0] == "format") {
+        if (!format.empty()) Fail(where + ": a second format line");
         if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian")) {
           Fail(where + ": unknown format");
         }
-        format = true;
+        format = w[1];
       } else if (w[0] == "element") {
         if (w.size() != 3 || w[2].empty() || w[2].size() > 18 ||
             !std::all_of(w[2].begin(), w[2].end(), [](unsigned char c) { return std::isdigit(c); })) {
           Fail(where + ": expected 'element NAME COUNT'");
         }
-        element = w[1];
-        const std::uintmax_t count = std::stoull(w[2]);
-        if (element == "vertex") vertices = count, has_vertex = true;
-        if (element == "face") faces = count, has_face = true;
-      } else if (w[0] == "property") {
-        if (element.empty()) Fail(where + ": a property before any element");
-        if (w.size() == 5 && w[1] == "list" && scalar(w[2]) && scalar(w[3])) {
-          if (element == "face" && (w[4] == "vertex_indices" || w[4] == "vertex_index")) face_list = true;
-        } else if (w.size() == 3 && scalar(w[1])) {
-          if (element == "vertex" && (w[2] == "x" || w[2] == "y" || w[2] == "z")) ++xyz;
-        } else {
-          Fail(where + ": expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+        std::string name = w[1] == "vertices" ? "vertex" : w[1] == "faces" ? "face" : w[1];
+        if (name != "vertex" && name != "face") {
+          Fail(where + ": element '" + w[1] + "' is not one Tenon reads (only vertex and face)");
         }
+        for (const PlyElement& e : elements) {
+          if (e.name == name) Fail(where + ": a second " + name + " element");
+        }
+        elements.push_back({name, std::stoull(w[2]), {}});
+      } else if (w[0] == "property") {
+        if (elements.empty()) Fail(where + ": a property before any element");
+        PlyElement& element = elements.back();
+        PlyProperty property;
+        if (w.size() == 5 && w[1] == "list" && PlyTypeSize(w[2]) > 0 && PlyTypeSize(w[3]) > 0) {
+          property = {w[4], true, w[2], w[3]};
+        } else if (w.size() == 3 && PlyTypeSize(w[1]) > 0) {
+          property = {w[2], false, "", w[1]};
+        } else {
+          Fail(where + ": expected 'property TYPE NAME' or 'property list TYPE TYPE NAME' with PLY types");
+        }
+        for (const PlyProperty& p : element.properties) {
+          if (p.name == property.name) Fail(where + ": a second property '" + property.name + "'");
+        }
+        const bool coordinate = property.name == "x" || property.name == "y" || property.name == "z";
+        const bool indices = property.name == "vertex_indices" || property.name == "vertex_index";
+        if (element.name == "vertex" && coordinate && (property.list || !PlyIsFloat(property.type))) {
+          Fail(where + ": vertex coordinate '" + property.name + "' must be a float or double");
+        }
+        if (property.list && !(element.name == "face" && indices)) {
+          Fail(where + ": list property '" + property.name + "' of element " + element.name +
+               " is not one Tenon reads (only the face's vertex_indices)");
+        }
+        if (property.list && PlyIsFloat(property.count_type)) {
+          Fail(where + ": the count type of a list must be an integer type");
+        }
+        if (property.list && property.type != "int" && property.type != "int32" && property.type != "uint" &&
+            property.type != "uint32") {
+          Fail(where + ": vertex indices must be int or uint");
+        }
+        if (element.name == "face" && indices && !property.list) Fail(where + ": " + property.name + " must be a list");
+        element.properties.push_back(property);
       } else {
         Fail(where + ": unknown keyword '" + w[0] + "'");
       }
     }
     if (!ended) Fail("PLY header has no end_header line");
-    if (!format) Fail("PLY header has no format line");
-    if (!has_vertex || xyz != 3) Fail("PLY header has no vertex element with x, y and z");
-    if (!has_face || !face_list) Fail("PLY header has no face element with a vertex_indices list");
-    CheckCounts(vertices, faces, "PLY header declares");
+    if (format.empty()) Fail("PLY header has no format line");
+    const PlyElement* vertex = nullptr;
+    const PlyElement* face = nullptr;
+    for (const PlyElement& e : elements) (e.name == "vertex" ? vertex : face) = &e;
+    auto has = [](const PlyElement* e, const char* name) {
+      return e && std::any_of(e->properties.begin(), e->properties.end(),
+                              [&](const PlyProperty& p) { return p.name == name; });
+    };
+    if (!vertex || !has(vertex, "x") || !has(vertex, "y") || !has(vertex, "z")) {
+      Fail("PLY header has no vertex element with x, y and z");
+    }
+    if (!face || !(has(face, "vertex_indices") || has(face, "vertex_index"))) {
+      Fail("PLY header has no face element with a vertex_indices list");
+    }
+    CheckCounts(vertex->count, face->count, "PLY header declares");
+    WalkPlyBody(in, format, elements, vertex->count);
+  }
+
+  // Reads the body as the header declares it and fails on the first list
+  // whose count is negative, larger than the mesh's vertices, or runs past
+  // the data: what CGAL would otherwise allocate without a bound.
+  void WalkPlyBody(std::istream& in, const std::string& format, const std::vector<PlyElement>& elements,
+                   std::uintmax_t vertices) const {
+    const bool ascii = format == "ascii";
+    const bool big_endian = format == "binary_big_endian";
+    std::string token;
+    auto ascii_integer = [&](std::intmax_t& value) {
+      if (!(in >> token)) return false;
+      std::size_t used = 0;
+      try {
+        value = std::stoll(token, &used);
+      } catch (const std::exception&) {
+        return false;
+      }
+      return used == token.size();
+    };
+    auto binary_integer = [&](const std::string& type, std::intmax_t& value) {
+      const std::size_t size = PlyTypeSize(type);
+      unsigned char bytes[8] = {};
+      if (!in.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(size))) return false;
+      std::uintmax_t u = 0;
+      for (std::size_t i = 0; i < size; ++i) {
+        const std::size_t shift = 8 * (big_endian ? size - 1 - i : i);
+        u |= static_cast<std::uintmax_t>(bytes[i]) << shift;
+      }
+      if (PlyIsSigned(type) && size < 8 && (u >> (8 * size - 1)) != 0) u |= ~std::uintmax_t{0} << (8 * size);
+      value = static_cast<std::intmax_t>(u);
+      return true;
+    };
+    auto skip = [&](const std::string& type, std::uintmax_t n) {
+      if (ascii) {
+        for (std::uintmax_t i = 0; i < n; ++i) {
+          if (!(in >> token)) return false;
+        }
+        return true;
+      }
+      in.ignore(static_cast<std::streamsize>(n * PlyTypeSize(type)));
+      return static_cast<std::uintmax_t>(in.gcount()) == n * PlyTypeSize(type);
+    };
+    for (const PlyElement& element : elements) {
+      for (std::uintmax_t item = 0; item < element.count; ++item) {
+        const std::string where = "PLY " + element.name + " " + std::to_string(item);
+        for (const PlyProperty& property : element.properties) {
+          if (!property.list) {
+            if (!skip(property.type, 1)) Fail(where + ": the body ends early (truncated?)");
+            continue;
+          }
+          std::intmax_t count = 0;
+          const bool read = ascii ? ascii_integer(count) : binary_integer(property.count_type, count);
+          if (!read) Fail(where + ": expected the count of its " + property.name + " list");
+          if (count < 0 || static_cast<std::uintmax_t>(count) > vertices) {
+            Fail(where + " claims " + std::to_string(count) + " vertices of the mesh's " + std::to_string(vertices));
+          }
+          if (!skip(property.type, static_cast<std::uintmax_t>(count))) {
+            Fail(where + ": the body ends early (truncated?)");
+          }
+        }
+      }
+    }
   }
 
   // Binary STL: 80-byte header, a 32-bit triangle count, 50 bytes a triangle.
