@@ -53,16 +53,20 @@ find_package(CLI11 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
-find_package(fcl 0.7 REQUIRED)
 
 add_library(tenon_warnings INTERFACE)
 target_compile_options(tenon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
 
+# The rooms, lowest first (docs/architecture.md): every dependency points to
+# a room listed before it.
+add_subdirectory(core)
 add_subdirectory(kinematics)
+add_subdirectory(workspace)
 add_subdirectory(solver)
-add_subdirectory(src)
+add_subdirectory(geometry)
 add_subdirectory(planner)
-add_subdirectory(src/cli)
+add_subdirectory(assembly)
+add_subdirectory(src)
 
 if(TENON_BUILD_TESTS OR TENON_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # the random-instance generators live there

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "tenon/workspace.hpp"
+#include "tenon/workspace/workspace.hpp"
 
 namespace tenon::instances {
 

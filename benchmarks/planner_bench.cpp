@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "instances.hpp"
-#include "tenon/loader.hpp"
+#include "tenon/workspace/loader.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tp = tenon::planner;

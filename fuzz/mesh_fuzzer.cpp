@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <string>
 
-#include "tenon/planner/geometry/mesh_error.hpp"
-#include "tenon/planner/geometry/part_geometry.hpp"
+#include "tenon/geometry/mesh_error.hpp"
+#include "tenon/geometry/part_geometry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
@@ -22,12 +22,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     return 0;
   }
-  tenon::planner::geometry::MeshLimits limits;
+  tenon::geometry::MeshLimits limits;
   limits.max_vertices = 20000;
   limits.max_faces = 40000;
   try {
-    tenon::planner::geometry::PartGeometry::FromMeshFile(path, {}, limits);
-  } catch (const tenon::planner::geometry::MeshError&) {
+    tenon::geometry::PartGeometry::FromMeshFile(path, {}, limits);
+  } catch (const tenon::geometry::MeshError&) {
   }
   std::remove(path.c_str());
   return 0;

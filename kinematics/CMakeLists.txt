@@ -1,2 +1,3 @@
-tenon_add_library(tenon_kinematics SOURCES src/geometry.cpp)
-target_link_libraries(tenon_kinematics PUBLIC Eigen3::Eigen)
+# Spatial types (poses, axes, planes) on Eigen, and the robot's kinematics.
+tenon_add_library(tenon_kinematics SOURCES src/spatial.cpp)
+target_link_libraries(tenon_kinematics PUBLIC Eigen3::Eigen tenon_core)

@@ -1,7 +1,5 @@
-# The geometry of the subassembly (CGAL, FCL), behind a plain interface.
-include(src/geometry/geometry.cmake)
-
-# The strategic planner: goal network, rulebase, search.
-tenon_add_library(tenon_planner SOURCES
-  src/database.cpp src/rules.cpp src/planner.cpp src/search.cpp src/geometric_model.cpp)
-target_link_libraries(tenon_planner PUBLIC tenon_workspace tenon_solver tenon_geometry)
+# The strategic planner: goal network, rulebase, heuristics, propagation and
+# search. It asks questions and validates plans through interfaces; no CGAL,
+# Ceres or FCL.
+tenon_add_library(tenon_planner SOURCES src/database.cpp src/rules.cpp src/planner.cpp src/search.cpp)
+target_link_libraries(tenon_planner PUBLIC tenon_workspace)

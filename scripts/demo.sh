@@ -7,9 +7,9 @@ for example in huber arbib torras; do
   echo "== tenon plan examples/$example.yaml"
   # Huber's question (is A4 still accessible once B1 is in A3?) is answered
   # on the geometric model of the subassembly: nobody is asked.
-  build/src/cli/tenon plan "examples/$example.yaml" </dev/null
+  build/src/tenon plan "examples/$example.yaml" </dev/null
 done
 echo "== tenon access examples/huber.yaml --after 1 --feature part-a.a4"
-build/src/cli/tenon access examples/huber.yaml --after 1 --feature part-a.a4 </dev/null
+build/src/tenon access examples/huber.yaml --after 1 --feature part-a.a4 </dev/null
 echo "== tenon solve examples/peg-in-block.yaml"
-build/src/cli/tenon solve examples/peg-in-block.yaml
+build/src/tenon solve examples/peg-in-block.yaml

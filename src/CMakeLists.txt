@@ -1,7 +1,6 @@
-# The workspace model: objects, features, feature graph, classes, the task
-# language, and reading workspace files.
-tenon_add_library(tenon_workspace SOURCES
-  lib/error.cpp lib/workspace.cpp lib/task_language.cpp lib/loader.cpp)
-target_link_libraries(tenon_workspace PUBLIC tenon_kinematics PRIVATE yaml-cpp)
-# yaml-cpp's inline node code trips g++ 12's dangling-pointer analysis.
-set_source_files_properties(lib/loader.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
+# The `tenon` command: argument parsing and printing; nothing links it.
+add_executable(tenon main.cpp validate.cpp plan.cpp solve.cpp access.cpp)
+target_link_libraries(tenon PRIVATE tenon_assembly tenon_planner tenon_solver tenon_workspace
+                      nlohmann_json::nlohmann_json CLI11::CLI11 tenon_warnings)
+target_compile_definitions(tenon PRIVATE TENON_VERSION="${PROJECT_VERSION}")
+install(TARGETS tenon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,3 +1,3 @@
 add_executable(geometry_accessibility_benchmark accessibility_benchmark.cpp)
-target_link_libraries(geometry_accessibility_benchmark PRIVATE tenon_geometry benchmark::benchmark tenon_warnings)
+target_link_libraries(geometry_accessibility_benchmark PRIVATE tenon_geometry_fcl benchmark::benchmark tenon_warnings)
 target_compile_definitions(geometry_accessibility_benchmark PRIVATE TENON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

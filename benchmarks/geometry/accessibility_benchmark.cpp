@@ -9,10 +9,10 @@
 #include <numbers>
 #include <string>
 
-#include "tenon/planner/geometry/fcl_cross_check.hpp"
-#include "tenon/planner/geometry/subassembly.hpp"
+#include "tenon/geometry/fcl_cross_check.hpp"
+#include "tenon/geometry/subassembly.hpp"
 
-namespace tenon::planner::geometry {
+namespace tenon::geometry {
 namespace {
 
 std::shared_ptr<const PartGeometry> GridPlate() {
@@ -157,6 +157,6 @@ BENCHMARK(BM_QueryFclReference)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond
 BENCHMARK(BM_Query)->ArgsProduct({{10, 100, 1000}, {0, 1}})->ArgNames({"parts", "face"})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace tenon::planner::geometry
+}  // namespace tenon::geometry
 
 BENCHMARK_MAIN();

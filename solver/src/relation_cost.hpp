@@ -7,7 +7,7 @@
 
 #include <ceres/ceres.h>
 
-#include "tenon/kinematics/geometry.hpp"
+#include "tenon/kinematics/spatial.hpp"
 #include "tenon/solver/relation.hpp"
 
 namespace tenon::solver::internal {

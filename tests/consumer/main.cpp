@@ -2,7 +2,7 @@
 // user outside the project sees it.
 #include <iostream>
 
-#include "tenon/loader.hpp"
+#include "tenon/workspace/loader.hpp"
 #include "tenon/planner/planner.hpp"
 
 int main(int argc, char** argv) {

@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "scenes.hpp"
-#include "tenon/planner/geometry/fcl_cross_check.hpp"
-#include "tenon/planner/geometry/subassembly.hpp"
+#include "tenon/geometry/fcl_cross_check.hpp"
+#include "tenon/geometry/subassembly.hpp"
 
-namespace tenon::planner::geometry {
+namespace tenon::geometry {
 namespace {
 
 using testing::At;
@@ -334,4 +334,4 @@ TEST(Accessibility, ExternalFeatureIsApproachedBySleeve) {
 }
 
 }  // namespace
-}  // namespace tenon::planner::geometry
+}  // namespace tenon::geometry

@@ -4,10 +4,10 @@
 #include <random>
 
 #include "scenes.hpp"
-#include "tenon/planner/geometry/fcl_cross_check.hpp"
-#include "tenon/planner/geometry/subassembly.hpp"
+#include "tenon/geometry/fcl_cross_check.hpp"
+#include "tenon/geometry/subassembly.hpp"
 
-namespace tenon::planner::geometry {
+namespace tenon::geometry {
 namespace {
 
 using testing::At;
@@ -104,4 +104,4 @@ TEST(FclCrossCheck, RandomScenesAgree) {
 }
 
 }  // namespace
-}  // namespace tenon::planner::geometry
+}  // namespace tenon::geometry

@@ -6,11 +6,11 @@
 #include <string>
 
 #include "scenes.hpp"
-#include "tenon/planner/geometry/mesh_error.hpp"
-#include "tenon/planner/geometry/part_geometry.hpp"
-#include "tenon/planner/geometry/subassembly.hpp"
+#include "tenon/geometry/mesh_error.hpp"
+#include "tenon/geometry/part_geometry.hpp"
+#include "tenon/geometry/subassembly.hpp"
 
-namespace tenon::planner::geometry {
+namespace tenon::geometry {
 namespace {
 
 std::filesystem::path MeshPath(const std::string& name) {
@@ -237,4 +237,4 @@ TEST(FeatureGeometry, TypeNamesRoundTrip) {
 }
 
 }  // namespace
-}  // namespace tenon::planner::geometry
+}  // namespace tenon::geometry

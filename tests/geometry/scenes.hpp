@@ -6,10 +6,10 @@
 #include <memory>
 #include <numbers>
 
-#include "tenon/planner/geometry/part_geometry.hpp"
-#include "tenon/planner/geometry/subassembly.hpp"
+#include "tenon/geometry/part_geometry.hpp"
+#include "tenon/geometry/subassembly.hpp"
 
-namespace tenon::planner::geometry::testing {
+namespace tenon::geometry::testing {
 
 inline FeatureGeometry Feature(std::string name, FeatureType type, Eigen::Vector3d center, Eigen::Vector3d normal) {
   FeatureGeometry f;
@@ -78,4 +78,4 @@ inline kinematics::Pose At(const Eigen::Vector3d& position) {
   return pose;
 }
 
-}  // namespace tenon::planner::geometry::testing
+}  // namespace tenon::geometry::testing

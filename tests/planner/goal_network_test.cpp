@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "tenon/loader.hpp"
+#include "tenon/workspace/loader.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tp = tenon::planner;

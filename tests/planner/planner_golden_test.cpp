@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <string>
 
-#include "tenon/loader.hpp"
+#include "tenon/workspace/loader.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tp = tenon::planner;

@@ -23,12 +23,12 @@ using tenon::Workspace;
 
 namespace {
 
-const Feature& F(const Workspace& ws, tp::FeatureId id) {
+const Feature& F(const Workspace& ws, tenon::FeatureId id) {
   return ws.objects[static_cast<std::size_t>(id.object)].features[static_cast<std::size_t>(id.feature)];
 }
 
 /// The operation constraints of section 4.3, written out again.
-bool SatisfiesOperation(const Workspace& ws, Operation op, const std::vector<tp::MatingPair>& m) {
+bool SatisfiesOperation(const Workspace& ws, Operation op, const std::vector<tenon::MatingPair>& m) {
   const auto& tol = ws.tolerances;
   auto near = [&](double a, double b) { return std::abs(a - b) <= tol.nearly_equal * std::max(a, b); };
   if (op == Operation::kThread) {
@@ -53,8 +53,8 @@ bool SatisfiesOperation(const Workspace& ws, Operation op, const std::vector<tp:
   return true;
 }
 
-std::vector<tp::FeatureId> Features(const std::vector<tp::MatingPair>& m) {
-  std::vector<tp::FeatureId> out;
+std::vector<tenon::FeatureId> Features(const std::vector<tenon::MatingPair>& m) {
+  std::vector<tenon::FeatureId> out;
   for (const auto& p : m) out.insert(out.end(), {p.first, p.second});
   return out;
 }
@@ -67,10 +67,10 @@ bool Operand(const Workspace& ws, int task, int object) {
 
 /// Whether executing `earlier` then `later` is allowed when every question
 /// about a related feature is answered `accessible`.
-bool Compatible(const Workspace& ws, int te, const std::vector<tp::MatingPair>& earlier, int tl,
-                const std::vector<tp::MatingPair>& later, bool accessible) {
-  for (tp::FeatureId f : Features(later))
-    for (tp::FeatureId g : Features(earlier)) {
+bool Compatible(const Workspace& ws, int te, const std::vector<tenon::MatingPair>& earlier, int tl,
+                const std::vector<tenon::MatingPair>& later, bool accessible) {
+  for (tenon::FeatureId f : Features(later))
+    for (tenon::FeatureId g : Features(earlier)) {
       if (f == g) return false;
       if (!accessible && f.object == g.object && Operand(ws, te, f.object) &&
           F(ws, g).IsRelatedTo(F(ws, f).name))

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "tenon/planner/goal_network.hpp"
-#include "tenon/workspace.hpp"
+#include "tenon/workspace/workspace.hpp"
 
 namespace tenon::planner {
 

@@ -7,25 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "tenon/workspace.hpp"
+#include "tenon/workspace/workspace.hpp"
 
 namespace tenon::planner {
-
-/// A feature of the workspace: indices into Workspace::objects and
-/// Object::features.
-struct FeatureId {
-  int object = -1;
-  int feature = -1;
-  friend bool operator==(const FeatureId&, const FeatureId&) = default;
-  friend auto operator<=>(const FeatureId&, const FeatureId&) = default;
-};
-
-/// One pair of mating features: for `fit X into Y` and `double-insert A into
-/// B` [moving feature, receiving feature]; for `thread U with V` [U's, V's].
-struct MatingPair {
-  FeatureId first;
-  FeatureId second;
-};
 
 /// The slots of figure 5, for the three operations. Angles in degrees,
 /// distances in the workspace unit.

@@ -12,7 +12,7 @@
 #include "tenon/planner/goal_network.hpp"
 #include "tenon/planner/questions.hpp"
 #include "tenon/planner/rulebase.hpp"
-#include "tenon/workspace.hpp"
+#include "tenon/workspace/workspace.hpp"
 
 namespace tenon::planner {
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "tenon/kinematics/geometry.hpp"
+#include "tenon/kinematics/spatial.hpp"
 
 namespace tenon::solver {
 

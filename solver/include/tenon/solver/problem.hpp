@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tenon/kinematics/geometry.hpp"
+#include "tenon/kinematics/spatial.hpp"
 #include "tenon/solver/relation.hpp"
 
 namespace tenon::solver {

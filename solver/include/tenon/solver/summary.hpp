@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "tenon/kinematics/geometry.hpp"
+#include "tenon/kinematics/spatial.hpp"
 
 namespace tenon::solver {
 

@@ -1,0 +1,127 @@
+#pragma once
+// The geometric model of a workspace's parts and of the subassembly as a plan
+// runs on it (sections 4.6 and 6 of the paper): it answers the planner's
+// accessibility questions and checks every accessibility precondition of a
+// plan, instead of asking the user.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tenon/planner/planner.hpp"
+#include "tenon/planner/questions.hpp"
+#include "tenon/workspace/workspace.hpp"
+
+namespace tenon::assembly {
+
+/// Where every part is after some steps of a plan.
+struct AssemblyState {
+  std::vector<kinematics::Pose> world_T_object;  ///< per workspace object
+  /// Per object, the rigid group it belongs to (parts mated so far move together).
+  std::vector<int> group;
+  /// Per object, the (task, feature-level node) choices that decided its pose.
+  std::vector<std::vector<std::pair<int, int>>> placed_by;
+  /// Mating features used by the steps so far.
+  std::vector<FeatureId> occupied;
+  /// Those among them that a close fit or a threading made disappear.
+  std::vector<FeatureId> consumed;
+  /// The mating pairs of the steps so far, with whether each was consumed.
+  std::vector<std::pair<MatingPair, bool>> joints;
+};
+
+/// The feature graph of a subassembly (the paper's section 6 and its
+/// reference [17]): the features of its parts that are still there, named
+/// `part.feature`, with each part's own relations among them, and the
+/// relations the operations made between parts: a loose fit leaves its two
+/// features overlapping (one inside the other), and what was next to the two
+/// mating features of a step is now next to each other across the joint.
+struct SubassemblyGraph {
+  std::vector<std::string> parts;     ///< object names, workspace order
+  std::vector<FeatureId> features;    ///< workspace order
+  std::vector<std::string> names;     ///< `part.feature`, parallel to `features`
+  struct Edge {
+    FeatureRelation relation;
+    int a, b;  ///< indices into `features`; for kInclusive, b lies inside a
+  };
+  std::vector<Edge> edges;
+};
+
+/// The answer to "is this feature accessible?" on the model.
+struct Accessibility {
+  enum class Status { kAccessible, kBlocked, kUndecided };
+  Status status = Status::kUndecided;
+  std::vector<std::string> blocked_by;  ///< object names, sorted
+  std::string reason;
+};
+
+class GeometricModel {
+ public:
+  /// Builds each part's solid: from its `mesh`, or from its size, shape and
+  /// features (shafts and threads as cylinders, holes as cavities). A mesh
+  /// that cannot be used raises tenon::InvalidInput naming the object, the
+  /// file and the problem. The workspace must outlive the model.
+  /// With `solve_placements`, each step's pose is the one the solver
+  /// finds for the operation's spatial relations, started from the closed
+  /// form (it differs when a double-insert's distances are only nearly
+  /// equal); without, the closed form alone.
+  explicit GeometricModel(const Workspace& workspace, bool solve_placements = true);
+  ~GeometricModel();
+  GeometricModel(GeometricModel&&) noexcept;
+  GeometricModel& operator=(GeometricModel&&) noexcept;
+
+  const Workspace& workspace() const { return *workspace_; }
+
+  /// The bench: every part at its workspace pose, nothing mated.
+  AssemblyState Initial() const;
+
+  /// Executes one step: the moving part of `task` (the first operand) and the
+  /// parts mated to it so far are placed by the operation's spatial
+  /// relations with `mating` (FIT: axes opposed, inserted to the depth of
+  /// the hole; THREAD: engaged over the threads' width; DOUBLE-INSERT: both
+  /// pairs, to the smaller depth), the receiver staying where it is.
+  void Execute(AssemblyState& state, int task, int node, const std::vector<MatingPair>& mating) const;
+
+  /// The feature graph of the subassembly that holds `object` in `state`.
+  SubassemblyGraph FeatureGraph(const AssemblyState& state, int object) const;
+
+  /// Whether `feature` can be reached in `state`: the mating part's profile
+  /// swept along the feature's normal axis meets none of the parts, leaving
+  /// out the objects in `ignore`.
+  Accessibility Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore = {}) const;
+
+ private:
+  struct Impl;
+  const Workspace* workspace_;
+  bool solve_placements_ = true;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Answers the planner's questions on the model: the operation in question
+/// is executed on its two parts, and the feature is checked there. Says
+/// nothing when the feature has too little geometry.
+class GeometryAnswerer : public planner::Answerer {
+ public:
+  explicit GeometryAnswerer(const GeometricModel& model) : model_(model) {}
+  std::optional<planner::Answer> Ask(const planner::Question& question) override;
+
+ private:
+  const GeometricModel& model_;
+};
+
+/// Checks a plan step by step on the model: before each step, the receiving
+/// features must be reachable past every part not carried by the robot, and
+/// the moving features past the parts mated to the moving part. The first
+/// failure is returned as a nogood: the step's choice with the choices that
+/// put the parts in the way where they are.
+class GeometryValidator : public planner::PlanValidator {
+ public:
+  explicit GeometryValidator(const GeometricModel& model) : model_(model) {}
+  std::optional<planner::Nogood> Check(const std::vector<int>& order, const std::vector<int>& choice,
+                                       const planner::GoalNetwork& network) override;
+
+ private:
+  const GeometricModel& model_;
+};
+
+}  // namespace tenon::assembly

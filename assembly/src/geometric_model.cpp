@@ -1,0 +1,326 @@
+// The glue between the workspace, the planner and the solid model of the
+// subassembly (planner/geometry): building each part, placing the moving part
+// of an operation by its spatial relations (section 4.7), and asking the
+// accessibility query of section 4.6.
+
+#include "tenon/assembly/geometric_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+#include <stdexcept>
+
+#include "tenon/geometry/mesh_error.hpp"
+#include "tenon/geometry/part_geometry.hpp"
+#include "tenon/geometry/subassembly.hpp"
+#include "tenon/solver/solve.hpp"
+
+namespace tenon::assembly {
+
+namespace g = geometry;
+using planner::Answer;
+using planner::AnswerSource;
+using planner::GoalNetwork;
+using planner::Nogood;
+using planner::Question;
+
+struct GeometricModel::Impl {
+  std::vector<std::shared_ptr<const g::PartGeometry>> parts;  ///< per object
+};
+
+namespace {
+
+g::FeatureGeometry ToGeometry(const Feature& f) {
+  g::FeatureGeometry out;
+  out.name = f.name;
+  out.type = f.type;
+  out.internal = f.internal;
+  out.center = f.center;
+  out.normal = f.normal;
+  out.diameter = f.diameter;
+  out.depth = f.depth;
+  out.length = f.length;
+  // A thread's band runs `width` back along its axis; the solid model reads
+  // a thread's extent from `width` as well.
+  out.width = f.width;
+  out.height = f.height;
+  return out;
+}
+
+/// How far a receiving feature takes the inserted one (section 4.7, step 4).
+double InsertionDepth(const Feature& receiver) {
+  return IsHollow(receiver.type) ? receiver.depth : 0.0;
+}
+
+void AddUnique(std::vector<std::pair<int, int>>& to, const std::vector<std::pair<int, int>>& from) {
+  for (const auto& c : from)
+    if (std::find(to.begin(), to.end(), c) == to.end()) to.push_back(c);
+}
+
+}  // namespace
+
+GeometricModel::GeometricModel(const Workspace& workspace, bool solve_placements)
+    : workspace_(&workspace), solve_placements_(solve_placements), impl_(std::make_unique<Impl>()) {
+  std::vector<Diagnostic> problems;
+  for (const Object& o : workspace.objects) {
+    std::vector<g::FeatureGeometry> features;
+    for (const Feature& f : o.features) features.push_back(ToGeometry(f));
+    try {
+      if (!o.mesh.empty())
+        impl_->parts.push_back(std::make_shared<const g::PartGeometry>(
+            g::PartGeometry::FromMeshFile(o.mesh, std::move(features))));
+      else
+        impl_->parts.push_back(std::make_shared<const g::PartGeometry>(
+            g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features))));
+    } catch (const g::MeshError& e) {
+      problems.push_back({o.location, "object " + o.name + ": mesh " + e.file() + ": " + e.problem()});
+    } catch (const std::invalid_argument& e) {
+      problems.push_back({o.location, "object " + o.name + ": cannot build its solid: " + e.what()});
+    }
+  }
+  if (!problems.empty()) throw InvalidInput(std::move(problems));
+}
+
+GeometricModel::~GeometricModel() = default;
+GeometricModel::GeometricModel(GeometricModel&&) noexcept = default;
+GeometricModel& GeometricModel::operator=(GeometricModel&&) noexcept = default;
+
+AssemblyState GeometricModel::Initial() const {
+  AssemblyState s;
+  const std::size_t n = workspace_->objects.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    s.world_T_object.push_back(workspace_->objects[i].world_T_object);
+    s.group.push_back(static_cast<int>(i));
+  }
+  s.placed_by.assign(n, {});
+  return s;
+}
+
+void GeometricModel::Execute(AssemblyState& state, int task, int node, const std::vector<MatingPair>& mating) const {
+  const Task& t = workspace_->tasks[static_cast<std::size_t>(task)];
+  const int mover = workspace_->ObjectIndex(t.first);
+  const int receiver = workspace_->ObjectIndex(t.second);
+  auto feature = [&](FeatureId f) -> const Feature& {
+    return workspace_->objects[static_cast<std::size_t>(f.object)].features[static_cast<std::size_t>(f.feature)];
+  };
+  auto pose_of = [&](FeatureId f) -> const kinematics::Pose& { return state.world_T_object[static_cast<std::size_t>(f.object)]; };
+  const kinematics::Pose old_T = state.world_T_object[static_cast<std::size_t>(mover)];
+  // The pairs are [mover's feature, receiver's feature] (fit, double-insert)
+  // or [U's, V's] (thread, U moving): the first of each pair is on the mover.
+  const Feature& m = feature(mating[0].first);
+  const Feature& r = feature(mating[0].second);
+  const Eigen::Vector3d r_center = pose_of(mating[0].second) * r.center;
+  const Eigen::Vector3d r_normal = pose_of(mating[0].second).linear() * r.normal;
+  // Orient: the mover's normal opposed to the receiver's (the smallest turn
+  // from where the mover is).
+  const Eigen::Matrix3d turn =
+      Eigen::Quaterniond::FromTwoVectors(old_T.linear() * m.normal, -r_normal).toRotationMatrix();
+  Eigen::Matrix3d rotation = turn * old_T.linear();
+  double depth = 0;
+  switch (t.operation) {
+    case Operation::kFit: depth = InsertionDepth(r); break;
+    case Operation::kThread: depth = std::min(m.width, r.width); break;
+    case Operation::kDoubleInsert: {
+      const Feature& r2 = feature(mating[1].second);
+      depth = std::min(InsertionDepth(r), InsertionDepth(r2));
+      // Turn about the first axis so that the second pair lines up.
+      const Eigen::Vector3d want = pose_of(mating[1].second) * r2.center - r_center;
+      const Eigen::Vector3d have = rotation * (feature(mating[1].first).center - m.center);
+      const Eigen::Vector3d a = want - r_normal * r_normal.dot(want);
+      const Eigen::Vector3d b = have - r_normal * r_normal.dot(have);
+      if (a.norm() > 1e-12 && b.norm() > 1e-12) {
+        const double angle = std::atan2(r_normal.dot(b.cross(a)), b.dot(a));
+        rotation = Eigen::AngleAxisd(angle, r_normal.normalized()).toRotationMatrix() * rotation;
+      }
+      break;
+    }
+  }
+  kinematics::Pose new_T = kinematics::Pose::Identity();
+  new_T.linear() = rotation;
+  new_T.translation() = r_center - r_normal * depth - rotation * m.center;
+  if (solve_placements_) {
+    // The operation's spatial relations (section 4.7), the receiver held
+    // still: every pair's axes opposed, and the first pair's moving feature
+    // at the depth the operation takes it to on the receiver's axis; the
+    // other pairs' centres on their receivers' axes.
+    solver::Problem problem;
+    const kinematics::Pose receiver_T = state.world_T_object[static_cast<std::size_t>(mating[0].second.object)];
+    const int rb = problem.AddBody("receiver", receiver_T, true);
+    const int mb = problem.AddBody("mover", new_T, false);
+    for (std::size_t i = 0; i < mating.size(); ++i) {
+      const Feature& mi = feature(mating[i].first);
+      const Feature& ri = feature(mating[i].second);
+      problem.AddRelation({solver::RelationKind::kOpposed,
+                           {solver::Entity::MakeAxis(mb, {mi.center, mi.normal}),
+                            solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
+                           std::nullopt, std::nullopt, "opposed " + std::to_string(i)});
+      if (i == 0)
+        problem.AddRelation({solver::RelationKind::kCoincident,
+                             {solver::Entity::MakePoint(mb, mi.center),
+                              solver::Entity::MakePoint(rb, ri.center - ri.normal.normalized() * depth)},
+                             std::nullopt, std::nullopt, "inserted"});
+      else
+        problem.AddRelation({solver::RelationKind::kOnLine,
+                             {solver::Entity::MakePoint(mb, mi.center),
+                              solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
+                             std::nullopt, std::nullopt, "on axis " + std::to_string(i)});
+    }
+    solver::SolverOptions options;
+    options.num_starts = 1;
+    options.diagnose = false;
+    options.find_conflicts = false;
+    // A least-squares compromise is the placement even when the relations
+    // hold only nearly (distances within the nearly-equal tolerance).
+    new_T = solver::Solve(problem, options).bodies[static_cast<std::size_t>(mb)].world_T_body;
+  }
+  // The mover carries the parts mated to it; then they all join the receiver.
+  const kinematics::Pose delta = new_T * old_T.inverse();
+  const int from = state.group[static_cast<std::size_t>(mover)];
+  const int to = state.group[static_cast<std::size_t>(receiver)];
+  std::vector<std::pair<int, int>> decided = state.placed_by[static_cast<std::size_t>(receiver)];
+  if (node >= 0) AddUnique(decided, {{task, node}});
+  for (std::size_t o = 0; o < state.group.size(); ++o) {
+    if (state.group[o] != from || from == to) continue;
+    state.world_T_object[o] = delta * state.world_T_object[o];
+    state.group[o] = to;
+    AddUnique(state.placed_by[o], decided);
+  }
+  for (const MatingPair& p : mating) {
+    state.occupied.insert(state.occupied.end(), {p.first, p.second});
+    // A close fit or a threading makes its features disappear (section 4.6).
+    const bool consumed = planner::Consumes(t.operation, feature(p.first), feature(p.second), workspace_->tolerances);
+    if (consumed) state.consumed.insert(state.consumed.end(), {p.first, p.second});
+    state.joints.emplace_back(p, consumed);
+  }
+}
+
+SubassemblyGraph GeometricModel::FeatureGraph(const AssemblyState& state, int object) const {
+  SubassemblyGraph g;
+  const int group = state.group[static_cast<std::size_t>(object)];
+  std::map<FeatureId, int> index;
+  auto gone = [&](FeatureId f) { return std::find(state.consumed.begin(), state.consumed.end(), f) != state.consumed.end(); };
+  for (std::size_t o = 0; o < workspace_->objects.size(); ++o) {
+    if (state.group[o] != group) continue;
+    const Object& obj = workspace_->objects[o];
+    g.parts.push_back(obj.name);
+    for (std::size_t f = 0; f < obj.features.size(); ++f) {
+      const FeatureId id{static_cast<int>(o), static_cast<int>(f)};
+      if (gone(id)) continue;
+      index[id] = static_cast<int>(g.features.size());
+      g.features.push_back(id);
+      g.names.push_back(obj.name + "." + obj.features[f].name);
+    }
+  }
+  std::set<std::tuple<int, int, int>> seen;
+  auto add = [&](FeatureRelation r, FeatureId a, FeatureId b) {
+    auto ia = index.find(a), ib = index.find(b);
+    if (ia == index.end() || ib == index.end() || a == b) return;
+    int x = ia->second, y = ib->second;
+    if (r != FeatureRelation::kInclusive && x > y) std::swap(x, y);
+    if (seen.insert({static_cast<int>(r), x, y}).second) g.edges.push_back({r, x, y});
+  };
+  // Each part's own relations among the features still there.
+  for (const FeatureId id : g.features) {
+    const Object& obj = workspace_->objects[static_cast<std::size_t>(id.object)];
+    const Feature& f = obj.features[static_cast<std::size_t>(id.feature)];
+    auto other = [&](const std::string& n) { return FeatureId{id.object, obj.FeatureIndex(n)}; };
+    for (const auto& n : f.adjacent) add(FeatureRelation::kAdjacent, id, other(n));
+    for (const auto& n : f.overlapping) add(FeatureRelation::kOverlapping, id, other(n));
+    for (const auto& n : f.inclusive) add(FeatureRelation::kInclusive, id, other(n));
+  }
+  // The joints: a loose fit's features overlap; the neighbours of the two
+  // mating features meet across the joint.
+  for (const auto& [pair, consumed] : state.joints) {
+    if (!consumed) add(FeatureRelation::kOverlapping, pair.first, pair.second);
+    auto neighbours = [&](FeatureId f) {
+      std::vector<FeatureId> out;
+      const Object& obj = workspace_->objects[static_cast<std::size_t>(f.object)];
+      for (const std::string& n : obj.features[static_cast<std::size_t>(f.feature)].Related())
+        out.push_back({f.object, obj.FeatureIndex(n)});
+      return out;
+    };
+    for (FeatureId a : neighbours(pair.first))
+      for (FeatureId b : neighbours(pair.second)) add(FeatureRelation::kAdjacent, a, b);
+  }
+  return g;
+}
+
+Accessibility GeometricModel::Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore) const {
+  g::Subassembly scene;
+  for (std::size_t o = 0; o < workspace_->objects.size(); ++o) {
+    if (std::find(ignore.begin(), ignore.end(), static_cast<int>(o)) != ignore.end() &&
+        static_cast<int>(o) != feature.object)
+      continue;
+    scene.AddPart(workspace_->objects[o].name, impl_->parts[o], state.world_T_object[o]);
+  }
+  const Object& object = workspace_->objects[static_cast<std::size_t>(feature.object)];
+  g::AccessOptions options;
+  options.respect_marks = false;  // occupancy is the planner's business; here only bodies count
+  const g::AccessResult r =
+      scene.Accessibility(object.name, object.features[static_cast<std::size_t>(feature.feature)].name, options);
+  Accessibility out;
+  out.status = r.status == g::AccessStatus::kAccessible ? Accessibility::Status::kAccessible
+               : r.status == g::AccessStatus::kBlocked  ? Accessibility::Status::kBlocked
+                                                        : Accessibility::Status::kUndecided;
+  out.blocked_by = r.blocked_by;
+  out.reason = r.reason;
+  return out;
+}
+
+std::optional<Answer> GeometryAnswerer::Ask(const Question& q) {
+  // The operation in question, on its two parts alone.
+  const Workspace& ws = model_.workspace();
+  const Task& t = ws.tasks[static_cast<std::size_t>(q.task)];
+  const int a = ws.ObjectIndex(t.first), b = ws.ObjectIndex(t.second);
+  AssemblyState state = model_.Initial();
+  model_.Execute(state, q.task, -1, q.mating);
+  std::vector<int> others;
+  for (int o = 0; o < static_cast<int>(ws.objects.size()); ++o)
+    if (o != a && o != b) others.push_back(o);
+  const Accessibility r = model_.Check(state, q.feature, others);
+  if (r.status == Accessibility::Status::kUndecided) return std::nullopt;
+  return Answer{r.status == Accessibility::Status::kAccessible, AnswerSource::kGeometry, r.blocked_by};
+}
+
+std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, const std::vector<int>& choice,
+                                               const GoalNetwork& network) {
+  const Workspace& ws = model_.workspace();
+  AssemblyState state = model_.Initial();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int t = order[k];
+    const int node = choice[static_cast<std::size_t>(t)];
+    const auto& mating = network.nodes[static_cast<std::size_t>(node)].mating;
+    const int mover = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(t)].first);
+    // The robot carries the moving part and what is mated to it.
+    std::vector<int> carried, left;
+    for (int o = 0; o < static_cast<int>(ws.objects.size()); ++o)
+      (state.group[static_cast<std::size_t>(o)] == state.group[static_cast<std::size_t>(mover)] ? carried : left).push_back(o);
+    for (const MatingPair& p : mating) {
+      // The receiving feature past everything left on the bench or mated;
+      // the moving feature past what the robot carries with it.
+      for (auto [f, ignore] : {std::pair{p.second, carried}, std::pair{p.first, left}}) {
+        const Accessibility r = model_.Check(state, f, ignore);
+        if (r.status != Accessibility::Status::kBlocked) continue;
+        Nogood nogood;
+        nogood.choices = {{t, node}};
+        AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(f.object)]);
+        std::string blockers;
+        for (const std::string& name : r.blocked_by) {
+          AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(ws.ObjectIndex(name))]);
+          blockers += (blockers.empty() ? "" : ", ") + name;
+        }
+        const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
+        nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + "): " +
+                        o.name + "." + o.features[static_cast<std::size_t>(f.feature)].name +
+                        " is not accessible at step " + std::to_string(k + 1) + ", blocked by " + blockers;
+        return nogood;
+      }
+    }
+    model_.Execute(state, t, node, mating);
+  }
+  return std::nullopt;
+}
+
+}  // namespace tenon::assembly

@@ -1,0 +1,122 @@
+#pragma once
+// The solid model of one part in its own frame: closed triangle meshes read
+// from a file or built from the part's box (or cylinder) and its features,
+// plus the cavities its holes leave.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "tenon/geometry/feature_geometry.hpp"
+#include "tenon/geometry/triangle_mesh.hpp"
+
+namespace tenon::geometry {
+
+namespace detail {
+class CollisionModel;  // AABB trees over the solids; defined in src/geometry.
+}  // namespace detail
+
+/// Limits on a mesh file, checked before and after parsing so that a hostile
+/// or broken file fails fast with a `MeshError` instead of exhausting memory.
+struct MeshLimits {
+  std::uintmax_t max_bytes = std::uintmax_t{64} << 20;
+  std::size_t max_vertices = 1'000'000;
+  std::size_t max_faces = 2'000'000;
+  /// Reject self-intersecting meshes (costs O(n log n) at load time).
+  bool check_self_intersections = true;
+};
+
+/// The general shape a part's `size` box is filled with.
+enum class BaseShape { kBox, kCylinder };
+
+/// `kCylinder` when the workspace's free-text `shape` names a round part
+/// (contains "cylind", "circular", "disc", "disk" or "rod"), else `kBox`.
+BaseShape BaseShapeFromName(std::string_view shape);
+
+/// A hole of a primitive-built part, kept as a negative volume instead of
+/// being cut out of the mesh (no corefinement): the accessibility test treats
+/// the part's material inside a cavity as absent wherever the swept profile
+/// lies within the cavity's cross-section. All in the part frame.
+struct Cavity {
+  /// Name of the feature that makes the cavity.
+  std::string feature;
+  /// Centre of the opening.
+  Eigen::Vector3d opening_center = Eigen::Vector3d::Zero();
+  /// Unit normal out of the opening; the cavity runs `depth` against it.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  /// Unit direction of `length` for a rectangular cavity.
+  Eigen::Vector3d length_direction = Eigen::Vector3d::UnitX();
+  bool rectangular = false;
+  double diameter = 0.0;
+  double length = 0.0;
+  double width = 0.0;
+  double depth = 0.0;
+};
+
+/// A part's closed solid model in the part frame (origin at the centre of
+/// mass, x, y, z along length, width, height). Immutable once built; share it
+/// between placed copies of a part through `std::shared_ptr<const PartGeometry>`.
+class PartGeometry {
+ public:
+  /// Reads a closed, manifold, outward-oriented triangle mesh (OFF, OBJ, STL
+  /// or PLY, chosen by extension; polygons are triangulated) in the part
+  /// frame. `features` describe it. With `holes_as_cavities`, holes among
+  /// them also become cavities as for primitive parts: a tessellated hole is
+  /// usually an inscribed polygon, narrower than its nominal diameter, and
+  /// would otherwise block its own mating profile; pass false when the mesh's
+  /// holes are at least their nominal size and the mesh alone should decide.
+  /// Throws `MeshError` naming the file and the problem: missing, too large,
+  /// unparsable or truncated, too many vertices or faces, non-finite
+  /// coordinates, bad indices, non-manifold, not closed, inward oriented,
+  /// degenerate or self-intersecting.
+  static PartGeometry FromMeshFile(const std::filesystem::path& file,
+                                   std::vector<FeatureGeometry> features,
+                                   const MeshLimits& limits = {},
+                                   bool holes_as_cavities = true);
+
+  /// Builds a part from its `size` = [length, width, height] box centred on
+  /// the origin along x, y, z, or the cylinder inscribed in it (`kCylinder`:
+  /// the axis is z when length and width are the closer pair, as for a plate,
+  /// else x, as for a rod; its diameter is the larger of the other two).
+  /// Shafts and external threads are added as cylinders protruding along
+  /// their normal (`height` or `width` back from the centre); holes,
+  /// depressions and internal threads become cavities. Round shapes use
+  /// `segments` sides. Throws `std::invalid_argument` for a size or feature
+  /// dimension that is not finite and >= 0 (size: > 0).
+  static PartGeometry FromPrimitive(BaseShape shape, const Eigen::Vector3d& size,
+                                    std::vector<FeatureGeometry> features,
+                                    int segments = 32);
+
+  /// The closed solids whose union is the part, part frame. They may overlap.
+  const std::vector<TriangleMesh>& solids() const { return solids_; }
+  const std::vector<FeatureGeometry>& features() const { return features_; }
+  const std::vector<Cavity>& cavities() const { return cavities_; }
+  /// The feature called `name`, or nullptr.
+  const FeatureGeometry* FindFeature(std::string_view name) const;
+  /// Axis-aligned bounding box of the solids, part frame.
+  const Eigen::AlignedBox3d& bounding_box() const { return bounding_box_; }
+  /// Total triangle count over the solids.
+  std::size_t triangle_count() const;
+
+  /// Internal: the collision model used by `Subassembly`.
+  const detail::CollisionModel& collision_model() const { return *model_; }
+
+ private:
+  PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features,
+               bool holes_as_cavities);
+
+  std::vector<TriangleMesh> solids_;
+  std::vector<FeatureGeometry> features_;
+  std::vector<Cavity> cavities_;
+  Eigen::AlignedBox3d bounding_box_;
+  std::shared_ptr<const detail::CollisionModel> model_;
+};
+
+}  // namespace tenon::geometry

@@ -1,0 +1,158 @@
+#include "tenon/geometry/part_geometry.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "collision_model.hpp"
+#include "mesh_io.hpp"
+
+namespace tenon::geometry {
+namespace {
+
+TriangleMesh MakeBox(const Eigen::Vector3d& size) {
+  TriangleMesh mesh;
+  const Eigen::Vector3d h = size / 2.0;
+  for (int i = 0; i < 8; ++i) {
+    mesh.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  }
+  // Two counter-clockwise (seen from outside) triangles per face.
+  mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},   // -z, +z
+                    {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3},   // -y, +y
+                    {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};  // -x, +x
+  return mesh;
+}
+
+// A closed cylinder from `base` to `tip`, a polygon of `segments` sides
+// inscribed in the circle of `radius`, outward oriented.
+TriangleMesh MakeCylinder(const Eigen::Vector3d& base, const Eigen::Vector3d& tip, double radius, int segments) {
+  TriangleMesh mesh;
+  const Eigen::Vector3d axis = (tip - base).normalized();
+  const Eigen::Vector3d u = axis.unitOrthogonal();
+  const Eigen::Vector3d v = axis.cross(u);
+  const int n = std::max(segments, 3);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    const Eigen::Vector3d r = radius * (std::cos(a) * u + std::sin(a) * v);
+    mesh.vertices.push_back(base + r);
+    mesh.vertices.push_back(tip + r);
+  }
+  mesh.vertices.push_back(base);
+  mesh.vertices.push_back(tip);
+  const int b = 2 * n, t = 2 * n + 1;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    mesh.triangles.push_back({2 * i, 2 * j, 2 * j + 1});
+    mesh.triangles.push_back({2 * i, 2 * j + 1, 2 * i + 1});
+    mesh.triangles.push_back({b, 2 * j, 2 * i});
+    mesh.triangles.push_back({t, 2 * i + 1, 2 * j + 1});
+  }
+  return mesh;
+}
+
+void CheckDimension(const FeatureGeometry& f, const char* key, double value) {
+  if (!std::isfinite(value) || value < 0.0) {
+    throw std::invalid_argument("feature '" + f.name + "': " + key + " must be a finite number >= 0, got " +
+                                std::to_string(value));
+  }
+}
+
+Eigen::Vector3d ProfileLengthDirection(const FeatureGeometry& f, const Eigen::Vector3d& normal) {
+  for (const Eigen::Vector3d& c : {f.length_direction, Eigen::Vector3d(Eigen::Vector3d::UnitX()),
+                                   Eigen::Vector3d(Eigen::Vector3d::UnitY())}) {
+    if (!c.allFinite()) continue;
+    const Eigen::Vector3d p = c - normal * normal.dot(c);
+    if (p.norm() > 1e-6 * std::max(1.0, c.norm())) return p.normalized();
+  }
+  return normal.unitOrthogonal();
+}
+
+}  // namespace
+
+BaseShape BaseShapeFromName(std::string_view shape) {
+  for (std::string_view word : {"cylind", "circular", "disc", "disk", "rod"}) {
+    if (shape.find(word) != std::string_view::npos) return BaseShape::kCylinder;
+  }
+  return BaseShape::kBox;
+}
+
+PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features,
+                           bool holes_as_cavities)
+    : solids_(std::move(solids)), features_(std::move(features)) {
+  for (const TriangleMesh& s : solids_) {
+    for (const Eigen::Vector3d& p : s.vertices) bounding_box_.extend(p);
+  }
+  for (const FeatureGeometry& f : features_) {
+    if (!holes_as_cavities || !HasCavity(f) || !f.normal.allFinite() || f.normal.norm() < 1e-12 || !f.center.allFinite()) continue;
+    Cavity c;
+    c.feature = f.name;
+    c.opening_center = f.center;
+    c.normal = f.normal.normalized();
+    c.rectangular = f.type == FeatureType::kRectangularHole;
+    c.length_direction = ProfileLengthDirection(f, c.normal);
+    c.diameter = f.diameter;
+    c.length = f.length;
+    c.width = f.width;
+    c.depth = CavityDepth(f);
+    const bool sized = c.rectangular ? (c.length > 0 && c.width > 0) : c.diameter > 0;
+    if (sized && c.depth > 0) cavities_.push_back(std::move(c));
+  }
+  model_ = std::make_shared<const detail::CollisionModel>(solids_);
+}
+
+PartGeometry PartGeometry::FromMeshFile(const std::filesystem::path& file, std::vector<FeatureGeometry> features,
+                                        const MeshLimits& limits, bool holes_as_cavities) {
+  std::vector<TriangleMesh> solids;
+  solids.push_back(detail::ReadClosedMesh(file, limits));
+  return PartGeometry(std::move(solids), std::move(features), holes_as_cavities);
+}
+
+PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d& size,
+                                         std::vector<FeatureGeometry> features, int segments) {
+  if (!size.allFinite() || (size.array() <= 0.0).any()) {
+    throw std::invalid_argument("part size must be three finite numbers > 0");
+  }
+  std::vector<TriangleMesh> solids;
+  if (shape == BaseShape::kBox) {
+    solids.push_back(MakeBox(size));
+  } else {
+    // A plate (length ~ width) has its axis along z, a rod along x.
+    const bool plate = size.x() - size.y() <= size.y() - size.z();
+    const int axis = plate ? 2 : 0;
+    const double diameter = plate ? std::max(size.x(), size.y()) : std::max(size.y(), size.z());
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();
+    half[axis] = size[axis] / 2.0;
+    solids.push_back(MakeCylinder(-half, half, diameter / 2.0, segments));
+  }
+  for (const FeatureGeometry& f : features) {
+    CheckDimension(f, "diameter", f.diameter);
+    CheckDimension(f, "depth", f.depth);
+    CheckDimension(f, "length", f.length);
+    CheckDimension(f, "width", f.width);
+    CheckDimension(f, "height", f.height);
+    if (!f.normal.allFinite() || f.normal.norm() < 1e-12 || !f.center.allFinite()) continue;
+    const Eigen::Vector3d n = f.normal.normalized();
+    double extent = 0.0;
+    if (f.type == FeatureType::kCylindricalShaft) extent = f.height;
+    if (f.type == FeatureType::kThread && !f.internal) extent = f.width;
+    if (extent > 0.0 && f.diameter > 0.0) {
+      solids.push_back(MakeCylinder(f.center - extent * n, f.center, f.diameter / 2.0, segments));
+    }
+  }
+  return PartGeometry(std::move(solids), std::move(features), true);
+}
+
+const FeatureGeometry* PartGeometry::FindFeature(std::string_view name) const {
+  for (const FeatureGeometry& f : features_) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+std::size_t PartGeometry::triangle_count() const {
+  std::size_t n = 0;
+  for (const TriangleMesh& s : solids_) n += s.triangles.size();
+  return n;
+}
+
+}  // namespace tenon::geometry

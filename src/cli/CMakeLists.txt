@@ -1,4 +1,0 @@
-add_executable(tenon main.cpp validate.cpp plan.cpp solve.cpp access.cpp)
-target_link_libraries(tenon PRIVATE tenon_planner tenon_workspace nlohmann_json::nlohmann_json CLI11::CLI11 tenon_warnings)
-target_compile_definitions(tenon PRIVATE TENON_VERSION="${PROJECT_VERSION}")
-install(TARGETS tenon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

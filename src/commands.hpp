@@ -1,0 +1,37 @@
+#pragma once
+// The subcommands of `tenon`, each returning its exit status
+// (shared/spec/cli.md): 0 answered, 1 proved impossible, 2 bad input,
+// 3 undecided. Bad input is raised as tenon::InvalidInput.
+
+#include <string>
+
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/planner/planner.hpp"
+
+namespace tenon::cli {
+
+struct Options {
+  std::string file;
+  bool json = false;
+  bool trace = false;
+  std::string answers;  ///< "", "yes", "no" or "ask"
+  std::string search = "fast";
+  long max_steps = 0;   ///< 0: the planner's default budget
+  bool geometry = true; ///< answer questions and check plans on the solid model
+  std::string geometry_flag = "on";
+  int after = 0;
+  std::string feature;
+};
+
+/// Plans a loaded workspace with the command's options; `model` (may be
+/// null) answers questions and checks the plan on the solid model.
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model);
+/// The exit status of a planning outcome.
+int ExitStatus(planner::PlanStatus status);
+
+int Validate(const Options& options);
+int Plan(const Options& options);
+int Solve(const Options& options);
+int Access(const Options& options);
+
+}  // namespace tenon::cli

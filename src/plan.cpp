@@ -1,0 +1,151 @@
+// `tenon plan`: the feature-level plan of a workspace's tasks.
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "format.hpp"
+#include "tenon/workspace/loader.hpp"
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/planner/planner.hpp"
+
+namespace tenon::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Asks on the terminal; an answer other than yes or no is asked again, and
+/// the end of input leaves the question unanswered.
+std::optional<bool> AskOnTerminal(const planner::Question& q) {
+  for (int tries = 0; tries < 3; ++tries) {
+    std::cerr << q.text << " (yes/no): " << std::flush;
+    std::string line;
+    if (!std::getline(std::cin, line)) return std::nullopt;
+    for (char& c : line) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    if (line == "yes" || line == "y") return true;
+    if (line == "no" || line == "n") return false;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int ExitStatus(planner::PlanStatus status) {
+  switch (status) {
+    case planner::PlanStatus::kPlanned: return 0;
+    case planner::PlanStatus::kInfeasible: return 1;
+    case planner::PlanStatus::kUndecided: return 3;
+  }
+  return 3;
+}
+
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model) {
+  planner::PlanOptions plan_options;
+  plan_options.trace = options.trace;
+  plan_options.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
+                                                          : planner::SearchStrategy::kConflictDirected;
+  if (options.max_steps > 0) plan_options.max_steps = options.max_steps;
+  // Questions go to the geometry first, then to the user or the flag.
+  std::unique_ptr<planner::Answerer> fallback;
+  const std::string mode = options.answers.empty() && isatty(STDIN_FILENO) ? "ask" : options.answers;
+  if (mode == "yes" || mode == "no")
+    fallback = std::make_unique<planner::FixedAnswerer>(mode == "yes");
+  else if (mode == "ask")
+    fallback = std::make_unique<planner::UserAnswerer>(AskOnTerminal);
+  planner::ChainAnswerer chain;
+  std::unique_ptr<assembly::GeometryAnswerer> by_geometry;
+  std::unique_ptr<assembly::GeometryValidator> validator;
+  if (model) {
+    by_geometry = std::make_unique<assembly::GeometryAnswerer>(*model);
+    validator = std::make_unique<assembly::GeometryValidator>(*model);
+    chain.Add(by_geometry.get());
+    plan_options.validator = validator.get();
+  }
+  if (fallback) chain.Add(fallback.get());
+  plan_options.answerer = &chain;
+  return planner::Plan(ws, plan_options);
+}
+
+int Plan(const Options& options) {
+  const Workspace ws = LoadWorkspace(options.file);
+  std::optional<assembly::GeometricModel> model;
+  if (options.geometry) model.emplace(ws);
+  const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr);
+  if (options.json) {
+    Json goals = Json::array();
+    for (const auto& g : result.goals) {
+      Json mating = Json::array();
+      for (const auto& [a, b] : g.mating_names) mating.push_back(Json::array({a, b}));
+      Json jg = {{"task", g.task},
+                 {"instruction", g.instruction},
+                 {"operation", ToString(g.operation)},
+                 {"mating", mating},
+                 {"confidence", g.confidence},
+                 {"alternatives", g.alternatives}};
+      if (g.operation == Operation::kFit) jg["angle_of_rotation"] = g.op.angle_of_rotation;
+      if (g.operation == Operation::kThread) jg["threading_rotation"] = g.op.threading_rotation;
+      if (g.operation == Operation::kDoubleInsert) {
+        jg["receiver_distance"] = g.op.receiver_distance;
+        jg["insertion_distance"] = g.op.insertion_distance;
+      }
+      goals.push_back(jg);
+    }
+    Json questions = Json::array();
+    for (const auto& q : result.questions)
+      questions.push_back({{"text", q.text}, {"answer", q.accessible ? "yes" : "no"}, {"by", planner::ToString(q.by)}});
+    Json out = {{"status", planner::ToString(result.status)},
+                {"sequence", result.sequence},
+                {"goals", goals},
+                {"questions", questions}};
+    if (!result.explanation.empty()) out["explanation"] = result.explanation;
+    if (!result.nogoods.empty()) {
+      Json rejected = Json::array();
+      for (const auto& g : result.nogoods) rejected.push_back(g.reason);
+      out["geometry_rejections"] = rejected;
+    }
+    out["search"] = {{"strategy", options.search},
+                     {"steps", result.stats.steps},
+                     {"backtracks", result.stats.backtracks},
+                     {"conflicts", result.stats.conflicts},
+                     {"orders_tried", result.stats.orders_tried}};
+    if (options.trace) out["trace"] = result.trace;
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::ostringstream os;
+    if (options.trace) {
+      for (const auto& line : result.trace) os << line << "\n";
+      os << "\n";
+    }
+    os << "status: " << planner::ToString(result.status) << "\n";
+    if (result.status == planner::PlanStatus::kPlanned) {
+      os << "sequence:";
+      for (int t : result.sequence) os << " " << t;
+      os << "\n";
+      for (int t : result.sequence) {
+        const auto& g = result.goals[static_cast<std::size_t>(t - 1)];
+        os << "  " << g.task << ". " << g.instruction << ": ";
+        for (std::size_t i = 0; i < g.mating_names.size(); ++i)
+          os << (i ? "; " : "") << g.mating_names[i].first << " -> " << g.mating_names[i].second;
+        os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << " alternatives";
+        if (g.operation == Operation::kFit) os << ", rotate up to " << Num(g.op.angle_of_rotation) << " deg";
+        if (g.operation == Operation::kThread) os << ", turn " << Num(g.op.threading_rotation) << " deg";
+        os << ")\n";
+      }
+    } else {
+      os << result.explanation << "\n";
+    }
+    for (const auto& q : result.questions)
+      os << "question: " << q.text << " -> " << (q.accessible ? "yes" : "no") << " (by " << planner::ToString(q.by) << ")\n";
+    std::cout << os.str();
+  }
+  if (result.status != planner::PlanStatus::kPlanned) std::cerr << planner::ToString(result.status) << ": " << result.explanation << "\n";
+  return ExitStatus(result.status);
+}
+
+}  // namespace tenon::cli

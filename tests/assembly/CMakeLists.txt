@@ -1,0 +1,1 @@
+tenon_add_test(geometric_model_test SOURCES geometric_model_test.cpp LIBS tenon_assembly)

@@ -1,0 +1,178 @@
+#pragma once
+// The object database of a workspace file (shared/spec/workspace-format.md):
+// objects with their frames and features, the feature graph, the tasks, the
+// order constraints and the spatial relations.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "tenon/core/error.hpp"
+#include "tenon/kinematics/spatial.hpp"
+
+namespace tenon {
+
+/// The feature types of Table 1 of the paper, and the shaft.
+enum class FeatureType {
+  kCylindricalHole,
+  kRectangularHole,
+  kThread,
+  kRectangularFace,
+  kCircularFace,
+  kCylindricalSurface,
+  kSemiCylindricalDepression,
+  kCylindricalShaft,
+};
+
+/// The file's spelling of a type, e.g. `cylindrical-hole`.
+std::string_view ToString(FeatureType type);
+/// The type spelled `text`, or nothing.
+std::optional<FeatureType> ParseFeatureType(std::string_view text);
+/// Whether a feature of this type can receive a FIT (holes and depressions).
+bool IsHollow(FeatureType type);
+
+/// The relations of the feature graph (section 3.2.1 of the paper).
+enum class FeatureRelation { kAdjacent, kOverlapping, kInclusive, kEncompassing };
+std::string_view ToString(FeatureRelation relation);
+
+/// A feature of an object, in the object frame.
+struct Feature {
+  std::string name;
+  FeatureType type = FeatureType::kCylindricalHole;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< object frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< unit, pointing away from the object
+  // Dimensions, in the workspace unit; 0 where the type has no such dimension.
+  double diameter = 0, depth = 0, length = 0, width = 0, height = 0, pitch = 0;
+  bool internal = false;  ///< threads only
+  // The feature graph, completed on load: symmetric and inverse relations hold.
+  std::vector<std::string> adjacent;
+  std::vector<std::string> overlapping;
+  std::vector<std::string> inclusive;  ///< features lying inside this one
+  std::string encompassing;            ///< the feature this one lies inside, or empty
+  bool hidden = false;  ///< in the world, not in the planner's database until sensed
+  /// Free-form sensor data, flattened: nested keys joined by '.', list items by index.
+  std::map<std::string, std::string> details;
+  SourceLocation location;
+
+  /// The largest extent of the feature's profile across its normal axis: the
+  /// size compared when one feature is inserted into another.
+  double ProfileSize() const;
+  /// The `kind` entry of `details` (`groove`, `flange`, ...), or empty.
+  std::string DetailKind() const;
+  /// Whether `other` (a feature name of the same object) is related to this one.
+  bool IsRelatedTo(std::string_view other) const;
+  /// Every feature related to this one, each once, in a fixed order.
+  std::vector<std::string> Related() const;
+};
+
+/// A part on the bench.
+struct Object {
+  std::string name;
+  std::string shape;
+  std::string class_name;  ///< the class it was made from, or empty
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< length >= width >= height
+  double volume = 0;
+  double area = 0;
+  bool size_derived = false, volume_derived = false, area_derived = false;
+  kinematics::Pose world_T_object = kinematics::Pose::Identity();
+  bool fixed = false;
+  std::string mesh;  ///< path resolved against the workspace file's folder, or empty
+  std::vector<Feature> features;  ///< file order
+  SourceLocation location;
+
+  /// The feature named `name`, or nullptr.
+  const Feature* FindFeature(std::string_view name) const;
+  /// Index of the feature named `name` in `features`, or -1.
+  int FeatureIndex(std::string_view name) const;
+};
+
+/// A feature of the workspace: indices into Workspace::objects and
+/// Object::features.
+struct FeatureId {
+  int object = -1;
+  int feature = -1;
+  friend bool operator==(const FeatureId&, const FeatureId&) = default;
+  friend auto operator<=>(const FeatureId&, const FeatureId&) = default;
+};
+
+/// One pair of mating features: for `fit X into Y` and `double-insert A into
+/// B` [moving feature, receiving feature]; for `thread U with V` [U's, V's].
+struct MatingPair {
+  FeatureId first;
+  FeatureId second;
+};
+
+/// The three operations of the task language.
+enum class Operation { kFit, kThread, kDoubleInsert };
+std::string_view ToString(Operation op);
+
+/// One instruction. For `fit X into Y` and `double-insert A into B`, `first`
+/// is the part that moves and `second` the receiver; for `thread U with V`,
+/// `first` is the enclosing part (internal thread) and `second` the enclosed.
+struct Task {
+  Operation operation = Operation::kFit;
+  std::string first;
+  std::string second;
+  std::string text;  ///< normalised: `fit part-b into part-a`
+  SourceLocation location;
+};
+
+/// The entity of a feature a relation speaks of.
+enum class Entity { kDefault, kCenter, kAxis, kPlane };
+std::string_view ToString(Entity entity);
+
+/// The spatial-relation predicates (Table 2 of the paper and the ones the
+/// reorientation commands need).
+enum class Predicate {
+  kOpposed, kAligned, kParallel, kPerpendicular, kCoincident, kColinear,
+  kOnLine, kOnPlane, kCoplanar, kAgainst, kEngaged, kDistance,
+};
+std::string_view ToString(Predicate predicate);
+std::optional<Predicate> ParsePredicate(std::string_view text);
+
+/// `OBJECT.FEATURE[.ENTITY]`, with the entity resolved to the one the
+/// predicate takes when the file left it out.
+struct EntityRef {
+  std::string object;
+  std::string feature;
+  Entity entity = Entity::kDefault;
+};
+
+/// One entry of `relations`.
+struct Relation {
+  Predicate predicate = Predicate::kOpposed;
+  std::vector<EntityRef> args;
+  double offset = 0;                 ///< against, coplanar, on-plane
+  std::optional<double> value;       ///< distance
+  SourceLocation location;
+};
+
+/// The tolerances of the file.
+struct Tolerances {
+  double nearly_equal = 0.05;  ///< relative
+  double close_fit = 0.05;     ///< relative clearance
+};
+
+/// A loaded, checked workspace.
+struct Workspace {
+  std::string file;
+  std::string units;
+  Tolerances tolerances;
+  std::vector<Object> objects;  ///< file order
+  std::vector<Task> tasks;      ///< numbered from 1 in this order
+  /// `order` constraints as 1-based (before, after) task numbers.
+  std::vector<std::pair<int, int>> order;
+  bool has_order = false;  ///< whether the file had an `order` key
+  std::vector<Relation> relations;
+
+  const Object* FindObject(std::string_view name) const;
+  int ObjectIndex(std::string_view name) const;
+};
+
+/// Whether two lengths are nearly equal under the tolerances.
+bool NearlyEqual(double a, double b, const Tolerances& tolerances);
+
+}  // namespace tenon
