@@ -3,7 +3,6 @@ tenon_add_library(tenon_solver SOURCES
   src/diagnosis.cpp
   src/entity.cpp
   src/problem.cpp
-  src/relation.cpp
   src/relation_cost.cpp
   src/solve.cpp
   src/solver_options.cpp

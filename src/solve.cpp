@@ -41,23 +41,22 @@ int Solve(const Options& options) {
   for (std::size_t i = 0; i < ws.relations.size(); ++i) {
     const Relation& r = ws.relations[i];
     solver::Relation rel;
-    rel.kind = *solver::RelationKindFromName(ToString(r.predicate));
+    rel.kind = r.predicate;
     rel.label = Label(i, r);
-    if (r.predicate == Predicate::kAgainst || r.predicate == Predicate::kCoplanar || r.predicate == Predicate::kOnPlane)
-      rel.offset = r.offset;
+    if (kinematics::Traits(r.predicate).parameter == kinematics::PredicateParameter::kOffset) rel.offset = r.offset;
     rel.value = r.value;
     for (const EntityRef& a : r.args) {
       const Feature& f = *ws.FindObject(a.object)->FindFeature(a.feature);
       const int b = body(a.object);
       const kinematics::Axis axis{f.center, f.normal};
-      if (r.predicate == Predicate::kEngaged)
-        rel.arguments.push_back(solver::Entity::MakeThread(b, axis, f.width));
-      else if (a.entity == Entity::kCenter)
-        rel.arguments.push_back(solver::Entity::MakePoint(b, f.center));
-      else if (a.entity == Entity::kAxis)
-        rel.arguments.push_back(solver::Entity::MakeAxis(b, axis));
-      else
-        rel.arguments.push_back(solver::Entity::MakePlane(b, kinematics::Plane{f.center, f.normal}));
+      switch (a.entity) {
+        case EntityKind::kThread: rel.arguments.push_back(solver::Entity::MakeThread(b, axis, f.width)); break;
+        case EntityKind::kPoint: rel.arguments.push_back(solver::Entity::MakePoint(b, f.center)); break;
+        case EntityKind::kAxis: rel.arguments.push_back(solver::Entity::MakeAxis(b, axis)); break;
+        case EntityKind::kPlane:
+          rel.arguments.push_back(solver::Entity::MakePlane(b, kinematics::Plane{f.center, f.normal}));
+          break;
+      }
     }
     try {
       problem.AddRelation(std::move(rel));

@@ -21,16 +21,13 @@ Json Vec(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); 
 
 Json Dimensions(const Feature& f) {
   Json d = Json::object();
-  switch (f.type) {
-    case FeatureType::kCylindricalHole:
-    case FeatureType::kSemiCylindricalDepression: d["diameter"] = f.diameter; d["depth"] = f.depth; break;
-    case FeatureType::kRectangularHole: d["length"] = f.length; d["width"] = f.width; d["depth"] = f.depth; break;
-    case FeatureType::kThread:
-      d["internal"] = f.internal; d["diameter"] = f.diameter; d["width"] = f.width; d["pitch"] = f.pitch; break;
-    case FeatureType::kRectangularFace: d["length"] = f.length; d["width"] = f.width; break;
-    case FeatureType::kCircularFace: d["diameter"] = f.diameter; break;
-    case FeatureType::kCylindricalSurface:
-    case FeatureType::kCylindricalShaft: d["diameter"] = f.diameter; d["height"] = f.height; break;
+  const FeatureTypeTraits& t = Traits(f.type);
+  for (int i = 0; i < t.dimension_count; ++i) {
+    const Dimension dim = t.dimensions[static_cast<std::size_t>(i)];
+    if (dim == Dimension::kInternal)
+      d[std::string(ToString(dim))] = f.internal;
+    else
+      d[std::string(ToString(dim))] = f.Value(dim);
   }
   return d;
 }

@@ -152,17 +152,17 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
     for (std::size_t i = 0; i < mating.size(); ++i) {
       const Feature& mi = feature(mating[i].first);
       const Feature& ri = feature(mating[i].second);
-      problem.AddRelation({solver::RelationKind::kOpposed,
+      problem.AddRelation({solver::Predicate::kOpposed,
                            {solver::Entity::MakeAxis(mb, {mi.center, mi.normal}),
                             solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
                            std::nullopt, std::nullopt, "opposed " + std::to_string(i)});
       if (i == 0)
-        problem.AddRelation({solver::RelationKind::kCoincident,
+        problem.AddRelation({solver::Predicate::kCoincident,
                              {solver::Entity::MakePoint(mb, mi.center),
                               solver::Entity::MakePoint(rb, ri.center - ri.normal.normalized() * depth)},
                              std::nullopt, std::nullopt, "inserted"});
       else
-        problem.AddRelation({solver::RelationKind::kOnLine,
+        problem.AddRelation({solver::Predicate::kOnLine,
                              {solver::Entity::MakePoint(mb, mi.center),
                               solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
                              std::nullopt, std::nullopt, "on axis " + std::to_string(i)});

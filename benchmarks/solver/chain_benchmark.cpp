@@ -24,7 +24,7 @@ using tenon::kinematics::Pose;
 using tenon::solver::Entity;
 using tenon::solver::Problem;
 using tenon::solver::Relation;
-using tenon::solver::RelationKind;
+using tenon::solver::Predicate;
 using Eigen::Vector3d;
 
 Problem RandomChain(int n, std::uint64_t seed) {
@@ -48,17 +48,17 @@ Problem RandomChain(int n, std::uint64_t seed) {
     const int body = p.AddBody("b" + std::to_string(k), start);
 
     Relation against;
-    against.kind = RelationKind::kAgainst;
+    against.kind = Predicate::kAgainst;
     against.arguments = {Entity::MakePlane(body, {Vector3d::Zero(), -Vector3d::UnitZ()}),
                          Entity::MakePlane(prev, {axis_point, Vector3d::UnitZ()})};
     p.AddRelation(against);
     Relation opposed;
-    opposed.kind = RelationKind::kOpposed;
+    opposed.kind = Predicate::kOpposed;
     opposed.arguments = {Entity::MakeAxis(body, {Vector3d::Zero(), -Vector3d::UnitZ()}),
                          Entity::MakeAxis(prev, {axis_point, Vector3d::UnitZ()})};
     p.AddRelation(opposed);
     Relation key;
-    key.kind = RelationKind::kOnPlane;
+    key.kind = Predicate::kOnPlane;
     key.arguments = {Entity::MakePoint(body, Vector3d(0.3, 0, 0)),
                      Entity::MakePlane(prev, {axis_point, prev_T_body.linear() * Vector3d::UnitY()})};
     p.AddRelation(key);

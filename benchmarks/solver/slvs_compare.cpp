@@ -78,7 +78,7 @@ using tenon::kinematics::Pose;
 using tenon::solver::Entity;
 using tenon::solver::Problem;
 using tenon::solver::Relation;
-using tenon::solver::RelationKind;
+using tenon::solver::Predicate;
 using tenon::solver::SolverOptions;
 using tenon::solver::Summary;
 
@@ -222,22 +222,22 @@ Problem ToTenon(const Chain& c) {
     Relation t;
     switch (r.kind) {
       case Rel::kCoincident:
-        t.kind = RelationKind::kCoincident;
+        t.kind = Predicate::kCoincident;
         t.arguments = {Entity::MakePoint(r.child, P3(r.p)), Entity::MakePoint(r.parent, P3(r.q))};
         break;
       case Rel::kParallel:
-        t.kind = RelationKind::kParallel;
+        t.kind = Predicate::kParallel;
         t.arguments = {Entity::MakeAxis(r.child, {P3(r.p), P3(r.p2 - r.p)}),
                        Entity::MakeAxis(r.parent, {P3(r.q), P3(r.q2 - r.q)})};
         break;
       case Rel::kPlaneDist:
-        t.kind = RelationKind::kOnPlane;
+        t.kind = Predicate::kOnPlane;
         t.arguments = {Entity::MakePoint(r.child, P3(r.p)),
                        Entity::MakePlane(r.parent, {Vector3d::Zero(), Vector3d::UnitZ()})};
         t.offset = r.value;
         break;
       case Rel::kDistance:
-        t.kind = RelationKind::kDistance;
+        t.kind = Predicate::kDistance;
         t.arguments = {Entity::MakePoint(r.child, P3(r.p)), Entity::MakePoint(r.parent, P3(r.q))};
         t.value = r.value;
         break;

@@ -70,10 +70,7 @@ Eigen::Vector3d ProfileLengthDirection(const FeatureGeometry& f, const Eigen::Ve
 }  // namespace
 
 BaseShape BaseShapeFromName(std::string_view shape) {
-  for (std::string_view word : {"cylind", "circular", "disc", "disk", "rod"}) {
-    if (shape.find(word) != std::string_view::npos) return BaseShape::kCylinder;
-  }
-  return BaseShape::kBox;
+  return IsRoundShape(shape) ? BaseShape::kCylinder : BaseShape::kBox;
 }
 
 PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features,
@@ -88,7 +85,7 @@ PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<Feature
     c.feature = f.name;
     c.opening_center = f.center;
     c.normal = f.normal.normalized();
-    c.rectangular = f.type == FeatureType::kRectangularHole;
+    c.rectangular = Traits(f.type).rectangular;
     c.length_direction = ProfileLengthDirection(f, c.normal);
     c.diameter = f.diameter;
     c.length = f.length;

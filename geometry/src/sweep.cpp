@@ -57,8 +57,7 @@ std::optional<Sweep> MakeSweep(const FeatureGeometry& feature, const kinematics:
   const Eigen::Vector3d normal = feature.normal.normalized();
 
   Sweep sweep;
-  sweep.rectangular = feature.type == FeatureType::kRectangularHole ||
-                      feature.type == FeatureType::kRectangularFace;
+  sweep.rectangular = Traits(feature.type).rectangular;
   double size = 0.0;
   if (sweep.rectangular) {
     if (!PositiveFinite(feature.length) || !PositiveFinite(feature.width)) {

@@ -245,7 +245,7 @@ Eigen::SparseMatrix<double> CompiledProblem::Jacobian(std::vector<std::pair<int,
       jt.rightCols<3>() /= inv_length_;
       // The band-overlap hinge of `engaged` is an inequality: while it holds
       // it constrains nothing to first order, even on its boundary.
-      if (p.kind == RelationKind::kEngaged && r[6] <= inactive_below) jt.row(6).setZero();
+      if (p.kind == Predicate::kEngaged && r[6] <= inactive_below) jt.row(6).setZero();
       for (int a = 0; a < n; ++a) {
         for (int c = 0; c < kTangentSize; ++c) {
           if (jt(a, c) != 0.0) triplets.emplace_back(row + a, col + c, jt(a, c));

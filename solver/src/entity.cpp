@@ -2,20 +2,6 @@
 
 namespace tenon::solver {
 
-const char* EntityKindName(EntityKind kind) {
-  switch (kind) {
-    case EntityKind::kPoint:
-      return "point";
-    case EntityKind::kAxis:
-      return "axis";
-    case EntityKind::kPlane:
-      return "plane";
-    case EntityKind::kThread:
-      return "thread";
-  }
-  return "?";
-}
-
 Entity Entity::MakePoint(int body, const Eigen::Vector3d& p) {
   Entity e;
   e.kind = EntityKind::kPoint;

@@ -9,68 +9,15 @@
 namespace tenon::solver {
 namespace {
 
-// What a predicate accepts at each argument position.
-enum class Expect { kPoint, kAxis, kPlane, kAxisOrPoint, kThread };
+// What a predicate accepts at each argument position: the one table.
+using Expect = kinematics::ArgumentKind;
 
-const char* ExpectName(Expect e) {
-  switch (e) {
-    case Expect::kPoint:
-      return "a point";
-    case Expect::kAxis:
-      return "an axis";
-    case Expect::kPlane:
-      return "a plane";
-    case Expect::kAxisOrPoint:
-      return "an axis or a point";
-    case Expect::kThread:
-      return "a thread";
-  }
-  return "?";
+std::vector<Expect> Signature(Predicate kind) {
+  const kinematics::PredicateTraits& t = kinematics::Traits(kind);
+  return {t.arguments.begin(), t.arguments.begin() + t.arity};
 }
 
-std::vector<Expect> Signature(RelationKind kind) {
-  switch (kind) {
-    case RelationKind::kOpposed:
-    case RelationKind::kAligned:
-    case RelationKind::kParallel:
-    case RelationKind::kPerpendicular:
-      return {Expect::kAxis, Expect::kAxis};
-    case RelationKind::kCoincident:
-    case RelationKind::kDistance:
-      return {Expect::kPoint, Expect::kPoint};
-    case RelationKind::kColinear:
-      return {Expect::kPoint, Expect::kPoint, Expect::kAxis};
-    case RelationKind::kOnLine:
-      return {Expect::kPoint, Expect::kAxis};
-    case RelationKind::kOnPlane:
-      return {Expect::kAxisOrPoint, Expect::kPlane};
-    case RelationKind::kCoplanar:
-    case RelationKind::kAgainst:
-      return {Expect::kPlane, Expect::kPlane};
-    case RelationKind::kEngaged:
-      return {Expect::kThread, Expect::kThread};
-  }
-  return {};
-}
-
-// Any entity has a point; an axis may be given as a thread; on-plane takes an
-// axis (a thread counts) or a bare point. A plane is never taken for an axis:
-// the spec names the entity the predicate takes, and mixing them is a mistake.
-bool Accepts(Expect e, EntityKind k) {
-  switch (e) {
-    case Expect::kPoint:
-      return true;
-    case Expect::kAxis:
-      return k == EntityKind::kAxis || k == EntityKind::kThread;
-    case Expect::kPlane:
-      return k == EntityKind::kPlane;
-    case Expect::kAxisOrPoint:
-      return k == EntityKind::kAxis || k == EntityKind::kThread || k == EntityKind::kPoint;
-    case Expect::kThread:
-      return k == EntityKind::kThread;
-  }
-  return false;
-}
+using kinematics::Accepts;
 
 bool UsesDirection(Expect e, EntityKind k) { return e != Expect::kPoint && k != EntityKind::kPoint; }
 
@@ -99,7 +46,7 @@ int Problem::FindBody(std::string_view name) const {
 
 int Problem::AddRelation(Relation relation) {
   const int index = static_cast<int>(relations_.size());
-  const std::string kind_name(RelationKindName(relation.kind));
+  const std::string kind_name(kinematics::ToString(relation.kind));
   if (relation.label.empty()) relation.label = "relation #" + std::to_string(index) + " (" + kind_name + ")";
   const std::string where = "relation '" + relation.label + "'";
   auto fail = [&where](const std::string& what) { throw InvalidArgument(where + ": " + what); };
@@ -112,13 +59,13 @@ int Problem::AddRelation(Relation relation) {
   }
   for (std::size_t i = 0; i < signature.size(); ++i) {
     Entity& e = relation.arguments[i];
-    const std::string arg = "argument " + std::to_string(i + 1) + " (" + EntityKindName(e.kind) + ")";
+    const std::string arg = "argument " + std::to_string(i + 1) + " (" + std::string(kinematics::ToString(e.kind)) + ")";
     if (e.body < 0 || e.body >= static_cast<int>(bodies_.size())) {
       fail(arg + ": unknown body index " + std::to_string(e.body));
     }
     if (!Accepts(signature[i], e.kind)) {
-      fail(arg + ": " + kind_name + " expects " + ExpectName(signature[i]) + " here, found " +
-           EntityKindName(e.kind));
+      fail(arg + ": " + kind_name + " expects " + std::string(kinematics::ToString(signature[i])) + " here, found " +
+           std::string(kinematics::ToString(e.kind)));
     }
     if (!Finite(e.point)) fail(arg + ": point has a non-finite coordinate");
     if (UsesDirection(signature[i], e.kind)) {
@@ -140,7 +87,7 @@ int Problem::AddRelation(Relation relation) {
   }
 
   const auto& args = relation.arguments;
-  if (relation.kind == RelationKind::kColinear) {
+  if (relation.kind == Predicate::kColinear) {
     for (int i = 0; i < 2; ++i) {
       if (args[static_cast<std::size_t>(i)].body == args[2].body) {
         fail("point " + std::to_string(i + 1) + " and the axis are on the same body '" +
@@ -152,13 +99,12 @@ int Problem::AddRelation(Relation relation) {
          "': a relation must join two bodies");
   }
 
-  const bool takes_offset = relation.kind == RelationKind::kAgainst || relation.kind == RelationKind::kCoplanar ||
-                            relation.kind == RelationKind::kOnPlane;
+  const bool takes_offset = kinematics::Traits(relation.kind).parameter == kinematics::PredicateParameter::kOffset;
   if (relation.offset) {
     if (!takes_offset) fail(kind_name + " takes no offset (only against, coplanar and on-plane do)");
     if (!std::isfinite(*relation.offset)) fail("offset must be finite");
   }
-  if (relation.kind == RelationKind::kDistance) {
+  if (relation.kind == Predicate::kDistance) {
     if (!relation.value) fail("distance needs a value");
     if (!std::isfinite(*relation.value) || *relation.value < 0.0) {
       std::ostringstream found;

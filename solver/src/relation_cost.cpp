@@ -54,40 +54,40 @@ bool PieceResiduals(const Piece& piece, const T* xa, const T* xb, T* r) {
     r[at + 2] = v[2];
   };
   switch (piece.kind) {
-    case RelationKind::kOpposed:
+    case Predicate::kOpposed:
       put3(0, da + db);
       put3(3, (pa - pb).cross(db) * s);
       return true;
-    case RelationKind::kAligned:
+    case Predicate::kAligned:
       put3(0, da - db);
       put3(3, (pa - pb).cross(db) * s);
       return true;
-    case RelationKind::kParallel:
+    case Predicate::kParallel:
       put3(0, da.cross(db));
       return true;
-    case RelationKind::kPerpendicular:
+    case Predicate::kPerpendicular:
       r[0] = da.dot(db);
       return true;
-    case RelationKind::kCoincident:
+    case Predicate::kCoincident:
       put3(0, (pa - pb) * s);
       return true;
-    case RelationKind::kColinear:  // compiled to on-line pieces
-    case RelationKind::kOnLine:
+    case Predicate::kColinear:  // compiled to on-line pieces
+    case Predicate::kOnLine:
       put3(0, (pa - pb).cross(db) * s);
       return true;
-    case RelationKind::kOnPlane:
+    case Predicate::kOnPlane:
       r[0] = ((pa - pb).dot(db) - T(piece.offset)) * s;
       if (ea.kind == EntityKind::kAxis || ea.kind == EntityKind::kThread) r[1] = da.dot(db);
       return true;
-    case RelationKind::kCoplanar:
+    case Predicate::kCoplanar:
       put3(0, da - db);
       r[3] = ((pa - pb).dot(db) - T(piece.offset)) * s;
       return true;
-    case RelationKind::kAgainst:
+    case Predicate::kAgainst:
       put3(0, da + db);
       r[3] = ((pa - pb).dot(db) - T(piece.offset)) * s;
       return true;
-    case RelationKind::kEngaged: {
+    case Predicate::kEngaged: {
       put3(0, da + db);
       put3(3, (pa - pb).cross(db) * s);
       // Bands as intervals of the coordinate along b's axis. Band a runs from
@@ -102,7 +102,7 @@ bool PieceResiduals(const Piece& piece, const T* xa, const T* xb, T* r) {
       r[6] = Max(T(lo - hi), T(0)) * s;
       return true;
     }
-    case RelationKind::kDistance: {
+    case Predicate::kDistance: {
       // sqrt is smoothed at 0 so that the Jacobian stays finite when the
       // points meet; the bias (1e-15 relative) is far below any tolerance.
       const Vec3<T> d = (pa - pb) * s;
@@ -195,23 +195,23 @@ ceres::Manifold* NewPoseManifold() {
 
 int NumResiduals(const Piece& piece) {
   switch (piece.kind) {
-    case RelationKind::kOpposed:
-    case RelationKind::kAligned:
+    case Predicate::kOpposed:
+    case Predicate::kAligned:
       return 6;
-    case RelationKind::kParallel:
-    case RelationKind::kCoincident:
-    case RelationKind::kColinear:
-    case RelationKind::kOnLine:
+    case Predicate::kParallel:
+    case Predicate::kCoincident:
+    case Predicate::kColinear:
+    case Predicate::kOnLine:
       return 3;
-    case RelationKind::kPerpendicular:
-    case RelationKind::kDistance:
+    case Predicate::kPerpendicular:
+    case Predicate::kDistance:
       return 1;
-    case RelationKind::kOnPlane:
+    case Predicate::kOnPlane:
       return (piece.a.kind == EntityKind::kAxis || piece.a.kind == EntityKind::kThread) ? 2 : 1;
-    case RelationKind::kCoplanar:
-    case RelationKind::kAgainst:
+    case Predicate::kCoplanar:
+    case Predicate::kAgainst:
       return 4;
-    case RelationKind::kEngaged:
+    case Predicate::kEngaged:
       return 7;
   }
   return 0;
@@ -219,7 +219,7 @@ int NumResiduals(const Piece& piece) {
 
 std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, double inv_length) {
   std::vector<Piece> pieces;
-  auto make = [&](RelationKind kind, const Entity& a, const Entity& b) {
+  auto make = [&](Predicate kind, const Entity& a, const Entity& b) {
     Piece p;
     p.kind = kind;
     p.a = a;
@@ -230,9 +230,9 @@ std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, d
     p.relation = relation_index;
     pieces.push_back(p);
   };
-  if (relation.kind == RelationKind::kColinear) {
-    make(RelationKind::kOnLine, relation.arguments[0], relation.arguments[2]);
-    make(RelationKind::kOnLine, relation.arguments[1], relation.arguments[2]);
+  if (relation.kind == Predicate::kColinear) {
+    make(Predicate::kOnLine, relation.arguments[0], relation.arguments[2]);
+    make(Predicate::kOnLine, relation.arguments[1], relation.arguments[2]);
   } else {
     make(relation.kind, relation.arguments[0], relation.arguments[1]);
   }

@@ -34,7 +34,7 @@ ceres::Manifold* NewPoseManifold();
 /// on body `b.body`. Colinear compiles to two on-line pieces, every other
 /// relation to one piece.
 struct Piece {
-  RelationKind kind = RelationKind::kCoincident;
+  Predicate kind = Predicate::kCoincident;
   Entity a;
   Entity b;
   double offset = 0.0;

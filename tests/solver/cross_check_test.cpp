@@ -60,40 +60,40 @@ Relation RandomHoldingRelation(int a, int b, const std::vector<Pose>& truth, std
   r.label = "random #" + std::to_string(index);
   switch (pick(rng)) {
     case 0:
-      r.kind = RelationKind::kOpposed;
+      r.kind = Predicate::kOpposed;
       r.arguments = {axis(a, ta, x, d), axis(b, tb, x + u(rng) * d, -d)};
       break;
     case 1:
-      r.kind = RelationKind::kAligned;
+      r.kind = Predicate::kAligned;
       r.arguments = {axis(a, ta, x, d), axis(b, tb, x + u(rng) * d, d)};
       break;
     case 2:
-      r.kind = RelationKind::kParallel;
+      r.kind = Predicate::kParallel;
       r.arguments = {axis(a, ta, x, d), axis(b, tb, x + perp, -d)};
       break;
     case 3:
-      r.kind = RelationKind::kPerpendicular;
+      r.kind = Predicate::kPerpendicular;
       r.arguments = {axis(a, ta, x, d), axis(b, tb, x + d, perp)};
       break;
     case 4:
-      r.kind = RelationKind::kCoincident;
+      r.kind = Predicate::kCoincident;
       r.arguments = {point(a, ta, x), point(b, tb, x)};
       break;
     case 5:
-      r.kind = RelationKind::kOnLine;
+      r.kind = Predicate::kOnLine;
       r.arguments = {point(a, ta, x + u(rng) * d), axis(b, tb, x, d)};
       break;
     case 6:
-      r.kind = RelationKind::kAgainst;
+      r.kind = Predicate::kAgainst;
       r.offset = 0.1;
       r.arguments = {plane(a, ta, x + 0.1 * d, -d), plane(b, tb, x + perp, d)};
       break;
     case 7:
-      r.kind = RelationKind::kCoplanar;
+      r.kind = Predicate::kCoplanar;
       r.arguments = {plane(a, ta, x, d), plane(b, tb, x + perp, d)};
       break;
     default:
-      r.kind = RelationKind::kDistance;
+      r.kind = Predicate::kDistance;
       r.value = 0.8;
       r.arguments = {point(a, ta, x), point(b, tb, x + 0.8 * d)};
       break;
@@ -179,7 +179,7 @@ TEST(CrossCheck, ConflictsAreIrreducibleOnRandomProblems) {
     const int b = (a + 1) % nb;
     const Vector3d x = truth[static_cast<std::size_t>(a)].translation();
     Relation intruder;
-    intruder.kind = RelationKind::kDistance;
+    intruder.kind = Predicate::kDistance;
     intruder.label = "intruder";
     intruder.value = 0.3;
     intruder.arguments = {Entity::MakePoint(a, truth[static_cast<std::size_t>(a)].inverse() * x),

@@ -36,10 +36,10 @@ Pose RandomPose(std::mt19937_64& rng) {
   return p;
 }
 
-class PredicateTest : public ::testing::TestWithParam<RelationKind> {};
+class PredicateTest : public ::testing::TestWithParam<Predicate> {};
 
 TEST_P(PredicateTest, SolvedPosesSatisfyThePredicateMeaning) {
-  const RelationKind kind = GetParam();
+  const Predicate kind = GetParam();
   std::mt19937_64 rng(100 + static_cast<int>(kind));
   for (int trial = 0; trial < 5; ++trial) {
     Problem p;
@@ -55,39 +55,39 @@ TEST_P(PredicateTest, SolvedPosesSatisfyThePredicateMeaning) {
     const Plane plane_base{axis_base.point, axis_base.direction};
     Relation r;
     r.kind = kind;
-    r.label = std::string(RelationKindName(kind)) + " trial " + std::to_string(trial);
+    r.label = std::string(kinematics::ToString(kind)) + " trial " + std::to_string(trial);
     switch (kind) {
-      case RelationKind::kOpposed:
-      case RelationKind::kAligned:
-      case RelationKind::kParallel:
-      case RelationKind::kPerpendicular:
+      case Predicate::kOpposed:
+      case Predicate::kAligned:
+      case Predicate::kParallel:
+      case Predicate::kPerpendicular:
         r.arguments = {Entity::MakeAxis(part, axis_part), Entity::MakeAxis(base, axis_base)};
         break;
-      case RelationKind::kCoincident:
+      case Predicate::kCoincident:
         r.arguments = {Entity::MakePoint(part, point_part), Entity::MakePoint(base, point_base)};
         break;
-      case RelationKind::kDistance:
+      case Predicate::kDistance:
         r.arguments = {Entity::MakePoint(part, point_part), Entity::MakePoint(base, point_base)};
         r.value = 0.75;
         break;
-      case RelationKind::kColinear:
+      case Predicate::kColinear:
         r.arguments = {Entity::MakePoint(part, point_part), Entity::MakePoint(other, point_other),
                        Entity::MakeAxis(base, axis_base)};
         break;
-      case RelationKind::kOnLine:
+      case Predicate::kOnLine:
         r.arguments = {Entity::MakePoint(part, point_part), Entity::MakeAxis(base, axis_base)};
         break;
-      case RelationKind::kOnPlane:
+      case Predicate::kOnPlane:
         r.arguments = {trial % 2 == 0 ? Entity::MakePoint(part, point_part) : Entity::MakeAxis(part, axis_part),
                        Entity::MakePlane(base, plane_base)};
         r.offset = 0.3;
         break;
-      case RelationKind::kCoplanar:
-      case RelationKind::kAgainst:
+      case Predicate::kCoplanar:
+      case Predicate::kAgainst:
         r.arguments = {Entity::MakePlane(part, plane_part), Entity::MakePlane(base, plane_base)};
         r.offset = -0.2;
         break;
-      case RelationKind::kEngaged:
+      case Predicate::kEngaged:
         r.arguments = {Entity::MakeThread(part, axis_part, 0.5), Entity::MakeThread(base, axis_base, 0.5)};
         break;
     }
@@ -105,41 +105,41 @@ TEST_P(PredicateTest, SolvedPosesSatisfyThePredicateMeaning) {
     const Vector3d pbase = world_T_base * point_base;
     constexpr double kTol = 1e-5;
     switch (kind) {
-      case RelationKind::kOpposed:
-      case RelationKind::kEngaged:
+      case Predicate::kOpposed:
+      case Predicate::kEngaged:
         EXPECT_NEAR(a.direction.dot(b.direction), -1.0, kTol) << r.label;
         EXPECT_NEAR(DistanceToLine(a.point, b), 0.0, kTol) << r.label;
-        if (kind == RelationKind::kEngaged) {
+        if (kind == Predicate::kEngaged) {
           // Bands [a.point - 0.5 a.dir, a.point] and [b.point - 0.5 b.dir, b.point] overlap along b.
           const double a0 = (a.point - b.point).dot(b.direction);
           const double a1 = a0 + 0.5;  // a's band runs back along -a.dir = +b.dir
           EXPECT_LE(std::max(a0, -0.5), std::min(a1, 0.0) + kTol) << r.label;
         }
         break;
-      case RelationKind::kAligned:
+      case Predicate::kAligned:
         EXPECT_NEAR(a.direction.dot(b.direction), 1.0, kTol) << r.label;
         EXPECT_NEAR(DistanceToLine(a.point, b), 0.0, kTol) << r.label;
         break;
-      case RelationKind::kParallel:
+      case Predicate::kParallel:
         EXPECT_NEAR(std::abs(a.direction.dot(b.direction)), 1.0, kTol) << r.label;
         break;
-      case RelationKind::kPerpendicular:
+      case Predicate::kPerpendicular:
         EXPECT_NEAR(a.direction.dot(b.direction), 0.0, kTol) << r.label;
         break;
-      case RelationKind::kCoincident:
+      case Predicate::kCoincident:
         EXPECT_NEAR((pp - pbase).norm(), 0.0, kTol) << r.label;
         break;
-      case RelationKind::kDistance:
+      case Predicate::kDistance:
         EXPECT_NEAR((pp - pbase).norm(), 0.75, kTol) << r.label;
         break;
-      case RelationKind::kColinear:
+      case Predicate::kColinear:
         EXPECT_NEAR(DistanceToLine(pp, b), 0.0, kTol) << r.label;
         EXPECT_NEAR(DistanceToLine(world_T_other * point_other, b), 0.0, kTol) << r.label;
         break;
-      case RelationKind::kOnLine:
+      case Predicate::kOnLine:
         EXPECT_NEAR(DistanceToLine(pp, b), 0.0, kTol) << r.label;
         break;
-      case RelationKind::kOnPlane:
+      case Predicate::kOnPlane:
         if (trial % 2 == 0) {
           EXPECT_NEAR(SignedDistance(pp, pb), 0.3, kTol) << r.label;
         } else {
@@ -147,9 +147,9 @@ TEST_P(PredicateTest, SolvedPosesSatisfyThePredicateMeaning) {
           EXPECT_NEAR(a.direction.dot(pb.normal), 0.0, kTol) << r.label;
         }
         break;
-      case RelationKind::kCoplanar:
-      case RelationKind::kAgainst:
-        EXPECT_NEAR(a.direction.dot(pb.normal), kind == RelationKind::kCoplanar ? 1.0 : -1.0, kTol) << r.label;
+      case Predicate::kCoplanar:
+      case Predicate::kAgainst:
+        EXPECT_NEAR(a.direction.dot(pb.normal), kind == Predicate::kCoplanar ? 1.0 : -1.0, kTol) << r.label;
         EXPECT_NEAR(SignedDistance(a.point, pb), -0.2, kTol) << r.label;
         break;
     }
@@ -158,13 +158,13 @@ TEST_P(PredicateTest, SolvedPosesSatisfyThePredicateMeaning) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllPredicates, PredicateTest,
-                         ::testing::Values(RelationKind::kOpposed, RelationKind::kAligned, RelationKind::kParallel,
-                                           RelationKind::kPerpendicular, RelationKind::kCoincident,
-                                           RelationKind::kColinear, RelationKind::kOnLine, RelationKind::kOnPlane,
-                                           RelationKind::kCoplanar, RelationKind::kAgainst, RelationKind::kEngaged,
-                                           RelationKind::kDistance),
-                         [](const ::testing::TestParamInfo<RelationKind>& param_info) {
-                           std::string name(RelationKindName(param_info.param));
+                         ::testing::Values(Predicate::kOpposed, Predicate::kAligned, Predicate::kParallel,
+                                           Predicate::kPerpendicular, Predicate::kCoincident,
+                                           Predicate::kColinear, Predicate::kOnLine, Predicate::kOnPlane,
+                                           Predicate::kCoplanar, Predicate::kAgainst, Predicate::kEngaged,
+                                           Predicate::kDistance),
+                         [](const ::testing::TestParamInfo<Predicate>& param_info) {
+                           std::string name(kinematics::ToString(param_info.param));
                            for (char& c : name) c = c == '-' ? '_' : c;
                            return name;
                          });

@@ -41,7 +41,7 @@ class ProblemTest : public ::testing::Test {
   }
   Relation Against(const std::string& label) const {
     Relation r;
-    r.kind = RelationKind::kAgainst;
+    r.kind = Predicate::kAgainst;
     r.arguments = {Entity::MakePlane(b_, Plane{}), Entity::MakePlane(a_, Plane{})};
     r.label = label;
     return r;
@@ -84,7 +84,7 @@ TEST_F(ProblemTest, NanInDirectionRaises) {
 
 TEST_F(ProblemTest, ZeroDirectionRaisesNamingTheLabel) {
   Relation r;
-  r.kind = RelationKind::kOpposed;
+  r.kind = Predicate::kOpposed;
   r.arguments = {Entity::MakeAxis(b_, Axis{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}),
                  Entity::MakeAxis(a_, Axis{})};
   r.label = "peg in hole";
@@ -103,7 +103,7 @@ TEST_F(ProblemTest, RelationBetweenABodyAndItselfRaises) {
 
 TEST_F(ProblemTest, ColinearPointOnTheAxisBodyRaises) {
   Relation r;
-  r.kind = RelationKind::kColinear;
+  r.kind = Predicate::kColinear;
   r.arguments = {Entity::MakePoint(b_, Eigen::Vector3d::Zero()), Entity::MakePoint(a_, Eigen::Vector3d::Zero()),
                  Entity::MakeAxis(a_, Axis{})};
   r.label = "three on a line";
@@ -118,7 +118,7 @@ TEST_F(ProblemTest, WrongArgumentCountRaises) {
   std::string m = MessageOf([&] { problem_.AddRelation(r); });
   EXPECT_NE(m.find("lonely"), std::string::npos) << m;
   EXPECT_NE(m.find("takes 2 arguments, found 1"), std::string::npos) << m;
-  r.kind = RelationKind::kColinear;
+  r.kind = Predicate::kColinear;
   r.arguments = {Entity::MakePoint(b_, Eigen::Vector3d::Zero()), Entity::MakeAxis(a_, Axis{})};
   m = MessageOf([&] { problem_.AddRelation(r); });
   EXPECT_NE(m.find("takes 3 arguments, found 2"), std::string::npos) << m;
@@ -141,7 +141,7 @@ TEST_F(ProblemTest, UnknownBodyRaises) {
 
 TEST_F(ProblemTest, ThreadWidthMustBePositive) {
   Relation r;
-  r.kind = RelationKind::kEngaged;
+  r.kind = Predicate::kEngaged;
   r.arguments = {Entity::MakeThread(b_, Axis{}, 0.0), Entity::MakeThread(a_, Axis{}, 1.0)};
   r.label = "screw";
   const std::string m = MessageOf([&] { problem_.AddRelation(r); });
@@ -151,7 +151,7 @@ TEST_F(ProblemTest, ThreadWidthMustBePositive) {
 
 TEST_F(ProblemTest, OffsetAndValueOnlyWhereThePredicateTakesThem) {
   Relation r;
-  r.kind = RelationKind::kOpposed;
+  r.kind = Predicate::kOpposed;
   r.arguments = {Entity::MakeAxis(b_, Axis{}), Entity::MakeAxis(a_, Axis{})};
   r.offset = 1.0;
   r.label = "offset opposed";
@@ -160,7 +160,7 @@ TEST_F(ProblemTest, OffsetAndValueOnlyWhereThePredicateTakesThem) {
   r.value = 1.0;
   EXPECT_NE(MessageOf([&] { problem_.AddRelation(r); }).find("takes no value"), std::string::npos);
   Relation d;
-  d.kind = RelationKind::kDistance;
+  d.kind = Predicate::kDistance;
   d.arguments = {Entity::MakePoint(b_, Eigen::Vector3d::Zero()), Entity::MakePoint(a_, Eigen::Vector3d::Zero())};
   d.label = "gap";
   EXPECT_NE(MessageOf([&] { problem_.AddRelation(d); }).find("distance needs a value"), std::string::npos);
@@ -185,14 +185,14 @@ TEST(Problem, BodyChecks) {
   EXPECT_EQ(p.FindBody("zzz"), -1);
 }
 
-TEST(RelationKind, NamesRoundTrip) {
+TEST(Predicate, NamesRoundTrip) {
   for (const char* name : {"opposed", "aligned", "parallel", "perpendicular", "coincident", "colinear", "on-line",
                            "on-plane", "coplanar", "against", "engaged", "distance"}) {
-    const auto kind = RelationKindFromName(name);
+    const auto kind = kinematics::ParsePredicate(name);
     ASSERT_TRUE(kind.has_value()) << name;
-    EXPECT_EQ(RelationKindName(*kind), name);
+    EXPECT_EQ(kinematics::ToString(*kind), name);
   }
-  EXPECT_FALSE(RelationKindFromName("glued").has_value());
+  EXPECT_FALSE(kinematics::ParsePredicate("glued").has_value());
 }
 
 TEST(SolverOptions, BadOptionsRaiseNamingTheOption) {

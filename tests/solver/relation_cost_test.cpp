@@ -41,25 +41,25 @@ Entity RandomEntity(EntityKind kind, int body, std::mt19937_64& rng) {
 }
 
 struct Case {
-  RelationKind kind;
+  Predicate kind;
   EntityKind a;
   EntityKind b;
 };
 
 const std::vector<Case>& AllCases() {
   static const std::vector<Case> cases = {
-      {RelationKind::kOpposed, EntityKind::kAxis, EntityKind::kAxis},
-      {RelationKind::kAligned, EntityKind::kAxis, EntityKind::kAxis},
-      {RelationKind::kParallel, EntityKind::kAxis, EntityKind::kAxis},
-      {RelationKind::kPerpendicular, EntityKind::kAxis, EntityKind::kAxis},
-      {RelationKind::kCoincident, EntityKind::kPoint, EntityKind::kPoint},
-      {RelationKind::kOnLine, EntityKind::kPoint, EntityKind::kAxis},
-      {RelationKind::kOnPlane, EntityKind::kPoint, EntityKind::kPlane},
-      {RelationKind::kOnPlane, EntityKind::kAxis, EntityKind::kPlane},
-      {RelationKind::kCoplanar, EntityKind::kPlane, EntityKind::kPlane},
-      {RelationKind::kAgainst, EntityKind::kPlane, EntityKind::kPlane},
-      {RelationKind::kEngaged, EntityKind::kThread, EntityKind::kThread},
-      {RelationKind::kDistance, EntityKind::kPoint, EntityKind::kPoint},
+      {Predicate::kOpposed, EntityKind::kAxis, EntityKind::kAxis},
+      {Predicate::kAligned, EntityKind::kAxis, EntityKind::kAxis},
+      {Predicate::kParallel, EntityKind::kAxis, EntityKind::kAxis},
+      {Predicate::kPerpendicular, EntityKind::kAxis, EntityKind::kAxis},
+      {Predicate::kCoincident, EntityKind::kPoint, EntityKind::kPoint},
+      {Predicate::kOnLine, EntityKind::kPoint, EntityKind::kAxis},
+      {Predicate::kOnPlane, EntityKind::kPoint, EntityKind::kPlane},
+      {Predicate::kOnPlane, EntityKind::kAxis, EntityKind::kPlane},
+      {Predicate::kCoplanar, EntityKind::kPlane, EntityKind::kPlane},
+      {Predicate::kAgainst, EntityKind::kPlane, EntityKind::kPlane},
+      {Predicate::kEngaged, EntityKind::kThread, EntityKind::kThread},
+      {Predicate::kDistance, EntityKind::kPoint, EntityKind::kPoint},
   };
   return cases;
 }
@@ -106,7 +106,7 @@ TEST(RelationCost, GradientMatchesFiniteDifferencesAtRandomPoses) {
       piece.value = 0.7;
       piece.inv_length = 0.5;
       ExpectGradientMatches(piece, RandomPose(rng), RandomPose(rng),
-                            std::string(RelationKindName(c.kind)) + " trial " + std::to_string(trial));
+                            std::string(kinematics::ToString(c.kind)) + " trial " + std::to_string(trial));
     }
   }
 }
@@ -124,27 +124,27 @@ TEST(RelationCost, GradientMatchesFiniteDifferencesAtSatisfiedConfigurations) {
       piece.b = RandomEntity(c.b, 1, rng);
       piece.b.point = piece.a.point;  // coincident points, lines and planes
       switch (c.kind) {
-        case RelationKind::kOpposed:
-        case RelationKind::kAgainst:
-        case RelationKind::kEngaged:
+        case Predicate::kOpposed:
+        case Predicate::kAgainst:
+        case Predicate::kEngaged:
           piece.b.direction = -piece.a.direction;
           break;
-        case RelationKind::kPerpendicular:
+        case Predicate::kPerpendicular:
           piece.b.direction = piece.a.direction.unitOrthogonal();
           break;
-        case RelationKind::kOnPlane:
+        case Predicate::kOnPlane:
           piece.b.direction = piece.a.direction.unitOrthogonal();
           break;
         default:
           piece.b.direction = piece.a.direction;
       }
-      if (c.kind == RelationKind::kEngaged) piece.b.point += 0.5 * piece.b.direction;  // bands overlap by 1
+      if (c.kind == Predicate::kEngaged) piece.b.point += 0.5 * piece.b.direction;  // bands overlap by 1
       std::unique_ptr<ceres::CostFunction> cost(NewPieceCost(piece));
       std::vector<double> r(static_cast<std::size_t>(NumResiduals(piece)));
       const double* params[2] = {identity.data(), identity.data()};
       ASSERT_TRUE(cost->Evaluate(params, r.data(), nullptr));
-      for (double v : r) EXPECT_NEAR(v, 0.0, 1e-12) << RelationKindName(c.kind);
-      ExpectGradientMatches(piece, identity, identity, std::string(RelationKindName(c.kind)) + " satisfied");
+      for (double v : r) EXPECT_NEAR(v, 0.0, 1e-12) << kinematics::ToString(c.kind);
+      ExpectGradientMatches(piece, identity, identity, std::string(kinematics::ToString(c.kind)) + " satisfied");
     }
   }
 }
@@ -152,7 +152,7 @@ TEST(RelationCost, GradientMatchesFiniteDifferencesAtSatisfiedConfigurations) {
 TEST(RelationCost, EngagedIsZeroWhileBandsOverlapAndGrowsWithTheGap) {
   const PoseParameters identity = {0, 0, 0, 1, 0, 0, 0};
   Piece piece;
-  piece.kind = RelationKind::kEngaged;
+  piece.kind = Predicate::kEngaged;
   piece.a = Entity::MakeThread(0, {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ()}, 1.0);  // band z in [0, 1]
   piece.b = Entity::MakeThread(1, {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()}, 2.0);   // band z in [-2, 0] + shift
   auto hinge = [&](double shift) {
@@ -173,7 +173,7 @@ TEST(RelationCost, EngagedIsZeroWhileBandsOverlapAndGrowsWithTheGap) {
 TEST(RelationCost, DistanceStaysFiniteWhenPointsMeet) {
   std::mt19937_64 rng(3);
   Piece piece;
-  piece.kind = RelationKind::kDistance;
+  piece.kind = Predicate::kDistance;
   piece.a = Entity::MakePoint(0, Eigen::Vector3d(1, 0, 0));
   piece.b = Entity::MakePoint(1, Eigen::Vector3d(1, 0, 0));
   piece.value = 0.0;

@@ -32,7 +32,7 @@ Pose MakePose(const Vector3d& t, double angle = 0.0, const Vector3d& axis = kZ) 
 // Small problem builder: each call adds one relation and returns its index.
 struct Builder {
   Problem p;
-  int Add(RelationKind kind, std::vector<Entity> args, const std::string& label, std::optional<double> offset = {},
+  int Add(Predicate kind, std::vector<Entity> args, const std::string& label, std::optional<double> offset = {},
           std::optional<double> value = {}) {
     Relation r;
     r.kind = kind;
@@ -45,12 +45,12 @@ struct Builder {
   // Part's bottom face (origin, -z) against the plane `top` of `base`.
   int Against(int part, int base, const Plane& top = {}, std::optional<double> offset = {},
               const std::string& label = "against") {
-    return Add(RelationKind::kAgainst, {Entity::MakePlane(part, {Vector3d::Zero(), -kZ}), Entity::MakePlane(base, top)},
+    return Add(Predicate::kAgainst, {Entity::MakePlane(part, {Vector3d::Zero(), -kZ}), Entity::MakePlane(base, top)},
                label, offset);
   }
   // Part's axis (origin, -z) opposed to `hole` of `base`.
   int Opposed(int part, int base, const Axis& hole = {}, const std::string& label = "opposed") {
-    return Add(RelationKind::kOpposed, {Entity::MakeAxis(part, {Vector3d::Zero(), -kZ}), Entity::MakeAxis(base, hole)},
+    return Add(Predicate::kOpposed, {Entity::MakeAxis(part, {Vector3d::Zero(), -kZ}), Entity::MakeAxis(base, hole)},
                label);
   }
 };
@@ -140,7 +140,7 @@ TEST(Solve, CoincidentLeavesThreeRotations) {
   Builder b;
   const int base = b.p.AddBody("base", Pose::Identity(), true);
   const int part = b.p.AddBody("part", MakePose({2, 0, 0}));
-  b.Add(RelationKind::kCoincident,
+  b.Add(Predicate::kCoincident,
         {Entity::MakePoint(part, Vector3d(0.5, 0, 0)), Entity::MakePoint(base, Vector3d(0, 1, 0))}, "ball joint");
   const Summary s = Solve(b.p);
   ExpectAllSatisfied(s);
@@ -160,7 +160,7 @@ Builder FullyConstrained(const Pose& start) {
   const int part = b.p.AddBody("part", start);
   b.Against(part, base);
   b.Opposed(part, base);
-  b.Add(RelationKind::kOnPlane, {Entity::MakePoint(part, Vector3d(1, 0, 0)), Entity::MakePlane(base, {Vector3d::Zero(), kY})},
+  b.Add(Predicate::kOnPlane, {Entity::MakePoint(part, Vector3d(1, 0, 0)), Entity::MakePlane(base, {Vector3d::Zero(), kY})},
         "key in slot");
   return b;
 }
@@ -282,7 +282,7 @@ TEST(Solve, IncompatibleOffsetsAreInconsistentWithExactlyTheConflictingPair) {
   const int base = b.p.AddBody("base", Pose::Identity(), true);
   const int part = b.p.AddBody("part", MakePose({0.1, 0.1, 0.5}));
   const int other = b.p.AddBody("other", MakePose({5, 0, 0}));
-  b.Add(RelationKind::kCoincident, {Entity::MakePoint(other, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(5, 0, 0))},
+  b.Add(Predicate::kCoincident, {Entity::MakePoint(other, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(5, 0, 0))},
         "other at 5");
   b.Against(part, base, {}, 0.0, "flush");
   b.Opposed(part, base);
@@ -301,7 +301,7 @@ TEST(Solve, OpposedAndAlignedOnTheSameAxesConflict) {
   const int base = b.p.AddBody("base", Pose::Identity(), true);
   const int part = b.p.AddBody("part", MakePose({0.1, 0.1, 0.5}));
   b.Opposed(part, base, {}, "opposed");
-  b.Add(RelationKind::kAligned, {Entity::MakeAxis(part, {Vector3d::Zero(), -kZ}), Entity::MakeAxis(base, {})},
+  b.Add(Predicate::kAligned, {Entity::MakeAxis(part, {Vector3d::Zero(), -kZ}), Entity::MakeAxis(base, {})},
         "aligned");
   const Summary s = Solve(b.p);
   EXPECT_EQ(s.status, SolveStatus::kInconsistent);
@@ -354,9 +354,9 @@ Builder WindingChain(int links, std::uint64_t seed, double turn = 0.005, double 
     Vector3d key;
     do key = Vector3d(0.6 * u(rng), 0.6 * u(rng), 0);
     while (std::abs((key - a).x() * l.y() - (key - a).y() * l.x()) < 0.25);
-    b.Add(RelationKind::kCoincident, {Entity::MakePoint(body, a), Entity::MakePoint(prev, at)}, "joint");
-    b.Add(RelationKind::kParallel, {Entity::MakeAxis(body, {a, l}), Entity::MakeAxis(prev, {at, m})}, "lines");
-    b.Add(RelationKind::kOnPlane, {Entity::MakePoint(body, key), Entity::MakePlane(prev, {Vector3d::Zero(), kZ})}, "key",
+    b.Add(Predicate::kCoincident, {Entity::MakePoint(body, a), Entity::MakePoint(prev, at)}, "joint");
+    b.Add(Predicate::kParallel, {Entity::MakeAxis(body, {a, l}), Entity::MakeAxis(prev, {at, m})}, "lines");
+    b.Add(Predicate::kOnPlane, {Entity::MakePoint(body, key), Entity::MakePlane(prev, {Vector3d::Zero(), kZ})}, "key",
           (prev_T_body * key).z());
     bodies.push_back(body);
     world_T_prev = world_T_body;
@@ -409,7 +409,7 @@ TEST(Solve, StackOfUpsideDownPartsIsTurnedOverBodyByBody) {
     const Vector3d top(0, 0, k == 1 ? 0.0 : 1.0);
     b.Against(part, prev, Plane{top, kZ});
     b.Opposed(part, prev, Axis{top, kZ});
-    b.Add(RelationKind::kOnPlane, {Entity::MakePoint(part, Vector3d(1, 0, 0)), Entity::MakePlane(prev, {top, kY})},
+    b.Add(Predicate::kOnPlane, {Entity::MakePoint(part, Vector3d(1, 0, 0)), Entity::MakePlane(prev, {top, kY})},
           "key in slot");
     prev = part;
   }
@@ -438,7 +438,7 @@ TEST(Solve, LoopFarFromItsSolutionIsClosedByTheJointDescent) {
   b.Opposed(b1, base);
   b.Against(b2, b1, Plane{Vector3d(0, 0, 1), kZ});
   b.Opposed(b2, b1, Axis{Vector3d(1, 0, 1), kZ});
-  b.Add(RelationKind::kOnPlane, {Entity::MakePoint(b2, Vector3d(0, 0, 0)), Entity::MakePlane(base, {Vector3d::Zero(), kY})},
+  b.Add(Predicate::kOnPlane, {Entity::MakePoint(b2, Vector3d(0, 0, 0)), Entity::MakePlane(base, {Vector3d::Zero(), kY})},
         "b2 on the base's xz plane");
   SolverOptions options;
   options.num_starts = 1;
@@ -453,7 +453,7 @@ TEST(Solve, EngagedThreadsKeepRotationAndTravel) {
   Builder b;
   const int nut = b.p.AddBody("nut", Pose::Identity(), true);
   const int bolt = b.p.AddBody("bolt", MakePose({0.1, 0.0, 0.5}, 0.1, kX));
-  b.Add(RelationKind::kEngaged,
+  b.Add(Predicate::kEngaged,
         {Entity::MakeThread(bolt, {Vector3d::Zero(), -kZ}, 2.0), Entity::MakeThread(nut, {Vector3d::Zero(), kZ}, 1.0)},
         "bolt in nut");
   const Summary s = Solve(b.p);
@@ -465,7 +465,7 @@ TEST(Solve, DisjointThreadsAreBroughtTogether) {
   Builder b;
   const int nut = b.p.AddBody("nut", Pose::Identity(), true);
   const int bolt = b.p.AddBody("bolt", MakePose({0.0, 0.0, 5.0}));
-  b.Add(RelationKind::kEngaged,
+  b.Add(Predicate::kEngaged,
         {Entity::MakeThread(bolt, {Vector3d::Zero(), -kZ}, 1.0), Entity::MakeThread(nut, {Vector3d::Zero(), kZ}, 1.0)},
         "bolt in nut");
   const Summary s = Solve(b.p);
@@ -481,7 +481,7 @@ TEST(Solve, UnrelatedBodyKeepsSixAndFixedRelationMismatchIsAConflict) {
   const int a = b.p.AddBody("a", Pose::Identity(), true);
   const int c = b.p.AddBody("c", MakePose({1, 0, 0}), true);
   const int free_body = b.p.AddBody("free", MakePose({0, 3, 0}));
-  b.Add(RelationKind::kCoincident, {Entity::MakePoint(a, Vector3d::Zero()), Entity::MakePoint(c, Vector3d::Zero())},
+  b.Add(Predicate::kCoincident, {Entity::MakePoint(a, Vector3d::Zero()), Entity::MakePoint(c, Vector3d::Zero())},
         "fixed apart");
   const Summary s = Solve(b.p);
   EXPECT_EQ(s.status, SolveStatus::kInconsistent);
@@ -508,7 +508,7 @@ TEST(Solve, DofDoesNotDependOnTheUnitOfLength) {
     const int part = b.p.AddBody("part", MakePose(scale * Vector3d(0.9, 1.3, 0.5), 0.4, kY));
     b.Against(part, base, Plane{scale * Vector3d(0, 0, 0.25), kZ});
     b.Opposed(part, base, Axis{scale * Vector3d(1, 1, 0), kZ});
-    b.Add(RelationKind::kDistance,
+    b.Add(Predicate::kDistance,
           {Entity::MakePoint(part, scale * Vector3d(2, 0, 0)), Entity::MakePoint(base, scale * Vector3d(3, 3, 0.25))},
           "reach", {}, scale * std::sqrt(5.0));
     const Summary s = Solve(b.p);
@@ -532,7 +532,7 @@ TEST(Solve, SparseRankTestAgreesWithDense) {
   // A repeated against (redundant with relation 0) and a perpendicular that
   // only restates what the two against relations of body 2 already imply.
   const int again = b.Against(1, 0, Plane{Vector3d(0, 0, 0), kZ}, {}, "again");
-  const int implied = b.Add(RelationKind::kParallel,
+  const int implied = b.Add(Predicate::kParallel,
                             {Entity::MakeAxis(2, {Vector3d::Zero(), kZ}), Entity::MakeAxis(0, {Vector3d::Zero(), kZ})},
                             "implied parallel");
   SolverOptions dense;

@@ -132,10 +132,10 @@ TEST(Loader, ReadsRelationsWithDefaultEntities) {
   - {distance: [peg.end, plate.hole.center], value: 3}
 )");
   ASSERT_EQ(ws.relations.size(), 3u);
-  EXPECT_EQ(ws.relations[0].args[0].entity, tenon::Entity::kAxis);
-  EXPECT_EQ(ws.relations[1].args[1].entity, tenon::Entity::kPlane);
+  EXPECT_EQ(ws.relations[0].args[0].entity, tenon::EntityKind::kAxis);
+  EXPECT_EQ(ws.relations[1].args[1].entity, tenon::EntityKind::kPlane);
   EXPECT_DOUBLE_EQ(ws.relations[1].offset, 0.2);
-  EXPECT_EQ(ws.relations[2].args[0].entity, tenon::Entity::kCenter);
+  EXPECT_EQ(ws.relations[2].args[0].entity, tenon::EntityKind::kPoint);
   EXPECT_DOUBLE_EQ(*ws.relations[2].value, 3);
 }
 

@@ -48,19 +48,12 @@ std::string Lower(std::string_view s) {
   return out;
 }
 
-/// The dimension keys each feature type requires (Table 1 of the paper).
+/// The dimension keys each feature type requires (the feature-type table).
 std::vector<std::string> DimensionKeys(FeatureType type) {
-  switch (type) {
-    case FeatureType::kCylindricalHole: return {"diameter", "depth"};
-    case FeatureType::kRectangularHole: return {"length", "width", "depth"};
-    case FeatureType::kThread: return {"internal", "diameter", "width", "pitch"};
-    case FeatureType::kRectangularFace: return {"length", "width"};
-    case FeatureType::kCircularFace: return {"diameter"};
-    case FeatureType::kCylindricalSurface: return {"diameter", "height"};
-    case FeatureType::kSemiCylindricalDepression: return {"diameter", "depth"};
-    case FeatureType::kCylindricalShaft: return {"diameter", "height"};
-  }
-  return {};
+  const FeatureTypeTraits& t = Traits(type);
+  std::vector<std::string> keys;
+  for (int i = 0; i < t.dimension_count; ++i) keys.emplace_back(ToString(t.dimensions[static_cast<std::size_t>(i)]));
+  return keys;
 }
 
 std::string JoinWords(const std::vector<std::string>& words) {
@@ -135,7 +128,7 @@ class Reader {
   void ReadTasks(const YAML::Node& n, Workspace& ws);
   void ReadOrder(const YAML::Node& n, Workspace& ws);
   void ReadRelations(const YAML::Node& n, Workspace& ws);
-  std::optional<EntityRef> ReadEntityRef(const YAML::Node& n, const Workspace& ws,
+  std::optional<EntityRef> ReadEntityRef(const YAML::Node& n, const Workspace& ws, bool& named,
                                          const std::string& what);
 
   std::string file_;
@@ -510,11 +503,7 @@ std::optional<Feature> Reader::ReadFeature(const std::string& object, const std:
   auto type = ParseFeatureType(Lower(*type_text));
   if (!type) {
     std::vector<std::string> names;
-    for (FeatureType t : {FeatureType::kCylindricalHole, FeatureType::kRectangularHole,
-                          FeatureType::kThread, FeatureType::kRectangularFace,
-                          FeatureType::kCircularFace, FeatureType::kCylindricalSurface,
-                          FeatureType::kSemiCylindricalDepression, FeatureType::kCylindricalShaft})
-      names.emplace_back(ToString(t));
+    for (const FeatureTypeTraits& t : AllFeatureTypes()) names.emplace_back(t.name);
     Error(type_node, what + ": unknown feature type `" + Echo(*type_text) + "` (expected one of: " +
                          JoinWords(names) + ")");
     return std::nullopt;
@@ -531,9 +520,11 @@ std::optional<Feature> Reader::ReadFeature(const std::string& object, const std:
       if (!it->first.IsScalar()) continue;
       const std::string k = it->first.Scalar();
       if (allowed.count(k) || k.rfind("x-", 0) == 0) continue;
-      static const std::set<std::string> kAnyDimension = {"diameter", "depth", "length", "width",
-                                                          "height", "pitch", "internal"};
-      if (kAnyDimension.count(k))
+      bool a_dimension = false;
+      for (Dimension d : {Dimension::kInternal, Dimension::kDiameter, Dimension::kLength, Dimension::kWidth,
+                          Dimension::kDepth, Dimension::kHeight, Dimension::kPitch})
+        a_dimension |= k == ToString(d);
+      if (a_dimension)
         Error(it->first, what + ": `" + k + "` is not a dimension of a " +
                              std::string(ToString(f.type)) + " (its dimensions are " + JoinWords(dims) + ")");
       else
@@ -794,8 +785,7 @@ void Reader::ReadObject(const std::string& name, const YAML::Node& key, const YA
   // shape says so) less the cavities of its holes: an estimate until the solid
   // model of the part is built.
   const double l = object.size[0], w = object.size[1], h = object.size[2];
-  const bool round = object.shape.find("cylind") != std::string::npos ||
-                     object.shape.find("circular") != std::string::npos;
+  const bool round = IsRoundShape(object.shape);
   if (object.volume <= 0 && l > 0) {
     double v = round ? M_PI / 4 * l * w * h : l * w * h;
     for (const Feature& f : object.features) {
@@ -911,7 +901,7 @@ void Reader::ReadOrder(const YAML::Node& n, Workspace& ws) {
     if (state[static_cast<std::size_t>(v)] == 0 && visit(v)) break;
 }
 
-std::optional<EntityRef> Reader::ReadEntityRef(const YAML::Node& n, const Workspace& ws,
+std::optional<EntityRef> Reader::ReadEntityRef(const YAML::Node& n, const Workspace& ws, bool& named,
                                                const std::string& what) {
   auto s = String(n, what);
   if (!s) return std::nullopt;
@@ -925,7 +915,8 @@ std::optional<EntityRef> Reader::ReadEntityRef(const YAML::Node& n, const Worksp
     Error(n, what + ": expected OBJECT.FEATURE or OBJECT.FEATURE.ENTITY, found \"" + Echo(*s) + "\"");
     return std::nullopt;
   }
-  EntityRef ref{parts[0], parts[1], Entity::kDefault};
+  EntityRef ref{parts[0], parts[1], EntityKind::kPoint};
+  named = parts.size() == 3;
   const Object* o = ws.FindObject(ref.object);
   if (!o) {
     Error(n, what + ": no object named `" + Echo(ref.object) + "`");
@@ -936,9 +927,9 @@ std::optional<EntityRef> Reader::ReadEntityRef(const YAML::Node& n, const Worksp
     return std::nullopt;
   }
   if (parts.size() == 3) {
-    if (parts[2] == "center") ref.entity = Entity::kCenter;
-    else if (parts[2] == "axis") ref.entity = Entity::kAxis;
-    else if (parts[2] == "plane") ref.entity = Entity::kPlane;
+    if (parts[2] == "center") ref.entity = EntityKind::kPoint;
+    else if (parts[2] == "axis") ref.entity = EntityKind::kAxis;
+    else if (parts[2] == "plane") ref.entity = EntityKind::kPlane;
     else {
       Error(n, what + ": unknown entity `" + Echo(parts[2]) + "` (expected center, axis or plane)");
       return std::nullopt;
@@ -952,19 +943,25 @@ void Reader::ReadRelations(const YAML::Node& n, Workspace& ws) {
     Error(n, "relations: expected a list");
     return;
   }
-  // What each argument of each predicate may be.
-  using Kinds = std::vector<std::vector<Entity>>;
-  const auto axis = std::vector<Entity>{Entity::kAxis};
-  const auto point = std::vector<Entity>{Entity::kCenter};
-  const auto plane = std::vector<Entity>{Entity::kPlane};
-  const std::map<Predicate, Kinds> kArgs = {
-      {Predicate::kOpposed, {axis, axis}},       {Predicate::kAligned, {axis, axis}},
-      {Predicate::kParallel, {axis, axis}},      {Predicate::kPerpendicular, {axis, axis}},
-      {Predicate::kCoincident, {point, point}},  {Predicate::kColinear, {point, point, axis}},
-      {Predicate::kOnLine, {point, axis}},       {Predicate::kOnPlane, {{Entity::kAxis, Entity::kCenter}, plane}},
-      {Predicate::kCoplanar, {plane, plane}},    {Predicate::kAgainst, {plane, plane}},
-      {Predicate::kEngaged, {axis, axis}},       {Predicate::kDistance, {point, point}},
+  // The entities the file may name for each kind of argument (the first is
+  // what a bare feature means): a point is a feature's center, a thread its
+  // axis.
+  auto file_entities = [](kinematics::ArgumentKind kind) -> std::vector<EntityKind> {
+    switch (kind) {
+      case kinematics::ArgumentKind::kPoint: return {EntityKind::kPoint};
+      case kinematics::ArgumentKind::kPlane: return {EntityKind::kPlane};
+      case kinematics::ArgumentKind::kAxisOrPoint: return {EntityKind::kAxis, EntityKind::kPoint};
+      case kinematics::ArgumentKind::kAxis:
+      case kinematics::ArgumentKind::kThread: return {EntityKind::kAxis};
+    }
+    return {};
   };
+  std::string predicate_list;
+  for (const kinematics::PredicateTraits& t : kinematics::AllPredicates()) {
+    if (!predicate_list.empty())
+      predicate_list += &t == &kinematics::AllPredicates().back() ? " or " : ", ";
+    predicate_list += t.name;
+  }
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node r = n[i];
     const std::string what = "relation " + std::to_string(i);
@@ -981,7 +978,7 @@ void Reader::ReadRelations(const YAML::Node& n, Workspace& ws) {
     for (auto it = r.begin(); it != r.end(); ++it) {
       const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
       if (k == "offset" || k == "value") continue;
-      if (auto p = ParsePredicate(k)) {
+      if (auto p = kinematics::ParsePredicate(k)) {
         if (predicate) {
           Error(it->first, what + ": one predicate per relation, found a second (`" + k + "`)");
           ok = false;
@@ -989,9 +986,7 @@ void Reader::ReadRelations(const YAML::Node& n, Workspace& ws) {
         predicate = p;
         args = it->second;
       } else if (k.rfind("x-", 0) != 0) {
-        Error(it->first, what + ": unknown predicate `" + Echo(k) +
-                             "` (expected opposed, aligned, parallel, perpendicular, coincident, "
-                             "colinear, on-line, on-plane, coplanar, against, engaged or distance)");
+        Error(it->first, what + ": unknown predicate `" + Echo(k) + "` (expected " + predicate_list + ")");
         ok = false;
       }
     }
@@ -1002,33 +997,41 @@ void Reader::ReadRelations(const YAML::Node& n, Workspace& ws) {
     }
     rel.predicate = *predicate;
     const std::string pname(ToString(rel.predicate));
-    const Kinds& kinds = kArgs.at(rel.predicate);
-    if (!args.IsSequence() || args.size() != kinds.size()) {
-      Error(args, what + " (" + pname + "): takes " + std::to_string(kinds.size()) + " arguments" +
+    const kinematics::PredicateTraits& traits = kinematics::Traits(rel.predicate);
+    const std::size_t arity = static_cast<std::size_t>(traits.arity);
+    if (!args.IsSequence() || args.size() != arity) {
+      Error(args, what + " (" + pname + "): takes " + std::to_string(arity) + " arguments" +
                       (args.IsSequence() ? ", found " + std::to_string(args.size()) : std::string()));
       continue;
     }
-    for (std::size_t a = 0; a < kinds.size(); ++a) {
-      auto ref = ReadEntityRef(args[a], ws, what + " (" + pname + ") argument " + std::to_string(a + 1));
+    for (std::size_t a = 0; a < arity; ++a) {
+      bool named = false;
+      auto ref = ReadEntityRef(args[a], ws, named, what + " (" + pname + ") argument " + std::to_string(a + 1));
       if (!ref) {
         ok = false;
         continue;
       }
-      if (ref->entity == Entity::kDefault) {
-        ref->entity = kinds[a][0];
-      } else if (std::find(kinds[a].begin(), kinds[a].end(), ref->entity) == kinds[a].end()) {
+      const kinematics::ArgumentKind kind = traits.arguments[a];
+      const std::vector<EntityKind> allowed = file_entities(kind);
+      if (!named) {
+        ref->entity = allowed[0];
+      } else if (std::find(allowed.begin(), allowed.end(), ref->entity) == allowed.end()) {
         std::string expected;
-        for (Entity e : kinds[a]) expected += (expected.empty() ? "" : " or ") + std::string(e == Entity::kCenter ? "a point (center)" : e == Entity::kAxis ? "an axis" : "a plane");
+        for (EntityKind e : allowed)
+          expected += (expected.empty() ? "" : " or ") +
+                      std::string(e == EntityKind::kPoint ? "a point (center)" : e == EntityKind::kAxis ? "an axis" : "a plane");
         Error(args[a], what + " (" + pname + "): argument " + std::to_string(a + 1) + " must be " +
-                           expected + ", found ." + std::string(ToString(ref->entity)));
+                           expected + ", found ." + std::string(FileWord(ref->entity)));
         ok = false;
         continue;
       }
-      if (rel.predicate == Predicate::kEngaged &&
-          ws.FindObject(ref->object)->FindFeature(ref->feature)->type != FeatureType::kThread) {
-        Error(args[a], what + " (engaged): " + ref->object + "." + ref->feature + " is not a thread");
-        ok = false;
-        continue;
+      if (kind == kinematics::ArgumentKind::kThread) {
+        ref->entity = EntityKind::kThread;
+        if (ws.FindObject(ref->object)->FindFeature(ref->feature)->type != FeatureType::kThread) {
+          Error(args[a], what + " (" + pname + "): " + ref->object + "." + ref->feature + " is not a thread");
+          ok = false;
+          continue;
+        }
       }
       rel.args.push_back(*ref);
     }
@@ -1040,15 +1043,14 @@ void Reader::ReadRelations(const YAML::Node& n, Workspace& ws) {
                    " to itself; a relation must join two objects");
       continue;
     }
-    const bool takes_offset = rel.predicate == Predicate::kAgainst ||
-                              rel.predicate == Predicate::kCoplanar || rel.predicate == Predicate::kOnPlane;
+    const bool takes_offset = traits.parameter == kinematics::PredicateParameter::kOffset;
     if (r["offset"]) {
       if (!takes_offset)
         Error(r["offset"], what + " (" + pname + "): `offset` applies only to against, coplanar and on-plane");
       else if (auto v = Number(r["offset"], what + ".offset"))
         rel.offset = *v;
     }
-    if (rel.predicate == Predicate::kDistance) {
+    if (traits.parameter == kinematics::PredicateParameter::kValue) {
       if (!r["value"]) {
         Error(r, what + " (distance): needs `value`");
         continue;

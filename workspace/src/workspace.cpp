@@ -7,42 +7,59 @@
 namespace tenon {
 
 namespace {
-constexpr std::array<std::pair<FeatureType, std::string_view>, 8> kFeatureTypeNames{{
-    {FeatureType::kCylindricalHole, "cylindrical-hole"},
-    {FeatureType::kRectangularHole, "rectangular-hole"},
-    {FeatureType::kThread, "thread"},
-    {FeatureType::kRectangularFace, "rectangular-face"},
-    {FeatureType::kCircularFace, "circular-face"},
-    {FeatureType::kCylindricalSurface, "cylindrical-surface"},
-    {FeatureType::kSemiCylindricalDepression, "semi-cylindrical-depression"},
-    {FeatureType::kCylindricalShaft, "cylindrical-shaft"},
+using D = Dimension;
+// Table 1 of the paper, and the shaft (workspace-format.md's feature table).
+constexpr std::array<FeatureTypeTraits, 8> kFeatureTypes{{
+    {FeatureType::kCylindricalHole, "cylindrical-hole", {D::kDiameter, D::kDepth}, 2, true, false},
+    {FeatureType::kRectangularHole, "rectangular-hole", {D::kLength, D::kWidth, D::kDepth}, 3, true, true},
+    {FeatureType::kThread, "thread", {D::kInternal, D::kDiameter, D::kWidth, D::kPitch}, 4, false, false},
+    {FeatureType::kRectangularFace, "rectangular-face", {D::kLength, D::kWidth}, 2, false, true},
+    {FeatureType::kCircularFace, "circular-face", {D::kDiameter}, 1, false, false},
+    {FeatureType::kCylindricalSurface, "cylindrical-surface", {D::kDiameter, D::kHeight}, 2, false, false},
+    {FeatureType::kSemiCylindricalDepression, "semi-cylindrical-depression", {D::kDiameter, D::kDepth}, 2, true, false},
+    {FeatureType::kCylindricalShaft, "cylindrical-shaft", {D::kDiameter, D::kHeight}, 2, false, false},
 }};
 
-constexpr std::array<std::pair<Predicate, std::string_view>, 12> kPredicateNames{{
-    {Predicate::kOpposed, "opposed"},       {Predicate::kAligned, "aligned"},
-    {Predicate::kParallel, "parallel"},     {Predicate::kPerpendicular, "perpendicular"},
-    {Predicate::kCoincident, "coincident"}, {Predicate::kColinear, "colinear"},
-    {Predicate::kOnLine, "on-line"},        {Predicate::kOnPlane, "on-plane"},
-    {Predicate::kCoplanar, "coplanar"},     {Predicate::kAgainst, "against"},
-    {Predicate::kEngaged, "engaged"},       {Predicate::kDistance, "distance"},
-}};
+constexpr bool InEnumOrder() {
+  for (std::size_t i = 0; i < kFeatureTypes.size(); ++i)
+    if (static_cast<std::size_t>(kFeatureTypes[i].type) != i) return false;
+  return true;
+}
+static_assert(InEnumOrder(), "kFeatureTypes must list the types in enum order");
+
 }  // namespace
 
-std::string_view ToString(FeatureType type) {
-  for (const auto& [t, name] : kFeatureTypeNames)
-    if (t == type) return name;
+std::string_view ToString(Dimension dimension) {
+  switch (dimension) {
+    case Dimension::kInternal: return "internal";
+    case Dimension::kDiameter: return "diameter";
+    case Dimension::kLength: return "length";
+    case Dimension::kWidth: return "width";
+    case Dimension::kDepth: return "depth";
+    case Dimension::kHeight: return "height";
+    case Dimension::kPitch: return "pitch";
+  }
   return "?";
 }
 
+std::span<const FeatureTypeTraits> AllFeatureTypes() { return kFeatureTypes; }
+
+const FeatureTypeTraits& Traits(FeatureType type) { return kFeatureTypes[static_cast<std::size_t>(type)]; }
+
+std::string_view ToString(FeatureType type) { return Traits(type).name; }
+
 std::optional<FeatureType> ParseFeatureType(std::string_view text) {
-  for (const auto& [t, name] : kFeatureTypeNames)
-    if (name == text) return t;
+  for (const FeatureTypeTraits& t : kFeatureTypes)
+    if (t.name == text) return t.type;
   return std::nullopt;
 }
 
-bool IsHollow(FeatureType type) {
-  return type == FeatureType::kCylindricalHole || type == FeatureType::kRectangularHole ||
-         type == FeatureType::kSemiCylindricalDepression;
+bool IsHollow(FeatureType type) { return Traits(type).hollow; }
+
+bool IsRoundShape(std::string_view shape) {
+  for (std::string_view word : {"cylind", "circular", "disc", "disk", "rod"})
+    if (shape.find(word) != std::string_view::npos) return true;
+  return false;
 }
 
 std::string_view ToString(FeatureRelation relation) {
@@ -64,26 +81,27 @@ std::string_view ToString(Operation op) {
   return "?";
 }
 
-std::string_view ToString(Entity entity) {
+std::string_view FileWord(EntityKind entity) {
   switch (entity) {
-    case Entity::kDefault: return "feature";
-    case Entity::kCenter: return "center";
-    case Entity::kAxis: return "axis";
-    case Entity::kPlane: return "plane";
+    case EntityKind::kPoint: return "center";
+    case EntityKind::kAxis:
+    case EntityKind::kThread: return "axis";
+    case EntityKind::kPlane: return "plane";
   }
   return "?";
 }
 
-std::string_view ToString(Predicate predicate) {
-  for (const auto& [p, name] : kPredicateNames)
-    if (p == predicate) return name;
-  return "?";
-}
-
-std::optional<Predicate> ParsePredicate(std::string_view text) {
-  for (const auto& [p, name] : kPredicateNames)
-    if (name == text) return p;
-  return std::nullopt;
+double Feature::Value(Dimension dimension) const {
+  switch (dimension) {
+    case Dimension::kInternal: return internal ? 1 : 0;
+    case Dimension::kDiameter: return diameter;
+    case Dimension::kLength: return length;
+    case Dimension::kWidth: return width;
+    case Dimension::kDepth: return depth;
+    case Dimension::kHeight: return height;
+    case Dimension::kPitch: return pitch;
+  }
+  return 0;
 }
 
 double Feature::ProfileSize() const {
@@ -91,10 +109,8 @@ double Feature::ProfileSize() const {
   // cylindrical surface, whose normal runs along its axis, the larger of its
   // height and diameter (shared/notes/paper-reproduction.md).
   switch (type) {
-    case FeatureType::kRectangularFace:
-    case FeatureType::kRectangularHole: return std::max(length, width);
     case FeatureType::kCylindricalSurface: return std::max(height, diameter);
-    default: return diameter;
+    default: return Traits(type).rectangular ? std::max(length, width) : diameter;
   }
 }
 

@@ -4,19 +4,13 @@
 #include <Eigen/Core>
 
 #include "tenon/kinematics/spatial.hpp"
+#include "tenon/kinematics/spatial_relation.hpp"
 
 namespace tenon::solver {
 
-/// Which kind of entity an `Entity` is.
-enum class EntityKind {
-  kPoint,   ///< a point
-  kAxis,    ///< an oriented line: point + unit direction
-  kPlane,   ///< an oriented plane: point + unit normal
-  kThread,  ///< an axis plus a band of `width` running back from the point along -direction
-};
-
-/// Spelling of an entity kind for messages: "point", "axis", "plane", "thread".
-const char* EntityKindName(EntityKind kind);
+/// Which kind of entity an `Entity` is (the one vocabulary of
+/// tenon/kinematics/spatial_relation.hpp).
+using kinematics::EntityKind;
 
 /// A point, axis, plane or thread rigidly attached to one body of a `Problem`.
 /// Coordinates are in the body frame (`body_T_entity` style), in the problem's

@@ -3,7 +3,9 @@
 // objects with their frames and features, the feature graph, the tasks, the
 // order constraints and the spatial relations.
 
+#include <array>
 #include <map>
+#include <span>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +14,7 @@
 
 #include "tenon/core/error.hpp"
 #include "tenon/kinematics/spatial.hpp"
+#include "tenon/kinematics/spatial_relation.hpp"
 
 namespace tenon {
 
@@ -27,12 +30,39 @@ enum class FeatureType {
   kCylindricalShaft,
 };
 
+/// A dimension of a feature (Table 1 of the paper). `internal` is the
+/// thread's yes/no; the others are lengths.
+enum class Dimension { kInternal, kDiameter, kLength, kWidth, kDepth, kHeight, kPitch };
+
+/// The file's key of a dimension: `diameter`, `internal`, ...
+std::string_view ToString(Dimension dimension);
+
+/// One row of the feature-type table: everything the model, the loader, the
+/// printers and the solid model need to know of a type.
+struct FeatureTypeTraits {
+  FeatureType type;
+  std::string_view name;                ///< the file's spelling, e.g. `cylindrical-hole`
+  std::array<Dimension, 4> dimensions;  ///< the keys the type requires, in the file's order
+  int dimension_count;                  ///< how many of `dimensions` are used
+  bool hollow;       ///< can receive a FIT (holes and depressions): a cavity `depth` deep along -normal
+  bool rectangular;  ///< its profile across the normal is a length x width rectangle, not a circle
+};
+
+/// Every feature type, in the order of the enum.
+std::span<const FeatureTypeTraits> AllFeatureTypes();
+/// The row of `type`.
+const FeatureTypeTraits& Traits(FeatureType type);
 /// The file's spelling of a type, e.g. `cylindrical-hole`.
 std::string_view ToString(FeatureType type);
 /// The type spelled `text`, or nothing.
 std::optional<FeatureType> ParseFeatureType(std::string_view text);
 /// Whether a feature of this type can receive a FIT (holes and depressions).
 bool IsHollow(FeatureType type);
+
+/// Whether an object's `shape` words say it is round (a cylinder, a disc, a
+/// rod, a circular plate): its volume is estimated, and its solid built, as
+/// a cylinder rather than a box. The one test both use.
+bool IsRoundShape(std::string_view shape);
 
 /// The relations of the feature graph (section 3.2.1 of the paper).
 enum class FeatureRelation { kAdjacent, kOverlapping, kInclusive, kEncompassing };
@@ -57,6 +87,9 @@ struct Feature {
   std::map<std::string, std::string> details;
   SourceLocation location;
 
+  /// The value of a length dimension (0 where the type has none); for
+  /// kInternal, 1 or 0.
+  double Value(Dimension dimension) const;
   /// The largest extent of the feature's profile across its normal axis: the
   /// size compared when one feature is inserted into another.
   double ProfileSize() const;
@@ -120,25 +153,20 @@ struct Task {
   SourceLocation location;
 };
 
-/// The entity of a feature a relation speaks of.
-enum class Entity { kDefault, kCenter, kAxis, kPlane };
-std::string_view ToString(Entity entity);
+/// The spatial-relation vocabulary is kinematics' one table.
+using kinematics::EntityKind;
+using kinematics::Predicate;
 
-/// The spatial-relation predicates (Table 2 of the paper and the ones the
-/// reorientation commands need).
-enum class Predicate {
-  kOpposed, kAligned, kParallel, kPerpendicular, kCoincident, kColinear,
-  kOnLine, kOnPlane, kCoplanar, kAgainst, kEngaged, kDistance,
-};
-std::string_view ToString(Predicate predicate);
-std::optional<Predicate> ParsePredicate(std::string_view text);
+/// The workspace format's word for an entity of a feature: `center` (a
+/// point), `axis` or `plane`; a thread is the `axis` of a thread feature.
+std::string_view FileWord(EntityKind entity);
 
 /// `OBJECT.FEATURE[.ENTITY]`, with the entity resolved to the one the
 /// predicate takes when the file left it out.
 struct EntityRef {
   std::string object;
   std::string feature;
-  Entity entity = Entity::kDefault;
+  EntityKind entity = EntityKind::kPoint;
 };
 
 /// One entry of `relations`.
