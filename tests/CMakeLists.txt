@@ -5,6 +5,7 @@ add_subdirectory(planner)
 add_subdirectory(geometry)
 add_subdirectory(solver)
 add_subdirectory(cli)
+add_subdirectory(kinematics)
 if(NOT TENON_SANITIZE)
   # The installed package works from another project (find_package(tenon)).
   add_test(NAME consumer_project_finds_installed_package

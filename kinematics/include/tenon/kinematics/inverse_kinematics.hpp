@@ -1,0 +1,69 @@
+#pragma once
+// Inverse kinematics: every closed-form solution for UR-type and PUMA-type
+// arms, the damped least-squares solver for any other DH arm.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tenon/kinematics/damped_least_squares.hpp"
+#include "tenon/kinematics/serial_arm.hpp"
+
+namespace tenon::kinematics {
+
+/// The outcome of `SolveIk`.
+enum class IkStatus {
+  kSolved,         ///< at least one solution within the joint limits
+  kOutsideLimits,  ///< the pose is reachable in closed form, but only outside the joint limits
+  kUnreachable,    ///< closed form: the pose is out of the arm's workspace
+  kNotConverged,   ///< numerical: no solution found from the seed and the restarts
+};
+
+/// Spelling of a status: "solved", "outside limits", "unreachable", "not converged".
+const char* IkStatusName(IkStatus status);
+
+/// Options of `SolveIk`.
+struct IkOptions {
+  /// Joint vector the answers are chosen near (rad): among the 2 pi turns a
+  /// joint's limits admit, the nearest to it; at a singularity the free joint
+  /// takes its value; solutions come sorted by distance from it. Also the
+  /// numerical solver's seed. Default: all zeros.
+  std::optional<JointVector> reference;
+  /// A closed-form solution is kept when it reproduces the target this well
+  /// (length unit, rad).
+  double position_tolerance = 1e-6;
+  /// See `position_tolerance`.
+  double orientation_tolerance = 1e-9;
+  /// Use the numerical solver even when a closed form exists.
+  bool force_numerical = false;
+  /// The numerical solver's options (its tolerances are set from the two above).
+  DlsOptions numerical;
+};
+
+/// Every solution `SolveIk` found.
+struct IkResult {
+  /// What happened.
+  IkStatus status = IkStatus::kUnreachable;
+  /// The solutions within the joint limits, no two alike, nearest the reference
+  /// first: up to 8 in closed form, at most 1 numerically (rad).
+  std::vector<JointVector> solutions;
+  /// Whether the closed form answered (else the numerical solver did).
+  bool closed_form = false;
+  /// Closed-form candidates that reproduce the target before the limits were
+  /// applied (branches that coincide at a singularity count once each).
+  int solutions_ignoring_limits = 0;
+  /// For a status other than kSolved, why, in words.
+  std::string reason;
+};
+
+/// Joint vectors q within the limits with arm.WorldTTool(q) = world_T_tool
+/// (world frame). For a kThreeParallel arm (UR: Hawkins's shoulder / wrist
+/// decomposition) or a kSphericalWrist arm (PUMA: wrist-centre decoupling),
+/// every solution, up to 8; at a wrist singularity one of each continuum (the
+/// free joint at the reference). Otherwise, or with force_numerical, the
+/// damped least-squares solver from the reference. Throws
+/// std::invalid_argument if the target is not rigid or the reference has the
+/// wrong size or is not finite.
+IkResult SolveIk(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options = {});
+
+}  // namespace tenon::kinematics
