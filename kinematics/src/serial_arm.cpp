@@ -78,6 +78,25 @@ ArmStructure Classify(const std::vector<DhRow>& rows, double reach) {
   return ArmStructure::kGeneral;
 }
 
+// (r, p) <- (r, p) * Rz(theta) Tz(d) Tx(a) Rx(alpha), written out on the
+// columns c0, c1, c2 of r: new c0 = ct c0 + st c1, u = -st c0 + ct c1,
+// new c1 = ca u + sa c2, new c2 = ca c2 - sa u, p += a (new c0) + d c2. A
+// third of the work of a general 4x4 product, and no expression templates to
+// inline in unoptimised builds.
+void AppendLink(double* r, double* p, double ct, double st, double ca, double sa, double a, double d) {
+  for (int k = 0; k < 3; ++k) {
+    const double c0 = r[k];
+    const double c1 = r[3 + k];
+    const double c2 = r[6 + k];
+    const double x = ct * c0 + st * c1;
+    const double u = ct * c1 - st * c0;
+    p[k] += a * x + d * c2;
+    r[k] = x;
+    r[3 + k] = ca * u + sa * c2;
+    r[6 + k] = ca * c2 - sa * u;
+  }
+}
+
 }  // namespace
 
 const char* ArmStructureName(ArmStructure structure) {
@@ -197,16 +216,28 @@ Pose SerialArm::LinkTransform(int i, double q_i) const {
   return t;
 }
 
+Pose SerialArm::Chain(const JointVector& q, const Pose& start) const {
+  Eigen::Matrix3d r = start.linear();  // column-major, as AppendLink reads it
+  Eigen::Vector3d p = start.translation();
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    const double theta = q[static_cast<Eigen::Index>(i)] + rows_[i].offset;
+    AppendLink(r.data(), p.data(), std::cos(theta), std::sin(theta), cos_alpha_[i], sin_alpha_[i], rows_[i].a,
+               rows_[i].d);
+  }
+  Pose t = Pose::Identity();
+  t.linear() = r;
+  t.translation() = p;
+  return t;
+}
+
 Pose SerialArm::BaseTFlange(const JointVector& q) const {
   CheckSize(q, "BaseTFlange");
-  Pose t = LinkTransform(1, q[0]);
-  for (int i = 2; i <= Dof(); ++i) t = t * LinkTransform(i, q[i - 1]);
-  return t;
+  return Chain(q, Pose::Identity());
 }
 
 Pose SerialArm::WorldTTool(const JointVector& q) const {
   CheckSize(q, "WorldTTool");
-  return world_T_base_ * BaseTFlange(q) * flange_T_tool_;
+  return Chain(q, world_T_base_) * flange_T_tool_;
 }
 
 std::vector<Pose> SerialArm::WorldTFrames(const JointVector& q) const {

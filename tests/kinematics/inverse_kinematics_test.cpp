@@ -35,16 +35,21 @@ double WrappedDistance(const JointVector& a, const JointVector& b) {
 }
 
 // Every solution is finite, within the limits and reproduces the target.
+// (Plain checks with one failure message: the round trips call this 10,000
+// times and must stay fast under the sanitizers.)
 void ExpectValidSolutions(const SerialArm& arm, const Pose& target, const IkResult& result, const std::string& what) {
   ASSERT_EQ(result.status, IkStatus::kSolved) << what << ": " << result.reason;
   ASSERT_FALSE(result.solutions.empty()) << what;
   EXPECT_LE(result.solutions.size(), 8u) << what;
   for (const JointVector& q : result.solutions) {
     ASSERT_TRUE(q.allFinite()) << what;
-    EXPECT_TRUE(arm.WithinLimits(q)) << what << ": " << q.transpose();
     const Pose reached = arm.WorldTTool(q);
-    EXPECT_LT(PositionError(reached, target), kPositionTolerance) << what;
-    EXPECT_LT(OrientationError(reached, target), kOrientationTolerance) << what;
+    const double position = PositionError(reached, target);
+    const double orientation = OrientationError(reached, target);
+    if (!arm.WithinLimits(q) || !(position < kPositionTolerance) || !(orientation < kOrientationTolerance)) {
+      ADD_FAILURE() << what << ": solution " << q.transpose() << " within limits " << arm.WithinLimits(q)
+                    << ", " << position << " mm and " << orientation << " rad from the target";
+    }
   }
 }
 
@@ -61,7 +66,8 @@ double Conditioning(const SerialArm& arm, const JointVector& q) {
 
 // FK(IK(x)) = x over 10,000 poses x = FK(q), q uniform within the limits:
 // every solution valid, and q itself among them (up to 2 pi turns) unless q
-// is within 1e-6 of a singularity (counted; such q are a measure-zero set).
+// is within 1e-6 of a singularity (counted, and at most a few: such q are
+// rare among uniform samples).
 void RoundTrip(SerialArm arm, std::uint64_t seed) {
   arm.SetWorldTBase(bench::SampleWorldTBase());
   arm.SetFlangeTTool(bench::SampleFlangeTTool());
@@ -78,17 +84,17 @@ void RoundTrip(SerialArm arm, std::uint64_t seed) {
     EXPECT_TRUE(result.closed_form);
     most = std::max(most, result.solutions.size());
     if (result.solutions.size() == 8) ++eight;
-    if (Conditioning(arm, q) < 1e-6) {
-      ++near_singular;
-      continue;
-    }
     bool found = false;
     for (const JointVector& s : result.solutions) found = found || WrappedDistance(s, q) < 1e-6;
+    if (!found && Conditioning(arm, q) < 1e-6) {
+      ++near_singular;  // q is one of a continuum there, or two branches merge
+      continue;
+    }
     EXPECT_TRUE(found) << arm.Name() << " sample " << k << ": the generating q " << q.transpose()
                        << " is not among the " << result.solutions.size() << " solutions";
     if (::testing::Test::HasFailure()) return;
   }
-  std::printf("%s: 10000 poses, %d with all 8 solutions, %d within 1e-6 of a singularity\n", arm.Name().c_str(),
+  std::printf("%s: 10000 poses, %d with all 8 solutions, %d missing q within 1e-6 of a singularity\n", arm.Name().c_str(),
               eight, near_singular);
   EXPECT_LT(near_singular, 10);
   EXPECT_EQ(most, 8u);

@@ -116,6 +116,8 @@ class SerialArm {
 
  private:
   void CheckSize(const JointVector& q, const char* what) const;
+  // start * base_T_flange(q), q of the right size.
+  Pose Chain(const JointVector& q, const Pose& start) const;
 
   std::vector<DhRow> rows_;
   std::vector<double> cos_alpha_;
