@@ -188,12 +188,16 @@ bool SerialArm::WrapIntoLimits(JointVector& q, const JointVector& reference) con
     const DhRow& row = rows_[static_cast<std::size_t>(i)];
     const double v = q[i];
     if (!std::isfinite(v)) return false;
+    // Within the limits and within half a turn of the reference: no other
+    // admissible turn is nearer.
+    if (v >= row.lower && v <= row.upper && std::abs(v - reference[i]) <= kPi) continue;
     // The admissible turns k put v + 2 pi k in [lower, upper] (with slack);
     // of those, the one nearest the reference.
-    const double k_min = std::ceil((row.lower - kLimitSlack - v) / kTwoPi);
-    const double k_max = std::floor((row.upper + kLimitSlack - v) / kTwoPi);
+    constexpr double kTurnsPerRad = 1.0 / kTwoPi;
+    const double k_min = std::ceil((row.lower - kLimitSlack - v) * kTurnsPerRad);
+    const double k_max = std::floor((row.upper + kLimitSlack - v) * kTurnsPerRad);
     if (k_min > k_max) return false;
-    const double k_near = std::round((reference[i] - v) / kTwoPi);
+    const double k_near = std::round((reference[i] - v) * kTurnsPerRad);
     const double k = std::clamp(k_near, k_min, k_max);
     q[i] = std::clamp(v + kTwoPi * k, row.lower, row.upper);
   }

@@ -188,6 +188,40 @@ TEST(InverseKinematics, ReportsUnreachableWhenPoseIsBeyondReach) {
   EXPECT_EQ(SolveIk(Puma560(), inside).status, IkStatus::kUnreachable);
 }
 
+// The UR5e with its elbow stretched, the target moved outward along the arm
+// by `delta` mm (orientation kept): just beyond the edge the acos argument is
+// clamped and the branch checked; further out there is no solution.
+TEST(InverseKinematics, ClampsOntoWorkspaceEdgeWhenTargetIsJustBeyondReach) {
+  const SerialArm arm = Ur5e();
+  const JointVector q = (JointVector(6) << 0.4, -0.7, 0.0, -0.9, 1.1, 0.6).finished();
+  const std::vector<Pose> frames = arm.WorldTFrames(q);
+  const Eigen::Vector3d outward = (frames[3].translation() - frames[1].translation()).normalized();
+  for (const double delta : {1e-8, 1e-3}) {
+    Pose target = arm.WorldTTool(q);
+    target.translation() += delta * outward;
+    const IkResult result = SolveIk(arm, target);
+    if (delta < 1e-6) {
+      ExpectValidSolutions(arm, target, result, "1e-8 mm beyond the edge");
+    } else {
+      EXPECT_EQ(result.status, IkStatus::kUnreachable) << IkStatusName(result.status);
+    }
+  }
+}
+
+TEST(InverseKinematics, KeepsSameSolutionsWhenEverySolutionIsChecked) {
+  for (const SerialArm& arm : {Ur5e(), Puma560()}) {
+    IkOptions checked;
+    checked.check_every_solution = true;
+    for (const JointVector& q : bench::RandomJointSamples(arm, 1000, 31)) {
+      const Pose target = arm.WorldTTool(q);
+      const IkResult fast = SolveIk(arm, target);
+      const IkResult slow = SolveIk(arm, target, checked);
+      ASSERT_EQ(fast.solutions.size(), slow.solutions.size()) << arm.Name();
+      for (std::size_t i = 0; i < fast.solutions.size(); ++i) EXPECT_EQ(fast.solutions[i], slow.solutions[i]);
+    }
+  }
+}
+
 TEST(InverseKinematics, ReportsOutsideLimitsWhenOnlyBranchesBeyondLimitsReach) {
   std::vector<DhRow> rows = Puma560().Rows();
   const JointVector q = (JointVector(6) << 1.0, 0.6, -0.5, 0.4, 0.8, -0.7).finished();

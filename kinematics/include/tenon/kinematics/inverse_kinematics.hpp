@@ -29,11 +29,16 @@ struct IkOptions {
   /// takes its value; solutions come sorted by distance from it. Also the
   /// numerical solver's seed. Default: all zeros.
   std::optional<JointVector> reference;
-  /// A closed-form solution is kept when it reproduces the target this well
-  /// (length unit, rad).
+  /// A closed-form solution whose computation clamped an acos or asin
+  /// argument onto +-1 (a target at or just beyond the workspace's edge) is
+  /// kept only when it reproduces the target this well (length unit, rad);
+  /// also the numerical solver's tolerance.
   double position_tolerance = 1e-6;
   /// See `position_tolerance`.
   double orientation_tolerance = 1e-9;
+  /// Check every closed-form solution by forward kinematics, not only the
+  /// clamped ones (about twice the time; the tests show it drops nothing).
+  bool check_every_solution = false;
   /// Use the numerical solver even when a closed form exists.
   bool force_numerical = false;
   /// The numerical solver's options (its tolerances are set from the two above).
