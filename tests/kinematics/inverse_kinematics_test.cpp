@@ -105,6 +105,43 @@ TEST(InverseKinematics, ReproducesEveryPoseWhenUr5eSamplesAreRandom) { RoundTrip
 
 TEST(InverseKinematics, ReproducesEveryPoseWhenPuma560SamplesAreRandom) { RoundTrip(Puma560(), 12); }
 
+// The closed forms hold for any arm of the two structures, not only the
+// built-in numbers: other lengths, theta offsets, d2 and d3 on the UR type,
+// d1 and d6 on the PUMA type (1,000 poses each, limits +-2 pi).
+TEST(InverseKinematics, ReproducesEveryPoseWhenArmsOfBothStructuresHaveOtherParameters) {
+  const double pi2 = kPi / 2;
+  const double lim = 2 * kPi;
+  const SerialArm ur_like({{0, pi2, 180.7, 0.3, -lim, lim},
+                           {-612.7, 0, 25.0, -pi2, -lim, lim},
+                           {-571.6, 0, -10.0, 0.2, -lim, lim},
+                           {0, pi2, 174.2, -0.4, -lim, lim},
+                           {0, -pi2, 119.9, 1.0, -lim, lim},
+                           {0, 0, 116.6, -2.0, -lim, lim}},
+                          bench::SampleWorldTBase(), bench::SampleFlangeTTool(), "ur-like");
+  const SerialArm puma_like({{0, pi2, 670.0, 0.1, -lim, lim},
+                             {450.0, 0, 30.0, pi2, -lim, lim},
+                             {-35.0, -pi2, 120.0, -0.3, -lim, lim},
+                             {0, pi2, 410.0, 0.5, -lim, lim},
+                             {0, -pi2, 0, -0.2, -lim, lim},
+                             {0, 0, 95.0, 1.5, -lim, lim}},
+                            bench::SampleWorldTBase(), bench::SampleFlangeTTool(), "puma-like");
+  ASSERT_EQ(ur_like.Structure(), ArmStructure::kThreeParallel);
+  ASSERT_EQ(puma_like.Structure(), ArmStructure::kSphericalWrist);
+  for (const SerialArm* arm : {&ur_like, &puma_like}) {
+    int missed = 0;
+    for (const JointVector& q : bench::RandomJointSamples(*arm, 1000, 41)) {
+      const Pose target = arm->WorldTTool(q);
+      const IkResult result = SolveIk(*arm, target);
+      ExpectValidSolutions(*arm, target, result, arm->Name());
+      if (::testing::Test::HasFailure()) return;
+      bool found = false;
+      for (const JointVector& s : result.solutions) found = found || WrappedDistance(s, q) < 1e-6;
+      if (!found && !(Conditioning(*arm, q) < 1e-6)) ++missed;
+    }
+    EXPECT_EQ(missed, 0) << arm->Name();
+  }
+}
+
 // Singular configurations: the pose is still solved, without NaN, and the
 // Jacobian proves the configuration singular.
 void ExpectSolvedAtSingularity(const SerialArm& arm, const JointVector& q, const std::string& what) {
