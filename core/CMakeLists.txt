@@ -1,2 +1,2 @@
 # The bottom room: the error types every library raises, and text helpers.
-tenon_add_library(tenon_core SOURCES src/error.cpp)
+tenon_add_library(tenon_core SOURCES src/error.cpp src/text.cpp)

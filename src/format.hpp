@@ -1,18 +1,12 @@
 #pragma once
-// Number formatting shared by the text reports: shortest form that reads back
-// to the value printed with 6 significant digits, so output is stable.
+// Numbers in the command's reports: solver round-off reads as 0.
 
-#include <cmath>
-#include <cstdio>
 #include <string>
+
+#include "tenon/core/text.hpp"
 
 namespace tenon::cli {
 
-inline std::string Num(double v) {
-  if (std::abs(v) < 1e-9) v = 0;  // solver round-off and "-0" read as 0
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+inline std::string Num(double v) { return FormatRoundedNumber(v); }
 
 }  // namespace tenon::cli

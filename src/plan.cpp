@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "format.hpp"
+#include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/planner/planner.hpp"
@@ -88,12 +89,7 @@ int Plan(const Options& options) {
                  {"mating", mating},
                  {"confidence", g.confidence},
                  {"alternatives", g.alternatives}};
-      if (g.operation == Operation::kFit) jg["angle_of_rotation"] = g.op.angle_of_rotation;
-      if (g.operation == Operation::kThread) jg["threading_rotation"] = g.op.threading_rotation;
-      if (g.operation == Operation::kDoubleInsert) {
-        jg["receiver_distance"] = g.op.receiver_distance;
-        jg["insertion_distance"] = g.op.insertion_distance;
-      }
+      for (const StructureSlot& slot : Spec(g.operation).Slots(g.op)) jg[std::string(slot.key)] = slot.value;
       goals.push_back(jg);
     }
     Json questions = Json::array();
@@ -133,8 +129,7 @@ int Plan(const Options& options) {
         for (std::size_t i = 0; i < g.mating_names.size(); ++i)
           os << (i ? "; " : "") << g.mating_names[i].first << " -> " << g.mating_names[i].second;
         os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << " alternatives";
-        if (g.operation == Operation::kFit) os << ", rotate up to " << Num(g.op.angle_of_rotation) << " deg";
-        if (g.operation == Operation::kThread) os << ", turn " << Num(g.op.threading_rotation) << " deg";
+        os << Spec(g.operation).SummaryText(g.op);
         os << ")\n";
       }
     } else {

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "format.hpp"
 #include "tenon/workspace/loader.hpp"
-#include "tenon/solver/invalid_argument.hpp"
+#include "tenon/assembly/relation_compiler.hpp"
 #include "tenon/solver/solve.hpp"
 
 namespace tenon::cli {
@@ -28,43 +28,10 @@ std::string Label(std::size_t index, const Relation& r) {
 
 int Solve(const Options& options) {
   const Workspace ws = LoadWorkspace(options.file);
-  solver::Problem problem;
-  std::vector<int> body_of(ws.objects.size(), -1);
-  auto body = [&](const std::string& name) {
-    const int o = ws.ObjectIndex(name);
-    if (body_of[static_cast<std::size_t>(o)] < 0) {
-      const Object& obj = ws.objects[static_cast<std::size_t>(o)];
-      body_of[static_cast<std::size_t>(o)] = problem.AddBody(obj.name, obj.world_T_object, obj.fixed);
-    }
-    return body_of[static_cast<std::size_t>(o)];
-  };
-  for (std::size_t i = 0; i < ws.relations.size(); ++i) {
-    const Relation& r = ws.relations[i];
-    solver::Relation rel;
-    rel.kind = r.predicate;
-    rel.label = Label(i, r);
-    if (kinematics::Traits(r.predicate).parameter == kinematics::PredicateParameter::kOffset) rel.offset = r.offset;
-    rel.value = r.value;
-    for (const EntityRef& a : r.args) {
-      const Feature& f = *ws.FindObject(a.object)->FindFeature(a.feature);
-      const int b = body(a.object);
-      const kinematics::Axis axis{f.center, f.normal};
-      switch (a.entity) {
-        case EntityKind::kThread: rel.arguments.push_back(solver::Entity::MakeThread(b, axis, f.width)); break;
-        case EntityKind::kPoint: rel.arguments.push_back(solver::Entity::MakePoint(b, f.center)); break;
-        case EntityKind::kAxis: rel.arguments.push_back(solver::Entity::MakeAxis(b, axis)); break;
-        case EntityKind::kPlane:
-          rel.arguments.push_back(solver::Entity::MakePlane(b, kinematics::Plane{f.center, f.normal}));
-          break;
-      }
-    }
-    try {
-      problem.AddRelation(std::move(rel));
-    } catch (const solver::InvalidArgument& e) {
-      throw InvalidInput(r.location, e.what());
-    }
-  }
-  const solver::Summary s = solver::Solve(problem);
+  assembly::RelationCompiler compiler(ws);
+  for (std::size_t i = 0; i < ws.relations.size(); ++i) compiler.Add(ws.relations[i], Label(i, ws.relations[i]));
+  const std::vector<int>& body_of = compiler.bodies();
+  const solver::Summary s = solver::Solve(compiler.problem());
 
   // Every non-fixed object: solved if in a relation, else where it was, free.
   struct Row {

@@ -5,6 +5,9 @@
 
 #include "tenon/assembly/geometric_model.hpp"
 
+#include "tenon/assembly/relation_compiler.hpp"
+#include "tenon/workspace/operation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -50,10 +53,6 @@ g::FeatureGeometry ToGeometry(const Feature& f) {
 }
 
 /// How far a receiving feature takes the inserted one (section 4.7, step 4).
-double InsertionDepth(const Feature& receiver) {
-  return IsHollow(receiver.type) ? receiver.depth : 0.0;
-}
-
 void AddUnique(std::vector<std::pair<int, int>>& to, const std::vector<std::pair<int, int>>& from) {
   for (const auto& c : from)
     if (std::find(to.begin(), to.end(), c) == to.end()) to.push_back(c);
@@ -118,13 +117,16 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
   const Eigen::Matrix3d turn =
       Eigen::Quaterniond::FromTwoVectors(old_T.linear() * m.normal, -r_normal).toRotationMatrix();
   Eigen::Matrix3d rotation = turn * old_T.linear();
-  double depth = 0;
-  switch (t.operation) {
-    case Operation::kFit: depth = InsertionDepth(r); break;
-    case Operation::kThread: depth = std::min(m.width, r.width); break;
-    case Operation::kDoubleInsert: {
-      const Feature& r2 = feature(mating[1].second);
-      depth = std::min(InsertionDepth(r), InsertionDepth(r2));
+  const OperationSpec& spec = Spec(t.operation);
+  std::vector<PairView> views;
+  for (const MatingPair& p : mating) {
+    views.push_back({{&feature(p.first), workspace_->objects[static_cast<std::size_t>(p.first.object)].name, 0},
+                     {&feature(p.second), workspace_->objects[static_cast<std::size_t>(p.second.object)].name, 0}});
+  }
+  const double depth = spec.InsertionDepth(views);
+  if (mating.size() > 1) {
+    const Feature& r2 = feature(mating[1].second);
+    {
       // Turn about the first axis so that the second pair lines up.
       const Eigen::Vector3d want = pose_of(mating[1].second) * r2.center - r_center;
       const Eigen::Vector3d have = rotation * (feature(mating[1].first).center - m.center);
@@ -134,7 +136,6 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
         const double angle = std::atan2(r_normal.dot(b.cross(a)), b.dot(a));
         rotation = Eigen::AngleAxisd(angle, r_normal.normalized()).toRotationMatrix() * rotation;
       }
-      break;
     }
   }
   kinematics::Pose new_T = kinematics::Pose::Identity();
@@ -145,28 +146,13 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
     // still: every pair's axes opposed, and the first pair's moving feature
     // at the depth the operation takes it to on the receiver's axis; the
     // other pairs' centres on their receivers' axes.
-    solver::Problem problem;
-    const kinematics::Pose receiver_T = state.world_T_object[static_cast<std::size_t>(mating[0].second.object)];
-    const int rb = problem.AddBody("receiver", receiver_T, true);
-    const int mb = problem.AddBody("mover", new_T, false);
-    for (std::size_t i = 0; i < mating.size(); ++i) {
-      const Feature& mi = feature(mating[i].first);
-      const Feature& ri = feature(mating[i].second);
-      problem.AddRelation({solver::Predicate::kOpposed,
-                           {solver::Entity::MakeAxis(mb, {mi.center, mi.normal}),
-                            solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
-                           std::nullopt, std::nullopt, "opposed " + std::to_string(i)});
-      if (i == 0)
-        problem.AddRelation({solver::Predicate::kCoincident,
-                             {solver::Entity::MakePoint(mb, mi.center),
-                              solver::Entity::MakePoint(rb, ri.center - ri.normal.normalized() * depth)},
-                             std::nullopt, std::nullopt, "inserted"});
-      else
-        problem.AddRelation({solver::Predicate::kOnLine,
-                             {solver::Entity::MakePoint(mb, mi.center),
-                              solver::Entity::MakeAxis(rb, {ri.center, ri.normal})},
-                             std::nullopt, std::nullopt, "on axis " + std::to_string(i)});
-    }
+    RelationCompiler compiler(*workspace_);
+    const int receiver_object = mating[0].second.object;
+    compiler.Body(receiver_object, state.world_T_object[static_cast<std::size_t>(receiver_object)], true);
+    const int mb = compiler.Body(mating[0].first.object, new_T, false);
+    const std::vector<Relation> relations = spec.SpatialRelations(views);
+    for (std::size_t i = 0; i < relations.size(); ++i) compiler.Add(relations[i], "step relation " + std::to_string(i));
+    solver::Problem& problem = compiler.problem();
     solver::SolverOptions options;
     options.num_starts = 1;
     options.diagnose = false;
@@ -190,7 +176,7 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
   for (const MatingPair& p : mating) {
     state.occupied.insert(state.occupied.end(), {p.first, p.second});
     // A close fit or a threading makes its features disappear (section 4.6).
-    const bool consumed = planner::Consumes(t.operation, feature(p.first), feature(p.second), workspace_->tolerances);
+    const bool consumed = spec.Consumes(feature(p.first), feature(p.second), workspace_->tolerances);
     if (consumed) state.consumed.insert(state.consumed.end(), {p.first, p.second});
     state.joints.emplace_back(p, consumed);
   }

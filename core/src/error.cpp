@@ -29,7 +29,7 @@ std::string JoinDiagnostics(const std::vector<Diagnostic>& diagnostics) {
 }  // namespace
 
 InvalidInput::InvalidInput(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(JoinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+    : Error(JoinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 InvalidInput::InvalidInput(SourceLocation location, std::string message)
     : InvalidInput(std::vector<Diagnostic>{{std::move(location), std::move(message)}}) {}

@@ -10,6 +10,7 @@
 // except merging STL's duplicated corner points, which that format requires,
 // and fanning polygons into triangles.
 
+#include "tenon/core/text.hpp"
 #include "mesh_io.hpp"
 
 #include <algorithm>
@@ -42,11 +43,6 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 using Polygon = std::vector<std::size_t>;
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 std::string Trim(const std::string& s) {
   const auto begin = s.find_first_not_of(" \t\r\n");

@@ -1,17 +1,12 @@
 #pragma once
-// Numbers in the planner's trace and explanations (private to the planner):
-// six significant digits, so the same plan prints the same text.
+// Numbers in the planner's trace and explanations: the project's one format.
 
-#include <sstream>
 #include <string>
+
+#include "tenon/core/text.hpp"
 
 namespace tenon::planner {
 
-inline std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+inline std::string Num(double v) { return FormatNumber(v); }
 
 }  // namespace tenon::planner

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "number_text.hpp"
+#include "pair_views.hpp"
 #include "search.hpp"
 
 namespace tenon::planner {
@@ -34,34 +35,8 @@ std::string Upper(std::string s) {
 }
 
 std::string GoalDescription(const Task& task) {
-  return "(" + std::string(ToString(task.operation)) + " " + task.first +
-         (task.operation == Operation::kThread ? " with " : " in ") + task.second + ")";
-}
-
-/// Symmetry of a feature about its normal axis, as the smallest rotation
-/// (degrees) that maps it onto itself; 0 for a round feature. Keying details
-/// beside it (a pair of flanges in a round hole) break a round symmetry.
-int SymmetryAngle(FeatureId id, const Database& db) {
-  const Feature& f = db.feature(id);
-  int angle = 0;
-  switch (f.type) {
-    case FeatureType::kRectangularFace:
-    case FeatureType::kRectangularHole:
-      angle = std::abs(f.length - f.width) <= 1e-9 * std::max(f.length, f.width) ? 90 : 180;
-      break;
-    case FeatureType::kSemiCylindricalDepression: angle = 360; break;
-    default: angle = 0;
-  }
-  static const std::set<std::string> kKeying = {"flange", "groove", "key", "keyway", "slot",
-                                                "tab", "notch", "rib", "tongue"};
-  int keys = 0;
-  for (FeatureId r : db.Related(id))
-    if (kKeying.count(db.feature(r).DetailKind())) ++keys;
-  if (keys > 0) {
-    const int by_keys = 360 / keys;
-    angle = angle == 0 ? by_keys : std::lcm(angle, by_keys);
-  }
-  return std::min(angle, 360);
+  return "(" + std::string(ToString(task.operation)) + " " + task.first + " " +
+         std::string(Spec(task.operation).DescriptionJoiner()) + " " + task.second + ")";
 }
 
 class Refiner {
@@ -95,7 +70,7 @@ std::size_t Refiner::Pairings(const Task& task, Visit visit) const {
   const std::vector<FeatureId> fa = db_.KnownFeatures(a), fb = db_.KnownFeatures(b);
   std::vector<MatingPair> m;
   std::size_t count = 0;
-  if (task.operation != Operation::kDoubleInsert) {
+  if (Spec(task.operation).Pairs() == 1) {
     // The moving part's features outer, the receiver's inner, in file order.
     m.resize(1);
     for (FeatureId x : fa)
@@ -138,8 +113,8 @@ void Refiner::Enumerate(int t) {
     node.task = t;
     node.op.operation = task.operation;
     node.enumeration_index = static_cast<int>(accepted.size());
-    for (const MatingPair& p : mating)
-      if (task.operation != Operation::kThread)
+    if (Spec(task.operation).Insertion())
+      for (const MatingPair& p : mating)
         node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
     node.rules_applied.emplace_back("operation-constraints");
     accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
@@ -293,18 +268,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   // Operator structures (figure 5), now that the sensor has told what it could.
   for (GoalNode& node : net.nodes) {
     if (node.level != GoalNode::Level::kFeature) continue;
-    const auto& m = node.mating;
-    if (node.op.operation == Operation::kThread) {
-      const Feature& u = db.feature(m[0].first);
-      const Feature& v = db.feature(m[0].second);
-      node.op.threading_rotation = 360.0 * std::min(u.width, v.width) / std::max(u.pitch, v.pitch);
-    } else if (node.op.operation == Operation::kFit) {
-      const int a = SymmetryAngle(m[0].first, db), b = SymmetryAngle(m[0].second, db);
-      node.op.angle_of_rotation = (a == 0 || b == 0) ? 0 : std::min(std::lcm(a, b), 360);
-    } else {
-      node.op.receiver_distance = (db.feature(m[0].second).center - db.feature(m[1].second).center).norm();
-      node.op.insertion_distance = (db.feature(m[0].first).center - db.feature(m[1].first).center).norm();
-    }
+    node.op = Spec(node.op.operation).Structure(Views(node.mating, db, true));
   }
 
   trace.Line("Subgoal Selection");

@@ -11,118 +11,13 @@
 #include "tenon/planner/rulebase.hpp"
 
 #include "number_text.hpp"
+#include "pair_views.hpp"
 
 namespace tenon::planner {
 
 namespace {
 
 GoalNode& Node(GoalNetwork& net, int i) { return net.nodes[static_cast<std::size_t>(i)]; }
-
-/// A rejection: the reason is built only when the caller wants it.
-template <typename Reason>
-bool Fail(std::string* why, Reason reason) {
-  if (why) *why = reason();
-  return false;
-}
-
-bool SizeFits(double inserted, double receiver) {
-  // "at least as large": equal sizes fit; a relative 1e-9 absorbs rounding.
-  return inserted <= receiver * (1 + 1e-9);
-}
-
-// ---- Operation constraints -------------------------------------------------
-
-class ReceiverHollow : public ConstraintRule {
- public:
-  std::string_view Name() const override { return "receiver-hollow"; }
-  bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
-  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
-              std::string* why) const override {
-    for (const MatingPair& p : mating)
-      if (!IsHollow(db.feature(p.second).type))
-        return Fail(why, [&] { return db.Name(p.second) + " (" + std::string(ToString(db.feature(p.second).type)) + ") is not hollow"; });
-    return true;
-  }
-};
-
-class InsertionNoThread : public ConstraintRule {
- public:
-  std::string_view Name() const override { return "insertion-not-thread"; }
-  bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
-  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
-              std::string* why) const override {
-    for (const MatingPair& p : mating)
-      if (db.feature(p.first).type == FeatureType::kThread)
-        return Fail(why, [&] { return db.Name(p.first) + " is a thread: threads mate only by THREAD"; });
-    return true;
-  }
-};
-
-class InsertionSize : public ConstraintRule {
- public:
-  std::string_view Name() const override { return "receiver-large-enough"; }
-  bool AppliesTo(Operation op) const override { return op != Operation::kThread; }
-  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
-              std::string* why) const override {
-    for (const MatingPair& p : mating) {
-      const double a = db.feature(p.first).ProfileSize(), b = db.feature(p.second).ProfileSize();
-      if (!SizeFits(a, b))
-        return Fail(why, [&] { return db.Name(p.first) + " (size " + Num(a) + ") is larger than " + db.Name(p.second) +
-               " (size " + Num(b) + ")"; });
-    }
-    return true;
-  }
-};
-
-class ThreadKinds : public ConstraintRule {
- public:
-  std::string_view Name() const override { return "thread-internal-external"; }
-  bool AppliesTo(Operation op) const override { return op == Operation::kThread; }
-  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances&,
-              std::string* why) const override {
-    const Feature& u = db.feature(mating[0].first);
-    const Feature& v = db.feature(mating[0].second);
-    if (u.type != FeatureType::kThread) return Fail(why, [&] { return db.Name(mating[0].first) + " is not a thread"; });
-    if (v.type != FeatureType::kThread) return Fail(why, [&] { return db.Name(mating[0].second) + " is not a thread"; });
-    if (!u.internal) return Fail(why, [&] { return db.Name(mating[0].first) + " is an external thread; the enclosing part needs an internal one"; });
-    if (v.internal) return Fail(why, [&] { return db.Name(mating[0].second) + " is an internal thread; the enclosed part needs an external one"; });
-    return true;
-  }
-};
-
-class ThreadDimensions : public ConstraintRule {
- public:
-  std::string_view Name() const override { return "thread-dimensions"; }
-  bool AppliesTo(Operation op) const override { return op == Operation::kThread; }
-  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances& tol,
-              std::string* why) const override {
-    const Feature& u = db.feature(mating[0].first);
-    const Feature& v = db.feature(mating[0].second);
-    auto names = [&] { return db.Name(mating[0].first) + " and " + db.Name(mating[0].second); };
-    if (!NearlyEqual(u.diameter, v.diameter, tol))
-      return Fail(why, [&] { return "diameters of " + names() + " differ (" + Num(u.diameter) + " vs " + Num(v.diameter) + ")"; });
-    if (!NearlyEqual(u.pitch, v.pitch, tol))
-      return Fail(why, [&] { return "pitches of " + names() + " differ (" + Num(u.pitch) + " vs " + Num(v.pitch) + ")"; });
-    if (!NearlyEqual(u.width, v.width, tol))
-      return Fail(why, [&] { return "widths of " + names() + " differ (" + Num(u.width) + " vs " + Num(v.width) + ")"; });
-    return true;
-  }
-};
-
-class DoubleInsertDistance : public ConstraintRule {
- public:
-  std::string_view Name() const override { return "double-insert-distance"; }
-  bool AppliesTo(Operation op) const override { return op == Operation::kDoubleInsert; }
-  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances& tol,
-              std::string* why) const override {
-    const double r = (db.feature(mating[0].second).center - db.feature(mating[1].second).center).norm();
-    const double m = (db.feature(mating[0].first).center - db.feature(mating[1].first).center).norm();
-    if (!NearlyEqual(r, m, tol))
-      return Fail(why, [&] { return db.Name(mating[0].second) + " and " + db.Name(mating[1].second) + " are " + Num(r) +
-             " apart, " + db.Name(mating[0].first) + " and " + db.Name(mating[1].first) + " " + Num(m); });
-    return true;
-  }
-};
 
 // ---- Heuristics --------------------------------------------------------------
 
@@ -155,7 +50,7 @@ class ClosenessOfFit : public HeuristicRule {
   void Apply(int goal, RuleContext& ctx) const override {
     GoalNode& g = Node(ctx.network, goal);
     const Operation op = Node(ctx.network, g.subgoals.empty() ? goal : g.subgoals[0]).op.operation;
-    if (g.subgoals.size() < 2 || op == Operation::kThread) return;
+    if (g.subgoals.size() < 2 || !Spec(op).Insertion()) return;
     double best = std::numeric_limits<double>::infinity();
     for (int s : g.subgoals) best = std::min(best, Node(ctx.network, s).size_difference);
     std::vector<int> promoted;
@@ -286,6 +181,7 @@ bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std:
 
 std::string Describe(const GoalNode& subgoal, const Database& db) {
   const auto& m = subgoal.mating;
+  const OperationSpec& spec = Spec(subgoal.op.operation);
   std::string out;
   out.reserve(96);
   auto feature = [&](FeatureId f, bool with_object) {
@@ -297,43 +193,38 @@ std::string Describe(const GoalNode& subgoal, const Database& db) {
     }
   };
   out += '(';
-  out += ToString(subgoal.op.operation);
-  out += ' ';
-  feature(m[0].first, true);
-  out += subgoal.op.operation == Operation::kThread ? " with " : " in ";
-  feature(m[0].second, true);
-  if (subgoal.op.operation == Operation::kDoubleInsert) {
-    out += " and ";
-    feature(m[1].first, false);
-    out += " in ";
-    feature(m[1].second, false);
+  out += spec.Name();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    out += i == 0 ? " " : " and ";
+    feature(m[i].first, i == 0);
+    out += ' ';
+    out += spec.DescriptionJoiner();
+    out += ' ';
+    feature(m[i].second, i == 0);
   }
   out += ')';
   return out;
 }
 
 bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol) {
-  return Consumes(op, db.feature(pair.first), db.feature(pair.second), tol);
-}
-
-bool Consumes(Operation op, const Feature& first, const Feature& second, const Tolerances& tol) {
-  if (op == Operation::kThread) return true;
-  const double inserted = first.ProfileSize();
-  const double receiver = second.ProfileSize();
-  return receiver - inserted <= tol.close_fit * receiver;
-}
-
-void Rulebase::AddConstraint(std::unique_ptr<ConstraintRule> rule) {
-  for (Operation op : {Operation::kFit, Operation::kThread, Operation::kDoubleInsert})
-    if (rule->AppliesTo(op)) applicable_[static_cast<int>(op)].push_back(constraints_.size());
-  constraints_.push_back(std::move(rule));
+  return Spec(op).Consumes(db.feature(pair.first), db.feature(pair.second), tol);
 }
 
 bool Rulebase::Admits(Operation op, const std::vector<MatingPair>& mating, const Database& db,
                       const Tolerances& tol, std::size_t* failed, std::string* why) const {
-  for (std::size_t r : applicable_[static_cast<int>(op)]) {
-    if (constraints_[r]->Admits(mating, db, tol, why)) continue;
-    if (failed) *failed = r;
+  // The operation's own constraints first, then the rules added to the
+  // rulebase that speak about it; `failed` counts through both.
+  const OperationSpec& spec = Spec(op);
+  const std::vector<PairView> views = Views(mating, db);
+  const int own = spec.ConstraintCount();
+  for (int k = 0; k < own; ++k) {
+    if (spec.Admits(k, views, tol, why)) continue;
+    if (failed) *failed = static_cast<std::size_t>(k);
+    return false;
+  }
+  for (std::size_t r = 0; r < constraints_.size(); ++r) {
+    if (!constraints_[r]->AppliesTo(op) || constraints_[r]->Admits(mating, db, tol, why)) continue;
+    if (failed) *failed = static_cast<std::size_t>(own) + r;
     return false;
   }
   return true;
@@ -341,12 +232,6 @@ bool Rulebase::Admits(Operation op, const std::vector<MatingPair>& mating, const
 
 Rulebase Rulebase::Default() {
   Rulebase rb;
-  rb.AddConstraint(std::make_unique<ThreadKinds>());
-  rb.AddConstraint(std::make_unique<ThreadDimensions>());
-  rb.AddConstraint(std::make_unique<ReceiverHollow>());
-  rb.AddConstraint(std::make_unique<InsertionNoThread>());
-  rb.AddConstraint(std::make_unique<InsertionSize>());
-  rb.AddConstraint(std::make_unique<DoubleInsertDistance>());
   rb.AddHeuristic(std::make_unique<ClosenessOfFit>());
   rb.AddHeuristic(std::make_unique<DistinguishingFeatures>());
   rb.AddHeuristic(std::make_unique<FeatureSymmetry>());

@@ -1,4 +1,6 @@
+#include "tenon/core/text.hpp"
 #include "tenon/workspace/loader.hpp"
+#include "tenon/workspace/operation.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -39,12 +41,6 @@ std::string Echo(std::string_view s) {
     out += (u >= 0x20 && u < 0x7f) ? c : '?';
   }
   if (s.size() > 60) out += "...";
-  return out;
-}
-
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 
@@ -836,8 +832,8 @@ void Reader::ReadTasks(const YAML::Node& n, Workspace& ws) {
         ok = false;
       }
       if (!ok) continue;
-      task.text = std::string(ToString(task.operation)) + " " + task.first +
-                  (task.operation == Operation::kThread ? " with " : " into ") + task.second;
+      task.text = std::string(ToString(task.operation)) + " " + task.first + " " +
+                  std::string(Spec(task.operation).Joiners().front()) + " " + task.second;
       ws.tasks.push_back(std::move(task));
     } catch (const InvalidInput& e) {
       for (const Diagnostic& d : e.diagnostics()) Error(d.location, d.message);

@@ -1,5 +1,8 @@
+#include "tenon/core/text.hpp"
 #include "tenon/workspace/task_language.hpp"
+#include "tenon/workspace/operation.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <string>
@@ -23,12 +26,6 @@ std::vector<std::string> Words(std::string_view text) {
   return words;
 }
 
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 std::string Quote(std::string_view s) {
   // Printable, bounded echo of user text for messages.
   std::string out = "\"";
@@ -45,32 +42,29 @@ std::string Quote(std::string_view s) {
 Task ParseInstruction(std::string_view text, const SourceLocation& where) {
   const std::vector<std::string> w = Words(text);
   const auto fail = [&](const std::string& why) -> Task {
-    throw InvalidInput(where, "task " + Quote(text) + ": " + why +
-                                  " (expected `fit X into Y`, `thread U with V` or "
-                                  "`double-insert A into B`)");
+    std::string forms;
+    const std::vector<Operation> ops = AllOperations();
+    for (std::size_t i = 0; i < ops.size(); ++i)
+      forms += std::string(i == 0 ? "" : i + 1 == ops.size() ? " or " : ", ") + "`" + std::string(Spec(ops[i]).Usage()) + "`";
+    throw InvalidInput(where, "task " + Quote(text) + ": " + why + " (expected " + forms + ")");
   };
   if (w.empty()) return fail("empty instruction");
   const std::string verb = Lower(w[0]);
   Task task;
   task.location = where;
-  std::string joiner;
-  if (verb == "fit") {
-    task.operation = Operation::kFit;
-  } else if (verb == "thread") {
-    task.operation = Operation::kThread;
-  } else if (verb == "double-insert") {
-    task.operation = Operation::kDoubleInsert;
-  } else {
-    return fail("unknown operation `" + w[0].substr(0, 40) + "`");
-  }
+  const std::optional<Operation> op = FindOperation(verb);
+  if (!op) return fail("unknown operation `" + w[0].substr(0, 40) + "`");
+  task.operation = *op;
   if (w.size() != 4) return fail("needs 4 words, found " + std::to_string(w.size()));
-  joiner = Lower(w[2]);
-  const bool ok_joiner = task.operation == Operation::kThread ? joiner == "with"
-                                                              : (joiner == "into" || joiner == "in");
-  if (!ok_joiner)
-    return fail("`" + w[2].substr(0, 40) + "` cannot join the parts of a " +
-                std::string(ToString(task.operation)) + " (use " +
-                (task.operation == Operation::kThread ? "`with`" : "`into` or `in`") + ")");
+  const std::string joiner = Lower(w[2]);
+  const std::vector<std::string_view> joiners = Spec(*op).Joiners();
+  if (std::find(joiners.begin(), joiners.end(), joiner) == joiners.end()) {
+    std::string use;
+    for (std::size_t i = 0; i < joiners.size(); ++i)
+      use += std::string(i == 0 ? "" : i + 1 == joiners.size() ? " or " : ", ") + "`" + std::string(joiners[i]) + "`";
+    return fail("`" + w[2].substr(0, 40) + "` cannot join the parts of a " + std::string(ToString(task.operation)) +
+                " (use " + use + ")");
+  }
   task.first = w[1];
   task.second = w[3];
   return task;

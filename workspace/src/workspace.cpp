@@ -72,15 +72,6 @@ std::string_view ToString(FeatureRelation relation) {
   return "?";
 }
 
-std::string_view ToString(Operation op) {
-  switch (op) {
-    case Operation::kFit: return "fit";
-    case Operation::kThread: return "thread";
-    case Operation::kDoubleInsert: return "double-insert";
-  }
-  return "?";
-}
-
 std::string_view FileWord(EntityKind entity) {
   switch (entity) {
     case EntityKind::kPoint: return "center";

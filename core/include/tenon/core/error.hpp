@@ -1,6 +1,10 @@
 #pragma once
-// Errors raised on bad user input. A file with several problems raises one
-// InvalidInput that carries all of them.
+// The one family of exceptions that crosses Tenon's public headers:
+// `Error`, and under it `InvalidInput` (bad user data: a file, a command-line
+// argument, values passed to an API, with every problem located) and
+// `InvalidArgument` (a library used against its contract). A file with
+// several problems raises one InvalidInput that carries all of them. No
+// third-party exception leaves a Tenon library.
 
 #include <stdexcept>
 #include <string>
@@ -25,9 +29,22 @@ struct Diagnostic {
   std::string Format() const;
 };
 
+/// The base of every exception Tenon raises.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A library called against its contract (an unknown id, a malformed
+/// argument built in code). The message says what was expected and found.
+class InvalidArgument : public Error {
+ public:
+  explicit InvalidArgument(const std::string& message) : Error(message) {}
+};
+
 /// Bad input from a user: a file, a command-line argument or an API call.
 /// `what()` is every diagnostic formatted, one per line.
-class InvalidInput : public std::runtime_error {
+class InvalidInput : public Error {
  public:
   explicit InvalidInput(std::vector<Diagnostic> diagnostics);
   InvalidInput(SourceLocation location, std::string message);

@@ -7,24 +7,10 @@
 #include <string_view>
 #include <vector>
 
+#include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/workspace.hpp"
 
 namespace tenon::planner {
-
-/// The slots of figure 5, for the three operations. Angles in degrees,
-/// distances in the workspace unit.
-struct OperatorStructure {
-  Operation operation = Operation::kFit;
-  /// FIT and DOUBLE-INSERT: the largest rotation about the insertion axis that
-  /// may be needed to line the features up, from their symmetry (0 when a
-  /// round feature accepts any angle).
-  double angle_of_rotation = 0;
-  /// DOUBLE-INSERT: distance between the two receiving and the two inserted features.
-  double receiver_distance = 0;
-  double insertion_distance = 0;
-  /// THREAD: rotation needed to run the threads in, 360 * width / pitch.
-  double threading_rotation = 0;
-};
 
 /// A condition on a feature: ACCESSIBLE f (pre- and postconditions), or an
 /// effect: f occupied by the operation, or consumed (gone from the subassembly:

@@ -1,8 +1,9 @@
 #pragma once
-// The rulebase (section 4.1): operation constraints that admit or reject a
-// candidate pairing of features, and heuristics that change confidence rates
-// or defer candidates to choice points. Adding a heuristic means adding one
-// rule here; the search does not change.
+// The rulebase (section 4.1): heuristics that change confidence rates or
+// defer candidates to choice points, and constraints beyond the operations'
+// own (each operation's constraints of section 4.3 are in its unit,
+// tenon/workspace/operation.hpp). Adding a heuristic means adding one rule
+// here; the search does not change.
 
 #include <memory>
 #include <optional>
@@ -38,7 +39,7 @@ struct RuleContext {
   Trace& trace;
 };
 
-/// An operation constraint (section 4.3): judges one candidate.
+/// A constraint added to an operation's own (section 4.3): judges one candidate.
 class ConstraintRule {
  public:
   virtual ~ConstraintRule() = default;
@@ -63,17 +64,18 @@ class HeuristicRule {
 
 class Rulebase {
  public:
-  /// The paper's rules: FIT, THREAD and DOUBLE-INSERT constraints; the
-  /// closeness-of-fit, distinguishing-feature and feature-symmetry heuristics.
+  /// The paper's heuristics: closeness of fit, distinguishing features and
+  /// feature symmetry. The operations' constraints come with the operations.
   static Rulebase Default();
 
-  void AddConstraint(std::unique_ptr<ConstraintRule> rule);
+  void AddConstraint(std::unique_ptr<ConstraintRule> rule) { constraints_.push_back(std::move(rule)); }
   void AddHeuristic(std::unique_ptr<HeuristicRule> rule) { heuristics_.push_back(std::move(rule)); }
   const std::vector<std::unique_ptr<ConstraintRule>>& constraints() const { return constraints_; }
   const std::vector<std::unique_ptr<HeuristicRule>>& heuristics() const { return heuristics_; }
 
-  /// Whether every constraint of the operation admits the candidate. On
-  /// failure, `failed` is set to the index of the first rule that rejects it
+  /// Whether the operation's own constraints, then every added constraint
+  /// that applies to it, admit the candidate. On failure, `failed` is set to
+  /// the position of the first that rejects it (the operation's count first)
   /// and `why` to its reason, when given.
   bool Admits(Operation op, const std::vector<MatingPair>& mating, const Database& db,
               const Tolerances& tol, std::size_t* failed = nullptr, std::string* why = nullptr) const;
@@ -81,8 +83,6 @@ class Rulebase {
  private:
   std::vector<std::unique_ptr<ConstraintRule>> constraints_;
   std::vector<std::unique_ptr<HeuristicRule>> heuristics_;
-  /// Per operation, the indices of the constraints that apply to it.
-  std::vector<std::size_t> applicable_[3];
 };
 
 /// Section 4.4: demoted subgoals are halved, the total taken from them is
@@ -94,9 +94,8 @@ bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std:
 /// `(fit feature b1 of part-b in feature a3 of part-a)`.
 std::string Describe(const GoalNode& subgoal, const Database& db);
 
-/// Whether a pair is a close fit (or a threading): its features are consumed.
+/// Whether a pair is a close fit (or a threading): its features are consumed
+/// (the operation's `OperationSpec::Consumes`).
 bool Consumes(Operation op, const MatingPair& pair, const Database& db, const Tolerances& tol);
-/// The same, for the two features themselves: [moving or enclosing, receiving or enclosed].
-bool Consumes(Operation op, const Feature& first, const Feature& second, const Tolerances& tol);
 
 }  // namespace tenon::planner

@@ -138,8 +138,12 @@ struct MatingPair {
   FeatureId second;
 };
 
-/// The three operations of the task language.
+/// An operation of the task language: the paper's three, and any registered
+/// with `RegisterOperation` (tenon/workspace/operation.hpp), which takes the
+/// next ids. What an operation does is its `OperationSpec`, never a switch
+/// on this id.
 enum class Operation { kFit, kThread, kDoubleInsert };
+/// The operation's verb: `fit`, `thread`, `double-insert`, ...
 std::string_view ToString(Operation op);
 
 /// One instruction. For `fit X into Y` and `double-insert A into B`, `first`
