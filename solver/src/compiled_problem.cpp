@@ -118,10 +118,8 @@ PoseParameters PlacementStart(const PoseParameters& given, int k, std::uint64_t 
 
 }  // namespace
 
-void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
-  const auto& bodies = problem_.bodies();
-  const std::size_t nb = bodies.size();
-  const double length = 1.0 / inv_length_;
+std::vector<CompiledProblem::Step> CompiledProblem::Order() const {
+  const std::size_t nb = problem_.bodies().size();
   std::vector<std::vector<int>> pieces_of(nb);
   auto moving = [&](int body) { return column_of_body_[static_cast<std::size_t>(body)] >= 0; };
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
@@ -149,42 +147,190 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
       if (placed[static_cast<std::size_t>(other(piece, body))]) count(body, piece);
     }
   }
-  std::vector<const Piece*> local;
+  std::vector<Step> steps;
   std::size_t next_anchor = 0;
   for (std::size_t done = 0; done < moving_.size(); ++done) {
-    int body = -1;
+    Step step;
     if (!ready.empty()) {
-      body = ready.begin()->second;
+      step.body = ready.begin()->second;
       ready.erase(ready.begin());
-      local.clear();
-      for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
-        if (placed[static_cast<std::size_t>(other(piece, body))]) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
-      }
-      PoseParameters& pose = (*state_)[static_cast<std::size_t>(body)];
-      const PoseParameters given = pose;
-      PoseParameters best = given;
-      double best_cost = HUGE_VAL;
-      const double enough = options.residual_tolerance * options.residual_tolerance;
-      for (int k = 0; k < kPlacementStarts && best_cost > enough; ++k) {
-        PoseParameters x = PlacementStart(given, k, seed, body);
-        const double cost = PlaceBody(local, body, *state_, length, options.residual_tolerance, &x);
-        if (cost < best_cost) {
-          best_cost = cost;
-          best = x;
+      std::vector<int> reached;
+      for (int piece : pieces_of[static_cast<std::size_t>(step.body)]) {
+        const int o = other(piece, step.body);
+        if (placed[static_cast<std::size_t>(o)]) {
+          step.pieces.push_back(piece);
+          if (std::find(reached.begin(), reached.end(), o) == reached.end()) reached.push_back(o);
         }
       }
-      pose = best;
+      step.neighbours = static_cast<int>(reached.size());
     } else {
       // No body is tied to a placed one: anchor the first unplaced where it is.
       while (placed[static_cast<std::size_t>(moving_[next_anchor])]) ++next_anchor;
-      body = moving_[next_anchor];
+      step.body = moving_[next_anchor];
     }
-    placed[static_cast<std::size_t>(body)] = true;
-    for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
-      const int o = other(piece, body);
+    placed[static_cast<std::size_t>(step.body)] = true;
+    for (int piece : pieces_of[static_cast<std::size_t>(step.body)]) {
+      const int o = other(piece, step.body);
       if (!placed[static_cast<std::size_t>(o)]) count(o, piece);
     }
+    steps.push_back(std::move(step));
   }
+  return steps;
+}
+
+bool CompiledProblem::HasCycles() const {
+  for (const Step& step : Order()) {
+    if (step.neighbours > 1) return true;
+  }
+  return false;
+}
+
+void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
+  const double length = 1.0 / inv_length_;
+  std::vector<const Piece*> local;
+  for (const Step& step : Order()) {
+    if (step.pieces.empty()) continue;
+    local.clear();
+    for (int piece : step.pieces) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
+    PoseParameters& pose = (*state_)[static_cast<std::size_t>(step.body)];
+    const PoseParameters given = pose;
+    PoseParameters best = given;
+    double best_cost = HUGE_VAL;
+    const double enough = options.residual_tolerance * options.residual_tolerance;
+    for (int k = 0; k < kPlacementStarts && best_cost > enough; ++k) {
+      PoseParameters x = PlacementStart(given, k, seed, step.body);
+      const double cost = PlaceBody(local, step.body, *state_, length, options.residual_tolerance, &x);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = x;
+      }
+    }
+    pose = best;
+  }
+}
+
+namespace {
+
+// Squared distance of two poses: rotation angle (radians) and translation in
+// characteristic lengths.
+double PoseDistance2(const PoseParameters& a, const PoseParameters& b, double inv_length) {
+  const double dot = std::min(1.0, std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]));
+  const double angle = 2.0 * std::acos(dot);
+  const double dx = (a[4] - b[4]) * inv_length, dy = (a[5] - b[5]) * inv_length, dz = (a[6] - b[6]) * inv_length;
+  return angle * angle + dx * dx + dy * dy + dz * dz;
+}
+
+// world_T_b * (world_T_a)^-1 * x: the pose x carried along with a body that
+// moves from pose `from` to pose `to` (so the relative pose to it is kept).
+PoseParameters Carry(const PoseParameters& from, const PoseParameters& to, const PoseParameters& x) {
+  const Eigen::Quaterniond qf(from[3], from[0], from[1], from[2]), qt(to[3], to[0], to[1], to[2]),
+      qx(x[3], x[0], x[1], x[2]);
+  const Eigen::Vector3d tf(from[4], from[5], from[6]), tt(to[4], to[5], to[6]), tx(x[4], x[5], x[6]);
+  const Eigen::Quaterniond d = (qt * qf.conjugate()).normalized();
+  const Eigen::Quaterniond q = (d * qx).normalized();
+  const Eigen::Vector3d t = d * (tx - tf) + tt;
+  return {q.x(), q.y(), q.z(), q.w(), t.x(), t.y(), t.z()};
+}
+
+}  // namespace
+
+double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_t seed, const PoseState& prior,
+                                      int width) {
+  const double length = 1.0 / inv_length_;
+  // A relation left unsatisfied weighs far more than any distance from the
+  // prior, so a branch that closes a cycle always beats one that does not,
+  // yet a cycle that closes only approximately (a hinged loop before the
+  // joint descent) still ranks its placements.
+  constexpr double kMisfitWeight = 1e4;
+  constexpr double kDistinct = 1e-6;  // squared pose distance of two branches
+  constexpr int kBranchStarts = 8;    // the prior pose, its three half turns, four random turns
+  struct Entry {
+    double score = 0.0;
+    PoseState poses;
+  };
+  std::vector<Entry> beam(1);
+  beam[0].poses = *state_;
+  for (int body : moving_) beam[0].poses[static_cast<std::size_t>(body)] = prior[static_cast<std::size_t>(body)];
+  std::vector<const Piece*> local;
+  struct Candidate {
+    double score;
+    int entry;
+    PoseParameters pose;
+  };
+  std::vector<Candidate> candidates;
+  for (const Step& step : Order()) {
+    const auto b = static_cast<std::size_t>(step.body);
+    if (step.pieces.empty()) continue;  // an anchor keeps its prior pose in every entry
+    local.clear();
+    for (int piece : step.pieces) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
+    int only_neighbour = -1;
+    if (step.neighbours == 1) {
+      const Piece& p = pieces_[static_cast<std::size_t>(step.pieces.front())];
+      only_neighbour = p.a.body == step.body ? p.b.body : p.a.body;
+    }
+    candidates.clear();
+    auto propose = [&](int e, const PoseParameters& x, double misfit) {
+      const double score = beam[static_cast<std::size_t>(e)].score + kMisfitWeight * misfit +
+                           PoseDistance2(x, prior[b], inv_length_);
+      for (const Candidate& c : candidates) {
+        if (c.entry == e && PoseDistance2(c.pose, x, inv_length_) < kDistinct) return;
+      }
+      candidates.push_back({score, e, x});
+    };
+    // The branches found for the first entry. Relations depend only on the
+    // relative pose of their two bodies, so when the body is tied to one
+    // placed body alone, the same branches serve every other entry, carried
+    // along with that neighbour.
+    std::vector<std::pair<PoseParameters, double>> branches;
+    for (std::size_t e = 0; e < beam.size(); ++e) {
+      const PoseState& poses = beam[e].poses;
+      const bool enumerate = e == 0 || only_neighbour < 0;
+      for (int k = 0; k < (enumerate ? kBranchStarts : 1); ++k) {
+        PoseParameters x = PlacementStart(prior[b], k, seed, step.body);
+        const double misfit = PlaceBody(local, step.body, poses, length, options.residual_tolerance, &x);
+        if (!std::isfinite(misfit)) continue;
+        if (e == 0) branches.emplace_back(x, misfit);
+        propose(static_cast<int>(e), x, misfit);
+      }
+      if (e > 0 && only_neighbour >= 0) {
+        const auto n = static_cast<std::size_t>(only_neighbour);
+        for (const auto& [x, misfit] : branches) {
+          propose(static_cast<int>(e), Carry(beam[0].poses[n], poses[n], x), misfit);
+        }
+      }
+    }
+    if (candidates.empty()) {
+      for (std::size_t e = 0; e < beam.size(); ++e) candidates.push_back({beam[e].score + 1e300, static_cast<int>(e), prior[b]});
+    }
+    const std::size_t keep = std::min(candidates.size(), static_cast<std::size_t>(std::max(1, width)));
+    std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(keep), candidates.end(),
+                      [](const Candidate& x, const Candidate& y) { return x.score < y.score; });
+    std::vector<Entry> next;
+    next.reserve(keep);
+    for (std::size_t i = 0; i < keep; ++i) {
+      const Candidate& c = candidates[i];
+      Entry entry{c.score, beam[static_cast<std::size_t>(c.entry)].poses};
+      entry.poses[b] = c.pose;
+      next.push_back(std::move(entry));
+    }
+    beam = std::move(next);
+  }
+  for (int body : moving_) (*state_)[static_cast<std::size_t>(body)] = beam[0].poses[static_cast<std::size_t>(body)];
+  return beam[0].score;
+}
+
+std::vector<double> CompiledProblem::LengthErrors(const std::vector<double>& scale_of) const {
+  const double length = 1.0 / inv_length_;
+  std::vector<double> squares(relations_.size(), 0.0);
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const Piece& p = pieces_[i];
+    const auto k = static_cast<std::size_t>(piece_relation_[i]);
+    squares[k] += PieceSquaredLengthError(p, (*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                                          (*state_)[static_cast<std::size_t>(p.b.body)].data(), length,
+                                          scale_of[static_cast<std::size_t>(relations_[k])]);
+  }
+  for (double& s : squares) s = std::sqrt(s);
+  return squares;
 }
 
 void CompiledProblem::Minimize(const SolverOptions& options) {

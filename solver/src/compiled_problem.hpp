@@ -40,11 +40,33 @@ class CompiledProblem {
   /// microseconds per body instead of failing a long chain's global descent.
   void Place(const SolverOptions& options, std::uint64_t seed);
 
+  /// Whether the placement order closes a cycle: some body is placed against
+  /// two or more bodies placed before it (or a fixed one and another).
+  bool HasCycles() const;
+
+  /// Places the moving bodies in the order of `Place`, but keeps up to
+  /// `width` partial placements (a beam) instead of one, so that the
+  /// discrete branches of the joints on a cycle (a `parallel` turned over, a
+  /// tilt on the other side) are chosen by the cycles that must close rather
+  /// than body by body. Each body's branches are the distinct local
+  /// solutions from its pose in `prior`, its three half turns and seeded
+  /// random orientations; a placement scores the distance of every placed
+  /// body from its pose in `prior` (radians squared plus squared fractions
+  /// of the characteristic length, as a pose-graph prior) plus 1e4 times the
+  /// relations left unsatisfied (squared residuals). Leaves `*state` at the
+  /// best placement and returns its score.
+  double PlaceBranches(const SolverOptions& options, std::uint64_t seed, const PoseState& prior, int width);
+
   /// Levenberg-Marquardt from the current poses in `*state`.
   void Minimize(const SolverOptions& options);
 
   /// Scaled residual norm of each relation (parallel to `relations()`).
   std::vector<double> RelationResiduals() const;
+
+  /// Error of each relation in length units at the current poses (parallel
+  /// to `relations()`; see `PieceSquaredLengthError`); `scale_of` gives the
+  /// size of every relation of the problem, by problem index.
+  std::vector<double> LengthErrors(const std::vector<double>& scale_of) const;
 
   /// Jacobian in the tangent space at the current poses: one row per
   /// residual, 6 columns per moving body (rotation vector, then translation
@@ -68,6 +90,15 @@ class CompiledProblem {
   std::unique_ptr<ceres::Problem> ceres_;
   std::vector<int> moving_;
   std::vector<int> column_of_body_;  // per body: first column, or -1
+
+  // One step of the placement: a body and its pieces to bodies placed before
+  // it (none for an anchor, left where it is).
+  struct Step {
+    int body = -1;
+    std::vector<int> pieces;
+    int neighbours = 0;  // distinct bodies those pieces reach
+  };
+  std::vector<Step> Order() const;
 };
 
 }  // namespace tenon::solver::internal

@@ -1,5 +1,6 @@
 #include "relation_cost.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ceres/rotation.h>
@@ -269,6 +270,57 @@ double PlaceBody(const std::vector<const Piece*>& pieces, int body, const std::v
     if (summary.status == decltype(solver)::COST_TOO_SMALL || !(cost < 0.5 * previous)) break;
   }
   return cost;
+}
+
+namespace {
+
+// Whether residual `i` of a piece of kind `kind` is an angle (a difference of
+// unit vectors) rather than a length divided by the characteristic length.
+bool IsAngle(RelationKind kind, int i) {
+  switch (kind) {
+    case RelationKind::kOpposed:
+    case RelationKind::kAligned:
+    case RelationKind::kParallel:
+    case RelationKind::kCoplanar:
+    case RelationKind::kAgainst:
+    case RelationKind::kEngaged:
+      return i < 3;
+    case RelationKind::kPerpendicular:
+      return true;
+    case RelationKind::kOnPlane:
+      return i == 1;
+    case RelationKind::kCoincident:
+    case RelationKind::kColinear:
+    case RelationKind::kOnLine:
+    case RelationKind::kDistance:
+      return false;
+  }
+  return false;
+}
+
+bool Representable(const Entity& e) {
+  return e.point.allFinite() && e.point.cwiseAbs().maxCoeff() <= kMaxMagnitude && std::abs(e.width) <= kMaxMagnitude;
+}
+
+}  // namespace
+
+double PieceSquaredLengthError(const Piece& piece, const double* xa, const double* xb, double length, double scale) {
+  if (!Representable(piece.a) || !Representable(piece.b) || !(std::abs(piece.offset) <= kMaxMagnitude) ||
+      !(std::abs(piece.value) <= kMaxMagnitude) || !(length <= kMaxMagnitude)) {
+    return HUGE_VAL;
+  }
+  for (int i = 0; i < kPoseSize; ++i) {
+    if (!(std::abs(xa[i]) <= kMaxMagnitude) || !(std::abs(xb[i]) <= kMaxMagnitude)) return HUGE_VAL;
+  }
+  double r[7] = {0, 0, 0, 0, 0, 0, 0};
+  if (!PieceResiduals(piece, xa, xb, r)) return HUGE_VAL;
+  const double lever = std::max(scale, (TransformPoint(xa, piece.a.point) - TransformPoint(xb, piece.b.point)).norm());
+  double sum = 0.0;
+  for (int i = 0; i < NumResiduals(piece); ++i) {
+    const double e = r[i] * (IsAngle(piece.kind, i) ? lever : length);
+    sum += e * e;
+  }
+  return std::isfinite(sum) ? sum : HUGE_VAL;
 }
 
 ceres::CostFunction* NewPieceCost(const Piece& piece) {

@@ -60,6 +60,19 @@ std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, d
 double PlaceBody(const std::vector<const Piece*>& pieces, int body, const std::vector<PoseParameters>& poses,
                  double length, double tolerance, PoseParameters* x);
 
+/// Numbers beyond this magnitude (length units) make the residuals' squares
+/// overflow: a relation with such an entity, offset or value, or judged at
+/// such a pose, is never satisfied.
+inline constexpr double kMaxMagnitude = 1e150;
+
+/// The error of `piece` at poses `xa`, `xb` in length units: its length
+/// residuals times `length` (the characteristic length), its angle residuals
+/// (radians) times the lever they act over, the larger of `scale` (the
+/// relation's own size) and the distance between the two entities' points.
+/// Returns the squared norm, or HUGE_VAL when a number is not finite or
+/// beyond `kMaxMagnitude`.
+double PieceSquaredLengthError(const Piece& piece, const double* xa, const double* xb, double length, double scale);
+
 /// Autodiff cost over the pose blocks of `piece.a.body` then `piece.b.body`.
 ceres::CostFunction* NewPieceCost(const Piece& piece);
 

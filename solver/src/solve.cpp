@@ -7,6 +7,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <cstdint>
 #include <string>
 
 #include "compiled_problem.hpp"
@@ -24,14 +25,24 @@ using internal::PoseState;
 // of the offsets, values and widths), so that residuals and tolerances do not
 // depend on the unit; the layout of the starting guesses does not enter,
 // except as a fallback when every entity sits at its body origin.
+// Numbers beyond internal::kMaxMagnitude are left out: their relations can
+// never be judged satisfied, and they would shrink every other residual to
+// nothing.
+double Representable(double x) { return std::abs(x) <= internal::kMaxMagnitude ? std::abs(x) : 0.0; }
+
+// The size of one relation: its entity points (body frames), widths, offset
+// and value; 0 when all are 0.
+double RelationSize(const Relation& r) {
+  double size = 0.0;
+  for (const Entity& e : r.arguments) {
+    size = std::max({size, Representable(e.point.stableNorm()), Representable(e.width)});
+  }
+  return std::max({size, Representable(r.offset.value_or(0.0)), Representable(r.value.value_or(0.0))});
+}
+
 double CharacteristicLength(const Problem& problem) {
   double length = 0.0;
-  for (const Relation& r : problem.relations()) {
-    for (const Entity& e : r.arguments) {
-      length = std::max({length, e.point.norm(), e.width});
-    }
-    length = std::max({length, std::abs(r.offset.value_or(0.0)), std::abs(r.value.value_or(0.0))});
-  }
+  for (const Relation& r : problem.relations()) length = std::max(length, RelationSize(r));
   if (length > 0.0) return length;
   Eigen::AlignedBox3d box;
   for (const Relation& r : problem.relations()) {
@@ -39,8 +50,34 @@ double CharacteristicLength(const Problem& problem) {
       box.extend(problem.bodies()[static_cast<std::size_t>(e.body)].world_T_body * e.point);
     }
   }
-  if (!box.isEmpty() && box.diagonal().norm() > 0.0) return box.diagonal().norm();
+  if (!box.isEmpty() && std::isfinite(box.diagonal().norm()) && box.diagonal().norm() > 0.0 &&
+      box.diagonal().norm() <= internal::kMaxMagnitude) {
+    return box.diagonal().norm();
+  }
   return 1.0;
+}
+
+// The size each relation is judged at (see `RelationSolution::satisfied`):
+// its own size, at least 1% of the median size of the problem's relations
+// (so that a relation between points at body origins is not held to a
+// tolerance of nothing), the characteristic length when both are 0.
+std::vector<double> JudgeScales(const Problem& problem, double length) {
+  std::vector<double> sizes;
+  for (const Relation& r : problem.relations()) sizes.push_back(RelationSize(r));
+  std::vector<double> nonzero;
+  for (double x : sizes) {
+    if (x > 0.0) nonzero.push_back(x);
+  }
+  double typical = length;
+  if (!nonzero.empty()) {
+    std::nth_element(nonzero.begin(), nonzero.begin() + static_cast<std::ptrdiff_t>(nonzero.size() / 2), nonzero.end());
+    typical = nonzero[nonzero.size() / 2];
+  }
+  for (double& x : sizes) {
+    x = std::max(x, 0.01 * typical);
+    if (!(x > 0.0)) x = length;
+  }
+  return sizes;
 }
 
 // A connected component of the graph whose nodes are the moving bodies and
@@ -110,12 +147,6 @@ std::vector<Component> Components(const Problem& problem, const std::vector<int>
   return components;
 }
 
-double MaxOf(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::isfinite(x) ? x : HUGE_VAL);
-  return m;
-}
-
 double SumOfSquares(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x * x;
@@ -180,6 +211,24 @@ void Perturb(Snapshot* s, std::seed_seq& seq, double length) {
   }
 }
 
+struct Context {
+  const Problem& problem;
+  const SolverOptions& options;
+  double length;
+  std::vector<double> scales;  // per relation of the problem: the size it is judged at
+};
+
+// Whether every relation of `compiled` holds at the current poses, judged in
+// length units at each relation's size.
+bool AllSatisfied(const CompiledProblem& compiled, const Context& ctx) {
+  const std::vector<double> errors = compiled.LengthErrors(ctx.scales);
+  for (std::size_t k = 0; k < errors.size(); ++k) {
+    const double scale = ctx.scales[static_cast<std::size_t>(compiled.relations()[k])];
+    if (!(errors[k] <= ctx.options.residual_tolerance * scale)) return false;
+  }
+  return true;
+}
+
 struct StartsOutcome {
   bool solved = false;
   std::vector<Snapshot> solutions;  // distinct solved snapshots, in start order
@@ -190,9 +239,12 @@ struct StartsOutcome {
 // at the first solution, or at the best point when none solves. Once a start
 // solves, `keep_searching` (called with `state` at that solution) decides
 // whether the remaining starts run, to look for discrete alternatives.
-StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const SolverOptions& options, double length,
+StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Context& ctx,
                         const std::function<bool()>& keep_searching) {
+  const SolverOptions& options = ctx.options;
+  const double length = ctx.length;
   StartsOutcome out;
+  const bool cycles = options.place_sequentially && options.branch_width > 0 && compiled.HasCycles();
   const std::vector<int>& bodies = compiled.moving_bodies();
   const Snapshot base = Take(*state, bodies);
   double best_score = HUGE_VAL;
@@ -202,16 +254,25 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Solve
     std::seed_seq seq = StartSequence(options.seed, bodies.empty() ? 0 : bodies.front(), k);
     if (k > 0) Perturb(&start, seq, length);
     Put(state, bodies, start);
-    std::vector<double> residuals;
+    bool solved = false;
+    const std::uint64_t placement_seed = SeedFrom(seq);
     if (options.place_sequentially) {
-      compiled.Place(options, SeedFrom(seq));
-      residuals = compiled.RelationResiduals();
+      compiled.Place(options, placement_seed);
+      solved = AllSatisfied(compiled, ctx);
     }
-    if (residuals.empty() || MaxOf(residuals) > options.residual_tolerance) {
+    // A cycle the placement left open: place again choosing every joint's
+    // branch by the cycles, from the same start as a prior.
+    if (!solved && cycles) {
+      PoseState prior = *state;
+      Put(&prior, bodies, start);
+      compiled.PlaceBranches(options, placement_seed, prior, options.branch_width);
+      solved = AllSatisfied(compiled, ctx);
+    }
+    if (!solved) {
       compiled.Minimize(options);
-      residuals = compiled.RelationResiduals();
+      solved = AllSatisfied(compiled, ctx);
     }
-    const bool solved = MaxOf(residuals) <= options.residual_tolerance;
+    const std::vector<double> residuals = compiled.RelationResiduals();
     Snapshot result = Take(*state, bodies);
     const double score = SumOfSquares(residuals);
     if (solved) {
@@ -223,7 +284,7 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Solve
         out.best = result;
         if (!keep_searching()) break;
       }
-    } else if (!out.solved && score < best_score) {
+    } else if (!out.solved && (out.best.empty() || score < best_score)) {  // a NaN score still leaves a best
       best_score = score;
       out.best = result;
     }
@@ -231,12 +292,6 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Solve
   Put(state, bodies, out.best);
   return out;
 }
-
-struct Context {
-  const Problem& problem;
-  const SolverOptions& options;
-  double length;
-};
 
 // The relations of the first part of `subset` that cannot be satisfied from
 // `start` (nor from the perturbed starts), or nothing if all of it solves.
@@ -247,12 +302,12 @@ std::optional<std::vector<int>> FirstInconsistent(const Context& ctx, const std:
   for (int r : constant) {
     PoseState s = start;
     CompiledProblem compiled(ctx.problem, {r}, 1.0 / ctx.length, &s);
-    if (compiled.RelationResiduals()[0] > ctx.options.residual_tolerance) return std::vector<int>{r};
+    if (!AllSatisfied(compiled, ctx)) return std::vector<int>{r};
   }
   for (const Component& comp : comps) {
     PoseState s = start;
     CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s);
-    if (!RunStarts(compiled, &s, ctx.options, ctx.length, [] { return false; }).solved) return comp.relations;
+    if (!RunStarts(compiled, &s, ctx, [] { return false; }).solved) return comp.relations;
   }
   return std::nullopt;
 }
@@ -330,9 +385,40 @@ std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relati
   return conflict;
 }
 
-std::string Labels(const Problem& problem, const std::vector<int>& relations) {
+// Conflict sets on at most this many moving bodies are searched thoroughly
+// enough to be called inconsistent; larger ones are left undecided.
+constexpr int kEvidenceBodies = 4;
+
+// Whether `conflict` is shown inconsistent: it lies on at most
+// kEvidenceBodies moving bodies, and no start of a thorough search (at least
+// eight starts, each placed body by body through every branch the placement
+// finds, then the joint descent) satisfies it. That is evidence, not a
+// proof; a larger set, or one that this search solves, is undecided.
+bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, const PoseState& start) {
+  if (conflict.empty()) return false;
+  std::vector<int> bodies;
+  for (int r : conflict) {
+    for (int b : MovingBodiesOf(ctx.problem, r)) {
+      if (std::find(bodies.begin(), bodies.end(), b) == bodies.end()) bodies.push_back(b);
+    }
+  }
+  if (static_cast<int>(bodies.size()) > kEvidenceBodies) return false;
+  SolverOptions thorough = ctx.options;
+  thorough.num_starts = std::max(ctx.options.num_starts, 8);
+  thorough.place_sequentially = true;
+  thorough.branch_width = std::max(ctx.options.branch_width, 16);
+  const Context strict{ctx.problem, thorough, ctx.length, ctx.scales};
+  return FirstInconsistent(strict, conflict, start).has_value();
+}
+
+std::string Labels(const Problem& problem, const std::vector<int>& relations, std::size_t at_most = SIZE_MAX) {
   std::string out;
-  for (int r : relations) {
+  for (std::size_t i = 0; i < relations.size(); ++i) {
+    const int r = relations[i];
+    if (i == at_most) {
+      out += " and " + std::to_string(relations.size() - at_most) + " more";
+      break;
+    }
     if (!out.empty()) out += ", ";
     out += '#';
     out += std::to_string(r);
@@ -362,12 +448,28 @@ std::string AlternativeLabel(const Problem& problem, int component, int index, i
   return label + ": " + problem.bodies()[static_cast<std::size_t>(bodies[most])].name + buffer;
 }
 
+// What was tried on a component left undecided, for the message.
+std::string TriedText(const SolverOptions& options, const Component& comp, const std::vector<int>& suspect) {
+  std::string text = "component of " + std::to_string(comp.bodies.size()) + " bodies: " +
+                     std::to_string(options.num_starts) + (options.num_starts == 1 ? " start" : " starts");
+  if (options.place_sequentially) {
+    text += ", each placed body by body";
+    if (options.branch_width > 0) text += " and through the branches of its cycles (" +
+                                          std::to_string(options.branch_width) + " kept)";
+  }
+  text += ", then the joint descent";
+  if (!suspect.empty()) {
+    text += "; the " + std::to_string(suspect.size()) + " relations that failed together were not shown to conflict";
+  }
+  return text;
+}
+
 Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
   Summary summary;
   const double length = CharacteristicLength(problem);
   const double inv_length = 1.0 / length;
   summary.characteristic_length = length;
-  const Context ctx{problem, options, length};
+  const Context ctx{problem, options, length, JudgeScales(problem, length)};
   const auto& bodies = problem.bodies();
   const std::size_t nr = problem.relations().size();
 
@@ -389,6 +491,7 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
   const std::vector<Component> comps = Components(problem, all, &constant);
   summary.num_components = static_cast<int>(comps.size());
   std::vector<int> redundant_candidates;
+  std::vector<std::string> undecided_tried;
 
   for (std::size_t c = 0; c < comps.size(); ++c) {
     const Component& comp = comps[c];
@@ -401,7 +504,7 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
       diagnosis = internal::Diagnose(compiled, state, length, options);
       return diagnosis->nullity == 0;
     };
-    StartsOutcome starts = RunStarts(compiled, &state, options, length, keep_searching);
+    StartsOutcome starts = RunStarts(compiled, &state, ctx, keep_searching);
     for (int b : comp.bodies) summary.bodies[static_cast<std::size_t>(b)].component = static_cast<int>(c);
     // Diagnose at the returned poses (the first solution, or the best point).
     if (options.diagnose && (!diagnosis || !starts.solved)) {
@@ -441,26 +544,34 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     }
     if (!starts.solved && options.find_conflicts) {
       const std::vector<double> residuals = compiled.RelationResiduals();
-      summary.conflict_sets.push_back(FindConflict(ctx, comp.relations, residuals, state));
+      std::vector<int> conflict = FindConflict(ctx, comp.relations, residuals, state);
+      if (ShownInconsistent(ctx, conflict, state)) {
+        summary.conflict_sets.push_back(std::move(conflict));
+      } else {
+        undecided_tried.push_back(TriedText(options, comp, conflict));
+      }
     } else if (!starts.solved) {
-      summary.conflict_sets.push_back({});
+      undecided_tried.push_back(TriedText(options, comp, {}));
     }
   }
 
   // Relations between fixed bodies only: nothing can change them.
   for (int r : constant) {
     CompiledProblem compiled(problem, {r}, inv_length, &state);
-    if (compiled.RelationResiduals()[0] > options.residual_tolerance) summary.conflict_sets.push_back({r});
+    if (!AllSatisfied(compiled, ctx)) summary.conflict_sets.push_back({r});
   }
 
   CompiledProblem everything(problem, all, inv_length, &state);
   const std::vector<double> residuals = everything.RelationResiduals();
+  const std::vector<double> errors = everything.LengthErrors(ctx.scales);
   summary.relations.resize(nr);
   bool all_satisfied = true;
   for (std::size_t r = 0; r < nr; ++r) {
     summary.relations[r].residual = residuals[r];
-    summary.relations[r].satisfied = residuals[r] <= options.residual_tolerance;
+    summary.relations[r].length_error = errors[r];
+    summary.relations[r].satisfied = errors[r] <= options.residual_tolerance * ctx.scales[r];
     all_satisfied = all_satisfied && summary.relations[r].satisfied;
+    if (!summary.relations[r].satisfied) summary.unsatisfied.push_back(static_cast<int>(r));
   }
   for (int r : redundant_candidates) {
     if (summary.relations[static_cast<std::size_t>(r)].satisfied) summary.redundant.push_back(r);
@@ -476,7 +587,14 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
   if (all_satisfied) {
     summary.status = SolveStatus::kSolved;
     summary.conflict_sets.clear();
+    summary.unsatisfied.clear();
     summary.message = "solved: all " + std::to_string(nr) + " relations hold";
+  } else if (summary.conflict_sets.empty()) {
+    summary.status = SolveStatus::kUndecided;
+    summary.message = "undecided: relations " + Labels(problem, summary.unsatisfied, 10) +
+                      " are not satisfied, and no conflict among them was shown (";
+    for (std::size_t i = 0; i < undecided_tried.size(); ++i) summary.message += (i ? "; " : "") + undecided_tried[i];
+    summary.message += ")";
   } else {
     summary.status = SolveStatus::kInconsistent;
     std::sort(summary.conflict_sets.begin(), summary.conflict_sets.end(),

@@ -25,6 +25,7 @@ void SolverOptions::Validate() const {
   if (num_starts < 1) Fail("num_starts", "an integer >= 1", num_starts);
   if (!InOpenUnitInterval(residual_tolerance)) Fail("residual_tolerance", "a number in (0, 1)", residual_tolerance);
   if (!InOpenUnitInterval(rank_tolerance)) Fail("rank_tolerance", "a number in (0, 1)", rank_tolerance);
+  if (branch_width < 0) Fail("branch_width", "an integer >= 0", branch_width);
   if (alternative < 0) Fail("alternative", "an integer >= 0", alternative);
   if (max_dense_columns <= 0) Fail("max_dense_columns", "an integer > 0", max_dense_columns);
 }

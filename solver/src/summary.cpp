@@ -8,6 +8,8 @@ const char* SolveStatusName(SolveStatus status) {
       return "solved";
     case SolveStatus::kInconsistent:
       return "inconsistent";
+    case SolveStatus::kUndecided:
+      return "undecided";
   }
   return "?";
 }

@@ -105,7 +105,8 @@ int Solve(const Options& options) {
       relations.push_back({{"index", i}, {"residual", s.relations[i].residual}, {"satisfied", s.relations[i].satisfied}});
     Json out = {{"status", solver::SolveStatusName(s.status)}, {"poses", poses}, {"dof", dof},
                 {"free_motions", free}, {"relations", relations}, {"redundant", s.redundant}};
-    if (!solved) out["conflicts"] = s.conflicts;
+    if (s.status == solver::SolveStatus::kInconsistent) out["conflicts"] = s.conflicts;
+    if (s.status == solver::SolveStatus::kUndecided) out["unsatisfied"] = s.unsatisfied;
     if (!s.alternatives.empty()) {
       Json alts = Json::array();
       for (const auto& a : s.alternatives) alts.push_back(a.label);
@@ -124,11 +125,18 @@ int Solve(const Options& options) {
       for (const auto& m : row.motions) os << "    free: " << m << "\n";
     }
     for (int r : s.redundant) os << "  redundant: " << Label(static_cast<std::size_t>(r), ws.relations[static_cast<std::size_t>(r)]) << "\n";
-    if (!solved) {
+    if (s.status == solver::SolveStatus::kUndecided) {
+      os << "  not satisfied (no start converged; no conflict shown):\n";
+      for (int r : s.unsatisfied) os << "    " << Label(static_cast<std::size_t>(r), ws.relations[static_cast<std::size_t>(r)]) << "\n";
+    } else if (!solved) {
       os << "  these relations cannot hold together:\n";
       for (int r : s.conflicts) os << "    " << Label(static_cast<std::size_t>(r), ws.relations[static_cast<std::size_t>(r)]) << "\n";
     }
     std::cout << os.str();
+  }
+  if (s.status == solver::SolveStatus::kUndecided) {
+    std::cerr << s.message << "\n";
+    return 3;
   }
   if (!solved) {
     std::string names;

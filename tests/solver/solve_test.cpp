@@ -193,7 +193,14 @@ TEST(Solve, ExactlyUpsideDownStartIsRescuedByTheHalfTurnsOrTheOtherStarts) {
   SolverOptions one;
   one.num_starts = 1;
   one.place_sequentially = false;
-  EXPECT_EQ(Solve(b.p, one).status, SolveStatus::kInconsistent);
+  // No start converges, but a solution exists: undecided, not inconsistent,
+  // and the message names what was left unsatisfied.
+  const Summary stuck = Solve(b.p, one);
+  EXPECT_EQ(stuck.status, SolveStatus::kUndecided);
+  EXPECT_TRUE(stuck.conflicts.empty());
+  EXPECT_FALSE(stuck.unsatisfied.empty());
+  EXPECT_NE(stuck.message.find("undecided: relations #"), std::string::npos) << stuck.message;
+  EXPECT_STREQ(SolveStatusName(stuck.status), "undecided");
   SolverOptions starts;
   starts.place_sequentially = false;
   for (const SolverOptions& o : {starts, SolverOptions{}}) {
@@ -416,7 +423,7 @@ TEST(Solve, StackOfUpsideDownPartsIsTurnedOverBodyByBody) {
   SolverOptions options;
   options.num_starts = 1;
   options.place_sequentially = false;
-  EXPECT_EQ(Solve(b.p, options).status, SolveStatus::kInconsistent);
+  EXPECT_EQ(Solve(b.p, options).status, SolveStatus::kUndecided);  // stuck, yet consistent
   options.place_sequentially = true;
   const Summary s = Solve(b.p, options);
   ExpectAllSatisfied(s);
@@ -635,6 +642,144 @@ TEST(Solve, EmptyProblemIsSolved) {
   EXPECT_EQ(s.status, SolveStatus::kSolved);
   EXPECT_TRUE(s.relations.empty());
   EXPECT_STREQ(SolveStatusName(s.status), "solved");
+}
+
+// A closed loop of welded bodies, consistent by construction: body 0 fixed,
+// link k joins body k to body k + 1 (mod n) by a coincident point, parallel
+// lines in the bodies' z = 0 planes and a key point at its true height over
+// the parent's plane. `parallel` admits both directions and the key two
+// tilts, so every link has four branches, and only the true ones (or other
+// combinations that happen to close) close the loop. Starts are the true
+// poses turned by up to `angle` and moved by up to `shift`.
+struct Loop {
+  Problem p;
+  std::vector<Pose> truth;
+};
+
+Loop WeldedRing(int n, std::uint64_t seed, double angle, double shift) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  Loop loop;
+  loop.truth.push_back(Pose::Identity());
+  struct Link {
+    Vector3d a, b, l, m, r;
+    double h;
+  };
+  std::vector<Link> links;
+  auto make_link = [&](const Pose& parent_T_child) {
+    Link k;
+    k.a = Vector3d(0.3 * u(rng), 0.3 * u(rng), 0);
+    k.b = parent_T_child * k.a;
+    const double alpha = M_PI * u(rng);
+    k.l = Vector3d(std::cos(alpha), std::sin(alpha), 0);
+    k.m = parent_T_child.linear() * k.l;
+    do {
+      k.r = Vector3d(0.6 * u(rng), 0.6 * u(rng), 0);
+    } while ((k.r - k.a).cross(k.l).norm() < 0.25);
+    k.h = (parent_T_child * k.r).z();
+    return k;
+  };
+  for (int i = 1; i < n; ++i) {
+    // A ring: body i turned 2 pi / n about z from body i - 1 and tilted a little.
+    Pose step = MakePose(Vector3d(1.0, 0.2 * u(rng), 0.2 * u(rng)), 2 * M_PI / n + 0.1 * u(rng), kZ);
+    step.linear() = step.linear() * Eigen::AngleAxisd(0.3 * u(rng), kX).toRotationMatrix();
+    loop.truth.push_back(loop.truth.back() * step);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int parent = i, child = (i + 1) % n;
+    links.push_back(make_link(loop.truth[static_cast<std::size_t>(parent)].inverse() *
+                              loop.truth[static_cast<std::size_t>(child)]));
+  }
+  for (int i = 0; i < n; ++i) {
+    Pose start = loop.truth[static_cast<std::size_t>(i)];
+    if (i > 0) {
+      const Vector3d axis(u(rng), u(rng), u(rng));
+      start.linear() = Eigen::AngleAxisd(angle * u01(rng), axis.normalized()).toRotationMatrix() * start.linear();
+      const Vector3d t(u(rng), u(rng), u(rng));
+      start.translation() += shift * u01(rng) * t.normalized();
+    }
+    loop.p.AddBody("b" + std::to_string(i), start, i == 0);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int parent = i, child = (i + 1) % n;
+    const Link& k = links[static_cast<std::size_t>(i)];
+    Relation c;
+    c.kind = RelationKind::kCoincident;
+    c.arguments = {Entity::MakePoint(child, k.a), Entity::MakePoint(parent, k.b)};
+    loop.p.AddRelation(c);
+    Relation par;
+    par.kind = RelationKind::kParallel;
+    par.arguments = {Entity::MakeAxis(child, {k.a, k.l}), Entity::MakeAxis(parent, {k.b, k.m})};
+    loop.p.AddRelation(par);
+    Relation key;
+    key.kind = RelationKind::kOnPlane;
+    key.arguments = {Entity::MakePoint(child, k.r), Entity::MakePlane(parent, {Vector3d::Zero(), kZ})};
+    key.offset = k.h;
+    loop.p.AddRelation(key);
+  }
+  return loop;
+}
+
+// The old body-by-body placement ignored the loop-closing relations and kept
+// whichever branch each joint reached, so from starts a radian off a ring
+// was left open and reported inconsistent. The branch search closes it.
+TEST(Solve, WeldedRingFromPoorStartsCloses) {
+  int solved = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Loop loop = WeldedRing(16, seed, 1.0, 1.0);
+    SolverOptions one;
+    one.num_starts = 1;
+    const Summary s = Solve(loop.p, one);
+    EXPECT_NE(s.status, SolveStatus::kInconsistent) << "seed " << seed << ": " << s.message;
+    if (s.IsSolved()) {
+      ++solved;
+      for (const RelationSolution& r : s.relations) EXPECT_TRUE(r.satisfied);
+    }
+  }
+  EXPECT_EQ(solved, 6);
+}
+
+// Two 5 mm plates stacked between fixed faces 12 mm apart cannot fit; a
+// tilt of 1e-7 rad over a slide of millions of millimetres makes every
+// residual tiny, which used to read as solved. Judged in length units at
+// the returned poses, the slide does not pass.
+TEST(Solve, PlatesThatCannotFitAreNotSolvedBySliding) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int lower = b.p.AddBody("lower", MakePose({0, 1, 0}));
+  const int upper = b.p.AddBody("upper", MakePose({0, 7, 0}));
+  auto plane = [](int body, double y, const Vector3d& n) { return Entity::MakePlane(body, {Vector3d(0, y, 0), n}); };
+  b.Add(RelationKind::kAgainst, {plane(lower, 0, -kY), plane(base, 0, kY)}, "lower on floor");
+  b.Add(RelationKind::kAgainst, {plane(upper, 0, -kY), plane(lower, 5, kY)}, "upper on lower");
+  b.Add(RelationKind::kAgainst, {plane(base, 12, -kY), plane(upper, 5, kY)}, "ceiling on upper");
+  const Summary s = Solve(b.p);
+  EXPECT_FALSE(s.IsSolved()) << s.bodies[1].world_T_body.translation().transpose();
+  EXPECT_FALSE(s.unsatisfied.empty() && s.conflicts.empty());
+  double worst = 0.0;
+  for (const RelationSolution& r : s.relations) worst = std::max(worst, r.length_error);
+  EXPECT_GT(worst, 1e-3);  // the 2 mm shows, in millimetres
+}
+
+// A hole centre at 1e308: its squares overflow, which used to make the
+// characteristic length infinite and every residual zero, so a relation
+// 1 apart read as satisfied and redundant.
+TEST(Solve, HoleAtTheEndOfTheDoublesIsNeverSatisfied) {
+  Builder b;
+  const int base = b.p.AddBody("base", Pose::Identity(), true);
+  const int wall = b.p.AddBody("wall", Pose::Identity(), true);
+  const int peg = b.p.AddBody("peg", MakePose({0, 0, 1}));
+  b.Add(RelationKind::kCoincident, {Entity::MakePoint(peg, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(1e308, 0, 0))},
+        "to the far hole");
+  b.Add(RelationKind::kCoincident, {Entity::MakePoint(peg, Vector3d::Zero()), Entity::MakePoint(base, Vector3d::Zero())},
+        "to the near hole");
+  const int apart = b.Add(RelationKind::kCoincident, {Entity::MakePoint(base, Vector3d(1, 0, 0)),
+                                                      Entity::MakePoint(wall, Vector3d::Zero())}, "fixed, 1 apart");
+  const Summary s = Solve(b.p);
+  EXPECT_FALSE(s.IsSolved());
+  EXPECT_FALSE(s.relations[0].satisfied);
+  EXPECT_FALSE(s.relations[static_cast<std::size_t>(apart)].satisfied);
+  EXPECT_TRUE(s.redundant.empty());
+  EXPECT_EQ(s.status, SolveStatus::kInconsistent);  // the fixed pair can never move: evidence enough
 }
 
 }  // namespace

@@ -18,6 +18,12 @@ struct SolverOptions {
   /// moving body in turn is solved against the relations to the bodies
   /// before it, so that starts far from the solution still converge.
   bool place_sequentially = true;
+  /// Placements kept by the branch search (see `Solve`), >= 0: where the
+  /// body-by-body placement leaves a cycle of relations open, the bodies
+  /// are placed again keeping this many partial placements, so that each
+  /// joint's discrete branch is chosen by the cycles it is on. 0 turns the
+  /// search off.
+  int branch_width = 8;
   /// Seed of the perturbations; the same input and seed give the same output.
   std::uint64_t seed = 1;
   /// A relation is satisfied when its scaled residual norm is <= this; in (0, 1).

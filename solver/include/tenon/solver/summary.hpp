@@ -13,10 +13,14 @@ namespace tenon::solver {
 /// Whether the relations could be satisfied.
 enum class SolveStatus {
   kSolved,        ///< every relation holds within `SolverOptions::residual_tolerance`
-  kInconsistent,  ///< some relations cannot hold together (see `Summary::conflicts`)
+  kInconsistent,  ///< some relations cannot hold together, with evidence (see `Summary::conflicts`)
+  /// No start and no branch tried satisfied every relation, and no set of
+  /// relations was shown to conflict: `Summary::unsatisfied` names the
+  /// relations left unsatisfied and `Summary::message` what was tried.
+  kUndecided,
 };
 
-/// "solved" or "inconsistent", as in the `tenon solve` JSON.
+/// "solved", "inconsistent" or "undecided", as in the `tenon solve` JSON.
 const char* SolveStatusName(SolveStatus status);
 
 /// Kind of an elementary free motion of a body.
@@ -62,7 +66,16 @@ struct RelationSolution {
   /// Norm of the scaled residual (dimensionless; lengths divided by the
   /// characteristic length, angles in radians).
   double residual = 0.0;
-  /// residual <= `SolverOptions::residual_tolerance`.
+  /// The relation's error at the returned poses in length units: lengths as
+  /// they are, angles times the lever they act over (the larger of the
+  /// relation's own size and the distance between its entities), so that a
+  /// tiny tilt over a long slide counts as the gap it opens. Infinite when
+  /// the numbers overflow.
+  double length_error = 0.0;
+  /// length_error <= `SolverOptions::residual_tolerance` times the
+  /// relation's size (the largest of its entity points, offset, value and
+  /// width in the body frames, at least 1% of the problem's typical
+  /// relation size; the characteristic length when all are zero).
   bool satisfied = false;
 };
 
@@ -82,7 +95,8 @@ struct Alternative {
 
 /// Everything `Solve` found. Relation and body indices are those of the `Problem`.
 struct Summary {
-  /// Solved, or inconsistent (see `conflicts` and `message`).
+  /// Solved, inconsistent (see `conflicts` and `message`) or undecided (see
+  /// `unsatisfied` and `message`).
   SolveStatus status = SolveStatus::kSolved;
   /// One entry per body of the problem, same order.
   std::vector<BodySolution> bodies;
@@ -96,6 +110,8 @@ struct Summary {
   std::vector<int> conflicts;
   /// One irreducible conflicting set per inconsistent component.
   std::vector<std::vector<int>> conflict_sets;
+  /// When not solved: every relation left unsatisfied at the returned poses (sorted).
+  std::vector<int> unsatisfied;
   /// Distinct solutions of components that have more than one (empty otherwise).
   std::vector<Alternative> alternatives;
   /// Number of independent components (connected through moving bodies).
