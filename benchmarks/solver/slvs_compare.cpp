@@ -98,7 +98,9 @@ struct Noise {
   double angle;
   double length;
 };
-const Noise kNoises[] = {{"small", 0.01, 0.01}, {"medium", 0.3, 0.1}, {"large", 1.0, 0.3}};
+// "xlarge" is the loop families' worst case: a radian and a link length.
+const Noise kNoises[] = {{"small", 0.01, 0.01}, {"medium", 0.3, 0.1}, {"large", 1.0, 0.3}, {"xlarge", 1.0, 1.0}};
+constexpr int kNumNoises = 4;
 
 // One relation of the shared problem, in body-frame 2D coordinates (z = 0).
 struct Rel {
@@ -120,6 +122,8 @@ struct Chain {
   int known_total_dof = 0;
   std::vector<int> planted_conflict;   // sorted relation indices
   std::vector<int> planted_redundant;  // sorted relation indices
+  bool check_dof = true;               // known_dof is known (not for hinged loops)
+  bool check_redundant = true;         // planted_redundant is the whole redundant set (not for loops)
 };
 
 Vector3d P3(const Vector2d& v) { return Vector3d(v.x(), v.y(), 0.0); }
@@ -183,6 +187,136 @@ Chain MakeChain(int n, Variant variant, const Noise& noise, std::uint64_t seed) 
     s.linear() = Eigen::AngleAxisd(noise.angle * u01(rng), w.normalized()).toRotationMatrix() * s.linear();
     Vector3d t(g(rng), g(rng), g(rng));
     s.translation() += noise.length * std::cbrt(u01(rng)) * t.normalized();
+  }
+  return c;
+}
+
+// Families beyond chains. Truth poses first, then every joint read off the
+// true relative pose of its two bodies, so the problem is consistent by
+// construction: the joint point a lies on the line where the child's and the
+// parent's z = 0 planes meet (so both ends are planar points, as SolveSpace's
+// encoding needs), the parallel lines run along that line, and a welded joint
+// adds a key point off it at its true height over the parent's plane. A hinged
+// joint (coincident + parallel) leaves the rotation about that line free.
+//   tree   body k on a random earlier body           welded: DOF 0; hinged: min(depth, 6)
+//   ring   body k on k - 1, and body 0 on body n - 1 (n joints, one cycle)
+//   grid   side x side bodies, each joined to its right and lower neighbours
+// Variant conflict: + distance(key, parent's joint point) = true + 0.3 on the
+// joint into body n / 2 (welded joints): the pair {coincident, distance} is
+// the smallest conflict. Loop starts: noise on the true world poses as for chains.
+enum class Family { kChain, kTree, kRing, kGrid };
+enum class Joint { kWelded, kHinged };
+
+Pose RandomTurn(std::mt19937_64& rng, double angle) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  const Vector3d w(g(rng), g(rng), g(rng));
+  return Pose(Eigen::AngleAxisd(angle, w.normalized()));
+}
+
+Chain MakeFamily(Family family, Joint joint, int n, Variant variant, const Noise& noise, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(n) * 7919ULL + static_cast<std::uint64_t>(family));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Chain c;
+  std::vector<std::pair<int, int>> edges;  // (child, parent)
+  std::vector<int> depth;
+  if (family == Family::kTree) {
+    c.n = n;
+    c.truth.assign(static_cast<std::size_t>(n), Pose::Identity());
+    depth.assign(static_cast<std::size_t>(n), 0);
+    for (int k = 1; k < n; ++k) {
+      const int parent = std::uniform_int_distribution<int>(0, k - 1)(rng);
+      Pose step = RandomTurn(rng, 0.3 + 0.5 * u01(rng));
+      step.translation() = Vector3d(u(rng), u(rng), u(rng)).normalized();
+      c.truth[static_cast<std::size_t>(k)] = c.truth[static_cast<std::size_t>(parent)] * step;
+      depth[static_cast<std::size_t>(k)] = depth[static_cast<std::size_t>(parent)] + 1;
+      edges.emplace_back(k, parent);
+    }
+  } else if (family == Family::kRing) {
+    c.n = n;
+    const double radius = n / (2.0 * M_PI);
+    for (int k = 0; k < n; ++k) {
+      const double theta = 2.0 * M_PI * k / n;
+      Pose p = Pose(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
+      p.translation() = Vector3d(radius * std::cos(theta), radius * std::sin(theta), 0.0);
+      if (k > 0) {
+        p = p * RandomTurn(rng, 0.3 + 0.4 * u01(rng));
+        p.translation() += 0.2 * Vector3d(u(rng), u(rng), u(rng));
+      }
+      c.truth.push_back(p);
+    }
+    for (int k = 1; k < n; ++k) edges.emplace_back(k, k - 1);
+    edges.emplace_back(0, n - 1);
+  } else {  // grid, n = side
+    const int side = n;
+    c.n = side * side;
+    for (int i = 0; i < side; ++i) {
+      for (int j = 0; j < side; ++j) {
+        Pose p = Pose::Identity();
+        if (i + j > 0) {
+          p = RandomTurn(rng, 0.3 + 0.4 * u01(rng));
+          p.translation() = 0.2 * Vector3d(u(rng), u(rng), u(rng));
+        }
+        p.translation() += Vector3d(j, i, 0.0);
+        c.truth.push_back(p);
+      }
+    }
+    for (int i = 0; i < side; ++i) {
+      for (int j = 0; j < side; ++j) {
+        if (j > 0) edges.emplace_back(i * side + j, i * side + j - 1);
+        if (i > 0) edges.emplace_back(i * side + j, (i - 1) * side + j);
+      }
+    }
+  }
+  const int conflict_child = std::max(1, c.n / 2);
+  for (const auto& [child, parent] : edges) {
+    const Pose parent_T_child =
+        c.truth[static_cast<std::size_t>(parent)].inverse() * c.truth[static_cast<std::size_t>(child)];
+    // The line where the child's z = 0 plane meets the parent's, in the child frame.
+    const Vector3d n_parent = parent_T_child.linear().transpose() * Vector3d::UnitZ();
+    Vector3d dir = Vector3d::UnitZ().cross(n_parent).normalized();
+    // A point on it: z = 0 and n_parent . (x - x0) = 0 where x0 maps to the parent's origin.
+    const Vector3d x0 = parent_T_child.inverse().translation();
+    const Vector3d in_plane = Vector3d::UnitZ().cross(dir);  // in z = 0, normal to dir
+    const double t = n_parent.dot(x0) / n_parent.dot(in_plane);
+    Vector3d a = t * in_plane + 0.3 * u(rng) * dir;
+    a.z() = 0.0;
+    const Vector3d b3 = parent_T_child * a;
+    const Vector3d m3 = parent_T_child.linear() * dir;
+    const Vector2d a2(a.x(), a.y()), b2(b3.x(), b3.y()), l2(dir.x(), dir.y()), m2(m3.x(), m3.y());
+    const int coinc = static_cast<int>(c.rels.size());
+    c.rels.push_back(Rel{Rel::kCoincident, child, parent, a2, b2, Vector2d::Zero(), Vector2d::Zero(), 0.0});
+    c.rels.push_back(Rel{Rel::kParallel, child, parent, a2, b2, a2 + l2, b2 + m2, 0.0});
+    if (joint == Joint::kWelded) {
+      Vector2d r;
+      do { r = a2 + Vector2d(0.6 * u(rng), 0.6 * u(rng)); } while (std::abs((r - a2).x() * l2.y() - (r - a2).y() * l2.x()) < 0.25);
+      const Vector3d r_in_parent = parent_T_child * P3(r);
+      c.rels.push_back(Rel{Rel::kPlaneDist, child, parent, r, Vector2d::Zero(), Vector2d::Zero(), Vector2d::Zero(),
+                           r_in_parent.z()});
+      if (variant == Variant::kConflict && child == conflict_child && c.planted_conflict.empty()) {
+        const double d = (r_in_parent - P3(b2)).norm();
+        c.planted_conflict = {coinc, static_cast<int>(c.rels.size())};
+        c.rels.push_back(Rel{Rel::kDistance, child, parent, r, b2, Vector2d::Zero(), Vector2d::Zero(), d + 0.3});
+      }
+    }
+  }
+  c.known_dof.assign(static_cast<std::size_t>(c.n), 0);
+  c.check_redundant = false;
+  if (joint == Joint::kHinged) {
+    if (family == Family::kTree) {
+      for (int k = 0; k < c.n; ++k) c.known_dof[static_cast<std::size_t>(k)] = std::min(6, depth[static_cast<std::size_t>(k)]);
+    } else {
+      c.check_dof = false;
+    }
+  }
+  std::normal_distribution<double> g(0.0, 1.0);
+  c.start = c.truth;
+  for (int k = 1; k < c.n; ++k) {
+    Pose& s = c.start[static_cast<std::size_t>(k)];
+    Vector3d w(g(rng), g(rng), g(rng));
+    s.linear() = Eigen::AngleAxisd(noise.angle * u01(rng), w.normalized()).toRotationMatrix() * s.linear();
+    Vector3d tr(g(rng), g(rng), g(rng));
+    s.translation() += noise.length * std::cbrt(u01(rng)) * tr.normalized();
   }
   return c;
 }
@@ -258,6 +392,7 @@ struct Outcome {
   int result = -1;          // Slvs result code
   int dof = -99;            // total dof (Slvs) or sum of per-body (Tenon)
   int failed_size = 0;      // Slvs: number of relations named in failed[]
+  std::string status;       // Tenon's status
   std::string note;
 };
 
@@ -278,17 +413,18 @@ Outcome RunTenon(const Chain& c, const SolverOptions& options) {
   for (const auto& b : s.bodies) poses.push_back(b.world_T_body);
   o.says_ok = s.IsSolved();
   o.converged = MaxResidual(c, poses) < 1e-6;
-  o.dof_ok = true;
+  o.dof_ok = c.check_dof;
   o.dof = 0;
   for (int i = 0; i < c.n; ++i) {
     const int d = s.bodies[static_cast<std::size_t>(i)].dof;
     o.dof += d;
     if (d != c.known_dof[static_cast<std::size_t>(i)]) o.dof_ok = false;
   }
+  o.status = tenon::solver::SolveStatusName(s.status);
   o.conflict_ok = !s.IsSolved() && s.conflicts == c.planted_conflict;
   o.conflict_contains = !s.IsSolved() && std::includes(s.conflicts.begin(), s.conflicts.end(),
                                                        c.planted_conflict.begin(), c.planted_conflict.end());
-  o.redundant_ok = s.redundant == c.planted_redundant;
+  o.redundant_ok = !c.check_redundant || s.redundant == c.planted_redundant;
   if (c.planted_conflict.empty() && !o.redundant_ok) {
     std::ostringstream m;
     m << "redundant {";
@@ -524,8 +660,25 @@ int main(int argc, char** argv) {
   bool verbose = false;
   bool with_defaults = true;
   std::string only_variant, only_noise;
+  Family family = Family::kChain;
+  Joint joint = Joint::kWelded;
+  int branch_width = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--family" && i + 1 < argc) {
+      const std::string f = argv[++i];
+      family = f == "tree" ? Family::kTree : f == "ring" ? Family::kRing : f == "grid" ? Family::kGrid : Family::kChain;
+      if (family == Family::kGrid) sizes = {5, 10, 17, 30};
+      continue;
+    }
+    if (a == "--joint" && i + 1 < argc) {
+      joint = std::string(argv[++i]) == "hinged" ? Joint::kHinged : Joint::kWelded;
+      continue;
+    }
+    if (a == "--branch-width" && i + 1 < argc) {
+      branch_width = std::stoi(argv[++i]);
+      continue;
+    }
     if (a == "--seeds" && i + 1 < argc) seeds_override = std::stoi(argv[++i]);
     else if (a == "--max-n" && i + 1 < argc) max_n = std::stoi(argv[++i]);
     else if (a == "--n" && i + 1 < argc) sizes = {std::stoi(argv[++i])};
@@ -536,20 +689,27 @@ int main(int argc, char** argv) {
     else if (a == "--verbose") verbose = true;
     else if (a == "--t1-only") with_defaults = false;
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W]\n";
       return 2;
     }
   }
   // Seeds per size: capped so the whole run stays well under 5 minutes on 2 cores.
   auto seeds_for = [&](int n) {
     if (seeds_override > 0) return seeds_override;
+    if (family == Family::kGrid) n *= n;
     return n <= 10 ? 6 : (n <= 30 ? 4 : (n <= 300 ? 2 : 1));
   };
   const Variant variants[] = {Variant::kFull, Variant::kUnder, Variant::kRedundant, Variant::kConflict};
 
   SolverOptions one;
   one.num_starts = 1;
-  const SolverOptions defaults;
+  SolverOptions defaults;
+  if (branch_width >= 0) one.branch_width = defaults.branch_width = branch_width;
+  auto skip_variant = [&](int vi) {
+    if (family == Family::kChain) return false;
+    return !(variants[vi] == Variant::kFull || (variants[vi] == Variant::kConflict && joint == Joint::kWelded));
+  };
+  auto skip_noise = [&](int ni) { return family == Family::kChain ? ni > 2 : (ni != 1 && ni != 3); };
 
   struct Key {
     int n;
@@ -565,12 +725,15 @@ int main(int argc, char** argv) {
   for (int n : sizes) {
     if (n > max_n) continue;
     for (int vi = 0; vi < 4; ++vi) {
-      for (int ni = 0; ni < 3; ++ni) {
+      for (int ni = 0; ni < kNumNoises; ++ni) {
+        if (skip_variant(vi) || skip_noise(ni)) continue;
         if (!only_variant.empty() && only_variant != VariantName(variants[vi])) continue;
         if (!only_noise.empty() && only_noise != kNoises[ni].name) continue;
         for (int seed = 1; seed <= seeds_for(n); ++seed) {
           if (verbose) std::fprintf(stderr, "N=%d %s %s seed=%d ...\n", n, VariantName(variants[vi]), kNoises[ni].name, seed);
-          const Chain c = MakeChain(n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed));
+          const Chain c = family == Family::kChain
+                              ? MakeChain(n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed))
+                              : MakeFamily(family, joint, n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed));
           auto stage = [&](const char* what) {
             if (verbose) std::fprintf(stderr, "  %s\n", what);
           };
@@ -594,6 +757,7 @@ int main(int argc, char** argv) {
             if (consistent && !o.converged && o.says_ok) m << "reported solved but residual > 1e-6; ", bad = true;
             if (consistent && o.converged && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
             if (consistent && !o.converged) m << "consistent problem not solved:" << o.note << "; ", bad = true;
+            if (consistent && o.status == "inconsistent") m << "CONSISTENT PROBLEM CALLED INCONSISTENT; ", bad = true;
             if (consistent && o.converged && !o.redundant_ok) m << "redundant set wrong: " << o.note << "; ", bad = true;
             if (!consistent && !o.conflict_ok) m << "conflict wrong: " << o.note << "; ", bad = true;
             if (bad) anomalies.push_back(m.str());
@@ -618,6 +782,10 @@ int main(int argc, char** argv) {
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
 
   std::ostringstream out;
+  const char* family_name[] = {"chain", "tree", "ring", "grid"};
+  out << "## Family: " << family_name[static_cast<int>(family)]
+      << (family == Family::kChain ? "" : joint == Joint::kWelded ? ", welded joints" : ", hinged joints")
+      << (family == Family::kGrid ? " (N = side; side x side bodies)" : "") << "\n\n";
   out << "### Per problem class (median wall time per solve; conv = all relations within 1e-6 at the returned poses)\n\n";
   out << "T1 = Tenon num_starts=1 (diagnose + conflict search on: the fair comparison); TD = Tenon default options (4 starts).\n";
   out << "DOF: SolveSpace sys->dof == known total with result OKAY; Tenon every body's dof == known.\n";
@@ -668,7 +836,8 @@ int main(int argc, char** argv) {
     int runs = 0, sconv = 0, aconv = 0, dconv = 0, cruns = 0, sce = 0, scc = 0, ace = 0, dce = 0, druns = 0, sdof = 0,
         adof = 0, too_many = 0;
     for (int vi = 0; vi < 4; ++vi) {
-      for (int ni = 0; ni < 3; ++ni) {
+      for (int ni = 0; ni < kNumNoises; ++ni) {
+        if (skip_variant(vi) || skip_noise(ni)) continue;
         const Cell& s = slvs[{n, vi, ni}];
         const Cell& a = t1[{n, vi, ni}];
         const Cell& d = td[{n, vi, ni}];

@@ -284,13 +284,18 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
     std::vector<std::pair<PoseParameters, double>> branches;
     for (std::size_t e = 0; e < beam.size(); ++e) {
       const PoseState& poses = beam[e].poses;
-      const bool enumerate = e == 0 || only_neighbour < 0;
-      for (int k = 0; k < (enumerate ? kBranchStarts : 1); ++k) {
+      // A body tied to one placed body: every branch (for the first entry).
+      // Tied to several: the cycles through it mostly decide it, so the
+      // first start that fits them is enough.
+      const bool enumerate = e == 0 && only_neighbour >= 0;
+      const bool first_fit = only_neighbour < 0;
+      for (int k = 0; k < (enumerate || first_fit ? kBranchStarts : 1); ++k) {
         PoseParameters x = PlacementStart(prior[b], k, seed, step.body);
         const double misfit = PlaceBody(local, step.body, poses, length, options.residual_tolerance, &x);
         if (!std::isfinite(misfit)) continue;
         if (e == 0) branches.emplace_back(x, misfit);
         propose(static_cast<int>(e), x, misfit);
+        if (first_fit && misfit <= options.residual_tolerance * options.residual_tolerance) break;
       }
       if (e > 0 && only_neighbour >= 0) {
         const auto n = static_cast<std::size_t>(only_neighbour);

@@ -260,17 +260,30 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Conte
       compiled.Place(options, placement_seed);
       solved = AllSatisfied(compiled, ctx);
     }
-    // A cycle the placement left open: place again choosing every joint's
-    // branch by the cycles, from the same start as a prior.
-    if (!solved && cycles) {
+    // What the placement left open, the joint descent closes when it is a
+    // continuous misfit (shortened where a branch search can follow).
+    // A start looking for alternatives on a component with cycles is only
+    // placed: a joint descent from a random turn of a large loop costs
+    // seconds and rarely finds another solution.
+    if (!solved && !(cycles && out.solved)) {
+      SolverOptions first = options;
+      if (cycles && !out.solved) first.max_iterations = std::max(1, options.max_iterations / 4);
+      compiled.Minimize(first);
+      solved = AllSatisfied(compiled, ctx);
+    }
+    // A cycle still open: place again choosing every joint's branch by the
+    // cycles, from the same start as a prior, then the joint descent. Once a
+    // start has solved, the others only look for alternatives and are not
+    // worth the search.
+    if (!solved && cycles && !out.solved) {
       PoseState prior = *state;
       Put(&prior, bodies, start);
       compiled.PlaceBranches(options, placement_seed, prior, options.branch_width);
       solved = AllSatisfied(compiled, ctx);
-    }
-    if (!solved) {
-      compiled.Minimize(options);
-      solved = AllSatisfied(compiled, ctx);
+      if (!solved) {
+        compiled.Minimize(options);
+        solved = AllSatisfied(compiled, ctx);
+      }
     }
     const std::vector<double> residuals = compiled.RelationResiduals();
     Snapshot result = Take(*state, bodies);
