@@ -276,23 +276,23 @@ namespace {
 
 // Whether residual `i` of a piece of kind `kind` is an angle (a difference of
 // unit vectors) rather than a length divided by the characteristic length.
-bool IsAngle(RelationKind kind, int i) {
+bool IsAngle(Predicate kind, int i) {
   switch (kind) {
-    case RelationKind::kOpposed:
-    case RelationKind::kAligned:
-    case RelationKind::kParallel:
-    case RelationKind::kCoplanar:
-    case RelationKind::kAgainst:
-    case RelationKind::kEngaged:
+    case Predicate::kOpposed:
+    case Predicate::kAligned:
+    case Predicate::kParallel:
+    case Predicate::kCoplanar:
+    case Predicate::kAgainst:
+    case Predicate::kEngaged:
       return i < 3;
-    case RelationKind::kPerpendicular:
+    case Predicate::kPerpendicular:
       return true;
-    case RelationKind::kOnPlane:
+    case Predicate::kOnPlane:
       return i == 1;
-    case RelationKind::kCoincident:
-    case RelationKind::kColinear:
-    case RelationKind::kOnLine:
-    case RelationKind::kDistance:
+    case Predicate::kCoincident:
+    case Predicate::kColinear:
+    case Predicate::kOnLine:
+    case Predicate::kDistance:
       return false;
   }
   return false;

@@ -704,15 +704,15 @@ Loop WeldedRing(int n, std::uint64_t seed, double angle, double shift) {
     const int parent = i, child = (i + 1) % n;
     const Link& k = links[static_cast<std::size_t>(i)];
     Relation c;
-    c.kind = RelationKind::kCoincident;
+    c.kind = Predicate::kCoincident;
     c.arguments = {Entity::MakePoint(child, k.a), Entity::MakePoint(parent, k.b)};
     loop.p.AddRelation(c);
     Relation par;
-    par.kind = RelationKind::kParallel;
+    par.kind = Predicate::kParallel;
     par.arguments = {Entity::MakeAxis(child, {k.a, k.l}), Entity::MakeAxis(parent, {k.b, k.m})};
     loop.p.AddRelation(par);
     Relation key;
-    key.kind = RelationKind::kOnPlane;
+    key.kind = Predicate::kOnPlane;
     key.arguments = {Entity::MakePoint(child, k.r), Entity::MakePlane(parent, {Vector3d::Zero(), kZ})};
     key.offset = k.h;
     loop.p.AddRelation(key);
@@ -749,9 +749,9 @@ TEST(Solve, PlatesThatCannotFitAreNotSolvedBySliding) {
   const int lower = b.p.AddBody("lower", MakePose({0, 1, 0}));
   const int upper = b.p.AddBody("upper", MakePose({0, 7, 0}));
   auto plane = [](int body, double y, const Vector3d& n) { return Entity::MakePlane(body, {Vector3d(0, y, 0), n}); };
-  b.Add(RelationKind::kAgainst, {plane(lower, 0, -kY), plane(base, 0, kY)}, "lower on floor");
-  b.Add(RelationKind::kAgainst, {plane(upper, 0, -kY), plane(lower, 5, kY)}, "upper on lower");
-  b.Add(RelationKind::kAgainst, {plane(base, 12, -kY), plane(upper, 5, kY)}, "ceiling on upper");
+  b.Add(Predicate::kAgainst, {plane(lower, 0, -kY), plane(base, 0, kY)}, "lower on floor");
+  b.Add(Predicate::kAgainst, {plane(upper, 0, -kY), plane(lower, 5, kY)}, "upper on lower");
+  b.Add(Predicate::kAgainst, {plane(base, 12, -kY), plane(upper, 5, kY)}, "ceiling on upper");
   const Summary s = Solve(b.p);
   EXPECT_FALSE(s.IsSolved()) << s.bodies[1].world_T_body.translation().transpose();
   EXPECT_FALSE(s.unsatisfied.empty() && s.conflicts.empty());
@@ -768,11 +768,11 @@ TEST(Solve, HoleAtTheEndOfTheDoublesIsNeverSatisfied) {
   const int base = b.p.AddBody("base", Pose::Identity(), true);
   const int wall = b.p.AddBody("wall", Pose::Identity(), true);
   const int peg = b.p.AddBody("peg", MakePose({0, 0, 1}));
-  b.Add(RelationKind::kCoincident, {Entity::MakePoint(peg, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(1e308, 0, 0))},
+  b.Add(Predicate::kCoincident, {Entity::MakePoint(peg, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(1e308, 0, 0))},
         "to the far hole");
-  b.Add(RelationKind::kCoincident, {Entity::MakePoint(peg, Vector3d::Zero()), Entity::MakePoint(base, Vector3d::Zero())},
+  b.Add(Predicate::kCoincident, {Entity::MakePoint(peg, Vector3d::Zero()), Entity::MakePoint(base, Vector3d::Zero())},
         "to the near hole");
-  const int apart = b.Add(RelationKind::kCoincident, {Entity::MakePoint(base, Vector3d(1, 0, 0)),
+  const int apart = b.Add(Predicate::kCoincident, {Entity::MakePoint(base, Vector3d(1, 0, 0)),
                                                       Entity::MakePoint(wall, Vector3d::Zero())}, "fixed, 1 apart");
   const Summary s = Solve(b.p);
   EXPECT_FALSE(s.IsSolved());
