@@ -3,6 +3,7 @@
 // of an operation by its spatial relations (section 4.7), and asking the
 // accessibility query of section 4.6.
 
+#include "tenon/core/error.hpp"
 #include "tenon/assembly/geometric_model.hpp"
 
 #include "tenon/assembly/relation_compiler.hpp"
@@ -75,7 +76,7 @@ GeometricModel::GeometricModel(const Workspace& workspace, bool solve_placements
             g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features))));
     } catch (const g::MeshError& e) {
       problems.push_back({o.location, "object " + o.name + ": mesh " + e.file() + ": " + e.problem()});
-    } catch (const std::invalid_argument& e) {
+    } catch (const tenon::InvalidArgument& e) {
       problems.push_back({o.location, "object " + o.name + ": cannot build its solid: " + e.what()});
     }
   }

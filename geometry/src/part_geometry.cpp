@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/geometry/part_geometry.hpp"
 
 #include <cmath>
@@ -52,7 +53,7 @@ TriangleMesh MakeCylinder(const Eigen::Vector3d& base, const Eigen::Vector3d& ti
 
 void CheckDimension(const FeatureGeometry& f, const char* key, double value) {
   if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument("feature '" + f.name + "': " + key + " must be a finite number >= 0, got " +
+    throw tenon::InvalidArgument("feature '" + f.name + "': " + key + " must be a finite number >= 0, got " +
                                 std::to_string(value));
   }
 }
@@ -107,7 +108,7 @@ PartGeometry PartGeometry::FromMeshFile(const std::filesystem::path& file, std::
 PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d& size,
                                          std::vector<FeatureGeometry> features, int segments) {
   if (!size.allFinite() || (size.array() <= 0.0).any()) {
-    throw std::invalid_argument("part size must be three finite numbers > 0");
+    throw tenon::InvalidArgument("part size must be three finite numbers > 0");
   }
   std::vector<TriangleMesh> solids;
   if (shape == BaseShape::kBox) {

@@ -17,6 +17,7 @@
 // part's frame and tested exactly against the part's AABB trees
 // (collision_model.cpp), so placed copies of one part share their trees.
 
+#include "tenon/core/error.hpp"
 #include "tenon/geometry/subassembly.hpp"
 
 #include <algorithm>
@@ -92,7 +93,7 @@ namespace {
 
 void CheckPose(const kinematics::Pose& pose, std::string_view part) {
   if (!kinematics::IsRigid(pose.matrix())) {
-    throw std::invalid_argument("part '" + std::string(part) + "': world_T_part is not a rigid transform");
+    throw tenon::InvalidArgument("part '" + std::string(part) + "': world_T_part is not a rigid transform");
   }
 }
 
@@ -116,14 +117,14 @@ std::string JoinNames(const std::vector<std::string>& names) {
 
 PartId Subassembly::Impl::Require(std::string_view part) const {
   const auto it = index.find(std::string(part));
-  if (it == index.end()) throw std::invalid_argument("no part named '" + std::string(part) + "' in the subassembly");
+  if (it == index.end()) throw tenon::InvalidArgument("no part named '" + std::string(part) + "' in the subassembly");
   return it->second;
 }
 
 const FeatureGeometry& Subassembly::Impl::RequireFeature(PartId part, std::string_view feature) const {
   const FeatureGeometry* f = parts[part].geometry->FindFeature(feature);
   if (f == nullptr) {
-    throw std::invalid_argument("part '" + parts[part].name + "' has no feature named '" + std::string(feature) + "'");
+    throw tenon::InvalidArgument("part '" + parts[part].name + "' has no feature named '" + std::string(feature) + "'");
   }
   return *f;
 }
@@ -143,10 +144,10 @@ void Subassembly::Impl::EnsureBuilt() const {
 Subassembly::Impl::Query Subassembly::Impl::Prepare(std::string_view part, std::string_view feature,
                                                     const AccessOptions& options) const {
   if (!(options.contact_tolerance >= 0.0 && options.contact_tolerance < 0.5)) {
-    throw std::invalid_argument("AccessOptions::contact_tolerance must be in [0, 0.5)");
+    throw tenon::InvalidArgument("AccessOptions::contact_tolerance must be in [0, 0.5)");
   }
   if (!(options.sleeve_wall > 0.0 && std::isfinite(options.sleeve_wall))) {
-    throw std::invalid_argument("AccessOptions::sleeve_wall must be a finite number > 0");
+    throw tenon::InvalidArgument("AccessOptions::sleeve_wall must be a finite number > 0");
   }
   Query q;
   q.part = Require(part);
@@ -198,9 +199,9 @@ Subassembly& Subassembly::operator=(Subassembly&&) noexcept = default;
 
 PartId Subassembly::AddPart(std::string name, std::shared_ptr<const PartGeometry> geometry,
                             const kinematics::Pose& world_T_part) {
-  if (name.empty()) throw std::invalid_argument("a part needs a name");
-  if (impl_->index.count(name) != 0) throw std::invalid_argument("part '" + name + "' is already in the subassembly");
-  if (!geometry) throw std::invalid_argument("part '" + name + "' has no geometry");
+  if (name.empty()) throw tenon::InvalidArgument("a part needs a name");
+  if (impl_->index.count(name) != 0) throw tenon::InvalidArgument("part '" + name + "' is already in the subassembly");
+  if (!geometry) throw tenon::InvalidArgument("part '" + name + "' has no geometry");
   CheckPose(world_T_part, name);
   const PartId id = impl_->parts.size();
   impl_->index.emplace(name, id);
@@ -242,7 +243,7 @@ bool Subassembly::IsConsumed(std::string_view part, std::string_view feature) co
 std::size_t Subassembly::size() const { return impl_->parts.size(); }
 
 const PlacedPart& Subassembly::part(PartId id) const {
-  if (id >= impl_->parts.size()) throw std::invalid_argument("part id " + std::to_string(id) + " is out of range");
+  if (id >= impl_->parts.size()) throw tenon::InvalidArgument("part id " + std::to_string(id) + " is out of range");
   return impl_->parts[id];
 }
 

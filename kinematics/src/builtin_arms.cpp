@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/builtin_arms.hpp"
 
 #include <stdexcept>
@@ -50,7 +51,7 @@ std::vector<std::string_view> BuiltinArmNames() { return {"ur5e", "puma560"}; }
 SerialArm BuiltinArm(std::string_view name) {
   if (name == "ur5e") return Ur5e();
   if (name == "puma560") return Puma560();
-  throw std::invalid_argument("unknown built-in arm '" + std::string(name) + "': expected ur5e or puma560");
+  throw tenon::InvalidArgument("unknown built-in arm '" + std::string(name) + "': expected ur5e or puma560");
 }
 
 }  // namespace tenon::kinematics

@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/damped_least_squares.hpp"
 
 #include <algorithm>
@@ -114,17 +115,17 @@ std::string DlsOptions::Validate() const {
 DlsResult SolveDampedLeastSquares(const SerialArm& arm, const Pose& world_T_tool, const JointVector& seed,
                                   const DlsOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty()) {
-    throw std::invalid_argument("damped least-squares options: " + problem);
+    throw tenon::InvalidArgument("damped least-squares options: " + problem);
   }
   if (seed.size() != arm.Dof()) {
     std::ostringstream out;
     out << "damped least squares: the seed has " << seed.size() << " values, the arm '" << arm.Name() << "' has "
         << arm.Dof() << " joints";
-    throw std::invalid_argument(out.str());
+    throw tenon::InvalidArgument(out.str());
   }
-  if (!seed.allFinite()) throw std::invalid_argument("damped least squares: the seed is not finite");
+  if (!seed.allFinite()) throw tenon::InvalidArgument("damped least squares: the seed is not finite");
   if (!IsRigid(world_T_tool.matrix(), 1e-9)) {
-    throw std::invalid_argument("damped least squares: the target world_T_tool is not a rigid transform");
+    throw tenon::InvalidArgument("damped least squares: the target world_T_tool is not a rigid transform");
   }
 
   const Problem problem(arm, world_T_tool, options);

@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/inverse_kinematics.hpp"
 
 #include <algorithm>
@@ -224,14 +225,14 @@ const char* IkStatusName(IkStatus status) {
 
 IkResult SolveIk(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options) {
   if (!IsRigid(world_T_tool.matrix(), 1e-9)) {
-    throw std::invalid_argument("inverse kinematics: the target world_T_tool is not a rigid transform");
+    throw tenon::InvalidArgument("inverse kinematics: the target world_T_tool is not a rigid transform");
   }
   const JointVector reference = options.reference.value_or(JointVector::Zero(arm.Dof()));
   if (reference.size() != arm.Dof() || !reference.allFinite()) {
     std::ostringstream out;
     out << "inverse kinematics: the reference joint vector must have " << arm.Dof() << " finite values, found "
         << reference.size() << (reference.allFinite() ? "" : " (not all finite)");
-    throw std::invalid_argument(out.str());
+    throw tenon::InvalidArgument(out.str());
   }
 
   IkResult result;

@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/serial_arm.hpp"
 
 #include <algorithm>
@@ -29,12 +30,12 @@ void CheckFinite(std::size_t i, const char* field, double value) {
   if (std::isfinite(value)) return;
   std::ostringstream out;
   out << RowName(i) << ": " << field << " must be a finite number, found " << value;
-  throw std::invalid_argument(out.str());
+  throw tenon::InvalidArgument(out.str());
 }
 
 void CheckRigid(const Pose& pose, const char* what) {
   if (!IsRigid(pose.matrix(), 1e-9)) {
-    throw std::invalid_argument(std::string(what) +
+    throw tenon::InvalidArgument(std::string(what) +
                                 " must be a rigid transform (orthonormal rotation, determinant +1, finite)");
   }
 }
@@ -112,7 +113,7 @@ SerialArm::SerialArm(std::vector<DhRow> rows, const Pose& world_T_base, const Po
                      std::string name)
     : rows_(std::move(rows)), world_T_base_(world_T_base), flange_T_tool_(flange_T_tool), name_(std::move(name)) {
   if (rows_.empty()) {
-    throw std::invalid_argument("DH rows: an arm needs at least one row, found none");
+    throw tenon::InvalidArgument("DH rows: an arm needs at least one row, found none");
   }
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const DhRow& row = rows_[i];
@@ -126,7 +127,7 @@ SerialArm::SerialArm(std::vector<DhRow> rows, const Pose& world_T_base, const Po
       std::ostringstream out;
       out << RowName(i) << ": limits must have lower <= upper, found lower " << row.lower << " > upper "
           << row.upper << " (rad)";
-      throw std::invalid_argument(out.str());
+      throw tenon::InvalidArgument(out.str());
     }
   }
   CheckRigid(world_T_base_, "world_T_base");
@@ -169,7 +170,7 @@ void SerialArm::CheckSize(const JointVector& q, const char* what) const {
   std::ostringstream out;
   out << what << ": the joint vector has " << q.size() << " values, the arm '" << name_ << "' has " << Dof()
       << " joints";
-  throw std::invalid_argument(out.str());
+  throw tenon::InvalidArgument(out.str());
 }
 
 bool SerialArm::WithinLimits(const JointVector& q, double tolerance) const {

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "number_text.hpp"
+#include "tenon/workspace/check.hpp"
 #include "pair_views.hpp"
 #include "search.hpp"
 
@@ -231,6 +232,8 @@ std::vector<std::vector<int>> LinearExtensions(std::size_t n, const std::vector<
 }  // namespace
 
 PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
+  // A workspace built in C++ has not been through the loader's checks.
+  if (std::vector<Diagnostic> problems = CheckWorkspace(ws); !problems.empty()) throw InvalidInput(std::move(problems));
   static const Rulebase kDefaultRules = Rulebase::Default();
   const Rulebase& rules = options.rulebase ? *options.rulebase : kDefaultRules;
   PlanResult result;

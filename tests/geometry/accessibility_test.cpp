@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "tenon/core/error.hpp"
 #include "scenes.hpp"
 #include "tenon/geometry/fcl_cross_check.hpp"
 #include "tenon/geometry/subassembly.hpp"
@@ -296,18 +297,18 @@ TEST(Accessibility, BadRequestsThrowWithTheName) {
   s.AddPart("plate", Plate(), At({0, 0, 0}));
   try {
     s.Accessibility("plate", "nothing");
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
+    FAIL() << "expected tenon::InvalidArgument";
+  } catch (const tenon::InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("nothing"), std::string::npos);
   }
-  EXPECT_THROW(s.Accessibility("ghost", "hole"), std::invalid_argument);
-  EXPECT_THROW(s.AddPart("plate", Plate(), At({0, 0, 0})), std::invalid_argument);
+  EXPECT_THROW(s.Accessibility("ghost", "hole"), tenon::InvalidArgument);
+  EXPECT_THROW(s.AddPart("plate", Plate(), At({0, 0, 0})), tenon::InvalidArgument);
   kinematics::Pose sheared = kinematics::Pose::Identity();
   sheared.matrix()(0, 1) = 0.5;
-  EXPECT_THROW(s.AddPart("other", Plate(), sheared), std::invalid_argument);
+  EXPECT_THROW(s.AddPart("other", Plate(), sheared), tenon::InvalidArgument);
   AccessOptions bad;
   bad.contact_tolerance = 0.7;
-  EXPECT_THROW(s.Accessibility("plate", "hole", bad), std::invalid_argument);
+  EXPECT_THROW(s.Accessibility("plate", "hole", bad), tenon::InvalidArgument);
 }
 
 TEST(Accessibility, ExternalFeatureIsApproachedBySleeve) {
@@ -330,7 +331,7 @@ TEST(Accessibility, ExternalFeatureIsApproachedBySleeve) {
   EXPECT_EQ(AccessibilityFcl(t, "base", "post").blocked_by, Names{"cap"});
   AccessOptions bad;
   bad.sleeve_wall = 0;
-  EXPECT_THROW(s.Accessibility("base", "post", bad), std::invalid_argument);
+  EXPECT_THROW(s.Accessibility("base", "post", bad), tenon::InvalidArgument);
 }
 
 }  // namespace

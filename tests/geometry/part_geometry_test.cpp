@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "tenon/core/error.hpp"
 #include "scenes.hpp"
 #include "tenon/geometry/mesh_error.hpp"
 #include "tenon/geometry/part_geometry.hpp"
@@ -210,12 +211,12 @@ TEST(PartGeometry, PrimitiveShapes) {
 }
 
 TEST(PartGeometry, BadPrimitiveInputThrows) {
-  EXPECT_THROW(PartGeometry::FromPrimitive(BaseShape::kBox, {1, 0, 1}, {}), std::invalid_argument);
+  EXPECT_THROW(PartGeometry::FromPrimitive(BaseShape::kBox, {1, 0, 1}, {}), tenon::InvalidArgument);
   FeatureGeometry bad = testing::Hole("h", {0, 0, 0}, {0, 0, 1}, -1, 1);
   try {
     PartGeometry::FromPrimitive(BaseShape::kBox, {1, 1, 1}, {bad});
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
+    FAIL() << "expected tenon::InvalidArgument";
+  } catch (const tenon::InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("diameter"), std::string::npos);
   }
 }

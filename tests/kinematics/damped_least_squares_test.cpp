@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/damped_least_squares.hpp"
 
 #include <stdexcept>
@@ -96,10 +97,10 @@ TEST(DampedLeastSquares, ThrowsNamingOptionWhenOptionsAreInvalid) {
   try {
     SolveDampedLeastSquares(General6R(), Pose::Identity(), JointVector::Zero(6), options);
     ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const tenon::InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("damped least-squares options: max_iterations"), std::string::npos);
   }
-  EXPECT_THROW(SolveDampedLeastSquares(General6R(), Pose::Identity(), JointVector::Zero(5)), std::invalid_argument);
+  EXPECT_THROW(SolveDampedLeastSquares(General6R(), Pose::Identity(), JointVector::Zero(5)), tenon::InvalidArgument);
 }
 
 }  // namespace

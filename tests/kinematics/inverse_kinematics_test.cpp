@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/inverse_kinematics.hpp"
 
 #include <cmath>
@@ -321,12 +322,12 @@ TEST(InverseKinematics, ThrowsWhenReferenceHasWrongSizeOrTargetIsNotRigid) {
   try {
     SolveIk(Ur5e(), Pose::Identity(), options);
     ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const tenon::InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("must have 6 finite values, found 4"), std::string::npos) << e.what();
   }
   Pose bad = Pose::Identity();
   bad.matrix()(0, 0) = std::nan("");
-  EXPECT_THROW(SolveIk(Ur5e(), bad), std::invalid_argument);
+  EXPECT_THROW(SolveIk(Ur5e(), bad), tenon::InvalidArgument);
 }
 
 }  // namespace

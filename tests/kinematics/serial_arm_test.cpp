@@ -1,3 +1,4 @@
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/serial_arm.hpp"
 
 #include <cmath>
@@ -15,12 +16,12 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-// The message of the std::invalid_argument that `f` throws ("" if none).
+// The message of the tenon::InvalidArgument that `f` throws ("" if none).
 template <typename F>
 std::string ThrownMessage(F&& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const tenon::InvalidArgument& e) {
     return e.what();
   }
   return "";

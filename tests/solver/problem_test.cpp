@@ -1,5 +1,5 @@
 // Input checks of Problem and SolverOptions: every path raises
-// InvalidArgument (a std::invalid_argument) whose message names the place.
+// InvalidArgument (the project's tenon::InvalidArgument) whose message names the place.
 
 #include <cmath>
 #include <limits>
@@ -25,7 +25,7 @@ std::string MessageOf(F&& f) {
   try {
     f();
   } catch (const InvalidArgument& e) {
-    const std::invalid_argument& base = e;  // derives from the standard type
+    const tenon::Error& base = e;  // one family with every Tenon error
     return base.what();
   } catch (...) {
     return "<other exception>";
@@ -217,7 +217,7 @@ TEST(SolverOptions, SolveValidatesOptions) {
   Problem p;
   SolverOptions o;
   o.num_starts = -3;
-  EXPECT_THROW(Solve(p, o), std::invalid_argument);
+  EXPECT_THROW(Solve(p, o), tenon::InvalidArgument);
 }
 
 }  // namespace

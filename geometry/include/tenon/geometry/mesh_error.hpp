@@ -4,16 +4,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "tenon/core/error.hpp"
+
 namespace tenon::geometry {
 
 /// A mesh file that is unreadable, too large or not a closed, manifold,
 /// outward-oriented triangle mesh. `what()` is "FILE: PROBLEM"; `file()` and
 /// `problem()` give the two parts, for glue that reformats them as a
 /// `tenon::InvalidInput` diagnostic.
-class MeshError : public std::runtime_error {
+class MeshError : public Error {
  public:
   MeshError(std::string file, std::string problem)
-      : std::runtime_error(file + ": " + problem),
+      : Error(file + ": " + problem),
         file_(std::move(file)),
         problem_(std::move(problem)) {}
 

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tenon/core/error.hpp"
 #include "tenon/geometry/feature_geometry.hpp"
 #include "tenon/geometry/triangle_mesh.hpp"
 
@@ -88,7 +89,7 @@ class PartGeometry {
   /// Shafts and external threads are added as cylinders protruding along
   /// their normal (`height` or `width` back from the centre); holes,
   /// depressions and internal threads become cavities. Round shapes use
-  /// `segments` sides. Throws `std::invalid_argument` for a size or feature
+  /// `segments` sides. Throws `tenon::InvalidArgument` for a size or feature
   /// dimension that is not finite and >= 0 (size: > 0).
   static PartGeometry FromPrimitive(BaseShape shape, const Eigen::Vector3d& size,
                                     std::vector<FeatureGeometry> features,

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/spatial.hpp"
 #include "tenon/geometry/accessibility.hpp"
 #include "tenon/geometry/part_geometry.hpp"
@@ -37,19 +38,19 @@ class Subassembly {
   Subassembly(Subassembly&&) noexcept;
   Subassembly& operator=(Subassembly&&) noexcept;
 
-  /// Adds a part at `world_T_part`. Throws `std::invalid_argument` when the
+  /// Adds a part at `world_T_part`. Throws `tenon::InvalidArgument` when the
   /// name is empty or already used, the geometry is null or the pose is not
   /// rigid.
   PartId AddPart(std::string name, std::shared_ptr<const PartGeometry> geometry,
                  const kinematics::Pose& world_T_part);
 
-  /// Moves a part. Throws `std::invalid_argument` for an unknown name or a
+  /// Moves a part. Throws `tenon::InvalidArgument` for an unknown name or a
   /// pose that is not rigid.
   void SetPose(std::string_view part, const kinematics::Pose& world_T_part);
 
   /// Marks `part.feature` as a mating feature of a performed operation
   /// (`by_part` is the other operand, may be empty). Throws
-  /// `std::invalid_argument` for an unknown part or feature.
+  /// `tenon::InvalidArgument` for an unknown part or feature.
   void MarkOccupied(std::string_view part, std::string_view feature,
                     std::string_view by_part = {});
   /// Marks `part.feature` consumed (a close fit or threading made it
@@ -80,7 +81,7 @@ class Subassembly {
   /// material blocks like any other part's except inside the feature's own
   /// cavity. A cylindrical surface is approached down to the end of its
   /// span. Undecided when the feature has a zero or non-finite size, normal
-  /// or (for a cavity) depth. Throws `std::invalid_argument` for an unknown
+  /// or (for a cavity) depth. Throws `tenon::InvalidArgument` for an unknown
   /// part or feature or bad options.
   AccessResult Accessibility(std::string_view part, std::string_view feature,
                              const AccessOptions& options = {}) const;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/serial_arm.hpp"
 
 namespace tenon::kinematics {
@@ -24,7 +25,7 @@ SerialArm Puma560();
 /// The names `BuiltinArm` accepts: "ur5e", "puma560".
 std::vector<std::string_view> BuiltinArmNames();
 
-/// A built-in arm by name (exact, lower case). Throws std::invalid_argument
+/// A built-in arm by name (exact, lower case). Throws tenon::InvalidArgument
 /// naming the arm and the known names if there is no such arm.
 SerialArm BuiltinArm(std::string_view name);
 

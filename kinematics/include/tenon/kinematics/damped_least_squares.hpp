@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/serial_arm.hpp"
 
 namespace tenon::kinematics {
@@ -52,7 +53,7 @@ struct DlsResult {
 /// position error and the reach-scaled rotation error; restarts from random
 /// joint vectors when a start stalls or runs out of iterations. Never throws
 /// for an unreachable target: it returns converged = false and the best q.
-/// Throws std::invalid_argument if the seed has the wrong size or is not
+/// Throws tenon::InvalidArgument if the seed has the wrong size or is not
 /// finite, the target not rigid, or the options are invalid.
 DlsResult SolveDampedLeastSquares(const SerialArm& arm, const Pose& world_T_tool, const JointVector& seed,
                                   const DlsOptions& options = {});

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/damped_least_squares.hpp"
 #include "tenon/kinematics/serial_arm.hpp"
 
@@ -67,7 +68,7 @@ struct IkResult {
 /// every solution, up to 8; at a wrist singularity one of each continuum (the
 /// free joint at the reference). Otherwise, or with force_numerical, the
 /// damped least-squares solver from the reference. Throws
-/// std::invalid_argument if the target is not rigid or the reference has the
+/// tenon::InvalidArgument if the target is not rigid or the reference has the
 /// wrong size or is not finite.
 IkResult SolveIk(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options = {});
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "tenon/core/error.hpp"
 #include "tenon/kinematics/spatial.hpp"
 
 namespace tenon::kinematics {
@@ -54,7 +55,7 @@ const char* ArmStructureName(ArmStructure structure);
 class SerialArm {
  public:
   /// An arm from its DH rows, in order from the base. `name` is for messages.
-  /// Throws std::invalid_argument when there are no rows, when a row has a
+  /// Throws tenon::InvalidArgument when there are no rows, when a row has a
   /// non-finite a, alpha, d, offset, lower or upper (the message names the
   /// row as "DH row i (joint i+1)" and the field), when a row's lower > upper
   /// or when a pose is not rigid. Twists within 1e-12 rad of a multiple of
@@ -74,9 +75,9 @@ class SerialArm {
   const Pose& WorldTBase() const { return world_T_base_; }
   /// The tool frame in the flange (DH frame n) frame.
   const Pose& FlangeTTool() const { return flange_T_tool_; }
-  /// Moves the base. Throws std::invalid_argument if the pose is not rigid.
+  /// Moves the base. Throws tenon::InvalidArgument if the pose is not rigid.
   void SetWorldTBase(const Pose& world_T_base);
-  /// Changes the tool. Throws std::invalid_argument if the pose is not rigid.
+  /// Changes the tool. Throws tenon::InvalidArgument if the pose is not rigid.
   void SetFlangeTTool(const Pose& flange_T_tool);
 
   /// Lower joint limits, rad.
@@ -84,29 +85,29 @@ class SerialArm {
   /// Upper joint limits, rad.
   JointVector UpperLimits() const;
   /// Whether every joint value lies within its limits, widened by `tolerance` rad.
-  /// Throws std::invalid_argument if q has the wrong size.
+  /// Throws tenon::InvalidArgument if q has the wrong size.
   bool WithinLimits(const JointVector& q, double tolerance = 0.0) const;
   /// Brings every joint value into its limits by adding multiples of 2 pi,
   /// choosing among several admissible values the one nearest the
   /// corresponding entry of `reference`. Returns false (q then unspecified)
   /// if some joint has no admissible value. Values within 1e-10 rad outside a
-  /// limit are clamped onto it. Throws std::invalid_argument on wrong sizes.
+  /// limit are clamped onto it. Throws tenon::InvalidArgument on wrong sizes.
   bool WrapIntoLimits(JointVector& q, const JointVector& reference) const;
 
   /// DH frame i-1 to frame i (i from 1 to Dof()) at joint value q_i (rad).
   Pose LinkTransform(int i, double q_i) const;
   /// Forward kinematics to the flange: `base_T_flange` (DH frame n in frame 0).
-  /// Throws std::invalid_argument if q has the wrong size.
+  /// Throws tenon::InvalidArgument if q has the wrong size.
   Pose BaseTFlange(const JointVector& q) const;
   /// Forward kinematics: `world_T_tool` = world_T_base * base_T_flange(q) * flange_T_tool.
-  /// Throws std::invalid_argument if q has the wrong size.
+  /// Throws tenon::InvalidArgument if q has the wrong size.
   Pose WorldTTool(const JointVector& q) const;
   /// Every DH frame in the world: element i is `world_T_frame_i`, i = 0
   /// (the base) to Dof() (the flange), followed by the tool frame (Dof()+2
-  /// poses). Throws std::invalid_argument if q has the wrong size.
+  /// poses). Throws tenon::InvalidArgument if q has the wrong size.
   std::vector<Pose> WorldTFrames(const JointVector& q) const;
   /// The geometric Jacobian of the tool point at q, world frame, linear rows
-  /// over angular rows (see `Jacobian`). Throws std::invalid_argument if q
+  /// over angular rows (see `Jacobian`). Throws tenon::InvalidArgument if q
   /// has the wrong size.
   kinematics::Jacobian ToolJacobian(const JointVector& q) const;
 

@@ -120,8 +120,10 @@ struct PlanResult {
   GoalNetwork network;
 };
 
-/// Plans the tasks of a loaded workspace. Never throws on an impossible or
-/// undecidable task set: that is the status.
+/// Plans the tasks of a workspace. Never throws on an impossible or
+/// undecidable task set: that is the status. A workspace that fails
+/// `CheckWorkspace` (one built in C++ with an unknown object, say) raises
+/// tenon::InvalidInput naming every problem.
 PlanResult Plan(const Workspace& workspace, const PlanOptions& options = {});
 
 }  // namespace tenon::planner
