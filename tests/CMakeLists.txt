@@ -7,6 +7,11 @@ add_subdirectory(geometry)
 add_subdirectory(solver)
 add_subdirectory(cli)
 add_subdirectory(kinematics)
+# docs/architecture.md's arrows: no target or public header uses a higher room.
+add_test(NAME architecture_dependencies_point_down
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/architecture-work
+                 -P ${PROJECT_SOURCE_DIR}/tests/architecture/check_layers.cmake)
+set_tests_properties(architecture_dependencies_point_down PROPERTIES TIMEOUT 300)
 if(NOT TENON_SANITIZE)
   # The installed package works from another project (find_package(tenon)).
   add_test(NAME consumer_project_finds_installed_package
