@@ -8,6 +8,11 @@
 
 namespace tenon::planner {
 
+PairView View(const MatingPair& pair, const Database& db) {
+  return {{&db.feature(pair.first), db.object(pair.first.object).name, 0},
+          {&db.feature(pair.second), db.object(pair.second.object).name, 0}};
+}
+
 std::vector<PairView> Views(const std::vector<MatingPair>& mating, const Database& db, bool symmetry) {
   auto view = [&](FeatureId f) {
     return FeatureView{&db.feature(f), db.object(f.object).name, symmetry ? SymmetryAngle(f, db) : 0};

@@ -9,6 +9,9 @@
 
 namespace tenon::planner {
 
+/// One pair's features, named, without symmetry angles.
+PairView View(const MatingPair& pair, const Database& db);
+
 /// The features of `mating`, named and, with `symmetry`, with their
 /// symmetry angles about their normals as the database now knows them.
 std::vector<PairView> Views(const std::vector<MatingPair>& mating, const Database& db, bool symmetry = false);

@@ -271,7 +271,8 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   // Operator structures (figure 5), now that the sensor has told what it could.
   for (GoalNode& node : net.nodes) {
     if (node.level != GoalNode::Level::kFeature) continue;
-    node.op = Spec(node.op.operation).Structure(Views(node.mating, db, true));
+    const OperationSpec& spec = Spec(node.op.operation);
+    node.op = spec.Structure(Views(node.mating, db, spec.NeedsSymmetry()));
   }
 
   trace.Line("Subgoal Selection");

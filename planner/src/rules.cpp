@@ -2,6 +2,7 @@
 // update (4.4) and the three heuristics (4.5).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -215,7 +216,17 @@ bool Rulebase::Admits(Operation op, const std::vector<MatingPair>& mating, const
   // The operation's own constraints first, then the rules added to the
   // rulebase that speak about it; `failed` counts through both.
   const OperationSpec& spec = Spec(op);
-  const std::vector<PairView> views = Views(mating, db);
+  // Enumeration is the hot path: the views go on the stack.
+  std::array<PairView, 2> buffer;
+  std::vector<PairView> more;
+  std::span<const PairView> views;
+  if (mating.size() <= buffer.size()) {
+    for (std::size_t i = 0; i < mating.size(); ++i) buffer[i] = View(mating[i], db);
+    views = {buffer.data(), mating.size()};
+  } else {
+    more = Views(mating, db);
+    views = more;
+  }
   const int own = spec.ConstraintCount();
   for (int k = 0; k < own; ++k) {
     if (spec.Admits(k, views, tol, why)) continue;

@@ -23,6 +23,7 @@ class Fit : public OperationSpec {
   bool Consumes(const Feature& first, const Feature& second, const Tolerances& tolerances) const override {
     return CloseFit(first, second, tolerances);
   }
+  bool NeedsSymmetry() const override { return true; }
   OperatorStructure Structure(std::span<const PairView> pairs) const override {
     // The angle of rotation: a round feature on either side accepts any
     // angle; otherwise the smallest turn that maps both onto themselves.

@@ -91,6 +91,9 @@ class OperationSpec {
   /// Whether the pair's features disappear from the subassembly: a close fit
   /// or a threading (section 4.6).
   virtual bool Consumes(const Feature& first, const Feature& second, const Tolerances& tolerances) const = 0;
+  /// Whether `Structure` reads the features' symmetry angles (computing
+  /// them costs the planner a look at each feature's neighbours).
+  virtual bool NeedsSymmetry() const { return false; }
   /// The operator structure of a candidate (figure 5).
   virtual OperatorStructure Structure(std::span<const PairView> pairs) const = 0;
   /// Its slots, in the order printed in the plan's JSON.
