@@ -141,9 +141,10 @@ std::string Refiner::Refine(const std::vector<std::vector<int>>& preceding) {
     goal.task = static_cast<int>(t);
     goal.op.operation = ws_.tasks[t].operation;
     for (int p : preceding[t]) goal.preceding.push_back(p);
+    // The line is written before the goal is moved into the network.
+    trace_.Line("  " + std::to_string(t + 1) + " : " + Upper(goal.description));
     net_.nodes.push_back(std::move(goal));
     net_.object_goals.push_back(static_cast<int>(t));
-    trace_.Line("  " + std::to_string(t + 1) + " : " + Upper(goal.description));
   }
   for (std::size_t t = 0; t < n; ++t)
     for (int p : preceding[t]) net_.nodes[static_cast<std::size_t>(p)].successors.push_back(static_cast<int>(t));

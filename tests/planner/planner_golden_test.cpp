@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tenon/workspace/loader.hpp"
 #include "tenon/planner/planner.hpp"
@@ -186,4 +188,30 @@ TEST(PlannerGolden, ThreadWhosePitchMatchesNothingSaysSo) {
   EXPECT_EQ(r.status, tp::PlanStatus::kInfeasible);
   EXPECT_NE(r.explanation.find("goal 2"), std::string::npos) << r.explanation;
   EXPECT_NE(r.explanation.find("pitches of part-c.c2 and part-a.a4 differ"), std::string::npos) << r.explanation;
+}
+
+TEST(PlannerGolden, ListOfGoalsNamesEveryGoalAsAppendixD) {
+  // Appendix D's "List of Goals" of each example, line for line. The paper
+  // prints Arbib's second goal as "(FIT PART-G WITH PART-E)"; the joining
+  // word of fit is "in" everywhere else, and that is what is pinned.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"huber.yaml", {"  1 : (FIT PART-B IN PART-A)", "  2 : (THREAD PART-C WITH PART-A)", "  3 : (THREAD PART-D WITH PART-B)"}},
+      {"arbib.yaml", {"  1 : (FIT PART-F IN PART-E)", "  2 : (FIT PART-G IN PART-E)"}},
+      {"torras.yaml",
+       {"  1 : (DOUBLE-INSERT PART-I IN PART-H)", "  2 : (DOUBLE-INSERT PART-J IN PART-H)",
+        "  3 : (DOUBLE-INSERT PART-K IN PART-H)"}},
+  };
+  for (const auto& [file, goals] : cases) {
+    const auto ws = Load(file);
+    tp::FixedAnswerer yes(true);
+    tp::PlanOptions options;
+    options.answerer = &yes;
+    options.trace = true;
+    const tp::PlanResult r = tp::Plan(ws, options);
+    const auto list = std::find(r.trace.begin(), r.trace.end(), "List of Goals");
+    ASSERT_NE(list, r.trace.end()) << file;
+    ASSERT_GE(static_cast<std::size_t>(r.trace.end() - list), goals.size() + 2) << file;
+    for (std::size_t i = 0; i < goals.size(); ++i) EXPECT_EQ(*(list + 1 + static_cast<std::ptrdiff_t>(i)), goals[i]) << file;
+    EXPECT_EQ(*(list + 1 + static_cast<std::ptrdiff_t>(goals.size())), "Ordering Constraints") << file;
+  }
 }
