@@ -4,28 +4,86 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "commands.hpp"
+#include "tenon/core/text.hpp"
 #include "tenon/workspace/loader.hpp"
 
 namespace tenon::cli {
 
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// The one name among `names` that is `wanted`, else the one that is
+/// `wanted` case-insensitively (as tasks name objects); nullopt when none,
+/// or several, match.
+std::optional<std::string> Match(const std::vector<std::string>& names, const std::string& wanted, bool* several) {
+  for (const std::string& n : names)
+    if (n == wanted) return n;
+  std::vector<std::string> matches;
+  for (const std::string& n : names)
+    if (Lower(n) == Lower(wanted)) matches.push_back(n);
+  *several = matches.size() > 1;
+  if (matches.size() == 1) return matches.front();
+  return std::nullopt;
+}
+
+/// The feature named by --feature OBJECT.FEATURE, names matched as tasks
+/// match them. Throws InvalidInput naming what is wrong.
+FeatureId ResolveFeature(const Workspace& ws, const std::string& text) {
+  const auto fail = [&](const std::string& why) {
+    throw InvalidInput(SourceLocation{}, "--feature " + text + ": " + why);
+  };
+  const auto dot = text.find('.');
+  if (dot == std::string::npos) fail("no such feature (expected OBJECT.FEATURE)");
+  std::vector<std::string> objects;
+  for (const Object& o : ws.objects) objects.push_back(o.name);
+  bool several = false;
+  const auto object = Match(objects, text.substr(0, dot), &several);
+  if (!object) fail(several ? "`" + text.substr(0, dot) + "` matches several objects" : "no such feature (no object named `" + text.substr(0, dot) + "`)");
+  const Object& o = *ws.FindObject(*object);
+  std::vector<std::string> features;
+  for (const Feature& f : o.features) features.push_back(f.name);
+  const auto feature = Match(features, text.substr(dot + 1), &several);
+  if (!feature) fail(several ? "`" + text.substr(dot + 1) + "` matches several features of " + o.name : "no such feature (expected OBJECT.FEATURE)");
+  return FeatureId{ws.ObjectIndex(o.name), o.FeatureIndex(*feature)};
+}
+
+/// The answer when there is no verdict: the plan failed, or the check could
+/// not decide. With --json, one document on stdout; the reason on stderr.
+int NoVerdict(const Options& options, const std::string& status, const std::string& explanation,
+              const std::vector<std::string>& trace, int exit_status) {
+  if (options.json) {
+    Json out = {{"status", status}, {"accessible", nullptr}, {"blocked_by", Json::array()}, {"explanation", explanation}};
+    if (options.trace) out["trace"] = trace;
+    std::cout << out.dump(2) << "\n";
+  } else if (options.trace) {
+    for (const auto& line : trace) std::cout << line << "\n";
+  }
+  std::cerr << status << ": " << explanation << "\n";
+  return exit_status;
+}
+
+}  // namespace
+
 int Access(const Options& options) {
-  const Workspace ws = LoadWorkspace(options.file);
-  const auto dot = options.feature.find('.');
-  const Object* object = dot == std::string::npos ? nullptr : ws.FindObject(options.feature.substr(0, dot));
-  const int feature_index = object ? object->FeatureIndex(options.feature.substr(dot + 1)) : -1;
-  if (feature_index < 0)
-    throw InvalidInput(SourceLocation{}, "--feature " + options.feature + ": no such feature (expected OBJECT.FEATURE)");
+  const Workspace ws = LoadInput(options);
+  const FeatureId id = ResolveFeature(ws, options.feature);
+  const std::string feature_name = ws.objects[static_cast<std::size_t>(id.object)].name + "." +
+                                   ws.objects[static_cast<std::size_t>(id.object)].features[static_cast<std::size_t>(id.feature)].name;
   if (options.after > static_cast<int>(ws.tasks.size()))
     throw InvalidInput(SourceLocation{}, "--after " + std::to_string(options.after) + ": the workspace has only " +
                                              std::to_string(ws.tasks.size()) + " tasks");
+  // The model executes the steps and checks the feature in any case;
+  // --geometry off only keeps it from answering the planner's questions.
   const assembly::GeometricModel model(ws);
-  const planner::PlanResult plan = RunPlanner(ws, options, &model);
-  if (plan.status != planner::PlanStatus::kPlanned) {
-    std::cerr << planner::ToString(plan.status) << ": " << plan.explanation << "\n";
-    return ExitStatus(plan.status);
-  }
+  const planner::PlanResult plan = RunPlanner(ws, options, options.geometry ? &model : nullptr);
+  if (plan.status != planner::PlanStatus::kPlanned)
+    return NoVerdict(options, std::string(planner::ToString(plan.status)), plan.explanation, plan.trace,
+                     ExitStatus(plan.status));
   assembly::AssemblyState state = model.Initial();
   for (int k = 0; k < options.after; ++k) {
     const int t = plan.sequence[static_cast<std::size_t>(k)] - 1;
@@ -33,24 +91,28 @@ int Access(const Options& options) {
     const int node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
     model.Execute(state, t, node, goal.mating);
   }
-  const FeatureId id{ws.ObjectIndex(object->name), feature_index};
   const assembly::Accessibility a = model.Check(state, id);
-  if (a.status == assembly::Accessibility::Status::kUndecided) {
-    std::cerr << "undecided: " << a.reason << "\n";
-    return 3;
-  }
+  if (a.status == assembly::Accessibility::Status::kUndecided)
+    return NoVerdict(options, "undecided", a.reason, plan.trace, 3);
   const bool accessible = a.status == assembly::Accessibility::Status::kAccessible;
+  Diagnose(options, feature_name + (accessible ? " accessible" : " not accessible") + " at " +
+                        std::to_string(static_cast<long>(ElapsedMs())) + " ms");
   if (options.json) {
-    nlohmann::ordered_json out = {{"accessible", accessible}, {"blocked_by", a.blocked_by}};
+    Json out = {{"status", "answered"}, {"accessible", accessible}, {"blocked_by", a.blocked_by}};
     // The feature graph of the subassembly that holds the feature.
     const assembly::SubassemblyGraph g = model.FeatureGraph(state, id.object);
-    nlohmann::ordered_json relations = nlohmann::ordered_json::array();
+    Json relations = Json::array();
     for (const auto& e : g.edges)
       relations.push_back({ToString(e.relation), g.names[static_cast<std::size_t>(e.a)], g.names[static_cast<std::size_t>(e.b)]});
     out["subassembly"] = {{"parts", g.parts}, {"features", g.names}, {"relations", relations}};
+    if (options.trace) out["trace"] = plan.trace;
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << options.feature << (accessible ? " is accessible" : " is not accessible") << " after " << options.after
+    if (options.trace) {
+      for (const auto& line : plan.trace) std::cout << line << "\n";
+      std::cout << "\n";
+    }
+    std::cout << feature_name << (accessible ? " is accessible" : " is not accessible") << " after " << options.after
               << (options.after == 1 ? " step" : " steps") << " of the plan";
     if (!accessible) {
       std::cout << "; blocked by";

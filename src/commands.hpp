@@ -2,6 +2,7 @@
 // The subcommands of `tenon`, each returning its exit status
 // (shared/spec/cli.md): 0 answered, 1 proved impossible, 2 bad input,
 // 3 undecided. Bad input is raised as tenon::InvalidInput.
+// docs/cli.md is the reference of what is here.
 
 #include <string>
 
@@ -21,7 +22,19 @@ struct Options {
   std::string geometry_flag = "on";
   int after = 0;
   std::string feature;
+  bool verbose = false;  ///< -v: the command's own diagnostics on stderr
 };
+
+/// Reads the workspace named by `options.file`; `-` reads standard input,
+/// named `<stdin>` in messages, its mesh paths relative to the current
+/// directory. Throws InvalidInput.
+Workspace LoadInput(const Options& options);
+
+/// With -v, writes `tenon: TEXT` on stderr; otherwise nothing.
+void Diagnose(const Options& options, const std::string& text);
+
+/// Milliseconds since the process started (for -v).
+double ElapsedMs();
 
 /// Plans a loaded workspace with the command's options; `model` (may be
 /// null) answers questions and checks the plan on the solid model.

@@ -1,12 +1,17 @@
 // The `tenon` command (shared/spec/cli.md). Results go to standard output,
 // diagnostics to standard error; nothing is printed on stdout unless the
-// command succeeds in producing an answer.
+// command succeeds in producing an answer, or --json asks for a document
+// that says what went wrong (docs/cli.md).
 
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "tenon/core/error.hpp"
@@ -14,53 +19,81 @@
 namespace {
 
 constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 4;
+
+/// `{"status": "error", "errors": [{"file", "line", "column", "message"}]}`
+/// on stdout: a line and column of 0, and a file of "", where unknown.
+void PrintJsonErrors(const std::vector<tenon::Diagnostic>& diagnostics, bool internal) {
+  nlohmann::ordered_json errors = nlohmann::ordered_json::array();
+  for (const tenon::Diagnostic& d : diagnostics)
+    errors.push_back({{"file", d.location.file}, {"line", d.location.line}, {"column", d.location.column},
+                      {"message", d.message}});
+  nlohmann::ordered_json out = {{"status", "error"}, {"errors", errors}};
+  if (internal) out["internal"] = true;
+  std::cout << out.dump(2) << "\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Ceres logs through glog: no log files, and nothing on stderr unless -v
+  // asks (set again below once the flags are read).
+  FLAGS_logtostderr = true;
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  google::InitGoogleLogging(argc > 0 ? argv[0] : "tenon");
+
   CLI::App app{"tenon: a task-level robot planner for assembly operations", "tenon"};
   app.set_version_flag("--version", std::string("tenon ") + TENON_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
 
   tenon::cli::Options options;
+  std::vector<CLI::Option*> json_flags;
+
+  // What every subcommand takes: the file, --json and -v.
+  auto common = [&](CLI::App* sub) {
+    sub->add_option("FILE", options.file, "workspace file (YAML or JSON); - reads standard input")->required();
+    json_flags.push_back(sub->add_flag("--json", options.json, "print one JSON document"));
+    sub->add_flag("-v,--verbose", options.verbose, "print the command's own diagnostics on stderr");
+  };
+  // What the subcommands that plan take (plan, access).
+  auto planning = [&](CLI::App* sub) {
+    sub->add_flag("--trace", options.trace, "print the planner's reasoning step by step");
+    sub->add_option("--answers", options.answers,
+                    "how questions the rules cannot decide are answered: yes, no or ask (prompt)")
+        ->check(CLI::IsMember({"yes", "no", "ask"}));
+    sub->add_option("--search", options.search,
+                    "search strategy: fast (conflict-directed, default) or chronological (the paper's)")
+        ->check(CLI::IsMember({"fast", "chronological"}));
+    sub->add_option("--geometry", options.geometry_flag,
+                    "answer questions and check plans on the solid model of the subassembly: on (default) or off")
+        ->check(CLI::IsMember({"on", "off"}));
+    sub->add_option("--max-steps", options.max_steps, "give up (exit 3) after this many search steps")
+        ->check(CLI::PositiveNumber);
+  };
 
   CLI::App* validate = app.add_subcommand("validate", "Load and check a workspace file; print its object database");
-  validate->add_option("FILE", options.file, "workspace file (YAML or JSON)")->required();
-  validate->add_flag("--json", options.json, "print one JSON document");
+  common(validate);
 
   CLI::App* plan = app.add_subcommand("plan", "Plan the tasks of a workspace file");
-  plan->add_option("FILE", options.file, "workspace file (YAML or JSON)")->required();
-  plan->add_flag("--json", options.json, "print one JSON document");
-  plan->add_flag("--trace", options.trace, "print the planner's reasoning step by step");
-  plan->add_option("--answers", options.answers,
-                   "how questions the rules cannot decide are answered: yes, no or ask (prompt)")
-      ->check(CLI::IsMember({"yes", "no", "ask"}));
-  plan->add_option("--search", options.search,
-                   "search strategy: fast (conflict-directed, default) or chronological (the paper's)")
-      ->check(CLI::IsMember({"fast", "chronological"}));
-  plan->add_option("--geometry", options.geometry_flag,
-                   "check accessibility on the solid model of the subassembly: on (default) or off")
-      ->check(CLI::IsMember({"on", "off"}));
-  plan->add_option("--max-steps", options.max_steps,
-                   "give up (exit 3) after this many search steps")
-      ->check(CLI::PositiveNumber);
+  common(plan);
+  planning(plan);
 
   CLI::App* solve = app.add_subcommand("solve", "Find poses that satisfy the file's spatial relations");
-  solve->add_option("FILE", options.file, "workspace file (YAML or JSON)")->required();
-  solve->add_flag("--json", options.json, "print one JSON document");
+  common(solve);
 
   CLI::App* access = app.add_subcommand("access", "Say whether a feature is accessible after N steps of the plan");
-  access->add_option("FILE", options.file, "workspace file (YAML or JSON)")->required();
+  common(access);
   access->add_option("--after", options.after, "number of plan steps executed first")->required()
       ->check(CLI::NonNegativeNumber);
   access->add_option("--feature", options.feature, "OBJECT.FEATURE")->required();
-  access->add_flag("--json", options.json, "print one JSON document");
-  access->add_option("--answers", options.answers, "answers to the planner's questions: yes, no or ask")
-      ->check(CLI::IsMember({"yes", "no", "ask"}));
-  access->add_option("--search", options.search, "search strategy: fast or chronological")
-      ->check(CLI::IsMember({"fast", "chronological"}));
+  planning(access);
 
+  // With --json on the command line (as far as CLI11 read it), failures
+  // are one JSON document on stdout too.
+  auto wants_json = [&] {
+    return options.json || std::any_of(json_flags.begin(), json_flags.end(), [](CLI::Option* o) { return o->count() > 0; });
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -71,10 +104,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "error: " << e.what() << "\n" << "run `tenon --help` for usage\n";
+    if (wants_json()) PrintJsonErrors({tenon::Diagnostic{{}, e.what()}}, false);
     return kExitBadInput;
   }
 
   options.geometry = options.geometry_flag != "off";
+  if (options.verbose) FLAGS_minloglevel = google::GLOG_WARNING;
   try {
     if (validate->parsed()) return tenon::cli::Validate(options);
     if (plan->parsed()) return tenon::cli::Plan(options);
@@ -82,11 +117,13 @@ int main(int argc, char** argv) {
     if (access->parsed()) return tenon::cli::Access(options);
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
+    if (options.json) PrintJsonErrors(e.diagnostics(), false);
     return kExitBadInput;
   } catch (const std::exception& e) {
     // Not a user error: report it rather than crash.
     std::cerr << "error: internal: " << e.what() << "\n";
-    return 4;
+    if (options.json) PrintJsonErrors({tenon::Diagnostic{{}, std::string("internal: ") + e.what()}}, true);
+    return kExitInternal;
   }
   return kExitBadInput;
 }

@@ -27,11 +27,15 @@ std::string Label(std::size_t index, const Relation& r) {
 }  // namespace
 
 int Solve(const Options& options) {
-  const Workspace ws = LoadWorkspace(options.file);
+  const Workspace ws = LoadInput(options);
   assembly::RelationCompiler compiler(ws);
   for (std::size_t i = 0; i < ws.relations.size(); ++i) compiler.Add(ws.relations[i], Label(i, ws.relations[i]));
   const std::vector<int>& body_of = compiler.bodies();
   const solver::Summary s = solver::Solve(compiler.problem());
+  Diagnose(options, "solve " + std::string(solver::SolveStatusName(s.status)) + " for " +
+                        std::to_string(ws.relations.size()) + " relations at " +
+                        std::to_string(static_cast<long>(ElapsedMs())) + " ms" +
+                        (s.message.empty() ? "" : ": " + s.message));
 
   // Every non-fixed object: solved if in a relation, else where it was, free.
   struct Row {

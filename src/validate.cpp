@@ -149,7 +149,7 @@ std::string WorkspaceText(const Workspace& ws) {
 }  // namespace
 
 int Validate(const Options& options) {
-  const Workspace ws = LoadWorkspace(options.file);
+  const Workspace ws = LoadInput(options);
   // Building the solid model checks every mesh (closed, manifold, oriented).
   const assembly::GeometricModel model(ws);
   if (options.json)

@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <cctype>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -30,6 +32,21 @@ Outcome Tenon(const std::string& args) {
   const std::string tag = std::to_string(getpid());
   const std::string out = (dir / ("tenon_cli_out." + tag)).string(), err = (dir / ("tenon_cli_err." + tag)).string();
   const std::string command = std::string(TENON_BINARY) + " " + args + " </dev/null >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+/// Runs `cd DIR && tenon ARGS < INPUT`: standard input from a file.
+Outcome TenonIn(const std::string& dir, const std::string& args, const std::string& input) {
+  const auto tmp = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(getpid());
+  const std::string out = (tmp / ("tenon_cli_out." + tag)).string(), err = (tmp / ("tenon_cli_err." + tag)).string();
+  const std::string command =
+      "cd " + dir + " && " + std::string(TENON_BINARY) + " " + args + " <" + input + " >" + out + " 2>" + err;
   const int raw = std::system(command.c_str());
   Outcome r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -226,4 +243,164 @@ TEST(Cli, SolveNamesContradictoryRelations) {
   EXPECT_EQ(doc["status"], "inconsistent");
   EXPECT_EQ(doc["conflicts"], nlohmann::json::array({1, 2}));
   EXPECT_NE(r.err.find("relation 2 (against: peg.collar block.top)"), std::string::npos) << r.err;
+}
+
+TEST(Cli, JsonIsOneDocumentOnBadInputAndUsageErrors) {
+  const std::string path = WriteTemp("tenon_cli_bad_json.yaml", "tenon: 1\nobjects:\n  a: {size: [1, 1, 1], shape: [x]}\n");
+  for (const char* sub : {"validate", "plan", "solve"}) {
+    const Outcome r = Tenon(std::string(sub) + " --json " + path);
+    EXPECT_EQ(r.status, 2) << sub;
+    const auto doc = nlohmann::json::parse(r.out);  // exactly one document
+    EXPECT_EQ(doc["status"], "error") << sub;
+    ASSERT_FALSE(doc["errors"].empty()) << sub;
+    const auto& e = doc["errors"][0];
+    EXPECT_EQ(e["file"], path);
+    EXPECT_EQ(e["line"], 3);
+    EXPECT_GT(e["column"].get<int>(), 0);
+    EXPECT_FALSE(e["message"].get<std::string>().empty());
+    EXPECT_NE(r.err.find("error: " + path + ":3:"), std::string::npos) << r.err;  // stderr as without --json
+  }
+  const Outcome missing = Tenon("access --json --after 0 --feature a.b /nonexistent/file.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(nlohmann::json::parse(missing.out)["errors"][0]["file"], "/nonexistent/file.yaml");
+  const Outcome no_feature = Tenon("access --json --after 1 --feature part-e.nothing " + Example("arbib.yaml"));
+  EXPECT_EQ(no_feature.status, 2);
+  EXPECT_NE(nlohmann::json::parse(no_feature.out)["errors"][0]["message"].get<std::string>().find("no such feature"),
+            std::string::npos);
+  // Usage errors once CLI11 has read --json.
+  const Outcome usage = Tenon("plan --json --answers maybe " + Example("huber.yaml"));
+  EXPECT_EQ(usage.status, 2);
+  const auto doc = nlohmann::json::parse(usage.out);
+  EXPECT_EQ(doc["status"], "error");
+  EXPECT_NE(doc["errors"][0]["message"].get<std::string>().find("--answers"), std::string::npos);
+  EXPECT_EQ(Tenon("plan --json").status, 2);
+  EXPECT_EQ(nlohmann::json::parse(Tenon("plan --json").out)["status"], "error");
+}
+
+TEST(Cli, AccessJsonSaysWhenThePlanGivesNoVerdict) {
+  const std::string path = WriteTemp("tenon_cli_access_impossible.yaml", R"(tenon: 1
+objects:
+  plate:
+    size: [4, 2, 1]
+    features:
+      h1: {type: cylindrical-hole, diameter: 1, depth: 1, center: [-1, 0, 0.5]}
+  p1: {size: [2, 1, 1], features: {s: {type: cylindrical-shaft, diameter: 1, height: 2}}}
+  p2: {size: [2, 1, 1], features: {s: {type: cylindrical-shaft, diameter: 1, height: 2}}}
+tasks: [fit p1 into plate, fit p2 into plate]
+)");
+  const Outcome r = Tenon("access --json --after 0 --feature plate.h1 " + path);
+  EXPECT_EQ(r.status, 1) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_EQ(doc["status"], "infeasible");
+  EXPECT_TRUE(doc["accessible"].is_null());
+  EXPECT_NE(doc["explanation"].get<std::string>().find("plate.h1"), std::string::npos) << doc;
+  EXPECT_NE(r.err.find("infeasible:"), std::string::npos);
+  const Outcome text = Tenon("access --after 0 --feature plate.h1 " + path);
+  EXPECT_EQ(text.status, 1);
+  EXPECT_TRUE(text.out.empty()) << text.out;  // human-readable: the reason on stderr only
+  // Huber's question with nobody to answer it: undecided.
+  const Outcome u = Tenon("access --json --geometry off --after 1 --feature part-a.a4 " + Example("huber.yaml"));
+  EXPECT_EQ(u.status, 3) << u.err;
+  EXPECT_EQ(nlohmann::json::parse(u.out)["status"], "undecided");
+  const Outcome ok = Tenon("access --json --after 1 --feature part-a.a4 " + Example("huber.yaml"));
+  EXPECT_EQ(nlohmann::json::parse(ok.out)["status"], "answered");
+}
+
+TEST(Cli, NoThirdPartyOutputOnStderr) {
+  // A hole at the end of the doubles makes Ceres' minimiser fail its steps,
+  // which glog used to print ("Logging before InitGoogleLogging", E... lines).
+  const std::string far = WriteTemp("tenon_cli_far.yaml", R"(tenon: 1
+objects:
+  base:
+    size: [40, 40, 20]
+    fixed: true
+    features:
+      far: {type: cylindrical-hole, diameter: 10, depth: 15, center: [1e308, 0, 10], normal: h-axis}
+      near: {type: cylindrical-hole, diameter: 10, depth: 15, center: [0, 0, 10], normal: h-axis}
+  peg:
+    size: [30, 16, 16]
+    features:
+      tip: {type: cylindrical-shaft, diameter: 9.8, height: 15, center: [0, 0, 0], normal: neg-h-axis}
+relations:
+  - coincident: [peg.tip, base.far]
+  - coincident: [peg.tip, base.near]
+)");
+  const std::vector<std::string> runs = {
+      "plan " + Example("huber.yaml"),          "plan " + Example("arbib.yaml"),
+      "plan " + Example("torras.yaml"),         "plan --json --trace " + Example("huber.yaml"),
+      "solve " + Example("peg-in-block.yaml"),  "solve " + far,
+      "solve --json " + far,                    "access --after 1 --feature part-e.e2 " + Example("arbib.yaml"),
+  };
+  for (const std::string& args : runs) {
+    const Outcome r = Tenon(args);
+    EXPECT_LE(r.status, 1) << args;
+    for (const char* noise : {"InitGoogleLogging", "CHOLMOD", "trust_region", "levenberg_marquardt", ".cc:"}) {
+      EXPECT_EQ(r.err.find(noise), std::string::npos) << args << ": " << r.err;
+      EXPECT_EQ(r.out.find(noise), std::string::npos) << args;
+    }
+    // A glog line starts with its level and a date: E20261215 ...
+    for (std::size_t at = 0; at < r.err.size(); at = r.err.find('\n', at) + 1) {
+      const bool glog = r.err.size() > at + 9 && std::string("IWEF").find(r.err[at]) != std::string::npos &&
+                        std::isdigit(static_cast<unsigned char>(r.err[at + 1])) &&
+                        std::isdigit(static_cast<unsigned char>(r.err[at + 8]));
+      EXPECT_FALSE(glog) << args << ": " << r.err.substr(at, 80);
+      if (r.err.find('\n', at) == std::string::npos) break;
+    }
+  }
+  const Outcome quiet = Tenon("solve " + far);
+  EXPECT_EQ(quiet.err, "inconsistent: relation 0 (coincident: peg.tip base.far)\n");
+  // Our own diagnostics are behind -v.
+  const Outcome v = Tenon("plan -v --geometry off --answers yes " + Example("arbib.yaml"));
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.err.find("tenon: plan planned after"), std::string::npos) << v.err;
+  EXPECT_EQ(Tenon("plan --geometry off --answers yes " + Example("arbib.yaml")).err, "");
+}
+
+TEST(Cli, PlanAndAccessTakeTheSameFlags) {
+  for (const char* flags : {"--geometry off --answers yes", "--geometry on", "--max-steps 1000", "--search chronological"}) {
+    const Outcome r = Tenon(std::string("access --json --after 1 --feature part-a.a4 ") + flags + " " + Example("huber.yaml"));
+    EXPECT_EQ(r.status, 0) << flags << ": " << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["accessible"], true) << flags;
+  }
+  const Outcome traced = Tenon("access --trace --after 1 --feature part-a.a4 " + Example("huber.yaml"));
+  EXPECT_EQ(traced.status, 0) << traced.err;
+  EXPECT_EQ(traced.out.rfind("Program Input\nList of Goals\n  1 : (FIT PART-B IN PART-A)\n", 0), 0u) << traced.out;
+  EXPECT_NE(traced.out.find("part-a.a4 is accessible after 1 step"), std::string::npos);
+  const Outcome json_trace = Tenon("access --json --trace --after 1 --feature part-a.a4 " + Example("huber.yaml"));
+  EXPECT_TRUE(nlohmann::json::parse(json_trace.out)["trace"].is_array());
+  const Outcome budget = Tenon("access --max-steps 1 --search chronological --after 0 --feature part-h.h5 " + Example("torras.yaml"));
+  EXPECT_EQ(budget.status, 3) << budget.err;
+  const Outcome bad = Tenon("access --geometry maybe --after 1 --feature part-a.a4 " + Example("huber.yaml"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("error: --geometry"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, FeatureIsMatchedAsTasksMatchNames) {
+  const Outcome r = Tenon("access --after 1 --feature PART-A.A4 " + Example("huber.yaml"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "part-a.a4 is accessible after 1 step of the plan\n");
+  const Outcome no_object = Tenon("access --after 1 --feature part-z.a4 " + Example("huber.yaml"));
+  EXPECT_EQ(no_object.status, 2);
+  EXPECT_NE(no_object.err.find("no object named `part-z`"), std::string::npos) << no_object.err;
+}
+
+TEST(Cli, DashReadsTheWorkspaceFromStandardInput) {
+  const std::string examples = std::string(TENON_SOURCE_DIR) + "/examples";
+  // Huber's mesh path is relative: from standard input it is read from the current directory.
+  const Outcome plan = TenonIn(examples, "plan --json -", "huber.yaml");
+  EXPECT_EQ(plan.status, 0) << plan.err;
+  EXPECT_EQ(nlohmann::json::parse(plan.out)["sequence"], nlohmann::json::array({1, 2, 3}));
+  EXPECT_EQ(plan.out, Tenon("plan --json " + Example("huber.yaml")).out);
+  const Outcome v = TenonIn(examples, "validate -", "torras.yaml");
+  EXPECT_EQ(v.status, 0) << v.err;
+  EXPECT_EQ(v.out.rfind("<stdin>: valid; 4 objects", 0), 0u) << v.out;
+  EXPECT_EQ(TenonIn(examples, "solve -", "peg-in-block.yaml").status, 0);
+  EXPECT_EQ(TenonIn(examples, "access --after 1 --feature part-a.a4 -", "huber.yaml").status, 0);
+  const std::string bad = WriteTemp("tenon_cli_bad_stdin.yaml", "tenon: 1\nobjects:\n  a: {size: [1, 1, 1], shape: [x]}\n");
+  const Outcome e = TenonIn(examples, "validate -", bad);
+  EXPECT_EQ(e.status, 2);
+  EXPECT_TRUE(e.out.empty());
+  EXPECT_NE(e.err.find("error: <stdin>:3:"), std::string::npos) << e.err;
+  const Outcome j = TenonIn(examples, "validate --json -", bad);
+  EXPECT_EQ(nlohmann::json::parse(j.out)["errors"][0]["file"], "<stdin>");
 }
