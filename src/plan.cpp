@@ -136,7 +136,7 @@ int Plan(const Options& options) {
         os << "  " << g.task << ". " << g.instruction << ": ";
         for (std::size_t i = 0; i < g.mating_names.size(); ++i)
           os << (i ? "; " : "") << g.mating_names[i].first << " -> " << g.mating_names[i].second;
-        os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << " alternatives";
+        os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << (g.alternatives == 1 ? " alternative" : " alternatives");
         os << Spec(g.operation).SummaryText(g.op);
         os << ")\n";
       }

@@ -91,7 +91,7 @@ int Solve(const Options& options) {
       const Eigen::Quaterniond q(row.pose.linear());
       os << "  " << row.name << " at (" << Num(p.x()) << ", " << Num(p.y()) << ", " << Num(p.z()) << ") rotation ("
          << Num(q.w()) << ", " << Num(q.x()) << ", " << Num(q.y()) << ", " << Num(q.z()) << "), " << row.dof
-         << " degrees of freedom\n";
+         << (row.dof == 1 ? " degree of freedom\n" : " degrees of freedom\n");
       for (const auto& m : row.motions) os << "    free: " << m << "\n";
     }
     for (int r : s.redundant) os << "  redundant: " << Label(static_cast<std::size_t>(r), ws.relations[static_cast<std::size_t>(r)]) << "\n";

@@ -404,3 +404,17 @@ TEST(Cli, DashReadsTheWorkspaceFromStandardInput) {
   const Outcome j = TenonIn(examples, "validate --json -", bad);
   EXPECT_EQ(nlohmann::json::parse(j.out)["errors"][0]["file"], "<stdin>");
 }
+
+TEST(Cli, SummaryLinesCountInTheSingularAndLeaveOutNoTurn) {
+  const Outcome huber = Tenon("plan " + Example("huber.yaml"));
+  ASSERT_EQ(huber.status, 0) << huber.err;
+  EXPECT_NE(huber.out.find("(confidence 0.5, 1 alternative, turn 1170 deg)"), std::string::npos) << huber.out;
+  EXPECT_NE(huber.out.find("(confidence 0.833333, 2 alternatives, rotate up to 180 deg)"), std::string::npos) << huber.out;
+  // Arbib's parts are round: any angle goes, and no "rotate up to 0 deg".
+  const Outcome arbib = Tenon("plan " + Example("arbib.yaml"));
+  ASSERT_EQ(arbib.status, 0) << arbib.err;
+  EXPECT_EQ(arbib.out.find("rotate up to 0 deg"), std::string::npos) << arbib.out;
+  EXPECT_NE(arbib.out.find("(confidence 0.25, 3 alternatives)"), std::string::npos) << arbib.out;
+  const Outcome solve = Tenon("solve " + Example("peg-in-block.yaml"));
+  EXPECT_NE(solve.out.find(", 1 degree of freedom\n"), std::string::npos) << solve.out;
+}

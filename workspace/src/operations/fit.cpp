@@ -36,6 +36,8 @@ class Fit : public OperationSpec {
     return {{"angle_of_rotation", s.angle_of_rotation}};
   }
   std::string SummaryText(const OperatorStructure& s) const override {
+    // A round feature takes any angle: there is no turn to bound.
+    if (s.angle_of_rotation == 0) return {};
     return ", rotate up to " + Number(s.angle_of_rotation) + " deg";
   }
   double InsertionDepth(std::span<const PairView> pairs) const override { return ReceivingDepth(*pairs[0].second); }
