@@ -27,11 +27,15 @@ std::string Label(std::size_t index, const Relation& r) {
 }  // namespace
 
 int Solve(const Options& options) {
-  const Workspace ws = LoadWorkspace(options.file);
+  const Workspace ws = LoadInput(options);
   assembly::RelationCompiler compiler(ws);
   for (std::size_t i = 0; i < ws.relations.size(); ++i) compiler.Add(ws.relations[i], Label(i, ws.relations[i]));
   const std::vector<int>& body_of = compiler.bodies();
   const solver::Summary s = solver::Solve(compiler.problem());
+  Diagnose(options, "solve " + std::string(solver::SolveStatusName(s.status)) + " for " +
+                        std::to_string(ws.relations.size()) + " relations at " +
+                        std::to_string(static_cast<long>(ElapsedMs())) + " ms" +
+                        (s.message.empty() ? "" : ": " + s.message));
 
   // Every non-fixed object: solved if in a relation, else where it was, free.
   struct Row {
@@ -87,7 +91,7 @@ int Solve(const Options& options) {
       const Eigen::Quaterniond q(row.pose.linear());
       os << "  " << row.name << " at (" << Num(p.x()) << ", " << Num(p.y()) << ", " << Num(p.z()) << ") rotation ("
          << Num(q.w()) << ", " << Num(q.x()) << ", " << Num(q.y()) << ", " << Num(q.z()) << "), " << row.dof
-         << " degrees of freedom\n";
+         << (row.dof == 1 ? " degree of freedom\n" : " degrees of freedom\n");
       for (const auto& m : row.motions) os << "    free: " << m << "\n";
     }
     for (int r : s.redundant) os << "  redundant: " << Label(static_cast<std::size_t>(r), ws.relations[static_cast<std::size_t>(r)]) << "\n";
