@@ -120,6 +120,11 @@ class Reader {
   void FlattenDetails(const YAML::Node& n, const std::string& prefix,
                       std::map<std::string, std::string>& out);
   void CompleteGraph(Object& object);
+  // The keys of shared/spec/robot-and-commands.md.
+  void ReadObjectExtras(const Layers& layers, const std::string& what, Object& object);
+  bool ReadFeatureExtras(const Layers& layers, const std::string& what, Feature& f);
+  void ReadRobot(const YAML::Node& n, Robot& robot);
+  std::optional<Range> ReadRange(const YAML::Node& n, const std::string& what, bool positive);
   void DeriveSize(Object& object);
   void ReadTasks(const YAML::Node& n, Workspace& ws);
   void ReadOrder(const YAML::Node& n, Workspace& ws);
@@ -358,7 +363,7 @@ void Reader::ReadTolerances(const YAML::Node& n, Tolerances& t) {
 }
 
 const std::set<std::string> kObjectKeys = {"shape", "size", "volume", "area", "pose",
-                                           "fixed", "mesh", "features", "class"};
+                                           "fixed", "mesh", "features", "class", "mass", "friction"};
 
 void Reader::ReadClasses(const YAML::Node& n) {
   if (!CheckMap(n, "classes", {})) return;
@@ -507,7 +512,8 @@ std::optional<Feature> Reader::ReadFeature(const std::string& object, const std:
   f.type = *type;
   const std::vector<std::string> dims = DimensionKeys(f.type);
   std::set<std::string> allowed = {"type", "center", "normal", "adjacent", "overlapping",
-                                   "inclusive", "encompassing", "hidden", "details"};
+                                   "inclusive", "encompassing", "hidden", "details",
+                                   "chamfer", "grasp"};
   allowed.insert(dims.begin(), dims.end());
   bool ok = true;
   for (const YAML::Node& layer : layers.maps) {
@@ -576,6 +582,7 @@ std::optional<Feature> Reader::ReadFeature(const std::string& object, const std:
     if (auto b = Bool(v, what + ".hidden")) f.hidden = *b;
   }
   if (const YAML::Node v = layers.Get("details")) FlattenDetails(v, "", f.details);
+  if (!ReadFeatureExtras(layers, what, f)) ok = false;
   if (!ok) return std::nullopt;
   return f;
 }
@@ -739,6 +746,7 @@ void Reader::ReadObject(const std::string& name, const YAML::Node& key, const YA
   if (const YAML::Node v = layers.Get("fixed")) {
     if (auto b = Bool(v, what + ".fixed")) object.fixed = *b;
   }
+  ReadObjectExtras(layers, what, object);
   if (const YAML::Node v = layers.Get("mesh")) {
     if (auto s = String(v, what + ".mesh")) {
       const fs::path p = fs::path(base_dir_) / *s;
@@ -794,6 +802,140 @@ void Reader::ReadObject(const std::string& name, const YAML::Node& key, const YA
   if (object.area <= 0 && l > 0) {
     object.area = round ? M_PI * l * h + M_PI / 2 * l * w : 2 * (l * w + l * h + w * h);
     object.area_derived = true;
+  }
+}
+
+void Reader::ReadObjectExtras(const Layers& layers, const std::string& what, Object& object) {
+  if (const YAML::Node v = layers.Get("mass")) {
+    if (auto x = Positive(v, what + ".mass")) object.mass = *x;
+  }
+  if (const YAML::Node v = layers.Get("friction")) {
+    if (auto x = Number(v, what + ".friction")) {
+      if (*x < 0 || *x > 2)
+        Error(v, what + ".friction: must lie in [0, 2], found " + Echo(v.Scalar()));
+      else
+        object.friction = *x;
+    }
+  }
+}
+
+bool Reader::ReadFeatureExtras(const Layers& layers, const std::string& what, Feature& f) {
+  bool ok = true;
+  if (const YAML::Node v = layers.Get("chamfer")) {
+    if (auto x = Number(v, what + ".chamfer")) {
+      if (*x < 0) {
+        Error(v, what + ".chamfer: must be 0 or more, found " + Echo(v.Scalar()));
+        ok = false;
+      } else {
+        f.chamfer = *x;
+      }
+    } else {
+      ok = false;
+    }
+  }
+  if (const YAML::Node v = layers.Get("grasp")) {
+    if (auto b = Bool(v, what + ".grasp")) f.graspable = *b; else ok = false;
+  }
+  return ok;
+}
+
+std::optional<Range> Reader::ReadRange(const YAML::Node& n, const std::string& what, bool positive) {
+  if (!n.IsSequence() || n.size() != 2) {
+    Error(n, what + ": expected a list [min, max]");
+    return std::nullopt;
+  }
+  auto lo = positive ? Positive(n[0], what + " min") : Number(n[0], what + " min");
+  auto hi = positive ? Positive(n[1], what + " max") : Number(n[1], what + " max");
+  if (!lo || !hi) return std::nullopt;
+  if (*lo > *hi) {
+    Error(n, what + ": the range is empty, min " + Echo(n[0].Scalar()) + " > max " + Echo(n[1].Scalar()));
+    return std::nullopt;
+  }
+  if (!positive && *lo < 0) {
+    Error(n, what + ": must be 0 or more, found " + Echo(n[0].Scalar()));
+    return std::nullopt;
+  }
+  return Range{*lo, *hi};
+}
+
+void Reader::ReadRobot(const YAML::Node& n, Robot& robot) {
+  if (!CheckMap(n, "robot", {"arm", "base", "gripper", "accuracy", "compliance"})) return;
+  robot.given = true;
+  if (const YAML::Node arm = n["arm"]) {
+    if (arm.IsScalar()) {
+      if (auto s = String(arm, "robot.arm")) {
+        if (*s == "ur5e" || *s == "puma560")
+          robot.arm = *s;
+        else
+          Error(arm, "robot.arm: unknown arm `" + Echo(*s) + "` (expected ur5e, puma560 or {dh: [...]})");
+      }
+    } else if (CheckMap(arm, "robot.arm", {"dh"}) && arm["dh"]) {
+      const YAML::Node rows = arm["dh"];
+      if (!rows.IsSequence() || rows.size() == 0) {
+        Error(rows, "robot.arm.dh: expected a list of joints");
+      } else {
+        robot.arm = "dh";
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+          const std::string w = "robot.arm.dh[" + std::to_string(i) + "]";
+          if (!CheckMap(rows[i], w, {"a", "alpha", "d", "offset", "limits"})) continue;
+          Robot::DhRow row;
+          for (auto [k, slot] : {std::pair{"a", &row.a}, std::pair{"alpha", &row.alpha}, std::pair{"d", &row.d},
+                                 std::pair{"offset", &row.offset}})
+            if (rows[i][k]) {
+              if (auto x = Number(rows[i][k], w + "." + k)) *slot = *x;
+            }
+          if (rows[i]["limits"]) {
+            if (auto r = ReadRange(rows[i]["limits"], w + ".limits", false); r) row.limits = *r;
+          }
+          robot.dh.push_back(row);
+        }
+      }
+    }
+  }
+  if (n["base"]) ReadPose(n["base"], "robot.base", robot.world_T_base);
+  if (const YAML::Node g = n["gripper"]; g && CheckMap(g, "robot.gripper", {"opening", "finger", "force", "friction"})) {
+    robot.gripper.given = true;
+    if (g["opening"]) {
+      if (auto r = ReadRange(g["opening"], "robot.gripper.opening", false)) robot.gripper.opening = *r;
+    }
+    if (g["force"]) {
+      if (auto r = ReadRange(g["force"], "robot.gripper.force", false)) robot.gripper.force = *r;
+    }
+    if (g["finger"]) {
+      if (auto v = Vector(g["finger"], "robot.gripper.finger", false)) {
+        if (v->minCoeff() <= 0)
+          Error(g["finger"], "robot.gripper.finger: width, thickness and length must be greater than 0");
+        else
+          robot.gripper.finger = *v;
+      }
+    }
+    if (g["friction"]) {
+      if (auto x = Number(g["friction"], "robot.gripper.friction")) {
+        if (*x < 0 || *x > 2)
+          Error(g["friction"], "robot.gripper.friction: must lie in [0, 2], found " + Echo(g["friction"].Scalar()));
+        else
+          robot.gripper.friction = *x;
+      }
+    }
+  }
+  if (const YAML::Node a = n["accuracy"]; a && CheckMap(a, "robot.accuracy", {"position", "angle"})) {
+    for (auto [k, slot] : {std::pair{"position", &robot.accuracy_position}, std::pair{"angle", &robot.accuracy_angle}})
+      if (a[k]) {
+        if (auto x = Number(a[k], std::string("robot.accuracy.") + k)) {
+          if (*x < 0)
+            Error(a[k], std::string("robot.accuracy.") + k + ": must be 0 or more, found " + Echo(a[k].Scalar()));
+          else
+            *slot = *x;
+        }
+      }
+  }
+  if (const YAML::Node c = n["compliance"];
+      c && CheckMap(c, "robot.compliance", {"lateral", "axial", "angular", "center"})) {
+    for (auto [k, slot] : {std::pair{"lateral", &robot.lateral}, std::pair{"axial", &robot.axial},
+                           std::pair{"angular", &robot.angular}, std::pair{"center", &robot.center}})
+      if (c[k]) {
+        if (auto r = ReadRange(c[k], std::string("robot.compliance.") + k, std::string(k) != "center")) *slot = *r;
+      }
   }
 }
 
@@ -1091,7 +1233,7 @@ Workspace Reader::Read(std::string_view text) {
     }
     CheckSize(root, 0);
     if (!CheckMap(root, "workspace", {"tenon", "units", "tolerances", "classes", "objects",
-                                      "tasks", "order", "relations"}))
+                                      "tasks", "order", "relations", "robot"}))
       throw Abort{};
     if (!root["tenon"]) {
       Error(Loc(1, 1), "missing `tenon: 1` (the format version)");
@@ -1122,6 +1264,7 @@ Workspace Reader::Read(std::string_view text) {
     if (root["tasks"]) ReadTasks(root["tasks"], ws);
     if (root["order"]) ReadOrder(root["order"], ws);
     if (root["relations"]) ReadRelations(root["relations"], ws);
+    if (root["robot"]) ReadRobot(root["robot"], ws.robot);
   } catch (const Abort&) {
   }
   if (!diagnostics_.empty()) throw InvalidInput(std::move(diagnostics_));

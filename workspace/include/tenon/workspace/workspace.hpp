@@ -83,6 +83,11 @@ struct Feature {
   std::vector<std::string> inclusive;  ///< features lying inside this one
   std::string encompassing;            ///< the feature this one lies inside, or empty
   bool hidden = false;  ///< in the world, not in the planner's database until sensed
+  /// Width of the entry chamfer of a hole, shaft or thread (length, >= 0;
+  /// shared/spec/robot-and-commands.md).
+  double chamfer = 0;
+  /// Whether the gripper may touch this feature (`grasp: false` forbids it).
+  bool graspable = true;
   /// Free-form sensor data, flattened: nested keys joined by '.', list items by index.
   std::map<std::string, std::string> details;
   SourceLocation location;
@@ -112,6 +117,11 @@ struct Object {
   bool size_derived = false, volume_derived = false, area_derived = false;
   kinematics::Pose world_T_object = kinematics::Pose::Identity();
   bool fixed = false;
+  /// Mass in kg when the file gives `mass`; otherwise the commands derive it
+  /// from the volume (steel).
+  std::optional<double> mass;
+  /// Coulomb friction coefficient of its surfaces, in [0, 2].
+  double friction = 0.3;
   std::string mesh;  ///< path resolved against the workspace file's folder, or empty
   std::vector<Feature> features;  ///< file order
   SourceLocation location;
@@ -188,6 +198,44 @@ struct Tolerances {
   double close_fit = 0.05;     ///< relative clearance
 };
 
+/// A closed range [min, max] of a robot parameter.
+struct Range {
+  double min = 0;
+  double max = 0;
+};
+
+/// The file's `robot` section (shared/spec/robot-and-commands.md). Every
+/// key is optional; `given` flags say which the file had.
+struct Robot {
+  bool given = false;  ///< the file had a `robot` section
+  /// `arm`: a built-in name (`ur5e`, `puma560`), `dh` for a DH table, or
+  /// empty. Read and stored only: arm kinematics is not used by the commands.
+  std::string arm;
+  /// The DH rows of `arm: {dh: ...}`: a, alpha (deg), d, offset (deg), limits (deg).
+  struct DhRow {
+    double a = 0, alpha = 0, d = 0, offset = 0;
+    Range limits{-360, 360};
+  };
+  std::vector<DhRow> dh;
+  kinematics::Pose world_T_base = kinematics::Pose::Identity();
+  /// The parallel-jaw gripper; without `gripper`, a default sized to the parts.
+  struct Gripper {
+    bool given = false;
+    Range opening{0, 85};                                ///< jaw opening, length
+    Eigen::Vector3d finger = Eigen::Vector3d(20, 8, 40);  ///< width, thickness, length
+    Range force{5, 140};                                 ///< grip force, N
+    double friction = 0.8;                               ///< finger pad on part
+  } gripper;
+  /// Worst-case pose error before contact.
+  double accuracy_position = 0.1;  ///< length
+  double accuracy_angle = 0.5;     ///< degrees
+  /// Ranges of the wrist's passive compliance.
+  Range lateral{0.001, 1.0};    ///< length per N, across the insertion axis
+  Range axial{0.001, 1.0};      ///< length per N, along it
+  Range angular{1e-6, 1e-3};    ///< rad per (N x length)
+  Range center{0, 200};         ///< compliance centre ahead of the fingertips, length
+};
+
 /// A loaded, checked workspace.
 struct Workspace {
   std::string file;
@@ -199,6 +247,7 @@ struct Workspace {
   std::vector<std::pair<int, int>> order;
   bool has_order = false;  ///< whether the file had an `order` key
   std::vector<Relation> relations;
+  Robot robot;
 
   const Object* FindObject(std::string_view name) const;
   int ObjectIndex(std::string_view name) const;

@@ -1,0 +1,6 @@
+# expect: object block.mass: must be greater than 0, found 0
+tenon: 1
+objects:
+  block:
+    size: [4, 2, 1]
+    mass: 0
