@@ -1,0 +1,44 @@
+#pragma once
+// A plan's steps refined to the robot's commands (sections 3.3 and 4.7 of
+// the paper; shared/spec/robot-and-commands.md; docs/commands.md).
+
+#include <string>
+#include <vector>
+
+#include "tenon/commands/step.hpp"
+#include "tenon/planner/planner.hpp"
+#include "tenon/workspace/workspace.hpp"
+
+namespace tenon::commands {
+
+struct Options {
+  /// Distance of the approach point from the mouth of the stationary
+  /// feature, along its normal (length); <= 0: the moving feature's largest
+  /// profile size.
+  double approach_distance = 0;
+  /// Safety factor of the grip on the part's weight.
+  double grip_safety = 2.0;
+};
+
+/// The commands of a plan, or why there are none.
+struct Refinement {
+  bool ok = false;
+  std::vector<Step> steps;  ///< in execution order
+  std::string reason;       ///< when !ok: the step and what failed
+};
+
+/// Refines every step of a planned `plan` (status planned) on `workspace`:
+/// which part moves (a fixed part never, nor what is mated to one; otherwise
+/// the lighter side, ties the task's first object), the section 4.7
+/// subgoals, the relations solved into the moving part's pose, and the
+/// commands. Poses in the workspace frame, lengths in the file's unit. A
+/// plan that is not planned, or a step whose two sides are both held by a
+/// fixed part, gives ok = false with the reason. Never throws on user data
+/// that loaded.
+Refinement Refine(const Workspace& workspace, const planner::PlanResult& plan, const Options& options = {});
+
+/// The mass of `object` in kg: its `mass`, or its volume x 7850 kg/m^3
+/// (steel) with the volume in the cube of `units` (mm when empty or unknown).
+double Mass(const Object& object, const std::string& units);
+
+}  // namespace tenon::commands

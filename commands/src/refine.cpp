@@ -1,0 +1,387 @@
+// Sections 4.7 and 3.3 of the paper: each step's goal refined to spatial
+// relationships, those solved into the moving part's pose, and the grasp,
+// reorientation and manipulation commands that make them hold.
+
+#include "tenon/commands/refine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "tenon/assembly/relation_compiler.hpp"
+#include "tenon/commands/grasp.hpp"
+#include "tenon/commands/whitney.hpp"
+#include "tenon/core/text.hpp"
+#include "tenon/solver/solve.hpp"
+#include "tenon/workspace/operation.hpp"
+
+namespace tenon::commands {
+
+namespace {
+
+constexpr double kSteelDensity = 7850;  // kg / m^3
+constexpr double kPi = 3.14159265358979323846;
+
+std::string Vec(const Eigen::Vector3d& v) {
+  return "(" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + ")";
+}
+
+/// The state of the bench as the steps run: poses, rigid groups, used features.
+struct Bench {
+  std::vector<kinematics::Pose> world_T_object;
+  std::vector<int> group;
+  std::vector<FeatureId> used;
+};
+
+}  // namespace
+
+double Mass(const Object& object, const std::string& units) {
+  if (object.mass) return *object.mass;
+  // The file's length unit in metres; the spec's default unit is mm, and an
+  // unknown unit is read as mm too (docs/commands.md).
+  double metre = 1e-3;
+  const std::string u = Lower(units);
+  if (u == "cm") metre = 1e-2;
+  else if (u == "m") metre = 1;
+  else if (u == "in" || u == "inch") metre = 0.0254;
+  return object.volume * metre * metre * metre * kSteelDensity;
+}
+
+Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Options& options) {
+  Refinement out;
+  if (plan.status != planner::PlanStatus::kPlanned) {
+    out.reason = "no plan to refine: the plan is " + planner::ToString(plan.status);
+    return out;
+  }
+  const std::size_t n = ws.objects.size();
+  Bench bench;
+  bench.world_T_object.resize(n);
+  bench.group.resize(n);
+  for (std::size_t o = 0; o < n; ++o) {
+    bench.world_T_object[o] = ws.objects[o].world_T_object;
+    bench.group[o] = static_cast<int>(o);
+  }
+  auto members = [&](int g) {
+    std::vector<int> m;
+    for (std::size_t o = 0; o < n; ++o)
+      if (bench.group[o] == g) m.push_back(static_cast<int>(o));
+    return m;
+  };
+  auto fixed_member = [&](int g) -> int {
+    for (int o : members(g))
+      if (ws.objects[static_cast<std::size_t>(o)].fixed) return o;
+    return -1;
+  };
+  auto group_mass = [&](int g) {
+    double m = 0;
+    for (int o : members(g)) m += Mass(ws.objects[static_cast<std::size_t>(o)], ws.units);
+    return m;
+  };
+  auto feature = [&](FeatureId f) -> const Feature& {
+    return ws.objects[static_cast<std::size_t>(f.object)].features[static_cast<std::size_t>(f.feature)];
+  };
+  auto name = [&](FeatureId f) { return ws.objects[static_cast<std::size_t>(f.object)].name + "." + feature(f).name; };
+  const Robot& robot = ws.robot;
+
+  for (std::size_t k = 0; k < plan.sequence.size(); ++k) {
+    const int t = plan.sequence[k];
+    const planner::GoalChoice& goal = plan.goals[static_cast<std::size_t>(t - 1)];
+    const Task& task = ws.tasks[static_cast<std::size_t>(t - 1)];
+    const OperationSpec& spec = Spec(task.operation);
+    const std::string where = "step " + std::to_string(k + 1) + " (task " + std::to_string(t) + ": " + task.text + ")";
+    const int a = ws.ObjectIndex(task.first), b = ws.ObjectIndex(task.second);
+    const int ga = bench.group[static_cast<std::size_t>(a)], gb = bench.group[static_cast<std::size_t>(b)];
+    Step step;
+    step.task = t;
+    step.instruction = task.text;
+    step.operation = task.operation;
+
+    // Which part moves (spec: never a fixed part or one mated to a fixed
+    // part; otherwise the lighter side; ties the task's first object).
+    const int fa = fixed_member(ga), fb = fixed_member(gb);
+    bool first_moves = true;
+    auto held = [&](int object, int fixed) {
+      const std::string& o = ws.objects[static_cast<std::size_t>(object)].name;
+      return fixed == object ? o + " is fixed" : o + " is mated to " + ws.objects[static_cast<std::size_t>(fixed)].name + ", which is fixed";
+    };
+    if (fa >= 0 && fb >= 0) {
+      out.reason = where + ": neither part can move: " + held(a, fa) + " and " + held(b, fb);
+      return out;
+    } else if (fa >= 0) {
+      first_moves = false;
+      step.why_moving = held(a, fa);
+    } else if (fb >= 0) {
+      step.why_moving = held(b, fb);
+    } else {
+      const double ma = group_mass(ga), mb = group_mass(gb);
+      const bool tie = std::abs(ma - mb) <= 1e-9 * std::max(ma, mb);
+      first_moves = tie || ma < mb;
+      step.why_moving = tie ? "equal masses (" + FormatNumber(ma) + " kg): the task's first object moves"
+                            : "the lighter side moves (" + FormatNumber(std::min(ma, mb)) + " kg against " +
+                                  FormatNumber(std::max(ma, mb)) + " kg)";
+    }
+    const int mover = first_moves ? a : b, holder = first_moves ? b : a;
+    const int gm = bench.group[static_cast<std::size_t>(mover)], gs = bench.group[static_cast<std::size_t>(holder)];
+    const bool holder_fixed = fixed_member(gs) >= 0;
+    step.moving = ws.objects[static_cast<std::size_t>(mover)].name;
+    step.stationary = ws.objects[static_cast<std::size_t>(holder)].name;
+    step.carried = {step.moving};
+    for (int o : members(gm))
+      if (o != mover) step.carried.push_back(ws.objects[static_cast<std::size_t>(o)].name);
+
+    // The pairs, [moving feature, stationary feature].
+    std::vector<std::pair<FeatureId, FeatureId>> pairs;
+    std::vector<PairView> views;
+    for (const MatingPair& p : goal.mating) {
+      pairs.push_back(first_moves ? std::pair{p.first, p.second} : std::pair{p.second, p.first});
+      views.push_back({{&feature(p.first), ws.objects[static_cast<std::size_t>(p.first.object)].name, 0},
+                       {&feature(p.second), ws.objects[static_cast<std::size_t>(p.second.object)].name, 0}});
+    }
+    const double depth = spec.InsertionDepth(views);
+
+    // Subgoal 1: stabilize the stationary part (mandatory).
+    step.subgoals.push_back({"stabilize " + step.stationary, true, holder_fixed ? "holds" : "applied",
+                             holder_fixed ? held(holder, fixed_member(gs)) : "held in a fixture"});
+    // Subgoal 2: its mating feature's normal parallel to the workspace Z
+    // axis (desirable): applied by turning the stationary side about the
+    // feature's centre, relaxed when a fixed part holds it otherwise.
+    {
+      const FeatureId s0 = pairs[0].second;
+      const kinematics::Pose& world_T_s = bench.world_T_object[static_cast<std::size_t>(holder)];
+      const Eigen::Vector3d ns = (world_T_s.linear() * feature(s0).normal).normalized();
+      Subgoal z{"orient " + step.stationary + ": " + feature(s0).name + "'s normal parallel to the workspace Z axis",
+                false, "holds", ""};
+      if (ns.dot(Eigen::Vector3d::UnitZ()) < 1 - 1e-9) {
+        if (holder_fixed) {
+          z.status = "relaxed";
+          z.note = held(holder, fixed_member(gs)) + " with " + name(s0) + "'s normal along " + Vec(ns);
+        } else {
+          const Eigen::Vector3d c = world_T_s * feature(s0).center;
+          kinematics::Pose turn = kinematics::Pose::Identity();
+          turn.linear() = Eigen::Quaterniond::FromTwoVectors(ns, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+          turn.translation() = c - turn.linear() * c;
+          for (int o : members(gs)) bench.world_T_object[static_cast<std::size_t>(o)] = turn * bench.world_T_object[static_cast<std::size_t>(o)];
+          z.status = "applied";
+          const double angle = std::acos(std::clamp(ns.dot(Eigen::Vector3d::UnitZ()), -1.0, 1.0)) * 180 / kPi;
+          z.note = step.stationary + " turned " + FormatNumber(angle) + " deg about " + name(s0) + "'s centre (from " + Vec(ns) + ")";
+        }
+      }
+      step.subgoals.push_back(z);
+    }
+    const int dbl = static_cast<int>(pairs.size()) > 1;
+    std::string ms, ss;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      ms += (i ? " and " : "") + name(pairs[i].first);
+      ss += (i ? " and " : "") + name(pairs[i].second);
+    }
+    step.subgoals.push_back({"orient " + step.moving + ": the normal " + std::string(dbl ? "axes of " : "axis of ") + ms +
+                                 " opposed to " + ss, true, "solved", ""});
+    if (task.operation == Operation::kThread) {
+      step.subgoals.push_back({"move " + step.moving + " along the axis until the threads are in contact", true, "solved", ""});
+      step.subgoals.push_back({"turn " + step.moving + " about the merged axes by " + FormatNumber(goal.op.threading_rotation) +
+                                   " deg (width / pitch turns)", true, "solved", "monitored by force feedback"});
+    } else {
+      step.subgoals.push_back({"move " + step.moving + " along the normal until " + ms + " is " + FormatNumber(depth) +
+                                   " below " + ss + (dbl ? " (the smaller of the two depths)" : " (its depth)"),
+                               true, "solved", ""});
+    }
+
+    // The relations of the operation, with the first argument on the moving
+    // part: opposed is symmetric, and with the axes opposed, a point on the
+    // other's axis and at -depth from the other's plane is symmetric too
+    // ((c2 - c1) . n1 = -depth when (c1 - c2) . n2 = -depth and n1 = -n2).
+    step.relations = spec.SpatialRelations(views);
+    if (!first_moves)
+      for (Relation& r : step.relations) {
+        std::swap(r.args[0].object, r.args[1].object);
+        std::swap(r.args[0].feature, r.args[1].feature);
+      }
+
+    // Solve for the moving part, the stationary one held, started from the
+    // closed form: the smallest turn opposing the first pair's normals, then
+    // (double insert) a turn about that axis lining the second pair up.
+    const kinematics::Pose old_T = bench.world_T_object[static_cast<std::size_t>(mover)];
+    const kinematics::Pose& world_T_s = bench.world_T_object[static_cast<std::size_t>(holder)];
+    const Feature& m0 = feature(pairs[0].first);
+    const Feature& s0 = feature(pairs[0].second);
+    const Eigen::Vector3d s_center = world_T_s * s0.center;
+    const Eigen::Vector3d s_normal = (world_T_s.linear() * s0.normal).normalized();
+    Eigen::Matrix3d rotation =
+        Eigen::Quaterniond::FromTwoVectors(old_T.linear() * m0.normal, -s_normal).toRotationMatrix() * old_T.linear();
+    if (dbl) {
+      const Eigen::Vector3d want = world_T_s * feature(pairs[1].second).center - s_center;
+      const Eigen::Vector3d have = rotation * (feature(pairs[1].first).center - m0.center);
+      const Eigen::Vector3d p = want - s_normal * s_normal.dot(want), q = have - s_normal * s_normal.dot(have);
+      if (p.norm() > 1e-12 && q.norm() > 1e-12)
+        rotation = Eigen::AngleAxisd(std::atan2(s_normal.dot(q.cross(p)), q.dot(p)), s_normal).toRotationMatrix() * rotation;
+    }
+    kinematics::Pose guess = kinematics::Pose::Identity();
+    guess.linear() = rotation;
+    guess.translation() = s_center - s_normal * depth - rotation * m0.center;
+    assembly::RelationCompiler compiler(ws);
+    compiler.Body(holder, world_T_s, true);
+    const int body = compiler.Body(mover, guess, false);
+    for (std::size_t i = 0; i < step.relations.size(); ++i) compiler.Add(step.relations[i], "step relation " + std::to_string(i));
+    solver::SolverOptions so;
+    so.num_starts = 1;
+    so.find_conflicts = false;
+    const solver::Summary summary = solver::Solve(compiler.problem(), so);
+    const solver::BodySolution& solved = summary.bodies[static_cast<std::size_t>(body)];
+    step.world_T_moving = solved.world_T_body;
+    step.solve_status = solver::SolveStatusName(summary.status);
+    step.dof = solved.dof;
+    for (const solver::FreeMotion& f : solved.free_motions) step.free_motions.push_back(f.description);
+
+    // Compliance from Whitney's model (insertions): the hollow feature is
+    // the hole, the other the peg, whichever moves.
+    ComplianceChoice& cc = step.compliance;
+    {
+      const Feature& hole = IsHollow(feature(goal.mating[0].second).type) ? feature(goal.mating[0].second) : feature(goal.mating[0].first);
+      const Feature& peg = &hole == &feature(goal.mating[0].second) ? feature(goal.mating[0].first) : feature(goal.mating[0].second);
+      const double D = hole.ProfileSize(), d = peg.ProfileSize();
+      cc.clearance_ratio = task.operation == Operation::kThread ? 0 : ClearanceRatio(D, d);
+      cc.friction = std::min(ws.objects[static_cast<std::size_t>(a)].friction, ws.objects[static_cast<std::size_t>(b)].friction);
+      cc.lateral_error = robot.accuracy_position;
+      cc.angular_error = robot.accuracy_angle * kPi / 180;
+      cc.chamfer = hole.chamfer + peg.chamfer;
+      cc.center = std::clamp(0.0, robot.center.min, robot.center.max);
+      if (task.operation == Operation::kThread) {
+        cc.chamfer_crossing = CrossesChamfer(cc.lateral_error, cc.chamfer, D, D);
+        cc.wedging_free = true;
+        cc.measure = 5;
+        cc.why = "thread: not modelled by Whitney's peg-in-hole; a middling compliance";
+      } else {
+        cc.chamfer_crossing = CrossesChamfer(cc.lateral_error, cc.chamfer, D, d);
+        cc.wedging_free = WedgingImpossible(cc.angular_error, cc.clearance_ratio, cc.friction);
+        // How much of the tolerance budget the errors use: the lateral error
+        // against chamfer plus radial clearance, the angular error against
+        // Whitney's wedging bound c / mu. Measure = 10 r / (1 + r).
+        const double lateral_budget = cc.chamfer + std::max(0.0, (D - d) / 2);
+        const double r1 = lateral_budget > 0 ? cc.lateral_error / lateral_budget : 1e9;
+        const double r2 = cc.clearance_ratio > 0 ? cc.angular_error * cc.friction / cc.clearance_ratio : 1e9;
+        const double r = std::max(r1, r2);
+        cc.measure = 10 * r / (1 + r);
+        cc.why = std::string(cc.chamfer_crossing ? "the lateral error " + FormatNumber(cc.lateral_error) + " is within chamfer + clearance " + FormatNumber(lateral_budget)
+                                                 : "the lateral error " + FormatNumber(cc.lateral_error) + " exceeds chamfer + clearance " + FormatNumber(lateral_budget) + ": the peg may land on the rim") +
+                 "; " + (cc.wedging_free ? "wedging impossible: angular error " + FormatNumber(cc.angular_error) + " rad < c / mu = " + FormatNumber(cc.friction > 0 ? cc.clearance_ratio / cc.friction : 0)
+                                         : "wedging possible: angular error " + FormatNumber(cc.angular_error) + " rad >= c / mu = " + FormatNumber(cc.friction > 0 ? cc.clearance_ratio / cc.friction : 0)) +
+                 "; compliance centre at the tip (Whitney's remote-centre rule)";
+      }
+      // The across compliance grows with the measure, geometrically over the
+      // robot's range; firm along the axis (the insertion is driven).
+      const double s = cc.measure / 10;
+      const double across = robot.lateral.min * std::pow(robot.lateral.max / robot.lateral.min, s);
+      cc.compliance = Eigen::Vector3d(robot.axial.min, across, across);
+    }
+
+    // The commands.
+    const std::string verb(spec.Name());
+    auto entity = [&](Entity::Kind kind, const Eigen::Vector3d& p, const Eigen::Vector3d& d, std::string frame, std::string nm) {
+      return Entity{kind, p, d, std::move(frame), std::move(nm)};
+    };
+    std::vector<int> excluded;
+    for (const auto& pr : pairs) excluded.push_back(pr.first.feature);
+    for (const FeatureId& u : bench.used)
+      if (u.object == mover) excluded.push_back(u.feature);
+    double carried_mass = 0;
+    for (int o : members(gm)) carried_mass += Mass(ws.objects[static_cast<std::size_t>(o)], ws.units);
+    bool grasp_ok = false;
+    Grasp grasp = ChooseGrasp(ws, mover, old_T, excluded, carried_mass, options.grip_safety, grasp_ok);
+    if (!grasp_ok) {
+      out.reason = where + ": no feasible grasp: " + grasp.why;
+      return out;
+    }
+    for (const auto& pr : pairs) {
+      const Feature& mf = feature(pr.first);
+      grasp.mating_axes.push_back(entity(Entity::Kind::kAxis, old_T * mf.center, old_T.linear() * mf.normal, "workspace", name(pr.first) + ".axis"));
+    }
+    grasp.compliance_measure = cc.measure;
+    grasp.operation = verb;
+    Command g;
+    g.command = "grasp";
+    g.object = step.moving;
+    g.why = grasp.why;
+    g.grasp = grasp;
+    step.commands.push_back(g);
+    for (const auto& pr : pairs) {
+      const Feature& mf = feature(pr.first);
+      const Feature& sf = feature(pr.second);
+      Command c;
+      c.command = "oppose";
+      c.object = step.moving;
+      c.args = {entity(Entity::Kind::kAxis, mf.center, mf.normal, step.moving, name(pr.first) + ".axis"),
+                entity(Entity::Kind::kAxis, world_T_s * sf.center, world_T_s.linear() * sf.normal, "workspace", name(pr.second) + ".axis")};
+      step.commands.push_back(c);
+    }
+    for (const auto& pr : pairs) {
+      const Feature& mf = feature(pr.first);
+      const Feature& sf = feature(pr.second);
+      Command c;
+      c.command = "align-point";
+      c.object = step.moving;
+      c.args = {entity(Entity::Kind::kPoint, mf.center, mf.normal, step.moving, name(pr.first) + ".center"),
+                entity(Entity::Kind::kAxis, world_T_s * sf.center, world_T_s.linear() * sf.normal, "workspace", name(pr.second) + ".axis")};
+      step.commands.push_back(c);
+    }
+    const double standoff = options.approach_distance > 0 ? options.approach_distance : std::max(m0.ProfileSize(), 1e-3);
+    {
+      Command c;
+      c.command = "approach";
+      c.object = step.moving;
+      c.args = {entity(Entity::Kind::kPoint, m0.center, m0.normal, step.moving, name(pairs[0].first) + ".center"),
+                entity(Entity::Kind::kPoint, s_center + s_normal * standoff, s_normal, "workspace", "")};
+      c.amount = standoff;
+      c.why = "to " + FormatNumber(standoff) + " above the mouth of " + name(pairs[0].second);
+      step.commands.push_back(c);
+      Command p;
+      p.command = "place";
+      p.object = step.moving;
+      p.args = {entity(Entity::Kind::kPoint, m0.center, m0.normal, step.moving, name(pairs[0].first) + ".center"),
+                entity(Entity::Kind::kPoint, s_center, s_normal, "workspace", name(pairs[0].second) + ".center")};
+      p.why = task.operation == Operation::kThread ? "move until the threads are in contact" : "to the mouth of the hole";
+      step.commands.push_back(p);
+    }
+    {
+      Command c;
+      c.command = task.operation == Operation::kThread ? "thread" : dbl ? "double-insert" : "insert";
+      for (const auto& pr : pairs) {
+        const Feature& sf = feature(pr.second);
+        c.axes.push_back(entity(Entity::Kind::kAxis, world_T_s * sf.center, -(world_T_s.linear() * sf.normal), "workspace", name(pr.second) + ".axis"));
+      }
+      c.compliance = cc.compliance;
+      if (task.operation == Operation::kThread) {
+        c.amount = goal.op.threading_rotation;
+        c.why = "width / pitch turns x 360, right-handed about the axis (the direction of travel)";
+      } else {
+        c.amount = depth;
+        c.why = dbl ? "the smaller of the two depths" : "the depth of the hole";
+      }
+      step.commands.push_back(c);
+    }
+    {
+      Command r;
+      r.command = "release";
+      r.object = step.moving;
+      step.commands.push_back(r);
+      Command b2;
+      b2.command = "retreat";
+      b2.axes = {entity(Entity::Kind::kAxis, s_center, s_normal, "workspace", "")};
+      b2.amount = standoff;
+      step.commands.push_back(b2);
+    }
+
+    // The moving side joins the stationary one at the solved pose.
+    const kinematics::Pose delta = step.world_T_moving * old_T.inverse();
+    for (int o : members(gm)) {
+      bench.world_T_object[static_cast<std::size_t>(o)] = delta * bench.world_T_object[static_cast<std::size_t>(o)];
+      bench.group[static_cast<std::size_t>(o)] = gs;
+    }
+    for (const auto& pr : pairs) bench.used.insert(bench.used.end(), {pr.first, pr.second});
+    out.steps.push_back(std::move(step));
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace tenon::commands

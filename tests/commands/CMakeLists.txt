@@ -1,0 +1,1 @@
+tenon_add_test(commands_test SOURCES refine_test.cpp whitney_test.cpp LIBS tenon_commands tenon_planner tenon_workspace)

@@ -1,0 +1,226 @@
+// Refine: each planned step's moving part, relations, pose and commands.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tenon/commands/json.hpp"
+#include "tenon/commands/refine.hpp"
+#include "tenon/planner/planner.hpp"
+#include "tenon/workspace/loader.hpp"
+#include "tenon/workspace/operation.hpp"
+
+namespace tenon::commands {
+namespace {
+
+Refinement RefineFile(const Workspace& ws, planner::PlanResult& plan) {
+  planner::FixedAnswerer yes(true);
+  planner::PlanOptions po;
+  po.answerer = &yes;
+  plan = planner::Plan(ws, po);
+  EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
+  return Refine(ws, plan);
+}
+
+const Feature& F(const Workspace& ws, FeatureId id) {
+  return ws.objects[static_cast<std::size_t>(id.object)].features[static_cast<std::size_t>(id.feature)];
+}
+
+const Command* Find(const Step& s, const std::string& name) {
+  for (const Command& c : s.commands)
+    if (c.command == name) return &c;
+  return nullptr;
+}
+
+TEST(Refine, EveryHuberStepHasMovingPartRelationsPoseAndCommands) {
+  const Workspace ws = LoadWorkspace("examples/huber.yaml");
+  planner::PlanResult plan;
+  const Refinement r = RefineFile(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.steps.size(), plan.sequence.size());
+  for (const Step& s : r.steps) {
+    EXPECT_FALSE(s.moving.empty());
+    EXPECT_NE(s.moving, s.stationary);
+    EXPECT_FALSE(s.relations.empty());
+    EXPECT_EQ(s.solve_status, "solved") << s.instruction;
+    EXPECT_TRUE(s.world_T_moving.matrix().allFinite());
+    ASSERT_GE(s.commands.size(), 5u);
+    EXPECT_EQ(s.commands.front().command, "grasp");
+    EXPECT_EQ(s.subgoals.front().what, "stabilize " + s.stationary);
+    // Every relation's first argument is on the moving part.
+    for (const Relation& rel : s.relations) EXPECT_EQ(rel.args[0].object, s.moving);
+    // A round peg keeps its turn about the axis.
+    if (s.operation == Operation::kFit) {
+      EXPECT_GE(s.dof, 0);
+    }
+  }
+  const std::string json = StepsJson(r.steps);
+  EXPECT_NE(json.find("\"moving\""), std::string::npos);
+  EXPECT_NE(json.find("\"commands\""), std::string::npos);
+}
+
+TEST(Refine, AmountsAreHoleDepthsAndThreadRotationsAreWidthOverPitch) {
+  const Workspace ws = LoadWorkspace("examples/huber.yaml");
+  planner::PlanResult plan;
+  const Refinement r = RefineFile(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  int inserts = 0, threads = 0;
+  for (const Step& s : r.steps) {
+    const planner::GoalChoice& g = plan.goals[static_cast<std::size_t>(s.task - 1)];
+    if (const Command* c = Find(s, "insert")) {
+      const Feature& hole = F(ws, g.mating[0].second);
+      EXPECT_NEAR(c->amount, hole.depth, 1e-12);
+      ++inserts;
+    }
+    if (const Command* c = Find(s, "thread")) {
+      const Feature& u = F(ws, g.mating[0].first);
+      const Feature& v = F(ws, g.mating[0].second);
+      EXPECT_NEAR(c->amount, std::min(u.width, v.width) / std::max(u.pitch, v.pitch) * 360, 1e-9);
+      ++threads;
+    }
+  }
+  EXPECT_EQ(inserts, 1);
+  EXPECT_EQ(threads, 2);
+}
+
+TEST(Refine, DoubleInsertAmountIsTheSmallerDepth) {
+  const Workspace ws = LoadWorkspace("examples/torras.yaml");
+  planner::PlanResult plan;
+  const Refinement r = RefineFile(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  int doubles = 0;
+  for (const Step& s : r.steps) {
+    const planner::GoalChoice& g = plan.goals[static_cast<std::size_t>(s.task - 1)];
+    const Command* c = Find(s, "double-insert");
+    if (!c) continue;
+    ++doubles;
+    EXPECT_EQ(c->axes.size(), 2u);
+    EXPECT_NEAR(c->amount, std::min(F(ws, g.mating[0].second).depth, F(ws, g.mating[1].second).depth), 1e-12);
+    // Both pairs opposed.
+    EXPECT_EQ(std::count_if(s.commands.begin(), s.commands.end(), [](const Command& x) { return x.command == "oppose"; }), 2);
+  }
+  EXPECT_GT(doubles, 0);
+}
+
+TEST(Refine, NoCommandCarriesAFixedPart) {
+  for (const char* file : {"examples/huber.yaml", "examples/torras.yaml"}) {
+    const Workspace ws = LoadWorkspace(file);
+    planner::PlanResult plan;
+    const Refinement r = RefineFile(ws, plan);
+    ASSERT_TRUE(r.ok) << r.reason;
+    for (const Step& s : r.steps) {
+      for (const std::string& o : s.carried) EXPECT_FALSE(ws.FindObject(o)->fixed) << file << ": " << o;
+      for (const Command& c : s.commands)
+        if (!c.object.empty()) {
+          EXPECT_FALSE(ws.FindObject(c.object)->fixed) << file << ": " << c.command;
+        }
+    }
+  }
+}
+
+constexpr const char* kBoltInBlock = R"(tenon: 1
+units: mm
+objects:
+  block:
+    size: [60, 40, 30]
+    fixed: true
+    pose: {position: [0, 0, 15], rotation: [0.7071067811865476, 0.7071067811865476, 0, 0]}
+    features:
+      tapped:
+        type: thread
+        internal: true
+        diameter: 8
+        width: 12
+        pitch: 1.25
+        center: [0, 0, 15]
+        normal: h-axis
+  bolt:
+    shape: rod
+    size: [40, 8, 8]
+    pose: {position: [100, 0, 4]}
+    features:
+      shank:
+        type: thread
+        internal: false
+        diameter: 8
+        width: 12
+        pitch: 1.25
+        center: [20, 0, 0]
+        normal: l-axis
+      head:
+        type: cylindrical-surface
+        diameter: 13
+        height: 5
+        center: [-20, 0, 0]
+        normal: neg-l-axis
+tasks:
+  - thread block with bolt
+)";
+
+TEST(Refine, FixedBlockIsNeverMovedOrTurnedTheBoltTurns) {
+  const Workspace ws = ParseWorkspace(kBoltInBlock, "bolt.yaml", ".");
+  planner::PlanResult plan;
+  const Refinement r = RefineFile(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.steps.size(), 1u);
+  const Step& s = r.steps[0];
+  EXPECT_EQ(s.moving, "bolt");
+  EXPECT_EQ(s.stationary, "block");
+  // The block is fixed with its thread's normal along -Y: the Z subgoal is relaxed.
+  EXPECT_EQ(s.subgoals[1].status, "relaxed");
+  EXPECT_NE(s.subgoals[1].note.find("block is fixed"), std::string::npos);
+  const Command* t = Find(s, "thread");
+  ASSERT_NE(t, nullptr);
+  EXPECT_NEAR(t->amount, 12 / 1.25 * 360, 1e-9);
+  for (const Command& c : s.commands) EXPECT_NE(c.object, "block");
+  // The bolt's thread ends opposed to the block's, on its axis.
+  const Eigen::Vector3d block_n = ws.objects[0].world_T_object.linear() * ws.objects[0].features[0].normal;
+  const Eigen::Vector3d bolt_n = s.world_T_moving.linear() * ws.objects[1].features[0].normal;
+  EXPECT_NEAR(block_n.dot(bolt_n), -1, 1e-6);
+  // The grasp is on the head, never on the thread.
+  const Command& g = s.commands.front();
+  ASSERT_TRUE(g.grasp);
+  for (const auto& f : g.grasp->features) EXPECT_EQ(f.feature, "bolt.head");
+}
+
+TEST(Refine, TighterClearanceGivesHigherComplianceMeasure) {
+  auto measure = [](double peg) {
+    const std::string text = std::string(R"(tenon: 1
+objects:
+  plate:
+    size: [50, 50, 10]
+    features:
+      hole: {type: cylindrical-hole, diameter: 10, depth: 10, center: [0, 0, 5], normal: h-axis}
+  peg:
+    shape: rod
+    size: [30, 12, 12]
+    pose: {position: [60, 0, 6]}
+    features:
+      tip: {type: cylindrical-shaft, diameter: )") + std::to_string(peg) + R"(, height: 20, center: [15, 0, 0], normal: l-axis}
+      collar: {type: cylindrical-surface, diameter: 12, height: 10, center: [-15, 0, 0], normal: neg-l-axis}
+tasks:
+  - fit peg into plate
+)";
+    const Workspace ws = ParseWorkspace(text, "peg.yaml", ".");
+    planner::PlanResult plan;
+    const Refinement r = RefineFile(ws, plan);
+    EXPECT_TRUE(r.ok) << r.reason;
+    return r.steps.at(0).compliance.measure;
+  };
+  EXPECT_GT(measure(9.99), measure(9.9));
+  EXPECT_GT(measure(9.9), measure(9.5));
+}
+
+TEST(Refine, MassDefaultsToSteelInTheFileUnit) {
+  Object o;
+  o.volume = 1000;  // 1 cm^3 in mm
+  EXPECT_NEAR(Mass(o, "mm"), 7.85e-3, 1e-12);
+  EXPECT_NEAR(Mass(o, ""), 7.85e-3, 1e-12);
+  EXPECT_NEAR(Mass(o, "cm"), 7.85, 1e-9);
+  o.mass = 2.5;
+  EXPECT_EQ(Mass(o, "mm"), 2.5);
+}
+
+}  // namespace
+}  // namespace tenon::commands
