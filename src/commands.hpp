@@ -21,6 +21,7 @@ struct Options {
   std::string geometry_flag = "on";
   int after = 0;
   std::string feature;
+  bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
 };
 
 /// Plans a loaded workspace with the command's options; `model` (may be

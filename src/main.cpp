@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   plan->add_option("--geometry", options.geometry_flag,
                    "check accessibility on the solid model of the subassembly: on (default) or off")
       ->check(CLI::IsMember({"on", "off"}));
+  plan->add_flag("--commands", options.commands, "print each step's robot commands (docs/commands.md)");
   plan->add_option("--max-steps", options.max_steps,
                    "give up (exit 3) after this many search steps")
       ->check(CLI::PositiveNumber);

@@ -12,6 +12,8 @@
 #include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/json.hpp"
+#include "tenon/commands/refine.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tenon::cli {
@@ -78,6 +80,8 @@ int Plan(const Options& options) {
   std::optional<assembly::GeometricModel> model;
   if (options.geometry) model.emplace(ws);
   const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr);
+  std::optional<commands::Refinement> refined;
+  if (options.commands && result.status == planner::PlanStatus::kPlanned) refined = commands::Refine(ws, result);
   if (options.json) {
     Json goals = Json::array();
     for (const auto& g : result.goals) {
@@ -111,6 +115,8 @@ int Plan(const Options& options) {
                      {"conflicts", result.stats.conflicts},
                      {"orders_tried", result.stats.orders_tried}};
     if (options.trace) out["trace"] = result.trace;
+    if (refined && refined->ok) out["steps"] = Json::parse(commands::StepsJson(refined->steps));
+    if (refined && !refined->ok) out["commands_failure"] = refined->reason;
     std::cout << out.dump(2) << "\n";
   } else {
     std::ostringstream os;
@@ -137,7 +143,12 @@ int Plan(const Options& options) {
     }
     for (const auto& q : result.questions)
       os << "question: " << q.text << " -> " << (q.accessible ? "yes" : "no") << " (by " << planner::ToString(q.by) << ")\n";
+    if (refined && refined->ok) os << "commands:\n" << commands::StepsText(refined->steps);
     std::cout << os.str();
+  }
+  if (refined && !refined->ok) {
+    std::cerr << "infeasible: " << refined->reason << "\n";
+    return 1;
   }
   if (result.status != planner::PlanStatus::kPlanned) std::cerr << planner::ToString(result.status) << ": " << result.explanation << "\n";
   return ExitStatus(result.status);
