@@ -23,6 +23,7 @@ struct Options {
   int after = 0;
   std::string feature;
   bool verbose = false;  ///< -v: the command's own diagnostics on stderr
+  bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
 };
 
 /// Reads the workspace named by `options.file`; `-` reads standard input,

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   CLI::App* plan = app.add_subcommand("plan", "Plan the tasks of a workspace file");
   common(plan);
   planning(plan);
+  plan->add_flag("--commands", options.commands, "print each step's robot commands (docs/commands.md)");
 
   CLI::App* solve = app.add_subcommand("solve", "Find poses that satisfy the file's spatial relations");
   common(solve);
