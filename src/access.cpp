@@ -91,10 +91,10 @@ int Access(const Options& options) {
     const int node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
     model.Execute(state, t, node, goal.mating);
   }
-  const assembly::Accessibility a = model.Check(state, id);
-  if (a.status == assembly::Accessibility::Status::kUndecided)
+  const geometry::AccessResult a = model.Check(state, id);
+  if (a.status == geometry::AccessStatus::kUndecided)
     return NoVerdict(options, "undecided", a.reason, plan.trace, 3);
-  const bool accessible = a.status == assembly::Accessibility::Status::kAccessible;
+  const bool accessible = a.status == geometry::AccessStatus::kAccessible;
   Diagnose(options, feature_name + (accessible ? " accessible" : " not accessible") + " at " +
                         std::to_string(static_cast<long>(ElapsedMs())) + " ms");
   if (options.json) {

@@ -234,7 +234,7 @@ SubassemblyGraph GeometricModel::FeatureGraph(const AssemblyState& state, int ob
   return g;
 }
 
-Accessibility GeometricModel::Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore) const {
+g::AccessResult GeometricModel::Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore) const {
   g::Subassembly scene;
   for (std::size_t o = 0; o < workspace_->objects.size(); ++o) {
     if (std::find(ignore.begin(), ignore.end(), static_cast<int>(o)) != ignore.end() &&
@@ -243,17 +243,8 @@ Accessibility GeometricModel::Check(const AssemblyState& state, FeatureId featur
     scene.AddPart(workspace_->objects[o].name, impl_->parts[o], state.world_T_object[o]);
   }
   const Object& object = workspace_->objects[static_cast<std::size_t>(feature.object)];
-  g::AccessOptions options;
-  options.respect_marks = false;  // occupancy is the planner's business; here only bodies count
-  const g::AccessResult r =
-      scene.Accessibility(object.name, object.features[static_cast<std::size_t>(feature.feature)].name, options);
-  Accessibility out;
-  out.status = r.status == g::AccessStatus::kAccessible ? Accessibility::Status::kAccessible
-               : r.status == g::AccessStatus::kBlocked  ? Accessibility::Status::kBlocked
-                                                        : Accessibility::Status::kUndecided;
-  out.blocked_by = r.blocked_by;
-  out.reason = r.reason;
-  return out;
+  // Occupancy is the planner's business (AssemblyState); here only bodies count.
+  return scene.Accessibility(object.name, object.features[static_cast<std::size_t>(feature.feature)].name);
 }
 
 std::optional<Answer> GeometryAnswerer::Ask(const Question& q) {
@@ -266,9 +257,9 @@ std::optional<Answer> GeometryAnswerer::Ask(const Question& q) {
   std::vector<int> others;
   for (int o = 0; o < static_cast<int>(ws.objects.size()); ++o)
     if (o != a && o != b) others.push_back(o);
-  const Accessibility r = model_.Check(state, q.feature, others);
-  if (r.status == Accessibility::Status::kUndecided) return std::nullopt;
-  return Answer{r.status == Accessibility::Status::kAccessible, AnswerSource::kGeometry, r.blocked_by};
+  const g::AccessResult r = model_.Check(state, q.feature, others);
+  if (r.status == g::AccessStatus::kUndecided) return std::nullopt;
+  return Answer{r.accessible(), AnswerSource::kGeometry, r.blocked_by};
 }
 
 std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, const std::vector<int>& choice,
@@ -288,8 +279,8 @@ std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, co
       // The receiving feature past everything left on the bench or mated;
       // the moving feature past what the robot carries with it.
       for (auto [f, ignore] : {std::pair{p.second, carried}, std::pair{p.first, left}}) {
-        const Accessibility r = model_.Check(state, f, ignore);
-        if (r.status != Accessibility::Status::kBlocked) continue;
+        const g::AccessResult r = model_.Check(state, f, ignore);
+        if (r.status != g::AccessStatus::kBlocked) continue;
         Nogood nogood;
         nogood.choices = {{t, node}};
         AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(f.object)]);

@@ -123,7 +123,7 @@ AccessResult AccessibilityFcl(const Subassembly& subassembly, std::string_view p
       if (hit) blockers.push_back(placed.name);
     }
   }
-  return impl.Conclude(q, std::move(blockers), options, false);
+  return impl.Conclude(q, std::move(blockers));
 }
 
 }  // namespace tenon::geometry

@@ -157,23 +157,9 @@ Subassembly::Impl::Query Subassembly::Impl::Prepare(std::string_view part, std::
   return q;
 }
 
-AccessResult Subassembly::Impl::Conclude(const Query& q, std::vector<std::string> blockers,
-                                         const AccessOptions& options, bool apply_marks) const {
+AccessResult Subassembly::Impl::Conclude(const Query& q, std::vector<std::string> blockers) const {
   AccessResult result;
   const std::string name = parts[q.part].name + "." + q.feature->name;
-  if (apply_marks && options.respect_marks) {
-    const auto mark = marks.find({q.part, q.feature->name});
-    if (mark != marks.end()) {
-      if (!mark->second.by_part.empty()) blockers.push_back(mark->second.by_part);
-      std::sort(blockers.begin(), blockers.end());
-      blockers.erase(std::unique(blockers.begin(), blockers.end()), blockers.end());
-      result.status = AccessStatus::kBlocked;
-      result.reason = name + " is " + (mark->second.consumed ? "consumed" : "occupied") +
-                      (mark->second.by_part.empty() ? std::string() : " by " + mark->second.by_part);
-      result.blocked_by = std::move(blockers);
-      return result;
-    }
-  }
   if (!q.sweep) {
     result.status = AccessStatus::kUndecided;
     result.reason = "accessibility of " + name + " is undecided: " + q.reason;
@@ -215,29 +201,6 @@ void Subassembly::SetPose(std::string_view part, const kinematics::Pose& world_T
   CheckPose(world_T_part, part);
   impl_->parts[id].world_T_part = world_T_part;
   impl_->built = false;
-}
-
-void Subassembly::MarkOccupied(std::string_view part, std::string_view feature, std::string_view by_part) {
-  const PartId id = impl_->Require(part);
-  impl_->RequireFeature(id, feature);
-  FeatureMark& mark = impl_->marks[{id, std::string(feature)}];
-  mark.by_part = std::string(by_part);
-}
-
-void Subassembly::MarkConsumed(std::string_view part, std::string_view feature, std::string_view by_part) {
-  MarkOccupied(part, feature, by_part);
-  impl_->marks[{impl_->Require(part), std::string(feature)}].consumed = true;
-}
-
-bool Subassembly::IsOccupied(std::string_view part, std::string_view feature) const {
-  const PartId id = impl_->Require(part);
-  return impl_->marks.count({id, std::string(feature)}) != 0;
-}
-
-bool Subassembly::IsConsumed(std::string_view part, std::string_view feature) const {
-  const PartId id = impl_->Require(part);
-  const auto it = impl_->marks.find({id, std::string(feature)});
-  return it != impl_->marks.end() && it->second.consumed;
 }
 
 std::size_t Subassembly::size() const { return impl_->parts.size(); }
@@ -285,7 +248,7 @@ AccessResult Subassembly::Accessibility(std::string_view part, std::string_view 
       }
     }
   }
-  return impl_->Conclude(q, std::move(blockers), options, true);
+  return impl_->Conclude(q, std::move(blockers));
 }
 
 }  // namespace tenon::geometry

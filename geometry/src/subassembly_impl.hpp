@@ -64,15 +64,9 @@ void BoxTree::Query(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r
 
 }  // namespace detail
 
-struct FeatureMark {
-  bool consumed = false;
-  std::string by_part;
-};
-
 struct Subassembly::Impl {
   std::vector<PlacedPart> parts;
   std::unordered_map<std::string, PartId> index;
-  std::map<std::pair<PartId, std::string>, FeatureMark> marks;
 
   mutable bool built = false;
   mutable std::vector<Eigen::AlignedBox3d> world_boxes;
@@ -93,8 +87,7 @@ struct Subassembly::Impl {
   void EnsureBuilt() const;
   Query Prepare(std::string_view part, std::string_view feature, const AccessOptions& options) const;
   /// The result for `query` given the names of the parts found in the way.
-  AccessResult Conclude(const Query& query, std::vector<std::string> blockers, const AccessOptions& options,
-                        bool apply_marks) const;
+  AccessResult Conclude(const Query& query, std::vector<std::string> blockers) const;
 };
 
 }  // namespace tenon::geometry

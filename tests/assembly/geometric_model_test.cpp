@@ -75,11 +75,11 @@ TEST(GeometricModel, HuberA4IsAccessibleAfterB1IsFittedIntoA3) {
   ta::AssemblyState state = model.Initial();
   const tenon::FeatureId b1{1, 0}, a3{0, 2}, a4{0, 3};
   model.Execute(state, 0, -1, {{b1, a3}});
-  const ta::Accessibility a = model.Check(state, a4);
-  EXPECT_EQ(a.status, ta::Accessibility::Status::kAccessible) << a.reason;
+  const tenon::geometry::AccessResult a = model.Check(state, a4);
+  EXPECT_EQ(a.status, tenon::geometry::AccessStatus::kAccessible) << a.reason;
   // And A3 itself is now taken by B.
-  const ta::Accessibility hole = model.Check(state, a3);
-  EXPECT_EQ(hole.status, ta::Accessibility::Status::kBlocked);
+  const tenon::geometry::AccessResult hole = model.Check(state, a3);
+  EXPECT_EQ(hole.status, tenon::geometry::AccessStatus::kBlocked);
   EXPECT_EQ(hole.blocked_by, std::vector<std::string>{"part-b"});
 }
 

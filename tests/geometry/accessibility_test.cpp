@@ -191,22 +191,6 @@ TEST(Accessibility, ZeroSizeFeatureIsUndecided) {
   EXPECT_NE(s.Accessibility("p", "lost").reason.find("normal"), std::string::npos);
 }
 
-TEST(Accessibility, MarkedFeatureIsBlockedUnlessMarksIgnored) {
-  Subassembly s;
-  s.AddPart("plate", Plate(), At({0, 0, 0}));
-  s.MarkConsumed("plate", "hole", "peg");
-  EXPECT_TRUE(s.IsConsumed("plate", "hole"));
-  EXPECT_TRUE(s.IsOccupied("plate", "hole"));
-  EXPECT_FALSE(s.IsOccupied("plate", "top"));
-  const AccessResult r = s.Accessibility("plate", "hole");
-  EXPECT_EQ(r.status, AccessStatus::kBlocked);
-  EXPECT_EQ(r.blocked_by, Names{"peg"});
-  EXPECT_NE(r.reason.find("consumed"), std::string::npos);
-  AccessOptions geometry_only;
-  geometry_only.respect_marks = false;
-  EXPECT_TRUE(s.Accessibility("plate", "hole", geometry_only).accessible());
-}
-
 TEST(Accessibility, AnswersDoNotDependOnTheWorldFrame) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);

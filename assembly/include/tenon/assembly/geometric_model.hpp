@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tenon/geometry/accessibility.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/planner/questions.hpp"
 #include "tenon/workspace/workspace.hpp"
@@ -47,14 +48,6 @@ struct SubassemblyGraph {
   std::vector<Edge> edges;
 };
 
-/// The answer to "is this feature accessible?" on the model.
-struct Accessibility {
-  enum class Status { kAccessible, kBlocked, kUndecided };
-  Status status = Status::kUndecided;
-  std::vector<std::string> blocked_by;  ///< object names, sorted
-  std::string reason;
-};
-
 class GeometricModel {
  public:
   /// Builds each part's solid: from its `mesh`, or from its size, shape and
@@ -88,7 +81,7 @@ class GeometricModel {
   /// Whether `feature` can be reached in `state`: the mating part's profile
   /// swept along the feature's normal axis meets none of the parts, leaving
   /// out the objects in `ignore`.
-  Accessibility Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore = {}) const;
+  geometry::AccessResult Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore = {}) const;
 
  private:
   struct Impl;

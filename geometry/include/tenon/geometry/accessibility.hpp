@@ -10,15 +10,15 @@ namespace tenon::geometry {
 /// Outcome of an accessibility query.
 enum class AccessStatus {
   kAccessible,  ///< the approach along the normal axis is free
-  kBlocked,     ///< something is in the way (or the feature is occupied)
+  kBlocked,     ///< something is in the way
   kUndecided,   ///< the feature has too little geometry to decide
 };
 
-/// Result of `Subassembly::Accessibility`.
+/// Result of `Subassembly::Accessibility`, and of every accessibility
+/// question Tenon answers (assembly::GeometricModel::Check, `tenon access`).
 struct AccessResult {
   AccessStatus status = AccessStatus::kUndecided;
-  /// Names of the parts in the way (sorted, unique); for an occupied or
-  /// consumed feature, the part that occupies it when it was named.
+  /// Names of the parts in the way (sorted, unique).
   std::vector<std::string> blocked_by;
   /// A readable reason naming the feature and, when blocked, the parts.
   std::string reason;
@@ -38,9 +38,6 @@ struct AccessOptions {
   /// shaft, an external thread, a cylindrical surface), as a fraction of the
   /// feature's diameter. Must be finite and > 0.
   double sleeve_wall = 0.1;
-  /// When true, an occupied or consumed feature is reported blocked whatever
-  /// the geometry says; when false only the geometry is consulted.
-  bool respect_marks = true;
 };
 
 }  // namespace tenon::geometry

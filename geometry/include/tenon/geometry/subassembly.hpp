@@ -48,18 +48,6 @@ class Subassembly {
   /// pose that is not rigid.
   void SetPose(std::string_view part, const kinematics::Pose& world_T_part);
 
-  /// Marks `part.feature` as a mating feature of a performed operation
-  /// (`by_part` is the other operand, may be empty). Throws
-  /// `tenon::InvalidArgument` for an unknown part or feature.
-  void MarkOccupied(std::string_view part, std::string_view feature,
-                    std::string_view by_part = {});
-  /// Marks `part.feature` consumed (a close fit or threading made it
-  /// disappear); a consumed feature is also occupied.
-  void MarkConsumed(std::string_view part, std::string_view feature,
-                    std::string_view by_part = {});
-  bool IsOccupied(std::string_view part, std::string_view feature) const;
-  bool IsConsumed(std::string_view part, std::string_view feature) const;
-
   std::size_t size() const;
   const PlacedPart& part(PartId id) const;
   std::optional<PartId> FindPart(std::string_view name) const;

@@ -13,7 +13,7 @@ namespace tenon::geometry {
 /// part's solids as `fcl::BVHModel`s, with no broad phase, plus a ray-parity
 /// test for a sweep lying wholly inside a solid. The sweep pieces (profile,
 /// extent, cavities removed) are the same as the CGAL query's; the collision
-/// test is independent. Slow: for tests. Marks are ignored.
+/// test is independent. Slow: for tests.
 AccessResult AccessibilityFcl(const Subassembly& subassembly, std::string_view part,
                               std::string_view feature, const AccessOptions& options = {});
 
