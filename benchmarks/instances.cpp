@@ -140,7 +140,7 @@ Workspace RandomWorkspace(std::uint64_t seed, const RandomOptions& options) {
       int a = uniform(1, n), b = uniform(1, n);
       if (a == b) continue;
       if (a > b) std::swap(a, b);  // lower before higher: never a cycle
-      ws.order.emplace_back(a, b);
+      ws.order.emplace_back(a - 1, b - 1);
     }
   }
   return ws;

@@ -86,7 +86,7 @@ int Access(const Options& options) {
                      ExitStatus(plan.status));
   assembly::AssemblyState state = model.Initial();
   for (int k = 0; k < options.after; ++k) {
-    const int t = plan.sequence[static_cast<std::size_t>(k)] - 1;
+    const int t = plan.sequence[static_cast<std::size_t>(k)];
     const auto& goal = plan.goals[static_cast<std::size_t>(t)];
     const int node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
     model.Execute(state, t, node, goal.mating);

@@ -22,6 +22,12 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+/// Task indices (0-based, the API's) as the task numbers people read (1-based).
+std::vector<int> TaskNumbers(std::vector<int> tasks) {
+  for (int& t : tasks) ++t;
+  return tasks;
+}
+
 /// Asks on the terminal; an answer other than yes or no is asked again, and
 /// the end of input leaves the question unanswered.
 std::optional<bool> AskOnTerminal(const planner::Question& q) {
@@ -95,7 +101,7 @@ int Plan(const Options& options) {
     for (const auto& g : result.goals) {
       Json mating = Json::array();
       for (const auto& [a, b] : g.mating_names) mating.push_back(Json::array({a, b}));
-      Json jg = {{"task", g.task},
+      Json jg = {{"task", g.task + 1},
                  {"instruction", g.instruction},
                  {"operation", ToString(g.operation)},
                  {"mating", mating},
@@ -108,7 +114,7 @@ int Plan(const Options& options) {
     for (const auto& q : result.questions)
       questions.push_back({{"text", q.text}, {"answer", q.accessible ? "yes" : "no"}, {"by", planner::ToString(q.by)}});
     Json out = {{"status", planner::ToString(result.status)},
-                {"sequence", result.sequence},
+                {"sequence", TaskNumbers(result.sequence)},
                 {"goals", goals},
                 {"questions", questions}};
     if (!result.explanation.empty()) out["explanation"] = result.explanation;
@@ -135,11 +141,11 @@ int Plan(const Options& options) {
     os << "status: " << planner::ToString(result.status) << "\n";
     if (result.status == planner::PlanStatus::kPlanned) {
       os << "sequence:";
-      for (int t : result.sequence) os << " " << t;
+      for (int t : result.sequence) os << " " << t + 1;
       os << "\n";
       for (int t : result.sequence) {
-        const auto& g = result.goals[static_cast<std::size_t>(t - 1)];
-        os << "  " << g.task << ". " << g.instruction << ": ";
+        const auto& g = result.goals[static_cast<std::size_t>(t)];
+        os << "  " << g.task + 1 << ". " << g.instruction << ": ";
         for (std::size_t i = 0; i < g.mating_names.size(); ++i)
           os << (i ? "; " : "") << g.mating_names[i].first << " -> " << g.mating_names[i].second;
         os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << (g.alternatives == 1 ? " alternative" : " alternatives");

@@ -80,7 +80,7 @@ Json WorkspaceJson(const Workspace& ws) {
     tasks.push_back({{"task", i + 1}, {"instruction", ws.tasks[i].text},
                      {"operation", ToString(ws.tasks[i].operation)}});
   Json order = Json::array();
-  for (auto [a, b] : ws.order) order.push_back(Json::array({a, b}));
+  for (auto [a, b] : ws.order) order.push_back(Json::array({a + 1, b + 1}));
   return {{"valid", true},
           {"units", ws.units},
           {"tolerances", {{"nearly_equal", ws.tolerances.nearly_equal}, {"close_fit", ws.tolerances.close_fit}}},
@@ -141,7 +141,7 @@ std::string WorkspaceText(const Workspace& ws) {
   }
   if (!ws.order.empty()) {
     os << "\nOrder\n";
-    for (auto [a, b] : ws.order) os << "  " << a << " precedes " << b << "\n";
+    for (auto [a, b] : ws.order) os << "  " << a + 1 << " precedes " << b + 1 << "\n";
   }
   return os.str();
 }

@@ -95,7 +95,7 @@ Json StepJson(const Step& s) {
   Json commands = Json::array();
   for (const Command& c : s.commands) commands.push_back(CommandJson(c));
   const ComplianceChoice& cc = s.compliance;
-  return {{"task", s.task},
+  return {{"task", s.task + 1},
           {"moving", s.moving},
           {"stationary", s.stationary},
           {"carried", s.carried},
@@ -141,7 +141,7 @@ std::string StepsText(const std::vector<Step>& steps) {
   std::ostringstream os;
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const Step& s = steps[k];
-    os << "step " << k + 1 << " (task " << s.task << ", " << s.instruction << "): " << s.moving << " moves onto "
+    os << "step " << k + 1 << " (task " << s.task + 1 << ", " << s.instruction << "): " << s.moving << " moves onto "
        << s.stationary << " (" << s.why_moving << "); dof left " << s.dof << "\n";
     for (const Subgoal& g : s.subgoals)
       os << "  subgoal: " << g.what << " [" << g.status << (g.note.empty() ? "" : ": " + g.note) << "]\n";

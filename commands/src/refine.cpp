@@ -86,10 +86,10 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
 
   for (std::size_t k = 0; k < plan.sequence.size(); ++k) {
     const int t = plan.sequence[k];
-    const planner::GoalChoice& goal = plan.goals[static_cast<std::size_t>(t - 1)];
-    const Task& task = ws.tasks[static_cast<std::size_t>(t - 1)];
+    const planner::GoalChoice& goal = plan.goals[static_cast<std::size_t>(t)];
+    const Task& task = ws.tasks[static_cast<std::size_t>(t)];
     const OperationSpec& spec = Spec(task.operation);
-    const std::string where = "step " + std::to_string(k + 1) + " (task " + std::to_string(t) + ": " + task.text + ")";
+    const std::string where = "step " + std::to_string(k + 1) + " (task " + std::to_string(t + 1) + ": " + task.text + ")";
     const int a = ws.ObjectIndex(task.first), b = ws.ObjectIndex(task.second);
     const int ga = bench.group[static_cast<std::size_t>(a)], gb = bench.group[static_cast<std::size_t>(b)];
     Step step;

@@ -247,8 +247,8 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   std::vector<std::vector<int>> preceding(n);
   if (ws.has_order) {
     for (auto [a, b] : ws.order) {
-      auto& list = preceding[static_cast<std::size_t>(b - 1)];
-      if (std::find(list.begin(), list.end(), a - 1) == list.end()) list.push_back(a - 1);
+      auto& list = preceding[static_cast<std::size_t>(b)];
+      if (std::find(list.begin(), list.end(), a) == list.end()) list.push_back(a);
     }
   } else {
     for (std::size_t t = 1; t < n; ++t) preceding[t].push_back(static_cast<int>(t) - 1);
@@ -364,7 +364,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
                          best.explanation;
   }
   if (result.status == PlanStatus::kPlanned) {
-    for (int t : best.order) result.sequence.push_back(t + 1);
+    result.sequence = best.order;
     trace.Line("Tentative Plan at the Feature Level");
     for (std::size_t t = 0; t < n; ++t) {
       const int node_index = best.choice[t];
@@ -387,7 +387,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
       }
       goal.postconditions = best.postconditions[t];
       GoalChoice choice;
-      choice.task = static_cast<int>(t) + 1;
+      choice.task = static_cast<int>(t);
       choice.instruction = ws.tasks[t].text;
       choice.operation = ws.tasks[t].operation;
       choice.mating = chosen.mating;

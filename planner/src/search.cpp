@@ -375,7 +375,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
   std::set<int> cs;
   int rejected = 0;
   for (int node : domain_[static_cast<std::size_t>(t)]) {
-    Attempt attempt{t + 1, Node(node).description, false, {}};
+    Attempt attempt{t, Node(node).description, false, {}};
     if (fast_ && pruned_[static_cast<std::size_t>(node)] >= 0) {
       // Already ruled out by a later goal's choice; the record says why.
       const int by = pruned_[static_cast<std::size_t>(node)];

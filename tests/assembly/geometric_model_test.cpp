@@ -153,9 +153,9 @@ TEST(GeometricModel, SolverPlacementAgreesWithTheClosedFormWhereBothAreExact) {
     ASSERT_EQ(plan.status, tp::PlanStatus::kPlanned) << name;
     ta::AssemblyState a = solved.Initial(), b = closed.Initial();
     for (int step : plan.sequence) {
-      const auto& goal = plan.goals[static_cast<std::size_t>(step - 1)];
-      solved.Execute(a, step - 1, -1, goal.mating);
-      closed.Execute(b, step - 1, -1, goal.mating);
+      const auto& goal = plan.goals[static_cast<std::size_t>(step)];
+      solved.Execute(a, step, -1, goal.mating);
+      closed.Execute(b, step, -1, goal.mating);
     }
     for (std::size_t o = 0; o < ws.objects.size(); ++o) {
       EXPECT_NEAR((a.world_T_object[o].translation() - b.world_T_object[o].translation()).norm(), 0, 1e-5)

@@ -67,7 +67,7 @@ TEST(Refine, AmountsAreHoleDepthsAndThreadRotationsAreWidthOverPitch) {
   ASSERT_TRUE(r.ok) << r.reason;
   int inserts = 0, threads = 0;
   for (const Step& s : r.steps) {
-    const planner::GoalChoice& g = plan.goals[static_cast<std::size_t>(s.task - 1)];
+    const planner::GoalChoice& g = plan.goals[static_cast<std::size_t>(s.task)];
     if (const Command* c = Find(s, "insert")) {
       const Feature& hole = F(ws, g.mating[0].second);
       EXPECT_NEAR(c->amount, hole.depth, 1e-12);
@@ -91,7 +91,7 @@ TEST(Refine, DoubleInsertAmountIsTheSmallerDepth) {
   ASSERT_TRUE(r.ok) << r.reason;
   int doubles = 0;
   for (const Step& s : r.steps) {
-    const planner::GoalChoice& g = plan.goals[static_cast<std::size_t>(s.task - 1)];
+    const planner::GoalChoice& g = plan.goals[static_cast<std::size_t>(s.task)];
     const Command* c = Find(s, "double-insert");
     if (!c) continue;
     ++doubles;

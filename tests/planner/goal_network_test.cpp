@@ -95,7 +95,7 @@ order: []
   options.answerer = &no;
   const auto r = tp::Plan(ws, options);
   ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
-  EXPECT_EQ(r.sequence, (std::vector<int>{2, 1}));
+  EXPECT_EQ(r.sequence, (std::vector<int>{1, 0}));
   EXPECT_EQ(r.goals[1].mating_names[0].second, "plate.h2");
   EXPECT_EQ(r.stats.orders_tried, 2);
   // With the order fixed by the list, the same plan needs a backtrack.
@@ -103,7 +103,7 @@ order: []
   fixed.has_order = false;
   const auto listed = tp::Plan(fixed, options);
   ASSERT_EQ(listed.status, tp::PlanStatus::kPlanned);
-  EXPECT_EQ(listed.sequence, (std::vector<int>{1, 2}));
+  EXPECT_EQ(listed.sequence, (std::vector<int>{0, 1}));
   auto accepted = [](const tp::PlanResult& p) {
     return std::count_if(p.attempts.begin(), p.attempts.end(), [](const tp::Attempt& a) { return a.accepted; });
   };
@@ -114,10 +114,10 @@ order: []
 
 TEST(ExecutionOrder, FollowsOrderConstraints) {
   auto ws = Example("arbib.yaml");
-  ws.order = {{2, 1}};
+  ws.order = {{1, 0}};
   const auto r = tp::Plan(ws, {});
   ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
-  EXPECT_EQ(r.sequence, (std::vector<int>{2, 1}));
+  EXPECT_EQ(r.sequence, (std::vector<int>{1, 0}));
   // G now goes first: F keeps its favourite, E3, and G takes E2.
   EXPECT_EQ(r.goals[0].mating_names[0].second, "part-e.e3");
   EXPECT_EQ(r.goals[1].mating_names[0].second, "part-e.e2");

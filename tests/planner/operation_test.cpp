@@ -147,7 +147,7 @@ TEST(Plan, WorkspaceBuiltInCodeIsCheckedAndEveryProblemNamed) {
   ws.tasks[0].second = "bench";                                  // no such object
   ws.objects[0].features[0].normal = Eigen::Vector3d::Zero();    // no direction
   ws.objects[0].features[1].adjacent.push_back("nowhere");      // no such feature
-  ws.order.push_back({1, 7});
+  ws.order.push_back({0, 6});
   try {
     tp::Plan(ws, {});
     FAIL() << "planned an unchecked workspace";
@@ -157,7 +157,7 @@ TEST(Plan, WorkspaceBuiltInCodeIsCheckedAndEveryProblemNamed) {
     EXPECT_NE(what.find("task 0 (`fit pin into block`): no object named `bench`"), std::string::npos) << what;
     EXPECT_NE(what.find("feature block.loose: the normal is not a finite unit vector"), std::string::npos) << what;
     EXPECT_NE(what.find("adjacent names `nowhere`, which is no feature of block"), std::string::npos) << what;
-    EXPECT_NE(what.find("`1 precedes 7` needs two task numbers 1..1"), std::string::npos) << what;
+    EXPECT_NE(what.find("order: (0, 6) needs two different task indices 0..0"), std::string::npos) << what;
   }
 }
 

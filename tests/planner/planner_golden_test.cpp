@@ -77,7 +77,7 @@ TEST(PlannerGolden, HuberCandidatesConfidencesAndPlan) {
   EXPECT_EQ(Mating(r, 0), (P{{"part-b.b1", "part-a.a3"}}));
   EXPECT_EQ(Mating(r, 1), (P{{"part-c.c2", "part-a.a4"}}));
   EXPECT_EQ(Mating(r, 2), (P{{"part-d.d4", "part-b.b3"}}));
-  EXPECT_EQ(r.sequence, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(r.sequence, (std::vector<int>{0, 1, 2}));
   // The one question of the paper: is A4 accessible after B1 goes into A3?
   ASSERT_EQ(r.questions.size(), 1u);
   EXPECT_NE(r.questions[0].text.find("part-a.a4"), std::string::npos);
@@ -164,7 +164,7 @@ TEST(PlannerGolden, TorrasConfidencesSymmetryClassesAndAlternatives) {
     // G2's alternatives, in the paper's order, until one holds.
     std::vector<std::string> tried;
     for (const auto& a : r.attempts)
-      if (a.task == 2) tried.push_back(a.description);
+      if (a.task == 1) tried.push_back(a.description);
     const std::vector<std::string> expected = {
         "(double-insert feature j3 of part-j in feature h5 of part-h and feature j1 in feature h6)",
         "(double-insert feature j1 of part-j in feature h5 of part-h and feature j3 in feature h6)",

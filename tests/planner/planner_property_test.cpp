@@ -86,7 +86,7 @@ bool ExhaustivelyFeasible(const Workspace& ws, const tp::GoalNetwork& net, bool 
   const int n = static_cast<int>(ws.tasks.size());
   std::vector<std::vector<int>> preceding(static_cast<std::size_t>(n));
   if (ws.has_order)
-    for (auto [a, b] : ws.order) preceding[static_cast<std::size_t>(b - 1)].push_back(a - 1);
+    for (auto [a, b] : ws.order) preceding[static_cast<std::size_t>(b)].push_back(a);
   else
     for (int t = 1; t < n; ++t) preceding[static_cast<std::size_t>(t)].push_back(t - 1);
   std::vector<int> order, choice(static_cast<std::size_t>(n), -1);
@@ -144,15 +144,15 @@ void CheckPlan(const Workspace& ws, const tp::PlanResult& r, bool accessible, st
     EXPECT_TRUE(SatisfiesOperation(ws, g.operation, g.mating)) << "seed " << seed << ": " << g.description;
   for (std::size_t i = 0; i < r.sequence.size(); ++i)
     for (std::size_t j = i + 1; j < r.sequence.size(); ++j) {
-      const int te = r.sequence[i] - 1, tl = r.sequence[j] - 1;
+      const int te = r.sequence[i], tl = r.sequence[j];
       EXPECT_TRUE(Compatible(ws, te, r.goals[static_cast<std::size_t>(te)].mating, tl,
                              r.goals[static_cast<std::size_t>(tl)].mating, accessible))
           << "seed " << seed << ": step " << i + 1 << " takes a feature step " << j + 1 << " needs";
     }
   if (ws.has_order) {
     std::vector<int> position(ws.tasks.size());
-    for (std::size_t i = 0; i < r.sequence.size(); ++i) position[static_cast<std::size_t>(r.sequence[i] - 1)] = static_cast<int>(i);
-    for (auto [a, b] : ws.order) EXPECT_LT(position[static_cast<std::size_t>(a - 1)], position[static_cast<std::size_t>(b - 1)]) << seed;
+    for (std::size_t i = 0; i < r.sequence.size(); ++i) position[static_cast<std::size_t>(r.sequence[i])] = static_cast<int>(i);
+    for (auto [a, b] : ws.order) EXPECT_LT(position[static_cast<std::size_t>(a)], position[static_cast<std::size_t>(b)]) << seed;
   }
 }
 

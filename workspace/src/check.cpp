@@ -46,9 +46,9 @@ std::vector<Diagnostic> CheckWorkspace(const Workspace& ws) {
   }
   const int n = static_cast<int>(ws.tasks.size());
   for (const auto& [before, after] : ws.order)
-    if (before < 1 || before > n || after < 1 || after > n || before == after)
-      fail({}, "order: `" + std::to_string(before) + " precedes " + std::to_string(after) + "` needs two task numbers 1.." +
-                   std::to_string(n));
+    if (before < 0 || before >= n || after < 0 || after >= n || before == after)
+      fail({}, "order: (" + std::to_string(before) + ", " + std::to_string(after) + ") needs two different task indices 0.." +
+                   std::to_string(n - 1));
   for (std::size_t i = 0; i < ws.relations.size(); ++i) {
     const Relation& r = ws.relations[i];
     auto what = [&] { return "relation " + std::to_string(i) + " (" + std::string(ToString(r.predicate)) + ")"; };

@@ -1008,7 +1008,7 @@ void Reader::ReadOrder(const YAML::Node& n, Workspace& ws) {
         Error(c, "order \"" + Echo(c.Scalar()) + "\": a task cannot precede itself");
         continue;
       }
-      ws.order.emplace_back(a, b);
+      ws.order.emplace_back(a - 1, b - 1);
       nodes.push_back(c);
       after[static_cast<std::size_t>(a)].push_back(b);
     } catch (const InvalidInput& e) {

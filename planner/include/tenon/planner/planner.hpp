@@ -69,7 +69,7 @@ std::string ToString(PlanStatus status);
 
 /// The feature-level choice for one task.
 struct GoalChoice {
-  int task = 0;  ///< 1-based
+  int task = 0;  ///< index into Workspace::tasks (0-based)
   std::string instruction;
   Operation operation = Operation::kFit;
   std::vector<MatingPair> mating;
@@ -88,7 +88,7 @@ struct QuestionRecord {
 
 /// One candidate considered by the search, in the order considered.
 struct Attempt {
-  int task = 0;  ///< 1-based
+  int task = 0;  ///< index into Workspace::tasks (0-based)
   std::string description;
   bool accepted = false;   ///< it held against the goals already chosen
   std::string conflict;    ///< otherwise: the feature it clashed over, `part-h.h5`
@@ -105,7 +105,7 @@ struct SearchStats {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kUndecided;
-  std::vector<int> sequence;       ///< execution order, 1-based task numbers
+  std::vector<int> sequence;       ///< execution order, indices into Workspace::tasks (0-based)
   std::vector<GoalChoice> goals;   ///< in task order; empty unless planned
   std::vector<QuestionRecord> questions;
   std::vector<std::string> trace;

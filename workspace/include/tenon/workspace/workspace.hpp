@@ -243,7 +243,8 @@ struct Workspace {
   Tolerances tolerances;
   std::vector<Object> objects;  ///< file order
   std::vector<Task> tasks;      ///< numbered from 1 in this order
-  /// `order` constraints as 1-based (before, after) task numbers.
+  /// `order` constraints as (before, after) indices into `tasks` (0-based;
+  /// the file's task numbers less one).
   std::vector<std::pair<int, int>> order;
   bool has_order = false;  ///< whether the file had an `order` key
   std::vector<Relation> relations;
