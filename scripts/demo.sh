@@ -9,6 +9,8 @@ for example in huber arbib torras; do
   # on the geometric model of the subassembly: nobody is asked.
   build/src/tenon plan "examples/$example.yaml" </dev/null
 done
+echo "== tenon plan examples/huber.yaml --commands   (what the robot does, step by step)"
+build/src/tenon plan examples/huber.yaml --commands </dev/null
 echo "== tenon access examples/huber.yaml --after 1 --feature part-a.a4"
 build/src/tenon access examples/huber.yaml --after 1 --feature part-a.a4 </dev/null
 echo "== tenon solve examples/peg-in-block.yaml"
