@@ -163,10 +163,24 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
     new_T = solver::Solve(problem, options).bodies[static_cast<std::size_t>(mb)].world_T_body;
   }
   // The mover carries the parts mated to it; then they all join the receiver.
-  const kinematics::Pose delta = new_T * old_T.inverse();
-  const int from = state.group[static_cast<std::size_t>(mover)];
-  const int to = state.group[static_cast<std::size_t>(receiver)];
-  std::vector<std::pair<int, int>> decided = state.placed_by[static_cast<std::size_t>(receiver)];
+  // A fixed part, and whatever is mated to it, never moves (the robot spec):
+  // when the first operand's side holds one and the receiver's does not, the
+  // receiver's side is brought to it instead, to the same relative pose.
+  kinematics::Pose delta = new_T * old_T.inverse();
+  int from = state.group[static_cast<std::size_t>(mover)];
+  int to = state.group[static_cast<std::size_t>(receiver)];
+  auto holds_fixed = [&](int group) {
+    for (std::size_t o = 0; o < state.group.size(); ++o)
+      if (state.group[o] == group && workspace_->objects[o].fixed) return true;
+    return false;
+  };
+  int stays = receiver;
+  if (from != to && holds_fixed(from) && !holds_fixed(to)) {
+    delta = delta.inverse();
+    std::swap(from, to);
+    stays = mover;
+  }
+  std::vector<std::pair<int, int>> decided = state.placed_by[static_cast<std::size_t>(stays)];
   if (node >= 0) AddUnique(decided, {{task, node}});
   for (std::size_t o = 0; o < state.group.size(); ++o) {
     if (state.group[o] != from || from == to) continue;

@@ -257,3 +257,41 @@ TEST(SubassemblyGraph, LooseFitOverlapsAndThreadingConsumes) {
   EXPECT_TRUE(HasEdge(g, tenon::FeatureRelation::kAdjacent, "part-c.c1", "part-a.a3"));
   EXPECT_EQ(g.parts.size(), 3u);
 }
+
+TEST(GeometricModel, FixedPartIsNeverMovedTheOtherSideComesToIt) {
+  // `thread block with bolt`: the block (the enclosing part, first operand)
+  // is fixed and tilted, so the bolt is brought to it and the block stays.
+  const auto ws = tenon::ParseWorkspace(R"(tenon: 1
+objects:
+  block:
+    size: [4, 4, 2]
+    fixed: true
+    pose: {position: [10, 0, 5], rotation: [0.9238795, 0.3826834, 0, 0]}
+    features:
+      nut: {type: thread, internal: true, diameter: 1, width: 1.5, pitch: 0.25, center: [0, 0, 1]}
+  bolt:
+    size: [3, 1, 1]
+    pose: {position: [0, -6, 0]}
+    features:
+      screw: {type: thread, internal: false, diameter: 1, width: 1.5, pitch: 0.25, center: [1.5, 0, 0], normal: l-axis}
+tasks: [thread block with bolt]
+)", "fixed.yaml");
+  const auto plan = tp::Plan(ws, {});
+  ASSERT_EQ(plan.status, tp::PlanStatus::kPlanned) << plan.explanation;
+  for (bool solve : {false, true}) {
+    const ta::GeometricModel model(ws, solve);
+    ta::AssemblyState s = model.Initial();
+    model.Execute(s, 0, -1, plan.goals[0].mating);
+    EXPECT_TRUE(s.world_T_object[0].isApprox(ws.objects[0].world_T_object, 1e-12)) << "the fixed block moved";
+    EXPECT_FALSE(s.world_T_object[1].isApprox(ws.objects[1].world_T_object, 1e-6)) << "the bolt did not come";
+    // The threads engage: axes opposed, the bolt's band end at the nut's depth.
+    const auto& nut = ws.objects[0].features[0];
+    const auto& screw = ws.objects[1].features[0];
+    const Eigen::Vector3d nut_n = s.world_T_object[0].linear() * nut.normal;
+    const Eigen::Vector3d screw_n = s.world_T_object[1].linear() * screw.normal;
+    EXPECT_NEAR(nut_n.dot(screw_n), -1.0, 1e-6);
+    const Eigen::Vector3d gap = s.world_T_object[1] * screw.center - s.world_T_object[0] * nut.center;
+    EXPECT_NEAR((gap - nut_n * nut_n.dot(gap)).norm(), 0.0, 1e-6) << "off the nut's axis";
+    EXPECT_NEAR(nut_n.dot(gap), -1.5, 1e-6) << "not run in over the band";
+  }
+}

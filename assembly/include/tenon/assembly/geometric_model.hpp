@@ -72,7 +72,10 @@ class GeometricModel {
   /// parts mated to it so far are placed by the operation's spatial
   /// relations with `mating` (FIT: axes opposed, inserted to the depth of
   /// the hole; THREAD: engaged over the threads' width; DOUBLE-INSERT: both
-  /// pairs, to the smaller depth), the receiver staying where it is.
+  /// pairs, to the smaller depth), the receiver staying where it is. When
+  /// the first operand's side holds a fixed part and the receiver's does
+  /// not, the receiver's side moves instead, to the same relative pose: a
+  /// fixed part is never moved.
   void Execute(AssemblyState& state, int task, int node, const std::vector<MatingPair>& mating) const;
 
   /// The feature graph of the subassembly that holds `object` in `state`.
