@@ -77,16 +77,18 @@ struct Checker {
       std::istringstream words(line);
       while (words >> token) tokens.push_back(token);
     }
-    // CGAL also reads 4OFF (homogeneous), nOFF (n-dimensional), SKEL and
-    // binary OFF; a dimension of a billion makes it read a billion
-    // coordinates a vertex. A solid is three-dimensional: only the plain
-    // keyword with its texture, colour and normal prefixes is accepted.
-    static const std::vector<std::string> kKeywords = {"OFF",  "COFF",  "NOFF",   "CNOFF",
-                                                       "STOFF", "STCOFF", "STNOFF", "STCNOFF"};
+    // CGAL also reads 4OFF (homogeneous), nOFF (n-dimensional), SKEL,
+    // binary OFF and the colour, normal and texture variants; a dimension of
+    // a billion makes it read a billion coordinates a vertex, and its colour
+    // scanner reads past the line's numbers when a colour is short (the mesh
+    // fuzzer's heap overflow in File_scanner_OFF::scan_color on a COFF
+    // file). A solid needs none of them: only the plain keyword is accepted.
+    static const std::vector<std::string> kKeywords = {"OFF"};
     std::size_t first = 0;
     if (!tokens.empty() && !tokens[0].empty() && !std::isdigit(static_cast<unsigned char>(tokens[0][0]))) {
       if (std::find(kKeywords.begin(), kKeywords.end(), tokens[0]) == kKeywords.end()) {
-        Fail("OFF header keyword '" + tokens[0] + "' is not one Tenon reads (OFF, COFF, NOFF, CNOFF, STOFF, ...)");
+        Fail("OFF header keyword '" + tokens[0] +
+             "' is not one Tenon reads (only plain OFF: no colours, normals, textures or other dimensions)");
       }
       first = 1;
     }

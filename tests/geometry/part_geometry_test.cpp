@@ -95,6 +95,9 @@ TEST(PartGeometry, PlyThatCgalWouldMisreadIsRejectedBeforeCgalReadsIt) {
             std::string::npos);
   // The same class in OFF: an n-dimensional OFF with a dimension of a billion.
   EXPECT_NE(LoadError("four_dimensional.off").find("keyword 'nOFF' is not one Tenon reads"), std::string::npos);
+  // The mesh fuzzer's heap overflow in CGAL's OFF colour scanner (a COFF
+  // file whose colour is short): colour variants are not read.
+  EXPECT_NE(LoadError("coff_short_colour.off").find("keyword 'COFF' is not one Tenon reads"), std::string::npos);
 }
 
 TEST(PartGeometry, BinaryPlyWithColoursLoads) {
