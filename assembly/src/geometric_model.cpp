@@ -126,17 +126,15 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
   }
   const double depth = spec.InsertionDepth(views);
   if (mating.size() > 1) {
+    // Turn about the first axis so that the second pair lines up.
     const Feature& r2 = feature(mating[1].second);
-    {
-      // Turn about the first axis so that the second pair lines up.
-      const Eigen::Vector3d want = pose_of(mating[1].second) * r2.center - r_center;
-      const Eigen::Vector3d have = rotation * (feature(mating[1].first).center - m.center);
-      const Eigen::Vector3d a = want - r_normal * r_normal.dot(want);
-      const Eigen::Vector3d b = have - r_normal * r_normal.dot(have);
-      if (a.norm() > 1e-12 && b.norm() > 1e-12) {
-        const double angle = std::atan2(r_normal.dot(b.cross(a)), b.dot(a));
-        rotation = Eigen::AngleAxisd(angle, r_normal.normalized()).toRotationMatrix() * rotation;
-      }
+    const Eigen::Vector3d want = pose_of(mating[1].second) * r2.center - r_center;
+    const Eigen::Vector3d have = rotation * (feature(mating[1].first).center - m.center);
+    const Eigen::Vector3d a = want - r_normal * r_normal.dot(want);
+    const Eigen::Vector3d b = have - r_normal * r_normal.dot(have);
+    if (a.norm() > 1e-12 && b.norm() > 1e-12) {
+      const double angle = std::atan2(r_normal.dot(b.cross(a)), b.dot(a));
+      rotation = Eigen::AngleAxisd(angle, r_normal.normalized()).toRotationMatrix() * rotation;
     }
   }
   kinematics::Pose new_T = kinematics::Pose::Identity();

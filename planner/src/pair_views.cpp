@@ -14,12 +14,16 @@ PairView View(const MatingPair& pair, const Database& db) {
 }
 
 std::vector<PairView> Views(const std::vector<MatingPair>& mating, const Database& db, bool symmetry) {
-  auto view = [&](FeatureId f) {
-    return FeatureView{&db.feature(f), db.object(f.object).name, symmetry ? SymmetryAngle(f, db) : 0};
-  };
   std::vector<PairView> out;
   out.reserve(mating.size());
-  for (const MatingPair& p : mating) out.push_back({view(p.first), view(p.second)});
+  for (const MatingPair& p : mating) {
+    PairView v = View(p, db);
+    if (symmetry) {
+      v.first.symmetry = SymmetryAngle(p.first, db);
+      v.second.symmetry = SymmetryAngle(p.second, db);
+    }
+    out.push_back(v);
+  }
   return out;
 }
 
