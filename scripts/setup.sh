@@ -7,7 +7,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(build-essential cmake ninja-build ccache pkg-config clang libclang-rt-14-dev
           libeigen3-dev libceres-dev libcgal-dev libgmp-dev libmpfr-dev libfcl-dev
           libnlopt-cxx-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libslvs1-dev liborocos-kdl-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev libslvs1-dev liborocos-kdl-dev
+          libompl-dev libfyaml-dev libsimdjson-dev pybind11-dev python3-dev python3-pytest
+          python3-numpy python3-matplotlib python3-distributed python3-jsonschema chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

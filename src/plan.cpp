@@ -70,12 +70,14 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
   planner::ChainAnswerer chain;
   std::unique_ptr<assembly::GeometryAnswerer> by_geometry;
   std::unique_ptr<assembly::GeometryValidator> validator;
+  planner::ChainValidator validators;
   if (model) {
     by_geometry = std::make_unique<assembly::GeometryAnswerer>(*model);
     validator = std::make_unique<assembly::GeometryValidator>(*model);
     chain.Add(by_geometry.get());
-    plan_options.validator = validator.get();
+    validators.Add(validator.get());
   }
+  if (!validators.empty()) plan_options.validator = &validators;
   if (fallback) chain.Add(fallback.get());
   plan_options.answerer = &chain;
   Diagnose(options, std::string("planning ") + std::to_string(ws.tasks.size()) + " tasks, " + options.search +

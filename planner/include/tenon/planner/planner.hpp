@@ -46,6 +46,23 @@ class PlanValidator {
                                       const GoalNetwork& network) = 0;
 };
 
+/// Runs validators in turn (the solid model first, then grasps and paths);
+/// the first that rejects the plan answers.
+class ChainValidator : public PlanValidator {
+ public:
+  void Add(PlanValidator* validator) { chain_.push_back(validator); }
+  bool empty() const { return chain_.empty(); }
+  std::optional<Nogood> Check(const std::vector<int>& order, const std::vector<int>& choice,
+                              const GoalNetwork& network) override {
+    for (PlanValidator* v : chain_)
+      if (auto nogood = v->Check(order, choice, network)) return nogood;
+    return std::nullopt;
+  }
+
+ private:
+  std::vector<PlanValidator*> chain_;
+};
+
 struct PlanOptions {
   SearchStrategy search = SearchStrategy::kConflictDirected;
   /// Candidates tried before the search gives up (status undecided).
