@@ -1,6 +1,6 @@
 #pragma once
 // The subcommands of `tenon`, each returning its exit status
-// (shared/spec/cli.md): 0 answered, 1 proved impossible, 2 bad input,
+// (docs/cli.md): 0 answered, 1 proved impossible, 2 bad input,
 // 3 undecided. Bad input is raised as tenon::InvalidInput.
 // docs/cli.md is the reference of what is here.
 

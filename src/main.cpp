@@ -1,4 +1,4 @@
-// The `tenon` command (shared/spec/cli.md). Results go to standard output,
+// The `tenon` command (docs/cli.md). Results go to standard output,
 // diagnostics to standard error; nothing is printed on stdout unless the
 // command succeeds in producing an answer, or --json asks for a document
 // that says what went wrong (docs/cli.md).

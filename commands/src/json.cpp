@@ -1,4 +1,4 @@
-// The `steps` JSON of shared/spec/robot-and-commands.md, and a text form.
+// The `steps` JSON of docs/commands.md, and a text form.
 
 #include "tenon/commands/json.hpp"
 

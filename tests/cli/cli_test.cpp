@@ -1,5 +1,5 @@
 // The `tenon` command as users run it: exit codes, output streams, JSON
-// (shared/spec/cli.md).
+// (docs/cli.md).
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 // Golden tests: the paper's three traces (Appendix D), every number and
-// choice in shared/notes/paper-reproduction.md, from the example files and
+// choice in docs/paper-reproduction.md, from the example files and
 // the general mechanism.
 
 #include <gtest/gtest.h>

@@ -120,7 +120,7 @@ class Reader {
   void FlattenDetails(const YAML::Node& n, const std::string& prefix,
                       std::map<std::string, std::string>& out);
   void CompleteGraph(Object& object);
-  // The keys of shared/spec/robot-and-commands.md.
+  // The keys of docs/workspace-format.md.
   void ReadObjectExtras(const Layers& layers, const std::string& what, Object& object);
   bool ReadFeatureExtras(const Layers& layers, const std::string& what, Feature& f);
   void ReadRobot(const YAML::Node& n, Robot& robot);

@@ -98,7 +98,7 @@ double Feature::Value(Dimension dimension) const {
 double Feature::ProfileSize() const {
   // The largest extent of the profile across the normal axis; for a
   // cylindrical surface, whose normal runs along its axis, the larger of its
-  // height and diameter (shared/notes/paper-reproduction.md).
+  // height and diameter (docs/paper-reproduction.md).
   switch (type) {
     case FeatureType::kCylindricalSurface: return std::max(height, diameter);
     default: return Traits(type).rectangular ? std::max(length, width) : diameter;

@@ -1,6 +1,6 @@
 # Torras's example (appendix C of the paper): a plate with six holes and
 # three parts double-inserted into it. Figure 8 is missing from the text, so
-# the hole layout is reconstructed (shared/notes/paper-reproduction.md): H2,
+# the hole layout is reconstructed (docs/paper-reproduction.md): H2,
 # the large hole, at the centre; H3..H6 at 60 degree steps on a circle of
 # radius 1.5 about it; H7 at 90 degrees from both H6 and H3. The pegs of I, J
 # and K stand 1.5 apart, so that J and K are exactly 2.0 long.

@@ -8,7 +8,7 @@
 
 namespace tenon::commands {
 
-/// The JSON text of the spec's `steps` array (shared/spec/robot-and-commands.md).
+/// The JSON text of the spec's `steps` array (docs/commands.md).
 std::string StepsJson(const std::vector<Step>& steps);
 /// The steps in text, one command a line, for `tenon plan --commands`.
 std::string StepsText(const std::vector<Step>& steps);

@@ -1,6 +1,6 @@
 #pragma once
 // A plan's steps refined to the robot's commands (sections 3.3 and 4.7 of
-// the paper; shared/spec/robot-and-commands.md; docs/commands.md).
+// the paper; docs/commands.md).
 
 #include <string>
 #include <vector>

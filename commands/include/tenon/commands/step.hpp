@@ -1,5 +1,5 @@
 #pragma once
-// One step of a plan as the robot executes it (shared/spec/robot-and-commands.md):
+// One step of a plan as the robot executes it (docs/commands.md):
 // the part that moves, the section 4.7 subgoals and relations, the pose they
 // solve to, and the section 3.3 commands.
 

@@ -21,7 +21,7 @@ using ::tenon::ToString;
 
 /// Geometry of one feature, in the frame of the part that carries it.
 ///
-/// Where centre and normal lie (shared/spec/workspace-format.md): holes and
+/// Where centre and normal lie (docs/workspace-format.md): holes and
 /// depressions at the centre of the opening, normal out of it, the cavity runs
 /// `depth` against the normal; a shaft at the centre of its free end, running
 /// `height` back; a face at its centre, outward normal; a thread on its axis at

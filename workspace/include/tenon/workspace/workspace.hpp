@@ -1,5 +1,5 @@
 #pragma once
-// The object database of a workspace file (shared/spec/workspace-format.md):
+// The object database of a workspace file (docs/workspace-format.md):
 // objects with their frames and features, the feature graph, the tasks, the
 // order constraints and the spatial relations.
 
@@ -84,7 +84,7 @@ struct Feature {
   std::string encompassing;            ///< the feature this one lies inside, or empty
   bool hidden = false;  ///< in the world, not in the planner's database until sensed
   /// Width of the entry chamfer of a hole, shaft or thread (length, >= 0;
-  /// shared/spec/robot-and-commands.md).
+  /// docs/workspace-format.md).
   double chamfer = 0;
   /// Whether the gripper may touch this feature (`grasp: false` forbids it).
   bool graspable = true;
@@ -204,7 +204,7 @@ struct Range {
   double max = 0;
 };
 
-/// The file's `robot` section (shared/spec/robot-and-commands.md). Every
+/// The file's `robot` section (docs/workspace-format.md). Every
 /// key is optional; `given` flags say which the file had.
 struct Robot {
   bool given = false;  ///< the file had a `robot` section
