@@ -10,6 +10,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config clang libclang-rt-
           libgtest-dev libgmock-dev libbenchmark-dev libslvs1-dev liborocos-kdl-dev
           libompl-dev libfyaml-dev libsimdjson-dev pybind11-dev python3-dev python3-pytest
           python3-numpy python3-matplotlib python3-distributed python3-jsonschema chromium)
+packages+=(python3-yaml)  # tests/docs: YAML workspaces checked against docs/schema
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

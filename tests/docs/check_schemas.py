@@ -338,9 +338,12 @@ class Checker:
                 if not self.errors("workspace", mutated):
                     self.fail(f, "workspace.schema.json accepts it with /%s renamed" % where)
         seen = set()
+        errors = 0
         for args, kind in self.outputs():
-            if kind == "error" and len(seen) > 40:
-                continue
+            if kind == "error":
+                errors += 1  # one shape: a few documents are enough
+                if errors > 3:
+                    continue
             status, document = self.run(args, "tenon " + " ".join(args))
             if document is None:
                 continue
