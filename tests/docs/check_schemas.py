@@ -101,6 +101,9 @@ class Checker:
     def errors(self, kind, document):
         return sorted(self.validators[kind].iter_errors(document), key=lambda e: list(e.absolute_path))
 
+    def rejects(self, kind, document):
+        return next(self.validators[kind].iter_errors(document), None) is not None
+
     def expect_valid(self, kind, document, what):
         self.checked += 1
         errs = self.errors(kind, document)
@@ -335,7 +338,7 @@ class Checker:
             document = read_workspace(self.path(f))
             for where, mutated in self.renamed(document, {"details"}):
                 count += 1
-                if not self.errors("workspace", mutated):
+                if not self.rejects("workspace", mutated):
                     self.fail(f, "workspace.schema.json accepts it with /%s renamed" % where)
         seen = set()
         errors = 0
@@ -354,7 +357,7 @@ class Checker:
             seen.add(key)
             for where, mutated in self.renamed(document, {"details"}):
                 count += 1
-                if not self.errors(kind, mutated):
+                if not self.rejects(kind, mutated):
                     self.fail("tenon " + " ".join(args), "%s.schema.json accepts it with /%s renamed" % (kind, where))
         self.checked += count
         if count < 500:
