@@ -7,12 +7,12 @@ add_test(NAME docs_workspace_schema_accepts_what_tenon_accepts
 add_test(NAME docs_output_schemas_match_outputs
          COMMAND ${TENON_DOCS_PYTHON} ${_check} --tenon $<TARGET_FILE:tenon> outputs)
 if(NOT TENON_SANITIZE)
-  # About the schemas, not the code: once, in the plain build.
+  # About the schemas and the tree, not the code: once, in the plain build.
   add_test(NAME docs_schemas_reject_renamed_fields
            COMMAND ${TENON_DOCS_PYTHON} ${_check} --tenon $<TARGET_FILE:tenon> renames)
   set_tests_properties(docs_schemas_reject_renamed_fields PROPERTIES TIMEOUT 600)
+  add_test(NAME docs_tree_refers_to_nothing_outside_it
+           COMMAND ${TENON_DOCS_PYTHON} ${_check} self-contained)
 endif()
-add_test(NAME docs_tree_refers_to_nothing_outside_it
-         COMMAND ${TENON_DOCS_PYTHON} ${_check} self-contained)
 set_tests_properties(docs_workspace_schema_accepts_what_tenon_accepts docs_output_schemas_match_outputs
                      PROPERTIES TIMEOUT 600)
