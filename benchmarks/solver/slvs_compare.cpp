@@ -659,6 +659,7 @@ int main(int argc, char** argv) {
   std::string markdown;
   bool verbose = false;
   bool with_defaults = true;
+  bool with_slvs = true;
   std::string only_variant, only_noise;
   Family family = Family::kChain;
   Joint joint = Joint::kWelded;
@@ -688,8 +689,9 @@ int main(int argc, char** argv) {
     else if (a == "--quick") max_n = 100, seeds_override = 2;
     else if (a == "--verbose") verbose = true;
     else if (a == "--t1-only") with_defaults = false;
+    else if (a == "--no-slvs") with_slvs = false;  // Tenon only (quick iteration; no side-by-side figures)
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W] [--no-slvs]\n";
       return 2;
     }
   }
@@ -738,7 +740,7 @@ int main(int argc, char** argv) {
             if (verbose) std::fprintf(stderr, "  %s\n", what);
           };
           stage("solvespace");
-          const Outcome os = RunSlvs(c);
+          const Outcome os = with_slvs ? RunSlvs(c) : Outcome{};
           stage("tenon num_starts=1");
           const Outcome o1 = RunTenon(c, one);
           stage("tenon default");
@@ -755,7 +757,7 @@ int main(int argc, char** argv) {
             if (!o.note.empty() && o.note.rfind("exception", 0) == 0) m << o.note << "; ", bad = true;
             if (consistent && o.converged && !o.says_ok) m << "converged but reported unsolved; ", bad = true;
             if (consistent && !o.converged && o.says_ok) m << "reported solved but residual > 1e-6; ", bad = true;
-            if (consistent && o.converged && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
+            if (consistent && o.converged && c.check_dof && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
             if (consistent && !o.converged) m << "consistent problem not solved:" << o.note << "; ", bad = true;
             if (consistent && o.status == "inconsistent") m << "CONSISTENT PROBLEM CALLED INCONSISTENT; ", bad = true;
             if (consistent && o.converged && !o.redundant_ok) m << "redundant set wrong: " << o.note << "; ", bad = true;

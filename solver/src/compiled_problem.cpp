@@ -116,6 +116,15 @@ PoseParameters PlacementStart(const PoseParameters& given, int k, std::uint64_t 
   return x;
 }
 
+// Squared distance of two poses: rotation angle (radians) and translation in
+// characteristic lengths.
+double PoseDistance2(const PoseParameters& a, const PoseParameters& b, double inv_length) {
+  const double dot = std::min(1.0, std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]));
+  const double angle = 2.0 * std::acos(dot);
+  const double dx = (a[4] - b[4]) * inv_length, dy = (a[5] - b[5]) * inv_length, dz = (a[6] - b[6]) * inv_length;
+  return angle * angle + dx * dx + dy * dy + dz * dz;
+}
+
 }  // namespace
 
 std::vector<CompiledProblem::Step> CompiledProblem::Order() const {
@@ -187,8 +196,27 @@ bool CompiledProblem::HasCycles() const {
 
 void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
   const double length = 1.0 / inv_length_;
-  std::vector<const Piece*> local;
-  for (const Step& step : Order()) {
+  std::vector<const Piece*> local, tree;
+  const std::vector<Step> steps = Order();
+  const bool cycles = std::any_of(steps.begin(), steps.end(), [](const Step& s) { return s.neighbours > 1; });
+  const double enough = options.residual_tolerance * options.residual_tolerance;
+  // Of the fits to `pieces` from the given pose and its three half turns,
+  // the one nearest the given pose, if any fits.
+  auto nearest_fit = [&](const std::vector<const Piece*>& pieces, int body, const PoseParameters& given,
+                         PoseParameters* out) {
+    double best_distance = HUGE_VAL;
+    for (int k = 0; k < 4; ++k) {
+      PoseParameters x = PlacementStart(given, k, seed, body);
+      const double cost = PlaceBody(pieces, body, *state_, length, options.residual_tolerance, &x);
+      const double distance = PoseDistance2(x, given, inv_length_);
+      if (cost <= enough && distance < best_distance) {
+        best_distance = distance;
+        *out = x;
+      }
+    }
+    return best_distance < HUGE_VAL;
+  };
+  for (const Step& step : steps) {
     if (step.pieces.empty()) continue;
     local.clear();
     for (int piece : step.pieces) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
@@ -196,8 +224,48 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     const PoseParameters given = pose;
     PoseParameters best = given;
     double best_cost = HUGE_VAL;
-    const double enough = options.residual_tolerance * options.residual_tolerance;
-    for (int k = 0; k < kPlacementStarts && best_cost > enough; ++k) {
+    int first = 0;
+    // On a component with cycles the placement is a spanning tree's
+    // (Carlone et al., "Initialization techniques for 3D SLAM", ICRA 2015,
+    // on pose-graph initialisation): a body tied to one placed body takes,
+    // of the branches of that joint, the one nearest its given pose (a
+    // chain takes any branch, a cycle closes only through the right ones).
+    // A body closing a cycle takes the first fit to all its placed
+    // neighbours; when none of four starts fits (a branch upstream is
+    // wrong, or the loop needs the joint descent), it is placed on its
+    // tree edge alone, the neighbour with the most rows, so that the misfit
+    // stays on the relations that close the cycle instead of spreading to
+    // every body placed after it.
+    if (cycles && step.neighbours == 1) {
+      if (nearest_fit(local, step.body, given, &pose)) continue;
+    } else if (cycles) {
+      for (; first < 4 && best_cost > enough; ++first) {
+        PoseParameters x = PlacementStart(given, first, seed, step.body);
+        const double cost = PlaceBody(local, step.body, *state_, length, options.residual_tolerance, &x);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = x;
+        }
+      }
+      if (best_cost > enough) {
+        std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
+        for (const Piece* p : local) {
+          const int o = p->a.body == step.body ? p->b.body : p->a.body;
+          auto it = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.second == o; });
+          if (it == rows.end()) it = rows.insert(rows.end(), {0, o});
+          it->first += NumResiduals(*p);
+        }
+        const int parent = std::max_element(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+                             return x.first < y.first || (x.first == y.first && x.second > y.second);
+                           })->second;
+        tree.clear();
+        for (const Piece* p : local) {
+          if (p->a.body == parent || p->b.body == parent) tree.push_back(p);
+        }
+        if (nearest_fit(tree, step.body, given, &pose)) continue;
+      }
+    }
+    for (int k = first; k < kPlacementStarts && best_cost > enough; ++k) {
       PoseParameters x = PlacementStart(given, k, seed, step.body);
       const double cost = PlaceBody(local, step.body, *state_, length, options.residual_tolerance, &x);
       if (cost < best_cost) {
@@ -210,15 +278,6 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
 }
 
 namespace {
-
-// Squared distance of two poses: rotation angle (radians) and translation in
-// characteristic lengths.
-double PoseDistance2(const PoseParameters& a, const PoseParameters& b, double inv_length) {
-  const double dot = std::min(1.0, std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]));
-  const double angle = 2.0 * std::acos(dot);
-  const double dx = (a[4] - b[4]) * inv_length, dy = (a[5] - b[5]) * inv_length, dz = (a[6] - b[6]) * inv_length;
-  return angle * angle + dx * dx + dy * dy + dz * dz;
-}
 
 // world_T_b * (world_T_a)^-1 * x: the pose x carried along with a body that
 // moves from pose `from` to pose `to` (so the relative pose to it is kept).
@@ -244,14 +303,33 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
   constexpr double kMisfitWeight = 1e4;
   constexpr double kDistinct = 1e-6;  // squared pose distance of two branches
   constexpr int kBranchStarts = 8;    // the prior pose, its three half turns, four random turns
+  // The partial placements share their prefixes: each is a node naming the
+  // body it placed, its pose and the placement it extends, so that keeping
+  // `width` of them costs a node per body each, not a copy of every pose.
+  struct Node {
+    int parent;  // -1: the prior poses
+    int body;
+    PoseParameters pose;
+  };
+  std::vector<Node> nodes;
   struct Entry {
     double score = 0.0;
-    PoseState poses;
+    int node = -1;
   };
   std::vector<Entry> beam(1);
-  beam[0].poses = *state_;
-  for (int body : moving_) beam[0].poses[static_cast<std::size_t>(body)] = prior[static_cast<std::size_t>(body)];
+  // Poses of the bodies not yet placed (and of fixed ones): the prior.
+  PoseState scratch = *state_;
+  for (int body : moving_) scratch[static_cast<std::size_t>(body)] = prior[static_cast<std::size_t>(body)];
+  const PoseState base = scratch;
+  auto pose_in = [&](int node, int body) -> const PoseParameters& {
+    if (column_of_body_[static_cast<std::size_t>(body)] < 0) return base[static_cast<std::size_t>(body)];  // fixed
+    for (int n = node; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent) {
+      if (nodes[static_cast<std::size_t>(n)].body == body) return nodes[static_cast<std::size_t>(n)].pose;
+    }
+    return base[static_cast<std::size_t>(body)];
+  };
   std::vector<const Piece*> local;
+  std::vector<int> reached;
   struct Candidate {
     double score;
     int entry;
@@ -262,12 +340,14 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
     const auto b = static_cast<std::size_t>(step.body);
     if (step.pieces.empty()) continue;  // an anchor keeps its prior pose in every entry
     local.clear();
-    for (int piece : step.pieces) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
-    int only_neighbour = -1;
-    if (step.neighbours == 1) {
-      const Piece& p = pieces_[static_cast<std::size_t>(step.pieces.front())];
-      only_neighbour = p.a.body == step.body ? p.b.body : p.a.body;
+    reached.clear();
+    for (int piece : step.pieces) {
+      const Piece& p = pieces_[static_cast<std::size_t>(piece)];
+      local.push_back(&p);
+      const int o = p.a.body == step.body ? p.b.body : p.a.body;
+      if (std::find(reached.begin(), reached.end(), o) == reached.end()) reached.push_back(o);
     }
+    const int only_neighbour = step.neighbours == 1 ? reached.front() : -1;
     candidates.clear();
     auto propose = [&](int e, const PoseParameters& x, double misfit) {
       const double score = beam[static_cast<std::size_t>(e)].score + kMisfitWeight * misfit +
@@ -283,25 +363,26 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
     // along with that neighbour.
     std::vector<std::pair<PoseParameters, double>> branches;
     for (std::size_t e = 0; e < beam.size(); ++e) {
-      const PoseState& poses = beam[e].poses;
+      const int node = beam[e].node;
+      const bool enumerate = e == 0 && only_neighbour >= 0;
+      const bool first_fit = only_neighbour < 0;
+      if (e > 0 && only_neighbour >= 0) {
+        const PoseParameters& from = pose_in(beam[0].node, only_neighbour);
+        const PoseParameters& to = pose_in(node, only_neighbour);
+        for (const auto& [x, misfit] : branches) propose(static_cast<int>(e), Carry(from, to, x), misfit);
+        continue;
+      }
+      for (int o : reached) scratch[static_cast<std::size_t>(o)] = pose_in(node, o);
       // A body tied to one placed body: every branch (for the first entry).
       // Tied to several: the cycles through it mostly decide it, so the
       // first start that fits them is enough.
-      const bool enumerate = e == 0 && only_neighbour >= 0;
-      const bool first_fit = only_neighbour < 0;
       for (int k = 0; k < (enumerate || first_fit ? kBranchStarts : 1); ++k) {
         PoseParameters x = PlacementStart(prior[b], k, seed, step.body);
-        const double misfit = PlaceBody(local, step.body, poses, length, options.residual_tolerance, &x);
+        const double misfit = PlaceBody(local, step.body, scratch, length, options.residual_tolerance, &x);
         if (!std::isfinite(misfit)) continue;
         if (e == 0) branches.emplace_back(x, misfit);
         propose(static_cast<int>(e), x, misfit);
         if (first_fit && misfit <= options.residual_tolerance * options.residual_tolerance) break;
-      }
-      if (e > 0 && only_neighbour >= 0) {
-        const auto n = static_cast<std::size_t>(only_neighbour);
-        for (const auto& [x, misfit] : branches) {
-          propose(static_cast<int>(e), Carry(beam[0].poses[n], poses[n], x), misfit);
-        }
       }
     }
     if (candidates.empty()) {
@@ -314,13 +395,16 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
     next.reserve(keep);
     for (std::size_t i = 0; i < keep; ++i) {
       const Candidate& c = candidates[i];
-      Entry entry{c.score, beam[static_cast<std::size_t>(c.entry)].poses};
-      entry.poses[b] = c.pose;
-      next.push_back(std::move(entry));
+      nodes.push_back({beam[static_cast<std::size_t>(c.entry)].node, step.body, c.pose});
+      next.push_back({c.score, static_cast<int>(nodes.size()) - 1});
     }
     beam = std::move(next);
   }
-  for (int body : moving_) (*state_)[static_cast<std::size_t>(body)] = beam[0].poses[static_cast<std::size_t>(body)];
+  for (int body : moving_) (*state_)[static_cast<std::size_t>(body)] = base[static_cast<std::size_t>(body)];
+  for (int n = beam[0].node; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent) {
+    const Node& node = nodes[static_cast<std::size_t>(n)];
+    (*state_)[static_cast<std::size_t>(node.body)] = node.pose;
+  }
   return beam[0].score;
 }
 
