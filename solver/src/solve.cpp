@@ -240,7 +240,8 @@ struct StartsOutcome {
 // solves, `keep_searching` (called with `state` at that solution) decides
 // whether the remaining starts run, to look for discrete alternatives.
 StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Context& ctx,
-                        const std::function<bool()>& keep_searching) {
+                        const std::function<bool()>& keep_searching,
+                        const std::function<bool()>* placement_failed = nullptr) {
   const SolverOptions& options = ctx.options;
   const double length = ctx.length;
   StartsOutcome out;
@@ -259,6 +260,14 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Conte
     if (options.place_sequentially) {
       compiled.Place(options, placement_seed);
       solved = AllSatisfied(compiled, ctx);
+      // The first placement failed: a conflict among a few relations near
+      // its worst misfit, shown as such, ends the search before the joint
+      // descent and the branch search spend many solves on a component
+      // that cannot close.
+      if (!solved && k == 0 && placement_failed != nullptr && (*placement_failed)()) {
+        out.best = Take(*state, bodies);
+        break;
+      }
     }
     // What the placement left open, the joint descent closes when it is a
     // continuous misfit (shortened where a branch search can follow).
@@ -332,12 +341,14 @@ std::optional<std::vector<int>> FirstInconsistent(const Context& ctx, const std:
 // growing prefixes (1, 2, 4, ...) until a prefix is itself inconsistent, and
 // every test solves only the inconsistent component of what is left.
 std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relations,
-                              const std::vector<double>& residuals, const PoseState& best) {
+                              const std::vector<double>& residuals, const PoseState& best,
+                              std::size_t max_prefix = SIZE_MAX, int from = -1) {
   const std::size_t n = relations.size();
   std::size_t seed = 0;
   for (std::size_t i = 1; i < n; ++i) {
     if (residuals[i] > residuals[seed]) seed = i;
   }
+  if (from >= 0) seed = static_cast<std::size_t>(from);
   // Breadth-first order over relations sharing a moving body.
   std::vector<std::vector<int>> by_body(ctx.problem.bodies().size());
   for (std::size_t i = 0; i < n; ++i) {
@@ -362,6 +373,7 @@ std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relati
   }
   std::vector<int> conflict;
   for (std::size_t k = 1;; k = std::min(2 * k, n)) {
+    if (k > max_prefix) return {};  // no small conflict around the worst relation
     std::vector<int> prefix;
     for (std::size_t i = 0; i < k; ++i) prefix.push_back(relations[static_cast<std::size_t>(order[i])]);
     std::sort(prefix.begin(), prefix.end());
@@ -401,6 +413,11 @@ std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relati
 // Conflict sets on at most this many moving bodies are searched thoroughly
 // enough to be called inconsistent; larger ones are left undecided.
 constexpr int kEvidenceBodies = 4;
+// The early conflict probe (see SolveValidated): components of more than
+// kProbeMinRelations relations, prefixes of at most kProbeRelations.
+constexpr std::size_t kProbeMinRelations = 16;
+constexpr std::size_t kProbeRelations = 16;
+constexpr int kProbeSeeds = 4;  // open relations the probe starts from
 
 // Whether `conflict` is shown inconsistent: it lies on at most
 // kEvidenceBodies moving bodies, and no start of a thorough search (at least
@@ -517,7 +534,36 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
       diagnosis = internal::Diagnose(compiled, state, length, options);
       return diagnosis->nullity == 0;
     };
-    StartsOutcome starts = RunStarts(compiled, &state, ctx, keep_searching);
+    // On a large component whose first placement fails, a conflict among
+    // the few relations around the worst misfit (at most kProbeRelations,
+    // on at most kEvidenceBodies bodies) is looked for at once.
+    std::optional<std::vector<int>> early_conflict;
+    const std::function<bool()> probe = [&] {
+      const std::vector<double> residuals = compiled.RelationResiduals();
+      const std::vector<double> errors = compiled.LengthErrors(ctx.scales);
+      // From each of the worst few relations left open (a placement leaves
+      // a conflict's misfit where it is met, and a cycle's where it closes).
+      std::vector<int> open;
+      for (std::size_t k = 0; k < errors.size(); ++k) {
+        if (!(errors[k] <= options.residual_tolerance * ctx.scales[static_cast<std::size_t>(comp.relations[k])])) {
+          open.push_back(static_cast<int>(k));
+        }
+      }
+      std::stable_sort(open.begin(), open.end(), [&](int a, int b) {
+        return residuals[static_cast<std::size_t>(a)] > residuals[static_cast<std::size_t>(b)];
+      });
+      if (open.size() > static_cast<std::size_t>(kProbeSeeds)) open.resize(static_cast<std::size_t>(kProbeSeeds));
+      for (int from : open) {
+        std::vector<int> conflict = FindConflict(ctx, comp.relations, residuals, state, kProbeRelations, from);
+        if (!conflict.empty() && ShownInconsistent(ctx, conflict, state)) {
+          early_conflict = std::move(conflict);
+          return true;
+        }
+      }
+      return false;
+    };
+    const bool may_probe = options.find_conflicts && comp.relations.size() > kProbeMinRelations;
+    StartsOutcome starts = RunStarts(compiled, &state, ctx, keep_searching, may_probe ? &probe : nullptr);
     for (int b : comp.bodies) summary.bodies[static_cast<std::size_t>(b)].component = static_cast<int>(c);
     // Diagnose at the returned poses (the first solution, or the best point).
     if (options.diagnose && (!diagnosis || !starts.solved)) {
@@ -557,8 +603,9 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     }
     if (!starts.solved && options.find_conflicts) {
       const std::vector<double> residuals = compiled.RelationResiduals();
-      std::vector<int> conflict = FindConflict(ctx, comp.relations, residuals, state);
-      if (ShownInconsistent(ctx, conflict, state)) {
+      std::vector<int> conflict =
+          early_conflict ? *early_conflict : FindConflict(ctx, comp.relations, residuals, state);
+      if (early_conflict || ShownInconsistent(ctx, conflict, state)) {
         summary.conflict_sets.push_back(std::move(conflict));
       } else {
         undecided_tried.push_back(TriedText(options, comp, conflict));
