@@ -54,6 +54,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -381,6 +382,19 @@ Problem ToTenon(const Chain& c) {
   return p;
 }
 
+// Time of one solve in ms: CPU time of this thread by default (both solvers
+// are single-threaded, and on a shared machine wall time counts the other
+// jobs), wall time with --wall.
+bool g_wall_time = false;
+double NowMs() {
+  if (g_wall_time) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Outcome {
   double ms = 0.0;
   bool converged = false;   // harness check: all relations hold at the returned poses
@@ -401,10 +415,9 @@ Outcome RunTenon(const Chain& c, const SolverOptions& options) {
   const Problem p = ToTenon(c);
   Summary s;
   try {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = NowMs();
     s = tenon::solver::Solve(p, options);
-    const auto t1 = std::chrono::steady_clock::now();
-    o.ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    o.ms = NowMs() - t0;
   } catch (const std::exception& e) {
     o.note = std::string("exception: ") + e.what();
     return o;
@@ -555,10 +568,9 @@ Outcome RunSlvs(const Chain& c, std::vector<int>* failed_relations = nullptr) {
   sys.failed = failed.data();
   sys.faileds = static_cast<int>(failed.size());
   sys.calculateFaileds = 1;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = NowMs();
   Slvs_Solve(&sys, kSolveGroup);
-  const auto t1 = std::chrono::steady_clock::now();
-  o.ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  o.ms = NowMs() - t0;
   o.result = sys.result;
   o.dof = sys.dof;
   o.says_ok = sys.result == SLVS_RESULT_OKAY;
@@ -689,9 +701,10 @@ int main(int argc, char** argv) {
     else if (a == "--quick") max_n = 100, seeds_override = 2;
     else if (a == "--verbose") verbose = true;
     else if (a == "--t1-only") with_defaults = false;
-    else if (a == "--no-slvs") with_slvs = false;  // Tenon only (quick iteration; no side-by-side figures)
+    else if (a == "--no-slvs") with_slvs = false;
+    else if (a == "--wall") g_wall_time = true;  // Tenon only (quick iteration; no side-by-side figures)
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W] [--no-slvs]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W] [--no-slvs] [--wall]\n";
       return 2;
     }
   }

@@ -1,0 +1,246 @@
+// Closed loops (issue 15): seeded families of rings and grids, consistent
+// by construction, started far from their solution. Whatever the solver
+// says, it is judged from the poses it returns: a consistent problem is
+// never called inconsistent, and "solved" means the relations hold there.
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tenon/solver/solve.hpp"
+
+namespace tenon::solver {
+namespace {
+
+using Eigen::Vector3d;
+using kinematics::Pose;
+
+// One joint between two bodies, in their body frames: a coincident point
+// (a on the child, b on the parent), parallel lines through them (l, m),
+// and for a welded joint a key point r on the child at height h over the
+// parent's z = 0 plane. A hinged joint keeps the rotation about the line.
+struct Joint {
+  int child = 0, parent = 0;
+  Vector3d a, b, l, m, r;
+  double h = 0.0;
+  bool welded = true;
+};
+
+struct Family {
+  Problem problem;
+  std::vector<Joint> joints;
+};
+
+Pose RandomTurn(std::mt19937_64& rng, double angle) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  const Vector3d w(g(rng), g(rng), g(rng));
+  return Pose(Eigen::AngleAxisd(angle, w.normalized()));
+}
+
+// Joints read off the true relative poses of `edges` (child, parent), so the
+// relations hold at `truth`; starts are the true poses turned by up to
+// `angle` and moved by up to `shift`; body 0 is fixed.
+Family Build(const std::vector<Pose>& truth, const std::vector<std::pair<int, int>>& edges, bool welded,
+             double angle, double shift, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  Family f;
+  for (const auto& [child, parent] : edges) {
+    const Pose parent_T_child = truth[static_cast<std::size_t>(parent)].inverse() * truth[static_cast<std::size_t>(child)];
+    Joint j;
+    j.child = child;
+    j.parent = parent;
+    j.welded = welded;
+    j.a = Vector3d(0.3 * u(rng), 0.3 * u(rng), 0.0);
+    j.b = parent_T_child * j.a;
+    const double alpha = M_PI * u(rng);
+    j.l = Vector3d(std::cos(alpha), std::sin(alpha), 0.0);
+    j.m = parent_T_child.linear() * j.l;
+    do {
+      j.r = j.a + Vector3d(0.6 * u(rng), 0.6 * u(rng), 0.0);
+    } while ((j.r - j.a).cross(j.l).norm() < 0.25);
+    j.h = (parent_T_child * j.r).z();
+    f.joints.push_back(j);
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    Pose start = truth[i];
+    if (i > 0) {
+      start.linear() = RandomTurn(rng, angle * u01(rng)).linear() * start.linear();
+      start.translation() += shift * u01(rng) * Vector3d(u(rng), u(rng), u(rng)).normalized();
+    }
+    f.problem.AddBody("b" + std::to_string(i), start, i == 0);
+  }
+  for (const Joint& j : f.joints) {
+    Relation c;
+    c.kind = Predicate::kCoincident;
+    c.arguments = {Entity::MakePoint(j.child, j.a), Entity::MakePoint(j.parent, j.b)};
+    f.problem.AddRelation(c);
+    Relation par;
+    par.kind = Predicate::kParallel;
+    par.arguments = {Entity::MakeAxis(j.child, {j.a, j.l}), Entity::MakeAxis(j.parent, {j.b, j.m})};
+    f.problem.AddRelation(par);
+    if (j.welded) {
+      Relation key;
+      key.kind = Predicate::kOnPlane;
+      key.arguments = {Entity::MakePoint(j.child, j.r), Entity::MakePlane(j.parent, {Vector3d::Zero(), Vector3d::UnitZ()})};
+      key.offset = j.h;
+      f.problem.AddRelation(key);
+    }
+  }
+  return f;
+}
+
+// A ring of n bodies around a circle (body k on k - 1, body 0 on n - 1).
+Family Ring(int n, bool welded, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  std::vector<Pose> truth;
+  const double radius = n / (2.0 * M_PI);
+  for (int k = 0; k < n; ++k) {
+    const double theta = 2.0 * M_PI * k / n;
+    Pose p(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
+    p.translation() = Vector3d(radius * std::cos(theta), radius * std::sin(theta), 0.0);
+    if (k > 0) {
+      p = p * RandomTurn(rng, 0.3 + 0.4 * u01(rng));
+      p.translation() += 0.2 * Vector3d(u(rng), u(rng), u(rng));
+    }
+    truth.push_back(p);
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (int k = 1; k < n; ++k) edges.emplace_back(k, k - 1);
+  edges.emplace_back(0, n - 1);
+  return Build(truth, edges, welded, 1.0, 1.0, rng);
+}
+
+// side x side bodies, each joined to its right and lower neighbours.
+Family Grid(int side, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  std::vector<Pose> truth;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      Pose p = Pose::Identity();
+      if (i + j > 0) {
+        p = RandomTurn(rng, 0.3 + 0.4 * u01(rng));
+        p.translation() = 0.2 * Vector3d(u(rng), u(rng), u(rng));
+      }
+      p.translation() += Vector3d(j, i, 0.0);
+      truth.push_back(p);
+    }
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      if (j > 0) edges.emplace_back(i * side + j, i * side + j - 1);
+      if (i > 0) edges.emplace_back(i * side + j, (i - 1) * side + j);
+    }
+  }
+  return Build(truth, edges, true, 1.0, 1.0, rng);
+}
+
+// The worst error of the joints at the returned poses, computed here from
+// the joints' definition (not from the solver's residuals).
+double WorstJointError(const Family& f, const Summary& s) {
+  double worst = 0.0;
+  for (const Joint& j : f.joints) {
+    const Pose& c = s.bodies[static_cast<std::size_t>(j.child)].world_T_body;
+    const Pose& p = s.bodies[static_cast<std::size_t>(j.parent)].world_T_body;
+    worst = std::max(worst, (c * j.a - p * j.b).norm());
+    worst = std::max(worst, (c.linear() * j.l).cross(p.linear() * j.m).norm());
+    if (j.welded) {
+      worst = std::max(worst, std::abs((p.linear() * Vector3d::UnitZ()).dot(c * j.r - p.translation()) - j.h));
+    }
+    if (!std::isfinite(worst)) return HUGE_VAL;
+  }
+  return worst;
+}
+
+struct Tally {
+  int runs = 0, converged = 0;
+  std::string open;  // the runs that did not converge
+};
+
+// Solves `f`, checks the honesty of the answer against the poses, and
+// counts a run as converged when the joints hold there.
+void Check(const Family& f, const SolverOptions& options, const std::string& what, Tally* tally) {
+  const Summary s = Solve(f.problem, options);
+  const double worst = WorstJointError(f, s);
+  const bool holds = worst < 1e-6;
+  ++tally->runs;
+  tally->converged += holds;
+  if (!holds) tally->open += " [" + what + ": " + SolveStatusName(s.status) + "]";
+  EXPECT_NE(s.status, SolveStatus::kInconsistent) << what << ": a consistent problem called inconsistent: " << s.message;
+  EXPECT_EQ(s.IsSolved(), holds) << what << ": status " << SolveStatusName(s.status) << ", worst joint error " << worst;
+  if (!s.IsSolved()) {
+    EXPECT_FALSE(s.unsatisfied.empty()) << what;
+  }
+}
+
+// Default options (the issue's convergence target is for them).
+TEST(Loops, WeldedRingsFromARadianOffAreNeverCalledInconsistentAndClose) {
+  Tally tally;
+  for (int n : {8, 20, 40}) {
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      Check(Ring(n, true, seed), SolverOptions{}, "welded ring " + std::to_string(n) + " seed " + std::to_string(seed),
+            &tally);
+    }
+  }
+  // Measured: 23 of 24 (the ring of 40, seed 8, is left undecided: neither
+  // the placement, the branch beam nor the joint descent closes it from any
+  // of the four starts). A floor, so that convergence cannot slip; the
+  // honesty checks in Check are exact.
+  EXPECT_GE(tally.converged, tally.runs - 1) << tally.open;
+}
+
+TEST(Loops, HingedRingsFromARadianOffAreNeverCalledInconsistentAndClose) {
+  Tally tally;
+  SolverOptions one;
+  one.num_starts = 1;
+  for (int n : {8, 20, 40}) {
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      Check(Ring(n, false, seed), one, "hinged ring " + std::to_string(n) + " seed " + std::to_string(seed), &tally);
+    }
+  }
+  EXPECT_EQ(tally.converged, tally.runs) << tally.open;
+}
+
+TEST(Loops, WeldedGridsFromARadianOffAreNeverCalledInconsistentAndClose) {
+  Tally tally;
+  SolverOptions one;
+  one.num_starts = 1;
+  for (int side : {3, 5}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      Check(Grid(side, seed), one, "grid " + std::to_string(side) + " seed " + std::to_string(seed), &tally);
+    }
+  }
+  EXPECT_EQ(tally.converged, tally.runs) << tally.open;
+}
+
+// A distance on one joint of a ring that contradicts its coincident point:
+// the pair, exactly, and nothing else is the conflict (the ring is large
+// enough for the early probe at the failed placement to find it).
+TEST(Loops, PlantedConflictOnARingIsExactlyThePair) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    Family f = Ring(20, true, seed);
+    const Joint& j = f.joints[9];
+    // True distance from the key point to the parent's joint point is
+    // |r - a| (a and b coincide at the solution); 0.3 more cannot hold.
+    Relation d;
+    d.kind = Predicate::kDistance;
+    d.arguments = {Entity::MakePoint(j.child, j.r), Entity::MakePoint(j.parent, j.b)};
+    d.value = (j.r - j.a).norm() + 0.3;
+    const int distance = f.problem.AddRelation(d);
+    const int coincident = 3 * 9;
+    SolverOptions one;
+    one.num_starts = 1;
+    const Summary s = Solve(f.problem, one);
+    EXPECT_EQ(s.status, SolveStatus::kInconsistent) << "seed " << seed << ": " << s.message;
+    EXPECT_EQ(s.conflicts, (std::vector<int>{coincident, distance})) << "seed " << seed << ": " << s.message;
+  }
+}
+
+}  // namespace
+}  // namespace tenon::solver
