@@ -4,6 +4,7 @@
 // accessibility query of section 4.6.
 
 #include "tenon/core/error.hpp"
+#include "tenon/core/text.hpp"
 #include "tenon/assembly/geometric_model.hpp"
 
 #include "tenon/assembly/relation_compiler.hpp"
@@ -24,6 +25,11 @@
 namespace tenon::assembly {
 
 namespace g = geometry;
+
+/// The share of a step's insertion travel by which a part may seat short of
+/// the nominal depth (a shoulder met first) without that being taken for an
+/// interference (docs/geometry.md).
+constexpr double kSeatAllowance = 0.25;
 using planner::Answer;
 using planner::AnswerSource;
 using planner::GoalNetwork;
@@ -36,27 +42,20 @@ struct GeometricModel::Impl {
 
 namespace {
 
-g::FeatureGeometry ToGeometry(const Feature& f) {
-  g::FeatureGeometry out;
-  out.name = f.name;
-  out.type = f.type;
-  out.internal = f.internal;
-  out.center = f.center;
-  out.normal = f.normal;
-  out.diameter = f.diameter;
-  out.depth = f.depth;
-  out.length = f.length;
-  // A thread's band runs `width` back along its axis; the solid model reads
-  // a thread's extent from `width` as well.
-  out.width = f.width;
-  out.height = f.height;
-  return out;
-}
-
-/// How far a receiving feature takes the inserted one (section 4.7, step 4).
+/// Adds to `to` each choice of `from` that it does not hold yet.
 void AddUnique(std::vector<std::pair<int, int>>& to, const std::vector<std::pair<int, int>>& from) {
   for (const auto& c : from)
     if (std::find(to.begin(), to.end(), c) == to.end()) to.push_back(c);
+}
+
+std::vector<PairView> Views(const Workspace& ws, const std::vector<MatingPair>& mating) {
+  auto view = [&](FeatureId f) {
+    const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
+    return FeatureView{&o.features[static_cast<std::size_t>(f.feature)], o.name, 0};
+  };
+  std::vector<PairView> views;
+  for (const MatingPair& p : mating) views.push_back({view(p.first), view(p.second)});
+  return views;
 }
 
 }  // namespace
@@ -66,7 +65,7 @@ GeometricModel::GeometricModel(const Workspace& workspace, bool solve_placements
   std::vector<Diagnostic> problems;
   for (const Object& o : workspace.objects) {
     std::vector<g::FeatureGeometry> features;
-    for (const Feature& f : o.features) features.push_back(ToGeometry(f));
+    for (const Feature& f : o.features) features.emplace_back(f);
     try {
       if (!o.mesh.empty())
         impl_->parts.push_back(std::make_shared<const g::PartGeometry>(
@@ -119,11 +118,7 @@ void GeometricModel::Execute(AssemblyState& state, int task, int node, const std
       Eigen::Quaterniond::FromTwoVectors(old_T.linear() * m.normal, -r_normal).toRotationMatrix();
   Eigen::Matrix3d rotation = turn * old_T.linear();
   const OperationSpec& spec = Spec(t.operation);
-  std::vector<PairView> views;
-  for (const MatingPair& p : mating) {
-    views.push_back({{&feature(p.first), workspace_->objects[static_cast<std::size_t>(p.first.object)].name, 0},
-                     {&feature(p.second), workspace_->objects[static_cast<std::size_t>(p.second.object)].name, 0}});
-  }
+  const std::vector<PairView> views = Views(*workspace_, mating);
   const double depth = spec.InsertionDepth(views);
   if (mating.size() > 1) {
     // Turn about the first axis so that the second pair lines up.
@@ -246,7 +241,48 @@ SubassemblyGraph GeometricModel::FeatureGraph(const AssemblyState& state, int ob
   return g;
 }
 
-g::AccessResult GeometricModel::Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore) const {
+double GeometricModel::ApproachLength(const AssemblyState& state, FeatureId feature,
+                                      std::optional<FeatureId> partner) const {
+  const auto& objects = workspace_->objects;
+  double largest = 0.0, diagonal = 0.0;
+  for (const Object& o : objects) {
+    largest = std::max(largest, o.size.maxCoeff());
+    diagonal = std::max(diagonal, o.size.norm());
+  }
+  // What comes: the partner's side, measured along the partner's own axis
+  // (the side is rigid, so its extent along that axis does not change when
+  // the step turns it): the union of its parts' boxes projected on the axis.
+  double length = diagonal;
+  if (partner) {
+    const Feature& pf = objects[static_cast<std::size_t>(partner->object)].features[static_cast<std::size_t>(partner->feature)];
+    const Eigen::Vector3d axis =
+        (state.world_T_object[static_cast<std::size_t>(partner->object)].linear() * pf.normal).normalized();
+    double lo = INFINITY, hi = -INFINITY;
+    const int group = state.group[static_cast<std::size_t>(partner->object)];
+    for (std::size_t o = 0; o < objects.size(); ++o) {
+      if (state.group[o] != group) continue;
+      const Eigen::AlignedBox3d& box = impl_->parts[o]->bounding_box();
+      if (box.isEmpty()) continue;
+      for (int i = 0; i < 8; ++i) {
+        const double x = axis.dot(state.world_T_object[o] * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+    if (hi >= lo && std::isfinite(hi - lo)) length = hi - lo;
+  }
+  // The fingers holding it reach at most their length beyond it (the
+  // default gripper is the commands' one, commands/src/grasp.cpp).
+  const Robot::Gripper& gripper = workspace_->robot.gripper;
+  const double finger = gripper.given ? gripper.finger.z() : 0.5 * largest;
+  const Feature& f = objects[static_cast<std::size_t>(feature.object)].features[static_cast<std::size_t>(feature.feature)];
+  const double margin = std::isfinite(f.ProfileSize()) ? f.ProfileSize() : 0.0;
+  const double approach = length + finger + margin;
+  return approach > 0.0 && std::isfinite(approach) ? approach : INFINITY;
+}
+
+g::AccessResult GeometricModel::Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore,
+                                      std::optional<FeatureId> partner) const {
   g::Subassembly scene;
   for (std::size_t o = 0; o < workspace_->objects.size(); ++o) {
     if (std::find(ignore.begin(), ignore.end(), static_cast<int>(o)) != ignore.end() &&
@@ -255,8 +291,28 @@ g::AccessResult GeometricModel::Check(const AssemblyState& state, FeatureId feat
     scene.AddPart(workspace_->objects[o].name, impl_->parts[o], state.world_T_object[o]);
   }
   const Object& object = workspace_->objects[static_cast<std::size_t>(feature.object)];
+  g::AccessOptions options;
+  options.approach_length = ApproachLength(state, feature, partner);
   // Occupancy is the planner's business (AssemblyState); here only bodies count.
-  return scene.Accessibility(object.name, object.features[static_cast<std::size_t>(feature.feature)].name);
+  return scene.Accessibility(object.name, object.features[static_cast<std::size_t>(feature.feature)].name, options);
+}
+
+std::optional<GeometricModel::Clash> GeometricModel::FindInterference(const AssemblyState& state,
+                                                                      const std::vector<int>& moved,
+                                                                      const std::vector<int>& stationary,
+                                                                      const g::InterferenceOptions& options) const {
+  auto placed = [&](int o) {
+    return g::PlacedPart{workspace_->objects[static_cast<std::size_t>(o)].name, impl_->parts[static_cast<std::size_t>(o)],
+                         state.world_T_object[static_cast<std::size_t>(o)]};
+  };
+  for (int a : moved) {
+    for (int b : stationary) {
+      if (a == b) continue;
+      g::InterferenceResult overlap = g::Interference(placed(a), placed(b), options);
+      if (overlap.interferes) return Clash{a, b, std::move(overlap)};
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<Answer> GeometryAnswerer::Ask(const Question& q) {
@@ -269,6 +325,7 @@ std::optional<Answer> GeometryAnswerer::Ask(const Question& q) {
   std::vector<int> others;
   for (int o = 0; o < static_cast<int>(ws.objects.size()); ++o)
     if (o != a && o != b) others.push_back(o);
+  // The feature's partner is one of a later step: not known here.
   const g::AccessResult r = model_.Check(state, q.feature, others);
   if (r.status == g::AccessStatus::kUndecided) return std::nullopt;
   return Answer{r.accessible(), AnswerSource::kGeometry, r.blocked_by};
@@ -284,14 +341,26 @@ std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, co
     const auto& mating = network.nodes[static_cast<std::size_t>(node)].mating;
     const int mover = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(t)].first);
     // The robot carries the moving part and what is mated to it.
-    std::vector<int> carried, left;
-    for (int o = 0; o < static_cast<int>(ws.objects.size()); ++o)
-      (state.group[static_cast<std::size_t>(o)] == state.group[static_cast<std::size_t>(mover)] ? carried : left).push_back(o);
+    const int receiver = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(t)].second);
+    std::vector<int> carried, left, stationary;
+    for (int o = 0; o < static_cast<int>(ws.objects.size()); ++o) {
+      const int group = state.group[static_cast<std::size_t>(o)];
+      (group == state.group[static_cast<std::size_t>(mover)] ? carried : left).push_back(o);
+      if (group == state.group[static_cast<std::size_t>(receiver)] && group != state.group[static_cast<std::size_t>(mover)])
+        stationary.push_back(o);
+    }
     for (const MatingPair& p : mating) {
       // The receiving feature past everything left on the bench or mated;
-      // the moving feature past what the robot carries with it.
-      for (auto [f, ignore] : {std::pair{p.second, carried}, std::pair{p.first, left}}) {
-        const g::AccessResult r = model_.Check(state, f, ignore);
+      // the moving feature past what the robot carries with it; each over
+      // the corridor that the other comes through.
+      struct Access {
+        FeatureId feature;
+        const std::vector<int>& ignore;
+        FeatureId partner;
+      };
+      for (const Access& a : {Access{p.second, carried, p.first}, Access{p.first, left, p.second}}) {
+        const FeatureId f = a.feature;
+        const g::AccessResult r = model_.Check(state, f, a.ignore, a.partner);
         if (r.status != g::AccessStatus::kBlocked) continue;
         Nogood nogood;
         nogood.choices = {{t, node}};
@@ -309,6 +378,45 @@ std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, co
       }
     }
     model_.Execute(state, t, node, mating);
+    // At its final pose the moving side must not penetrate the stationary
+    // one (a 42 mm bearing in a 41 mm bore). An overlap that goes when the
+    // moving side is backed off a quarter of its travel along the insertion
+    // axis is a part seated a little short (a shoulder met before the
+    // nominal depth), not an interference (docs/geometry.md).
+    const g::InterferenceOptions interference;
+    std::optional<GeometricModel::Clash> clash;
+    double backoff = 0.0;
+    if (model_.FindInterference(state, carried, stationary, interference)) {
+      const double travel = Spec(ws.tasks[static_cast<std::size_t>(t)].operation).InsertionDepth(Views(ws, mating));
+      backoff = travel > 0.0 && std::isfinite(travel) ? kSeatAllowance * travel : 0.0;
+      const FeatureId r = mating[0].second;
+      const Feature& rf = ws.objects[static_cast<std::size_t>(r.object)].features[static_cast<std::size_t>(r.feature)];
+      const Eigen::Vector3d out = (state.world_T_object[static_cast<std::size_t>(r.object)].linear() * rf.normal).normalized();
+      AssemblyState backed = state;
+      for (int o : carried) backed.world_T_object[static_cast<std::size_t>(o)].pretranslate(backoff * out);
+      clash = model_.FindInterference(backed, carried, stationary, interference);
+    }
+    if (clash) {
+      Nogood nogood;
+      nogood.choices = {{t, node}};
+      AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(clash->a)]);
+      AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(clash->b)]);
+      auto name = [&](FeatureId f) {
+        const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
+        return o.name + "." + o.features[static_cast<std::size_t>(f.feature)].name;
+      };
+      std::string pairs;
+      for (const MatingPair& p : mating) pairs += (pairs.empty() ? "" : " and ") + name(p.first) + " with " + name(p.second);
+      const g::InterferenceResult& o = clash->overlap;
+      nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + "): " +
+                      ws.objects[static_cast<std::size_t>(clash->a)].name + " penetrates " +
+                      ws.objects[static_cast<std::size_t>(clash->b)].name + " at step " + std::to_string(k + 1) +
+                      " (mating " + pairs + "): backed off " + FormatNumber(backoff) +
+                      " along the insertion axis (a quarter of its travel), they still share " +
+                      FormatNumber(100.0 * o.fraction) + "% of " + o.smaller + "'s volume, more than the " +
+                      FormatNumber(100.0 * interference.tolerance) + "% tolerance";
+      return nogood;
+    }
   }
   return std::nullopt;
 }

@@ -1,3 +1,7 @@
 add_executable(geometry_accessibility_benchmark accessibility_benchmark.cpp)
 target_link_libraries(geometry_accessibility_benchmark PRIVATE tenon_geometry_fcl benchmark::benchmark tenon_warnings)
 target_compile_definitions(geometry_accessibility_benchmark PRIVATE TENON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(geometry_interference_benchmark interference_benchmark.cpp)
+target_link_libraries(geometry_interference_benchmark PRIVATE tenon_assembly benchmark::benchmark tenon_warnings)
+target_compile_definitions(geometry_interference_benchmark PRIVATE TENON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

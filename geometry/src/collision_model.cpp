@@ -11,7 +11,9 @@
 
 #include "collision_model.hpp"
 
+#include <algorithm>
 #include <array>
+#include <utility>
 #include <iterator>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -39,7 +41,34 @@ struct Solid {
   std::unique_ptr<Tree> tree;
   std::unique_ptr<Side> side;
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;  // by face index
+  Eigen::AlignedBox3d box;
+  /// For a convex solid, its face planes (unit outward normal n, offset d:
+  /// inside is n.p < d); empty otherwise.
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  double slack = 0.0;  // of the plane test, in length
+  std::size_t index = 0;  // in the solids given
 };
+
+// Face planes of a closed, outward-oriented mesh when it is convex (every
+// vertex on the inner side of every face's plane); otherwise empty. Only
+// for small meshes, where the quadratic check is cheap.
+std::vector<std::pair<Eigen::Vector3d, double>> ConvexPlanes(const TriangleMesh& mesh, double slack) {
+  constexpr std::size_t kMaxFaces = 2048;
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  if (mesh.triangles.size() > kMaxFaces) return {};
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a);
+    if (n.norm() == 0.0) continue;
+    const Eigen::Vector3d unit = n.normalized();
+    planes.emplace_back(unit, unit.dot(a));
+  }
+  for (const auto& [n, d] : planes)
+    for (const Eigen::Vector3d& v : mesh.vertices)
+      if (n.dot(v) - d > slack) return {};
+  return planes;
+}
 
 }  // namespace
 
@@ -49,9 +78,11 @@ struct CollisionModel::Impl {
 
 CollisionModel::CollisionModel(const std::vector<TriangleMesh>& solids) : impl_(std::make_unique<Impl>()) {
   impl_->solids.reserve(solids.size());
-  for (const TriangleMesh& in : solids) {
+  for (std::size_t index = 0; index < solids.size(); ++index) {
+    const TriangleMesh& in = solids[index];
     if (in.triangles.empty()) continue;
     Solid& solid = impl_->solids.emplace_back();
+    solid.index = index;
     std::vector<Mesh::Vertex_index> vertices;
     vertices.reserve(in.vertices.size());
     for (const Eigen::Vector3d& p : in.vertices) vertices.push_back(solid.mesh.add_vertex(ToPoint(p)));
@@ -73,6 +104,9 @@ CollisionModel::CollisionModel(const std::vector<TriangleMesh>& solids) : impl_(
     solid.tree = std::make_unique<Tree>(faces(solid.mesh).first, faces(solid.mesh).second, solid.mesh, vpm);
     solid.tree->build();  // now, not lazily inside a const query
     solid.side = std::make_unique<Side>(*solid.tree);
+    for (const Eigen::Vector3d& p : in.vertices) solid.box.extend(p);
+    solid.slack = 1e-9 * std::max(1.0, solid.box.diagonal().norm());
+    solid.planes = ConvexPlanes(in, solid.slack);
   }
 }
 
@@ -92,6 +126,25 @@ bool CollisionModel::Intersects(const ConvexPrism& prism) const {
       if (prism.IntersectsTriangle(t[0], t[1], t[2])) return true;
     }
     if ((*solid.side)(ToPoint(prism.InteriorPoint())) == CGAL::ON_BOUNDED_SIDE) return true;
+  }
+  return false;
+}
+
+bool CollisionModel::Contains(const Eigen::Vector3d& p, std::size_t first_solid) const {
+  for (const Solid& solid : impl_->solids) {
+    if (solid.index < first_solid || !solid.box.contains(p)) continue;
+    if (!solid.planes.empty()) {
+      bool inside = true;
+      for (const auto& [n, d] : solid.planes) {
+        if (n.dot(p) - d > -solid.slack) {
+          inside = false;
+          break;
+        }
+      }
+      if (inside) return true;
+    } else if ((*solid.side)(ToPoint(p)) == CGAL::ON_BOUNDED_SIDE) {
+      return true;
+    }
   }
   return false;
 }

@@ -21,6 +21,13 @@ class CollisionModel {
   /// Whether the solid prism (part frame) and the solid part share a point.
   bool Intersects(const ConvexPrism& prism_in_part) const;
 
+  /// Whether `p` (part frame) lies strictly inside one of the solids (a
+  /// point on a surface is not inside). A convex solid (a box, a cylinder,
+  /// most primitives) is tested against its face planes; any other with a
+  /// ray parity test on its AABB tree (CGAL::Side_of_triangle_mesh).
+  /// Solids before `first_solid` (in the order given) are left out.
+  bool Contains(const Eigen::Vector3d& p, std::size_t first_solid = 0) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

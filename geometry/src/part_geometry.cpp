@@ -1,7 +1,9 @@
 #include "tenon/core/error.hpp"
 #include "tenon/geometry/part_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -9,6 +11,14 @@
 #include "mesh_io.hpp"
 
 namespace tenon::geometry {
+
+namespace detail {
+struct SampleCache {
+  std::once_flag once;
+  MaterialSamples samples;
+};
+}  // namespace detail
+
 namespace {
 
 TriangleMesh MakeBox(const Eigen::Vector3d& size) {
@@ -96,6 +106,61 @@ PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<Feature
     if (sized && c.depth > 0) cavities_.push_back(std::move(c));
   }
   model_ = std::make_shared<const detail::CollisionModel>(solids_);
+  samples_ = std::make_shared<detail::SampleCache>();
+}
+
+bool Cavity::Contains(const Eigen::Vector3d& p, double slack) const {
+  const Eigen::Vector3d rel = p - opening_center;
+  const double t = rel.dot(normal);
+  if (t > slack || t < -depth - slack) return false;
+  const Eigen::Vector3d across = rel - t * normal;
+  if (!rectangular) return across.norm() <= diameter / 2.0 + slack;
+  const Eigen::Vector3d v = normal.cross(length_direction);
+  return std::abs(across.dot(length_direction)) <= length / 2.0 + slack &&
+         std::abs(across.dot(v)) <= width / 2.0 + slack;
+}
+
+bool PartGeometry::IsMaterial(const Eigen::Vector3d& p) const {
+  if (!bounding_box_.contains(p)) return false;
+  const double slack = 1e-9 * std::max(1.0, bounding_box_.diagonal().norm());
+  for (const Cavity& c : cavities_)
+    if (c.Contains(p, slack)) return false;
+  return model_->Contains(p, box_is_envelope_ ? 1 : 0);
+}
+
+const MaterialSamples& PartGeometry::material_samples() const {
+  std::call_once(samples_->once, [this] {
+    MaterialSamples& out = samples_->samples;
+    if (bounding_box_.isEmpty()) return;
+    const Eigen::Vector3d size = bounding_box_.sizes();
+    if (!(size.minCoeff() > 0.0)) return;
+    // Near-cubic cells of side h, about kCells of them over the box; a side
+    // thinner than h is one cell thick and h is found again for the others.
+    bool thin[3] = {false, false, false};
+    double h = 0.0;
+    for (int pass = 0; pass < 3; ++pass) {
+      double volume = 1.0;
+      int free = 0;
+      for (int k = 0; k < 3; ++k)
+        if (!thin[k]) volume *= size[k], ++free;
+      h = std::pow(volume / MaterialSamples::kCells, 1.0 / free);
+      bool changed = false;
+      for (int k = 0; k < 3; ++k)
+        if (!thin[k] && size[k] < h && free > 1) thin[k] = changed = true;
+      if (!changed) break;
+    }
+    Eigen::Vector3i n;
+    for (int k = 0; k < 3; ++k) n[k] = thin[k] ? 1 : std::max(1, static_cast<int>(std::lround(size[k] / h)));
+    const Eigen::Vector3d cell = size.cwiseQuotient(n.cast<double>());
+    out.cell_volume = cell.prod();
+    for (int i = 0; i < n.x(); ++i)
+      for (int j = 0; j < n.y(); ++j)
+        for (int k = 0; k < n.z(); ++k) {
+          const Eigen::Vector3d p = bounding_box_.min() + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
+          if (IsMaterial(p)) out.points.push_back(p);
+        }
+  });
+  return samples_->samples;
 }
 
 PartGeometry PartGeometry::FromMeshFile(const std::filesystem::path& file, std::vector<FeatureGeometry> features,
@@ -122,6 +187,7 @@ PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d&
     half[axis] = size[axis] / 2.0;
     solids.push_back(MakeCylinder(-half, half, diameter / 2.0, segments));
   }
+  bool buried = false;
   for (const FeatureGeometry& f : features) {
     CheckDimension(f, "diameter", f.diameter);
     CheckDimension(f, "depth", f.depth);
@@ -135,9 +201,15 @@ PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d&
     if (f.type == FeatureType::kThread && !f.internal) extent = f.width;
     if (extent > 0.0 && f.diameter > 0.0) {
       solids.push_back(MakeCylinder(f.center - extent * n, f.center, f.diameter / 2.0, segments));
+      // A free end on or inside the box: the shaft runs back into it, so
+      // the box cannot be the part's shape (it would bury the shaft).
+      const Eigen::Vector3d grown = size / 2.0 + Eigen::Vector3d::Constant(1e-9 * size.norm());
+      if ((f.center.cwiseAbs().array() <= grown.array()).all()) buried = true;
     }
   }
-  return PartGeometry(std::move(solids), std::move(features), true);
+  PartGeometry part(std::move(solids), std::move(features), true);
+  part.box_is_envelope_ = buried;
+  return part;
 }
 
 const FeatureGeometry* PartGeometry::FindFeature(std::string_view name) const {

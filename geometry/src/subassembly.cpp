@@ -149,6 +149,9 @@ Subassembly::Impl::Query Subassembly::Impl::Prepare(std::string_view part, std::
   if (!(options.sleeve_wall > 0.0 && std::isfinite(options.sleeve_wall))) {
     throw tenon::InvalidArgument("AccessOptions::sleeve_wall must be a finite number > 0");
   }
+  if (!(options.approach_length > 0.0)) {
+    throw tenon::InvalidArgument("AccessOptions::approach_length must be > 0 (infinity: the whole scene)");
+  }
   Query q;
   q.part = Require(part);
   q.feature = &RequireFeature(q.part, feature);

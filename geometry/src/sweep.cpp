@@ -130,6 +130,11 @@ std::optional<Sweep> MakeSweep(const FeatureGeometry& feature, const kinematics:
       end = std::max(end, (corner - sweep.center).dot(sweep.axis) + size);
     }
   }
+  // Bounded: only the corridor the mating part and the fingers pass, out
+  // from the mating surface (or from where a cylindrical surface's span
+  // ends); never shorter than the profile's size beyond where it starts.
+  end = std::min(end, std::max(begin, 0.0) + options.approach_length);
+  end = std::max(end, begin + size);
   sweep.extent = {begin, end};
   return sweep;
 }

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
+#include <utility>
+
 #include "tenon/workspace/loader.hpp"
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/planner/planner.hpp"
@@ -25,8 +29,9 @@ tp::PlanResult PlanWithGeometry(const tenon::Workspace& ws, const ta::GeometricM
   return tp::Plan(ws, options);
 }
 
-// A plate with a snug hole h1 and a looser h2; a peg to fit; a bar lying on
-// the plate across h1 (and, when `both`, across h2 too).
+// A plate with a snug hole h1 and a looser h2; a peg (a rod whose shaft is
+// its whole length, so that nothing of it but the shaft enters a hole) to
+// fit; a bar lying on the plate across h1 (and, when `both`, across h2 too).
 tenon::Workspace BarAcross(bool both) {
   const std::string bar_y = both ? "0" : "-2";
   const std::string bar_len = both ? "10" : "3";
@@ -39,10 +44,11 @@ objects:
       h1: {type: cylindrical-hole, diameter: 1.0, depth: 1, center: [-2, 0, 0.5]}
       h2: {type: cylindrical-hole, diameter: 1.2, depth: 1, center: [2, 0, 0.5]}
   peg:
+    shape: rod
     size: [2, 1, 1]
     pose: {position: [0, 10, 1]}
     features:
-      s: {type: cylindrical-shaft, diameter: 1.0, height: 2, center: [0, 0, -0.5], normal: neg-h-axis}
+      s: {type: cylindrical-shaft, diameter: 1.0, height: 2, center: [-1, 0, 0], normal: neg-l-axis}
   bar:
     size: [)" + bar_len + R"(, 1, 1]
     pose: {position: [)" + bar_y + R"(, 0, 1.0]}
@@ -293,5 +299,131 @@ tasks: [thread block with bolt]
     const Eigen::Vector3d gap = s.world_T_object[1] * screw.center - s.world_T_object[0] * nut.center;
     EXPECT_NEAR((gap - nut_n * nut_n.dot(gap)).norm(), 0.0, 1e-6) << "off the nut's axis";
     EXPECT_NEAR(nut_n.dot(gap), -1.5, 1e-6) << "not run in over the band";
+  }
+}
+
+namespace {
+
+tenon::Workspace TestData(const std::string& name) {
+  return tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/tests/data/geometry/" + name);
+}
+
+// The nut and bolt of tests/data/geometry/bar-across-bolt-corridor.yaml with
+// the bar's centre `bar_z` up (the bolt's end is at 40) and, when `finger` is
+// given, a robot section with fingers that long.
+tenon::Workspace BoltWithBarAt(double bar_z, std::optional<double> finger) {
+  std::string text = R"(tenon: 1
+units: mm
+objects:
+  bolt:
+    shape: cylinder
+    size: [40, 10, 10]
+    pose: {position: [0, 0, 20], rotation: [0.7071068, 0, -0.7071068, 0]}
+    fixed: true
+    features:
+      thread: {type: thread, internal: false, diameter: 10, width: 8, pitch: 1.5, center: [20, 0, 0], normal: l-axis}
+  nut:
+    shape: cylinder
+    size: [16, 16, 8]
+    pose: {position: [100, 0, 4]}
+    features:
+      thread: {type: thread, internal: true, diameter: 10, width: 8, pitch: 1.5, center: [0, 0, -4], normal: neg-h-axis}
+  bar:
+    size: [100, 10, 10]
+    pose: {position: [0, 0, )" + std::to_string(bar_z) + R"(]}
+    features:
+      end: {type: rectangular-face, length: 10, width: 10, center: [50, 0, 0], normal: l-axis}
+tasks:
+  - thread nut with bolt
+)";
+  if (finger) text += "robot:\n  gripper:\n    finger: [20, 8, " + std::to_string(*finger) + "]\n";
+  return tenon::ParseWorkspace(text, "bolt.yaml");
+}
+
+}  // namespace
+
+TEST(Interference, BearingLargerThanItsBoreIsInfeasibleNamingBothParts) {
+  // Issue 14 item 3: the size rule passes the bearing's 40 mm face into the
+  // 41 mm bore; its 42 mm body would penetrate the wall.
+  const auto ws = TestData("bearing-42-in-bore-41.yaml");
+  ASSERT_EQ(tp::Plan(ws, {}).status, tp::PlanStatus::kPlanned) << "the rules alone plan it";
+  const ta::GeometricModel model(ws);
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kInfeasible);
+  for (const char* word : {"bearing penetrates housing", "bearing.face", "housing.bore", "tolerance"})
+    EXPECT_NE(r.explanation.find(word), std::string::npos) << word << " in: " << r.explanation;
+  ASSERT_FALSE(r.nogoods.empty());
+  EXPECT_NE(r.nogoods[0].reason.find("penetrates"), std::string::npos) << r.nogoods[0].reason;
+}
+
+TEST(Interference, ExactFitBearingSharesNothingAndPlans) {
+  const auto ws = TestData("bearing-42-in-bore-42.yaml");
+  const ta::GeometricModel model(ws);
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
+  EXPECT_TRUE(r.nogoods.empty());
+}
+
+TEST(Interference, IsCheckedAtTheStepsFinalPose) {
+  // Before the step the bearing lies on the bench, 100 mm away: no overlap;
+  // after it, in the bore, about 5.3% of its volume is in the housing's wall
+  // (the ring between the bore's 20.5 mm radius and the bearing's 32-gon).
+  const auto ws = TestData("bearing-42-in-bore-41.yaml");
+  const ta::GeometricModel model(ws);
+  ta::AssemblyState state = model.Initial();
+  const int housing = 0, bearing = 1;
+  EXPECT_FALSE(model.FindInterference(state, {bearing}, {housing}).has_value());
+  model.Execute(state, 0, -1, {{tenon::FeatureId{bearing, 1}, tenon::FeatureId{housing, 0}}});
+  const auto clash = model.FindInterference(state, {bearing}, {housing});
+  ASSERT_TRUE(clash.has_value());
+  EXPECT_EQ(clash->a, bearing);
+  EXPECT_EQ(clash->b, housing);
+  EXPECT_EQ(clash->overlap.smaller, "bearing");
+  // The exact share: the 32-gon less the bore's disc, over the bearing's
+  // material (the 32-gon less its own 20 mm hole). The cells (0.86 mm) are
+  // wider than the 0.47 mm ring, so the estimate is coarse: within 30%.
+  const double pi = 3.14159265358979;
+  const double polygon = 16 * 21.0 * 21.0 * std::sin(2 * pi / 32);
+  const double exact = (polygon - pi * 20.5 * 20.5) / (polygon - pi * 10.0 * 10.0);
+  EXPECT_NEAR(clash->overlap.fraction, exact, 0.3 * exact);
+  tenon::geometry::InterferenceOptions loose;
+  loose.tolerance = 0.1;
+  EXPECT_FALSE(model.FindInterference(state, {bearing}, {housing}, loose).has_value());
+}
+
+TEST(BoundedApproach, FarBoxOnTheBoltsAxisDoesNotBlockTheThread) {
+  // Issue 11 item 5: a box 1.5 m up the bolt's axis blocked `thread nut with
+  // bolt` when the sweep ran to the far side of the scene.
+  const auto ws = TestData("far-box-on-bolt-axis.yaml");
+  const ta::GeometricModel model(ws);
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
+  EXPECT_TRUE(r.nogoods.empty());
+  // The corridor: the nut's 8 along its axis, a default finger of half the
+  // largest part (the box, 100), a margin of the thread's diameter, 10.
+  const tenon::FeatureId bolt_thread{0, 0}, nut_thread{1, 0};
+  EXPECT_NEAR(model.ApproachLength(model.Initial(), bolt_thread, nut_thread), 8 + 50 + 10, 1e-6);
+}
+
+TEST(BoundedApproach, BarAcrossTheCorridorStillBlocksAndIsNamed) {
+  const auto ws = TestData("bar-across-bolt-corridor.yaml");
+  const ta::GeometricModel model(ws);
+  const tp::PlanResult r = PlanWithGeometry(ws, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kInfeasible);
+  EXPECT_NE(r.explanation.find("bolt.thread is not accessible"), std::string::npos) << r.explanation;
+  EXPECT_NE(r.explanation.find("blocked by bar"), std::string::npos) << r.explanation;
+}
+
+TEST(BoundedApproach, TheGrippersFingerLengthSetsTheCorridor) {
+  // The bar's underside 65 above the bolt's end. Default fingers (half the
+  // bar's 100): a corridor of 8 + 50 + 10 = 68, the bar is in it. Fingers of
+  // 40 from the robot section: 58, the bar is past it. Fingers of 60: 78.
+  for (const auto& [finger, planned] : {std::pair{std::optional<double>{}, false}, std::pair{std::optional<double>{40.0}, true},
+                                        std::pair{std::optional<double>{60.0}, false}}) {
+    const auto ws = BoltWithBarAt(40 + 65 + 5, finger);
+    const ta::GeometricModel model(ws);
+    const tp::PlanResult r = PlanWithGeometry(ws, model);
+    EXPECT_EQ(r.status, planned ? tp::PlanStatus::kPlanned : tp::PlanStatus::kInfeasible)
+        << (finger ? *finger : -1.0) << ": " << r.explanation;
   }
 }

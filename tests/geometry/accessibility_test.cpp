@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -316,6 +317,37 @@ TEST(Accessibility, ExternalFeatureIsApproachedBySleeve) {
   AccessOptions bad;
   bad.sleeve_wall = 0;
   EXPECT_THROW(s.Accessibility("base", "post", bad), tenon::InvalidArgument);
+}
+
+TEST(Accessibility, ApproachLengthBoundsTheCorridor) {
+  // A bar lying across the plate's hole 20 above the plate's top: it blocks
+  // an approach tested 25 out, not one tested 15 out; the unbounded default
+  // reaches it as before. The FCL cross-check agrees on both.
+  Subassembly s;
+  s.AddPart("plate", Plate(), At({0, 0, 0}));
+  s.AddPart("bar", Peg(1.0, 20.0), At({0, 0, 1 + 20 + 0.5}));
+  EXPECT_EQ(s.Accessibility("plate", "hole").blocked_by, Names{"bar"});
+  AccessOptions near;
+  near.approach_length = 15;
+  EXPECT_TRUE(s.Accessibility("plate", "hole", near).accessible()) << s.Accessibility("plate", "hole", near).reason;
+  EXPECT_TRUE(AccessibilityFcl(s, "plate", "hole", near).accessible());
+  AccessOptions far;
+  far.approach_length = 25;
+  EXPECT_EQ(s.Accessibility("plate", "hole", far).blocked_by, Names{"bar"});
+  EXPECT_EQ(AccessibilityFcl(s, "plate", "hole", far).blocked_by, Names{"bar"});
+  // A bar lying across the corridor still blocks, however short it is: one
+  // 0.2 above the plate, in a corridor of 0.5.
+  Subassembly t;
+  t.AddPart("plate", Plate(), At({0, 0, 0}));
+  t.AddPart("bar", Peg(1.0, 20.0), At({0, 0, 1.7}));
+  AccessOptions short_corridor;
+  short_corridor.approach_length = 0.5;
+  EXPECT_EQ(t.Accessibility("plate", "hole", short_corridor).blocked_by, Names{"bar"});
+  AccessOptions bad;
+  bad.approach_length = 0;
+  EXPECT_THROW(s.Accessibility("plate", "hole", bad), tenon::InvalidArgument);
+  bad.approach_length = std::nan("");
+  EXPECT_THROW(s.Accessibility("plate", "hole", bad), tenon::InvalidArgument);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tenon/geometry/accessibility.hpp"
+#include "tenon/geometry/interference.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/planner/questions.hpp"
 #include "tenon/workspace/workspace.hpp"
@@ -83,8 +84,36 @@ class GeometricModel {
 
   /// Whether `feature` can be reached in `state`: the mating part's profile
   /// swept along the feature's normal axis meets none of the parts, leaving
-  /// out the objects in `ignore`.
-  geometry::AccessResult Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore = {}) const;
+  /// out the objects in `ignore`. The sweep covers the corridor that the
+  /// mating part passes (`ApproachLength`), not the whole scene: what lies
+  /// beyond it is an obstacle for the path, not a blocker of the feature.
+  /// `partner` is the feature that comes to mate with this one; without it
+  /// (a question about a later step, `tenon access`), the largest part is
+  /// assumed to come.
+  geometry::AccessResult Check(const AssemblyState& state, FeatureId feature, const std::vector<int>& ignore = {},
+                               std::optional<FeatureId> partner = std::nullopt) const;
+
+  /// How far out from `feature` its approach is tested (docs/geometry.md):
+  /// the length along the axis of what comes to it (the partner's part and
+  /// the parts mated to it in `state`; without a partner, the largest part's
+  /// diagonal), plus the finger length (the `robot.gripper` section's, else
+  /// the default gripper's: half the largest part's size), plus a margin of
+  /// the feature's profile size.
+  double ApproachLength(const AssemblyState& state, FeatureId feature, std::optional<FeatureId> partner) const;
+
+  /// Two parts that penetrate each other beyond the tolerance.
+  struct Clash {
+    int a = -1, b = -1;  ///< objects: a among `moved`, b among `stationary`
+    geometry::InterferenceResult overlap;
+  };
+  /// The first pair (in workspace order) of a part of `moved` and a part of
+  /// `stationary` whose material overlaps in `state` by more than
+  /// `options.tolerance` of the smaller one's volume (docs/geometry.md), or
+  /// nothing. A peg in its hole shares nothing with it, however close the
+  /// fit: a part's cavities are not material.
+  std::optional<Clash> FindInterference(const AssemblyState& state, const std::vector<int>& moved,
+                                        const std::vector<int>& stationary,
+                                        const geometry::InterferenceOptions& options = {}) const;
 
  private:
   struct Impl;
@@ -107,9 +136,13 @@ class GeometryAnswerer : public planner::Answerer {
 
 /// Checks a plan step by step on the model: before each step, the receiving
 /// features must be reachable past every part not carried by the robot, and
-/// the moving features past the parts mated to the moving part. The first
-/// failure is returned as a nogood: the step's choice with the choices that
-/// put the parts in the way where they are.
+/// the moving features past the parts mated to the moving part; after it,
+/// the moving side at its final pose must not penetrate the stationary side
+/// (`FindInterference`), unless backing it off a quarter of the step's
+/// insertion travel clears it (seated short against a shoulder; see
+/// docs/geometry.md). The first failure is returned as a nogood: the
+/// step's choice with the choices that put the parts concerned where they
+/// are.
 class GeometryValidator : public planner::PlanValidator {
  public:
   explicit GeometryValidator(const GeometricModel& model) : model_(model) {}

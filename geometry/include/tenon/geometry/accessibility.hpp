@@ -2,6 +2,7 @@
 // The answer to "is this feature accessible?" (paper section 4.6) and the
 // options of the query.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ struct AccessOptions {
   /// shaft, an external thread, a cylindrical surface), as a fraction of the
   /// feature's diameter. Must be finite and > 0.
   double sleeve_wall = 0.1;
+  /// How far out along the normal axis, from the feature's mating surface
+  /// (a hole's opening, a face, a shaft's free end), the approach is tested:
+  /// the corridor that the mating part and the fingers holding it pass
+  /// (docs/geometry.md). Parts beyond it are obstacles for the path to the
+  /// pre-insertion pose, not blockers of the feature. Infinity (the default):
+  /// out past the far side of the whole subassembly. Must be > 0.
+  double approach_length = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace tenon::geometry

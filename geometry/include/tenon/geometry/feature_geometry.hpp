@@ -19,36 +19,31 @@ using ::tenon::FeatureType;
 using ::tenon::IsHollow;
 using ::tenon::ToString;
 
-/// Geometry of one feature, in the frame of the part that carries it.
+/// Geometry of one feature, in the frame of the part that carries it: the
+/// workspace model's `tenon::Feature` itself (one definition of a feature's
+/// name, type, centre, normal and dimensions; no field-by-field copy), plus
+/// the one thing the solid model knows beyond it, the in-plane direction of a
+/// rectangle's length.
 ///
-/// Where centre and normal lie (shared/spec/workspace-format.md): holes and
-/// depressions at the centre of the opening, normal out of it, the cavity runs
-/// `depth` against the normal; a shaft at the centre of its free end, running
-/// `height` back; a face at its centre, outward normal; a thread on its axis at
-/// the band's end nearer the opening or free end, the band running `width`
-/// back; a cylindrical surface at the middle of its axis, spanning `height`.
-/// Lengths are in the workspace's unit; a dimension the type does not have is 0.
-struct FeatureGeometry {
-  /// Feature name within its part, e.g. "a3".
-  std::string name;
-  FeatureType type = FeatureType::kRectangularFace;
-  /// For `kThread`: true for an internal (nut-side) thread.
-  bool internal = false;
-  /// Centre of the feature, part frame.
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  /// Unit normal axis pointing away from the part, part frame. Normalised by
-  /// the users of this struct; a zero vector makes the feature undecidable.
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+/// Where centre and normal lie (docs/format-extensions.md and the workspace
+/// format): holes and depressions at the centre of the opening, normal out of
+/// it, the cavity runs `depth` against the normal; a shaft at the centre of
+/// its free end, running `height` back; a face at its centre, outward normal;
+/// a thread on its axis at the band's end nearer the opening or free end, the
+/// band running `width` back (`internal` tells the nut side); a cylindrical
+/// surface at the middle of its axis, spanning `height`. Lengths are in the
+/// workspace's unit; a dimension the type does not have is 0. The solid model
+/// normalises `normal` itself; a zero vector makes the feature undecidable.
+struct FeatureGeometry : ::tenon::Feature {
+  FeatureGeometry() = default;
+  /// The workspace's feature as the solid model sees it.
+  explicit FeatureGeometry(const ::tenon::Feature& feature) : ::tenon::Feature(feature) {}
+
   /// Direction of `length` for rectangular holes and faces, part frame,
   /// perpendicular to `normal`. Zero (the default) means "the part's x axis
   /// projected onto the feature plane, or its y axis when x is along the
   /// normal" - the paper puts a part's length along x.
   Eigen::Vector3d length_direction = Eigen::Vector3d::Zero();
-  double diameter = 0.0;
-  double depth = 0.0;
-  double length = 0.0;
-  double width = 0.0;
-  double height = 0.0;
 };
 
 /// Whether the feature is a cavity in its part: a hollow type or an internal

@@ -22,6 +22,7 @@ namespace tenon::geometry {
 
 namespace detail {
 class CollisionModel;  // AABB trees over the solids; defined in src/geometry.
+struct SampleCache;    // the material samples, computed on first use
 }  // namespace detail
 
 /// Limits on a mesh file, checked before and after parsing so that a hostile
@@ -59,6 +60,22 @@ struct Cavity {
   double length = 0.0;
   double width = 0.0;
   double depth = 0.0;
+
+  /// Whether `p` (same frame) lies in the cavity: within its cross-section
+  /// and between its opening and its bottom, `slack` (a length) included.
+  bool Contains(const Eigen::Vector3d& p, double slack) const;
+};
+
+/// Points that fill a part's material, for the interference check: the
+/// centres of the cells of a regular grid over its bounding box (about
+/// `kCells` of them, near-cubic) that are material (`PartGeometry::IsMaterial`),
+/// each standing for `cell_volume`. Part frame.
+struct MaterialSamples {
+  static constexpr int kCells = 32768;
+  std::vector<Eigen::Vector3d> points;
+  double cell_volume = 0.0;
+  /// The material's volume as the samples estimate it.
+  double volume() const { return cell_volume * static_cast<double>(points.size()); }
 };
 
 /// A part's closed solid model in the part frame (origin at the centre of
@@ -106,6 +123,21 @@ class PartGeometry {
   /// Total triangle count over the solids.
   std::size_t triangle_count() const;
 
+  /// Whether `p` (part frame) is the part's material: strictly inside one of
+  /// its solids and in none of its cavities (a point on a surface, or on a
+  /// cavity's wall, is not material, so parts in exact contact share none).
+  /// A primitive part whose shaft or external thread runs back into its box
+  /// from a free end on or inside it (Torras's pegs, "a height of 2.0, more
+  /// than its part's height") has a box that only holds its features: its
+  /// material is then the features' solids alone (`box_is_envelope`).
+  bool IsMaterial(const Eigen::Vector3d& p) const;
+  /// Whether the base box (or cylinder) is only the envelope of the
+  /// features, not material; see `IsMaterial`.
+  bool box_is_envelope() const { return box_is_envelope_; }
+  /// The part's material as sample points; computed on first use and then
+  /// kept (safe to call from several threads).
+  const MaterialSamples& material_samples() const;
+
   /// Internal: the collision model used by `Subassembly`.
   const detail::CollisionModel& collision_model() const { return *model_; }
 
@@ -118,6 +150,8 @@ class PartGeometry {
   std::vector<Cavity> cavities_;
   Eigen::AlignedBox3d bounding_box_;
   std::shared_ptr<const detail::CollisionModel> model_;
+  std::shared_ptr<detail::SampleCache> samples_;
+  bool box_is_envelope_ = false;
 };
 
 }  // namespace tenon::geometry

@@ -62,7 +62,8 @@ class Subassembly {
 
   /// Whether `part.feature` is accessible: the mating part's profile (a disc
   /// of the feature's diameter, or its length x width rectangle) swept along
-  /// the feature's normal axis from outside the whole subassembly down to the
+  /// the feature's normal axis from outside the whole subassembly (or, when
+  /// `AccessOptions::approach_length` bounds it, from that far out) down to the
   /// feature's centre - and on into a hole, depression or internal thread to
   /// its depth - touches no part. Contact exactly at the mating surface is
   /// not a collision (`AccessOptions::contact_tolerance`); the part's own
