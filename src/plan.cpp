@@ -109,6 +109,15 @@ int Plan(const Options& options) {
                  {"mating", mating},
                  {"confidence", g.confidence},
                  {"alternatives", g.alternatives}};
+      if (!g.tied_with.empty()) {
+        Json tied = Json::array();
+        for (const auto& pairs : g.tied_with) {
+          Json candidate = Json::array();
+          for (const auto& [a, b] : pairs) candidate.push_back(Json::array({a, b}));
+          tied.push_back(candidate);
+        }
+        jg["tied_with"] = tied;
+      }
       for (const StructureSlot& slot : Spec(g.operation).Slots(g.op)) jg[std::string(slot.key)] = slot.value;
       goals.push_back(jg);
     }
@@ -152,6 +161,15 @@ int Plan(const Options& options) {
           os << (i ? "; " : "") << g.mating_names[i].first << " -> " << g.mating_names[i].second;
         os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << (g.alternatives == 1 ? " alternative" : " alternatives");
         os << Spec(g.operation).SummaryText(g.op);
+        // A tie the planner broke by its rule: name what it tied with.
+        for (std::size_t k = 0; k < g.tied_with.size() && k < 3; ++k) {
+          os << (k == 0 ? "; tied with " : ", ");
+          const auto& pairs = g.tied_with[k];
+          if (pairs.size() > 1) os << "(";
+          for (std::size_t i = 0; i < pairs.size(); ++i) os << (i ? "; " : "") << pairs[i].first << " -> " << pairs[i].second;
+          if (pairs.size() > 1) os << ")";
+        }
+        if (g.tied_with.size() > 3) os << " and " << g.tied_with.size() - 3 << " more";
         os << ")\n";
       }
     } else {

@@ -13,6 +13,7 @@
 
 #include "number_text.hpp"
 #include "pair_views.hpp"
+#include "profiles.hpp"
 
 namespace tenon::planner {
 
@@ -164,6 +165,27 @@ class FeatureSymmetry : public HeuristicRule {
   }
 };
 
+// ---- Constraints beyond the operations' own ------------------------------------
+
+/// An insertion's profile must pass the receiver's (profiles.hpp); the
+/// paper's size rule, the operation's own, compares the largest extents only.
+class ProfileContainment : public ConstraintRule {
+ public:
+  std::string_view Name() const override { return "profile-containment"; }
+  bool AppliesTo(Operation op) const override { return Spec(op).Insertion(); }
+  bool Admits(const std::vector<MatingPair>& mating, const Database& db, const Tolerances& tol,
+              std::string* why) const override {
+    for (const MatingPair& p : mating) {
+      const Feature &in = db.feature(p.first), &out = db.feature(p.second);
+      const std::optional<Containment> c = CheckContainment(in, out, tol);
+      if (!c || c->passes) continue;
+      if (why) *why = ContainmentText(*c, in, db.Name(p.first), out, db.Name(p.second), tol);
+      return false;
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std::vector<int>& promoted) {
@@ -243,6 +265,7 @@ bool Rulebase::Admits(Operation op, const std::vector<MatingPair>& mating, const
 
 Rulebase Rulebase::Default() {
   Rulebase rb;
+  rb.AddConstraint(std::make_unique<ProfileContainment>());
   rb.AddHeuristic(std::make_unique<ClosenessOfFit>());
   rb.AddHeuristic(std::make_unique<DistinguishingFeatures>());
   rb.AddHeuristic(std::make_unique<FeatureSymmetry>());

@@ -16,6 +16,9 @@
 
 #include "search.hpp"
 
+#include "events.hpp"
+#include "presenter.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -30,7 +33,7 @@ void SortByPreference(const GoalNetwork& network, std::vector<int>& nodes) {
   std::stable_sort(nodes.begin(), nodes.end(), [&](int a, int b) {
     const GoalNode& x = network.nodes[static_cast<std::size_t>(a)];
     const GoalNode& y = network.nodes[static_cast<std::size_t>(b)];
-    if (std::abs(x.confidence - y.confidence) > 1e-12) return x.confidence > y.confidence;
+    if (std::abs(x.confidence - y.confidence) > kSameConfidence) return x.confidence > y.confidence;
     return x.enumeration_index > y.enumeration_index;
   });
 }
@@ -49,8 +52,8 @@ struct PairCheck {
 class Search {
  public:
   Search(const Workspace& ws, const Database& db, const GoalNetwork& net, const std::vector<int>& order,
-         const PlanOptions& options, Trace& trace, QuestionCache& cache, const std::vector<Nogood>& nogoods)
-      : ws_(ws), db_(db), net_(net), options_(options), trace_(trace), cache_(cache),
+         const PlanOptions& options, EventSink& events, QuestionCache& cache, const std::vector<Nogood>& nogoods)
+      : ws_(ws), db_(db), net_(net), options_(options), events_(events), cache_(cache),
         fast_(options.search == SearchStrategy::kConflictDirected), nogoods_(nogoods) {
     by_node_.assign(net.nodes.size(), {});
     for (std::size_t g = 0; g < nogoods.size(); ++g)
@@ -96,7 +99,6 @@ class Search {
 
  private:
   const GoalNode& Node(int i) const { return net_.nodes[static_cast<std::size_t>(i)]; }
-  const GoalNode& Goal(int t) const { return net_.nodes[static_cast<std::size_t>(t)]; }
   std::span<const FeatureId> Features(int node) const {
     const auto i = static_cast<std::size_t>(node);
     return {feature_pool_.data() + feature_begin_[i], feature_begin_[i + 1] - feature_begin_[i]};
@@ -115,11 +117,18 @@ class Search {
   /// goal has f's object as an operand and its choice uses f or a feature
   /// related to f.
   bool Propagates(int earlier, FeatureId f) const;
-  /// Traces the propagation of the later goal's preconditions to the
+  /// Reports the propagation of the later goal's preconditions to the
   /// earlier goal; returns whether any were propagated.
-  bool TracePropagation(int earlier, int later);
-  /// Traces why the earlier goal's choice violates a postcondition.
-  void TraceVerdict(int earlier, const PairCheck& check);
+  bool EmitPropagation(int earlier, int later);
+  /// Reports why the earlier goal's choice violates a postcondition.
+  void EmitVerdict(int earlier, const PairCheck& check);
+  void Emit(SearchEvent::Kind kind, int node, int task = -1) {
+    SearchEvent e;
+    e.kind = kind;
+    e.node = node;
+    e.task = task;
+    events_.Emit(e);
+  }
   bool Assign(int d, std::set<int>& conflict);
   bool ForwardCheck(int d, int node, std::set<int>& conflict);
   void Undo(int d);
@@ -131,7 +140,7 @@ class Search {
   const Database& db_;
   const GoalNetwork& net_;
   const PlanOptions& options_;
-  Trace& trace_;
+  EventSink& events_;
   QuestionCache& cache_;
   bool fast_;
   int n_ = 0;
@@ -171,38 +180,39 @@ bool Search::Propagates(int earlier, FeatureId f) const {
   return false;
 }
 
-bool Search::TracePropagation(int earlier, int later) {
-  const GoalNode& e = Node(earlier);
+bool Search::EmitPropagation(int earlier, int later) {
   bool any = false;
   for (FeatureId f : Features(later)) {
     if (!Propagates(earlier, f)) continue;
     any = true;
-    trace_.Line("The accessibility condition (ACCESSIBLE " + db_.Name(f) + ") is propagated forward from goal " +
-                Node(later).description + " and gets added to the set of postconditions of goal " +
-                Goal(e.task).description + ".");
+    SearchEvent e;
+    e.kind = SearchEvent::Kind::kPropagated;
+    e.node = earlier;
+    e.other = later;
+    e.feature = f;
+    events_.Emit(e);
   }
-  if (any)
-    trace_.Line("The planner checks to see if the execution of " + e.description +
-                " will violate any of the postconditions associated with " + Goal(e.task).description + ".");
+  if (any) Emit(SearchEvent::Kind::kCheckPostconditions, earlier);
   return any;
 }
 
-void Search::TraceVerdict(int earlier, const PairCheck& check) {
-  const GoalNode& e = Node(earlier);
+void Search::EmitVerdict(int earlier, const PairCheck& check) {
+  SearchEvent e;
+  e.node = earlier;
+  e.feature = check.feature;
   if (check.clash == Clash::kShared) {
-    bool consumed = false;
-    for (const MatingPair& p : e.mating)
+    e.kind = SearchEvent::Kind::kOccupied;
+    for (const MatingPair& p : Node(earlier).mating)
       if (p.first == check.feature || p.second == check.feature)
-        consumed = Consumes(e.op.operation, p, db_, ws_.tolerances);
-    trace_.Line("Reasoning about the geometry of the features indicates that feature " + db_.Name(check.feature) +
-                (consumed ? " will be eliminated" : " will be occupied") + " by executing the subgoal " +
-                e.description + ".");
+        e.consumed = Consumes(Node(earlier).op.operation, p, db_, ws_.tolerances);
   } else if (check.clash == Clash::kInaccessible) {
-    trace_.Line("Feature " + db_.Name(check.feature) + " will not be accessible after " + e.description + ".");
+    e.kind = SearchEvent::Kind::kInaccessible;
   } else if (check.clash == Clash::kUnanswered) {
-    trace_.Line("Nobody can say whether feature " + db_.Name(check.feature) + " will be accessible after " +
-                e.description + ".");
+    e.kind = SearchEvent::Kind::kUnanswered;
+  } else {
+    return;
   }
+  events_.Emit(e);
 }
 
 PairCheck Search::Check(int a, int b) {
@@ -212,7 +222,7 @@ PairCheck Search::Check(int a, int b) {
   const auto key = std::make_pair(earlier, later);
   if (auto it = record_.find(key); it != record_.end()) return it->second;
   PairCheck check;
-  const bool traced = trace_.enabled() && TracePropagation(earlier, later);
+  const bool traced = events_.enabled() && EmitPropagation(earlier, later);
   // A feature occupied by the earlier goal is gone for the later one.
   if (auto shared = Shared(earlier, later)) {
     check = {Clash::kShared, *shared};
@@ -236,12 +246,17 @@ PairCheck Search::Check(int a, int b) {
                  db_.Name(f) + " be accessible after execution of this operation?";
         std::optional<Answer> answer = options_.answerer ? options_.answerer->Ask(q) : std::nullopt;
         cache_.answers[qkey] = answer;
-        if (answer) {
-          out_.questions.push_back({q.text, answer->accessible, answer->by});
-          trace_.Line("Question: " + q.text + " Answer: " + (answer->accessible ? "yes" : "no") + " (by " +
-                      ToString(answer->by) + ")");
-        } else if (unanswered_.empty()) {
-          unanswered_ = q.text;
+        if (answer) out_.questions.push_back({q.text, answer->accessible, answer->by});
+        else if (unanswered_.empty()) unanswered_ = q.text;
+        if (events_.enabled()) {
+          SearchEvent e;
+          e.kind = answer ? SearchEvent::Kind::kQuestionAnswered : SearchEvent::Kind::kQuestionUnanswered;
+          e.task = te;
+          e.node = earlier;
+          e.feature = f;
+          e.text = q.text;
+          if (answer) e.accessible = answer->accessible, e.by = answer->by;
+          events_.Emit(e);
         }
       }
       const std::optional<Answer>& answer = cache_.answers[qkey];
@@ -259,7 +274,7 @@ PairCheck Search::Check(int a, int b) {
     ++out_.stats.conflicts;
     if (check.clash != Clash::kShared) out_.order_dependent = true;
   }
-  if (traced) TraceVerdict(earlier, check);
+  if (traced) EmitVerdict(earlier, check);
   record_[key] = check;
   return check;
 }
@@ -374,6 +389,17 @@ bool Search::Assign(int d, std::set<int>& conflict) {
   const int t = var_[static_cast<std::size_t>(d)];
   std::set<int> cs;
   int rejected = 0;
+  const bool events = events_.enabled();
+  auto conflict_event = [&](int node, int other, FeatureId f) {
+    if (!events) return;
+    SearchEvent e;
+    e.kind = SearchEvent::Kind::kCandidateConflict;
+    e.task = t;
+    e.node = node;
+    e.other = other;
+    e.feature = f;
+    events_.Emit(e);
+  };
   for (int node : domain_[static_cast<std::size_t>(t)]) {
     Attempt attempt{t, Node(node).description, false, {}};
     if (fast_ && pruned_[static_cast<std::size_t>(node)] >= 0) {
@@ -383,11 +409,13 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       const PairCheck check = Check(node, other);
       attempt.conflict = db_.Name(check.feature);
       out_.attempts.push_back(attempt);
+      conflict_event(node, other, check.feature);
       ++rejected;
       ++out_.stats.retries;
       continue;
     }
     if (++out_.stats.steps > options_.max_steps) throw BudgetExhausted{};
+    if (events) Emit(SearchEvent::Kind::kCandidateTried, node, t);
     int bad = -1;
     PairCheck why;
     for (int d2 = 0; d2 < d && bad < 0; ++d2) {
@@ -415,6 +443,14 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     }
     if (completes_nogood) {
       out_.attempts.push_back(attempt);
+      if (events) {
+        SearchEvent e;
+        e.kind = SearchEvent::Kind::kNogoodCompleted;
+        e.task = t;
+        e.node = node;
+        e.text = attempt.conflict;
+        events_.Emit(e);
+      }
       ++rejected;
       ++out_.stats.retries;
       continue;
@@ -423,21 +459,24 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       cs.insert(bad);
       attempt.conflict = db_.Name(why.feature);
       out_.attempts.push_back(attempt);
+      conflict_event(node, choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(bad)])], why.feature);
       ++rejected;
       ++out_.stats.retries;
       continue;
     }
     attempt.accepted = true;
     out_.attempts.push_back(attempt);
-    if (rejected > 0 && trace_.enabled())
-      trace_.Line("An alternative feature subgoal " + Node(node).description + " is chosen for the object level goal " +
-                  Goal(t).description + " to avoid the earlier conflict that arose from the constraint propagation.");
+    if (events) {
+      Emit(SearchEvent::Kind::kCandidateAccepted, node, t);
+      if (rejected > 0) Emit(SearchEvent::Kind::kAlternativeChosen, node, t);
+    }
     choice_[static_cast<std::size_t>(t)] = node;
     if (fast_) {
       std::set<int> wipe;
       if (!ForwardCheck(d, node, wipe)) {
         Undo(d);
         ++out_.stats.backtracks;
+        if (events) Emit(SearchEvent::Kind::kBacktrack, node, t);
         for (int x : wipe)
           if (x < d) cs.insert(x);
         ++rejected;
@@ -447,6 +486,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     std::set<int> child;
     if (Assign(d + 1, child)) return true;
     ++out_.stats.backtracks;
+    if (events) Emit(SearchEvent::Kind::kBacktrack, node, t);
     ++rejected;
     if (fast_) {
       Undo(d);
@@ -461,6 +501,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     }
   }
   choice_[static_cast<std::size_t>(t)] = -1;
+  if (events) Emit(SearchEvent::Kind::kGoalExhausted, -1, t);
   if (fast_)
     for (int node : domain_[static_cast<std::size_t>(t)])
       if (pruned_[static_cast<std::size_t>(node)] >= 0 && pruned_[static_cast<std::size_t>(node)] < d)
@@ -481,7 +522,7 @@ std::string Search::FailureExplanation() const {
   }
   auto goals = [&](const std::set<int>& ts) {
     std::string s;
-    for (int t : ts) s += (s.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + ws_.tasks[static_cast<std::size_t>(t)].text + ")";
+    for (int t : ts) s += (s.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + TaskText(ws_.tasks[static_cast<std::size_t>(t)]) + ")";
     return s;
   };
   std::string text = "no combination of feature-level subgoals satisfies every goal";
@@ -517,22 +558,16 @@ std::vector<std::vector<Condition>> Search::Postconditions() const {
 
 SearchOutcome Search::Run() {
   out_.order = order_;
-  trace_.Line("Constraint Analysis");
-  for (int t = 0; t < n_ && trace_.enabled(); ++t) {
-    const GoalNode& current = Node(domain_[static_cast<std::size_t>(t)].front());
-    std::string pre;
-    for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.second) + ")";
-    for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.first) + ")";
-    trace_.Line("Object Level Goal: " + Goal(t).description + ".");
-    trace_.Line("  Feature Level Subgoal: " + current.description + ".");
-    trace_.Line("  Accessibility preconditions:" + pre);
+  if (events_.enabled()) {
+    Emit(SearchEvent::Kind::kSearchBegins, -1);
+    for (int t = 0; t < n_; ++t) Emit(SearchEvent::Kind::kCurrentChoice, domain_[static_cast<std::size_t>(t)].front(), t);
   }
   try {
     std::vector<int> hall_tasks, hall_features;
     if (fast_ && !Matching(0, &hall_tasks, &hall_features)) {
       std::string goals, feats;
       for (int t : hall_tasks)
-        goals += (goals.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + ws_.tasks[static_cast<std::size_t>(t)].text + ")";
+        goals += (goals.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + TaskText(ws_.tasks[static_cast<std::size_t>(t)]) + ")";
       for (int g : hall_features) {
         for (std::size_t o = 0; o < global_.size(); ++o)
           for (std::size_t f = 0; f < global_[o].size(); ++f)
@@ -546,6 +581,7 @@ SearchOutcome Search::Run() {
     }
     std::set<int> conflict;
     if (Assign(0, conflict)) {
+      if (events_.enabled()) Emit(SearchEvent::Kind::kPlanChosen, -1);
       out_.status = PlanStatus::kPlanned;
       out_.choice = choice_;
       out_.postconditions = Postconditions();
@@ -568,9 +604,9 @@ SearchOutcome Search::Run() {
 }  // namespace
 
 SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
-                        const std::vector<int>& order, const PlanOptions& options, Trace& trace,
+                        const std::vector<int>& order, const PlanOptions& options, EventSink& events,
                         QuestionCache& cache, const std::vector<Nogood>& nogoods) {
-  return Search(ws, db, network, order, options, trace, cache, nogoods).Run();
+  return Search(ws, db, network, order, options, events, cache, nogoods).Run();
 }
 
 }  // namespace tenon::planner

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "events.hpp"
 #include "tenon/planner/database.hpp"
 #include "tenon/planner/planner.hpp"
 
@@ -32,13 +33,16 @@ struct SearchOutcome {
   bool budget_exhausted = false;
 };
 
+/// Two confidences closer than this are the same (a tie).
+inline constexpr double kSameConfidence = 1e-12;
+
 /// Candidates best first: highest confidence, then the last enumerated.
 void SortByPreference(const GoalNetwork& network, std::vector<int>& nodes);
 
 /// Searches for one feature-level subgoal per task, consistent under the
-/// execution order `order`.
+/// execution order `order`. What it does is reported to `events`.
 SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
-                        const std::vector<int>& order, const PlanOptions& options, Trace& trace,
+                        const std::vector<int>& order, const PlanOptions& options, EventSink& events,
                         QuestionCache& cache, const std::vector<Nogood>& nogoods = {});
 
 }  // namespace tenon::planner

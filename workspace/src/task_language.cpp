@@ -65,9 +65,55 @@ Task ParseInstruction(std::string_view text, const SourceLocation& where) {
     return fail("`" + w[2].substr(0, 40) + "` cannot join the parts of a " + std::string(ToString(task.operation)) +
                 " (use " + use + ")");
   }
-  task.first = w[1];
-  task.second = w[3];
+  // An operand is OBJECT or OBJECT.FEATURE (names have no dots).
+  auto operand = [&](const std::string& word, std::string& object, std::string& feature) {
+    const std::size_t dot = word.find('.');
+    object = word.substr(0, dot);
+    if (dot == std::string::npos) return;
+    feature = word.substr(dot + 1);
+    if (object.empty() || feature.empty() || feature.find('.') != std::string::npos)
+      fail("`" + word.substr(0, 80) + "` is neither an object nor OBJECT.FEATURE");
+  };
+  operand(w[1], task.first, task.first_feature);
+  operand(w[3], task.second, task.second_feature);
   return task;
+}
+
+std::string InstructionText(const Task& task) {
+  auto operand = [](const std::string& object, const std::string& feature) {
+    return feature.empty() ? object : object + "." + feature;
+  };
+  return std::string(ToString(task.operation)) + " " + operand(task.first, task.first_feature) + " " +
+         std::string(Spec(task.operation).Joiners().front()) + " " + operand(task.second, task.second_feature);
+}
+
+int PinnedFeature(const Object& object, std::string_view name) {
+  if (name.empty()) return -1;
+  if (const int exact = object.FeatureIndex(name); exact >= 0) return exact;
+  int found = -2;
+  for (std::size_t i = 0; i < object.features.size(); ++i) {
+    if (Lower(object.features[i].name) != Lower(std::string(name))) continue;
+    if (found != -2) return -2;
+    found = static_cast<int>(i);
+  }
+  return found;
+}
+
+std::vector<Diagnostic> CheckPinnedFeatures(const Workspace& ws) {
+  std::vector<Diagnostic> problems;
+  for (std::size_t i = 0; i < ws.tasks.size(); ++i) {
+    const Task& t = ws.tasks[i];
+    const std::pair<const std::string*, const std::string*> sides[] = {{&t.first, &t.first_feature},
+                                                                       {&t.second, &t.second_feature}};
+    for (const auto& [object_name, feature] : sides) {
+      const Object* object = ws.FindObject(*object_name);
+      if (feature->empty() || !object || PinnedFeature(*object, *feature) >= 0) continue;
+      problems.push_back({t.location, "task " + std::to_string(i + 1) + " " + Quote(InstructionText(t)) + ": `" +
+                                          feature->substr(0, 80) + "` is no feature of " + *object_name +
+                                          " (a task names a feature as OBJECT.FEATURE)"});
+    }
+  }
+  return problems;
 }
 
 std::pair<int, int> ParseOrderConstraint(std::string_view text, const SourceLocation& where) {

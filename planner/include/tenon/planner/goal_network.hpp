@@ -50,11 +50,17 @@ struct GoalNode {
   int task = -1;               ///< 0-based task of the object-level goal
 };
 
-/// The network: object-level goals first, one per task in task order, then
-/// their feature-level subgoals.
+/// The network: object-level goals and their feature-level subgoals. A
+/// task's goal is found through `object_goals` (`Goal(t)`), never by taking
+/// the task's index for a node index: the planner happens to put the goals
+/// first, in task order, but no reader may rely on it.
 struct GoalNetwork {
   std::vector<GoalNode> nodes;
   std::vector<int> object_goals;  ///< node index of each task's goal
+
+  /// The object-level goal of task `t` (0-based).
+  const GoalNode& Goal(int t) const { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
+  GoalNode& Goal(int t) { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
 
   /// The feature-level nodes of task `t`, in enumeration order, deferred or not.
   std::vector<int> Candidates(int t) const;

@@ -95,6 +95,12 @@ struct GoalChoice {
   double confidence = 0;
   int alternatives = 0;     ///< other candidates kept as choice points
   OperatorStructure op;
+  /// The other candidates of the goal whose confidence equals the chosen
+  /// one's (the planner took the chosen one by its rule for ties: the last
+  /// enumerated), best first: their feature-level nodes and their mating
+  /// pairs' names. Empty when there is no tie.
+  std::vector<int> tied_nodes;
+  std::vector<std::vector<std::pair<std::string, std::string>>> tied_with;
 };
 
 struct QuestionRecord {

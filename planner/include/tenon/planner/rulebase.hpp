@@ -65,7 +65,9 @@ class HeuristicRule {
 class Rulebase {
  public:
   /// The paper's heuristics: closeness of fit, distinguishing features and
-  /// feature symmetry. The operations' constraints come with the operations.
+  /// feature symmetry; and one constraint beyond the operations' own
+  /// (which come with the operations): profile containment for the
+  /// insertions (an insertion's profile must pass the receiver's).
   static Rulebase Default();
 
   void AddConstraint(std::unique_ptr<ConstraintRule> rule) { constraints_.push_back(std::move(rule)); }

@@ -165,6 +165,10 @@ struct Task {
   std::string second;
   std::string text;  ///< normalised: `fit part-b into part-a`
   SourceLocation location;
+  /// A feature pinned on that side (`fit refill.body into barrel.bore`), as
+  /// written, or empty: the planner chooses among the candidates that use it.
+  std::string first_feature;
+  std::string second_feature;
 };
 
 /// The spatial-relation vocabulary is kinematics' one table.

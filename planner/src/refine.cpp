@@ -1,0 +1,198 @@
+// Refinement of the object-level goals to feature-level subgoals (sections
+// 4.2 and 4.3): every pairing of the operands' known features, in the
+// enumeration order of the paper's traces, that passes the operation's
+// constraints and the rulebase's.
+
+#include "refine.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "presenter.hpp"
+#include "profiles.hpp"
+#include "tenon/workspace/task_language.hpp"
+
+namespace tenon::planner {
+
+namespace {
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// Whether the candidate uses the task's pinned features, if any: the first
+/// operand's pinned feature on the first side of some pair, the second's on
+/// the second side of some pair.
+bool UsesPins(const std::vector<MatingPair>& mating, int pin_first, int pin_second) {
+  auto uses = [&](int pin, auto side) {
+    return pin == -1 || std::any_of(mating.begin(), mating.end(), [&](const MatingPair& p) { return side(p).feature == pin; });
+  };
+  return uses(pin_first, [](const MatingPair& p) { return p.first; }) &&
+         uses(pin_second, [](const MatingPair& p) { return p.second; });
+}
+
+}  // namespace
+
+template <typename Visit>
+std::size_t Refiner::Pairings(const Task& task, Visit visit) const {
+  const int a = ws_.ObjectIndex(task.first), b = ws_.ObjectIndex(task.second);
+  const int pin_a = PinnedFeature(ws_.objects[static_cast<std::size_t>(a)], task.first_feature);
+  const int pin_b = PinnedFeature(ws_.objects[static_cast<std::size_t>(b)], task.second_feature);
+  // A pin names a feature the database does not know yet (hidden): no candidate uses it.
+  const bool pinned = pin_a != -1 || pin_b != -1;
+  const std::vector<FeatureId> fa = db_.KnownFeatures(a), fb = db_.KnownFeatures(b);
+  std::vector<MatingPair> m;
+  std::size_t count = 0;
+  auto offer = [&]() {
+    if (pinned && !UsesPins(m, pin_a, pin_b)) return;
+    visit(m);
+    ++count;
+  };
+  if (Spec(task.operation).Pairs() == 1) {
+    // The moving part's features outer, the receiver's inner, in file order.
+    m.resize(1);
+    for (FeatureId x : fa)
+      for (FeatureId y : fb) {
+        m[0] = {x, y};
+        offer();
+      }
+    return count;
+  }
+  // Receiver pairs outer; for each insertion pair (a1, a2), first a1->b1,
+  // a2->b2, then a2->b1, a1->b2.
+  m.resize(2);
+  for (std::size_t i = 0; i < fb.size(); ++i)
+    for (std::size_t j = i + 1; j < fb.size(); ++j)
+      for (std::size_t k = 0; k < fa.size(); ++k)
+        for (std::size_t l = k + 1; l < fa.size(); ++l) {
+          m[0] = {fa[k], fb[i]};
+          m[1] = {fa[l], fb[j]};
+          offer();
+          m[0] = {fa[l], fb[i]};
+          m[1] = {fa[k], fb[j]};
+          offer();
+        }
+  return count;
+}
+
+void Refiner::BuildGoals(const std::vector<std::vector<int>>& preceding) {
+  const std::size_t n = ws_.tasks.size();
+  for (std::size_t t = 0; t < n; ++t) {
+    GoalNode goal;
+    goal.description = GoalDescription(ws_.tasks[t]);
+    goal.level = GoalNode::Level::kObject;
+    goal.node_type = GoalNode::NodeType::kOr;
+    goal.task = static_cast<int>(t);
+    goal.op.operation = ws_.tasks[t].operation;
+    for (int p : preceding[t]) goal.preceding.push_back(p);
+    net_.object_goals.push_back(static_cast<int>(net_.nodes.size()));
+    net_.nodes.push_back(std::move(goal));
+  }
+  for (std::size_t t = 0; t < n; ++t)
+    for (int p : preceding[t]) net_.Goal(p).successors.push_back(static_cast<int>(t));
+}
+
+void Refiner::Enumerate(int t) {
+  const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
+  const int goal = net_.object_goals[static_cast<std::size_t>(t)];
+  std::vector<int> accepted;
+  possibilities_[static_cast<std::size_t>(t)] = Pairings(task, [&](const std::vector<MatingPair>& mating) {
+    const bool admitted = rules_.Admits(task.operation, mating, db_, ws_.tolerances);
+    if (explain_) Remember(t, mating, admitted);
+    if (!admitted) return;
+    GoalNode& node = net_.nodes.emplace_back();
+    node.level = GoalNode::Level::kFeature;
+    node.node_type = mating.size() > 1 ? GoalNode::NodeType::kAnd : GoalNode::NodeType::kOr;
+    node.parent = goal;
+    node.mating = mating;
+    node.task = t;
+    node.op.operation = task.operation;
+    node.enumeration_index = static_cast<int>(accepted.size());
+    if (Spec(task.operation).Insertion())
+      for (const MatingPair& p : mating)
+        node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
+    node.rules_applied.emplace_back("operation-constraints");
+    accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
+  });
+  for (int s : accepted) {
+    GoalNode& node = net_.nodes[static_cast<std::size_t>(s)];
+    node.confidence = 1.0 / static_cast<double>(accepted.size());
+    node.description = Describe(node, db_);
+  }
+  net_.nodes[static_cast<std::size_t>(goal)].subgoals = accepted;
+  net_.nodes[static_cast<std::size_t>(goal)].rules_applied.emplace_back("operation-constraints");
+}
+
+void Refiner::Remember(int t, const std::vector<MatingPair>& mating, bool admitted) {
+  const Operation op = ws_.tasks[static_cast<std::size_t>(t)].operation;
+  auto describe = [&] {
+    GoalNode node;
+    node.mating = mating;
+    node.op.operation = op;
+    return Describe(node, db_);
+  };
+  auto& remarks = remarks_[static_cast<std::size_t>(t)];
+  if (!admitted) {
+    // Only the added rules' rejections: the operation's own are the
+    // paper's, counted in the trace, not listed.
+    std::size_t failed = 0;
+    std::string why;
+    rules_.Admits(op, mating, db_, ws_.tolerances, &failed, &why);
+    const auto own = static_cast<std::size_t>(Spec(op).ConstraintCount());
+    if (failed < own) return;
+    remarks.push_back({describe(), std::string(rules_.constraints()[failed - own]->Name()), why, true});
+    return;
+  }
+  if (!Spec(op).Insertion()) return;
+  for (const MatingPair& p : mating) {
+    const Feature &in = db_.feature(p.first), &out = db_.feature(p.second);
+    const std::optional<Containment> c = CheckContainment(in, out, ws_.tolerances);
+    if (c && c->within_tolerance)
+      remarks.push_back({describe(), "profile-containment",
+                         ContainmentText(*c, in, db_.Name(p.first), out, db_.Name(p.second), ws_.tolerances), false});
+  }
+}
+
+std::string Refiner::Enumerate() {
+  const std::size_t n = ws_.tasks.size();
+  possibilities_.assign(n, 0);
+  remarks_.assign(n, {});
+  for (std::size_t t = 0; t < n; ++t) Enumerate(static_cast<int>(t));
+  for (std::size_t t = 0; t < n; ++t)
+    if (net_.Goal(static_cast<int>(t)).subgoals.empty()) return NoCandidate(static_cast<int>(t));
+  return {};
+}
+
+std::string Refiner::NoCandidate(int t) const {
+  const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
+  std::vector<std::pair<std::size_t, std::string>> why;
+  Pairings(task, [&](const std::vector<MatingPair>& mating) {
+    std::size_t failed = 0;
+    std::string reason;
+    if (!rules_.Admits(task.operation, mating, db_, ws_.tolerances, &failed, &reason)) why.emplace_back(failed, reason);
+  });
+  std::stable_sort(why.begin(), why.end(), [](auto& a, auto& b) { return a.first > b.first; });
+  std::string pins;
+  if (!task.first_feature.empty()) pins += task.first + "." + task.first_feature;
+  if (!task.second_feature.empty()) pins += (pins.empty() ? "" : " and ") + task.second + "." + task.second_feature;
+  std::string explanation = "goal " + std::to_string(t + 1) + " (" + TaskText(task) + "): no pair of features of " +
+                            task.first + " and " + task.second +
+                            (pins.empty() ? "" : " that uses " + pins + " (pinned by the task)") +
+                            " satisfies the " + Upper(std::string(ToString(task.operation))) + " constraints";
+  if (why.empty()) {
+    explanation += pins.empty() ? " (one of the parts has too few features)" : " (there is no such pairing)";
+    return explanation;
+  }
+  explanation += ": ";
+  std::set<std::string> shown;
+  for (const auto& [depth, text] : why) {
+    if (depth != why.front().first || shown.size() >= 4) break;
+    if (shown.insert(text).second) explanation += (shown.size() > 1 ? "; " : "") + text;
+  }
+  const std::size_t more = why.size() - shown.size();
+  if (more > 0) explanation += " (and " + std::to_string(more) + " more pairings rejected)";
+  return explanation;
+}
+
+}  // namespace tenon::planner

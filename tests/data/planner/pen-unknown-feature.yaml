@@ -1,0 +1,39 @@
+# The pen of pen.yaml with a pin that names no feature of the refill: exit 2 at the task.
+tenon: 1
+units: mm
+objects:
+  barrel:
+    shape: cylinder
+    size: [140, 10, 10]
+    fixed: true
+    features:
+      bore:
+        type: cylindrical-hole
+        diameter: 3.2
+        depth: 130
+        center: [70, 0, 0]
+        normal: l-axis
+  refill:
+    shape: rod
+    size: [135, 3, 3]
+    pose: {position: [0, 20, 0]}
+    features:
+      tip:
+        type: cylindrical-shaft
+        diameter: 1.0
+        height: 3
+        center: [67.5, 0, 0]
+        normal: l-axis
+      rear:
+        type: circular-face
+        diameter: 3.0
+        center: [-67.5, 0, 0]
+        normal: neg-l-axis
+      body:
+        type: cylindrical-shaft
+        diameter: 3.0
+        height: 130
+        center: [64.5, 0, 0]
+        normal: l-axis
+tasks:
+  - fit refill.nib into barrel
