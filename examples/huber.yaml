@@ -7,6 +7,10 @@
 #   B4's height of 3.1 can only run along w, so its normal is w-axis (the
 #   appendix writes h-axis).
 # - A1 (depth 2.4) runs through A; B2 (depth 2.7) runs through B.
+# - B1, the box end (3.4 x 1.6), has a diagonal of 3.76, more than A3's
+#   diameter of 3.6, yet the paper fits B1 into A3. The planner's profile
+#   containment compares lengths at `nearly_equal` (0.05 by default) and
+#   admits it, saying so in the trace; with nearly_equal 0.01 it would not.
 # B is "an assembly of two subparts, one shaped like a cuboid and another
 # shaped like a cylinder": its mesh has both, so that the geometric model
 # knows what of B stands out of A3 once it is fitted.

@@ -83,10 +83,8 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
   Diagnose(options, std::string("planning ") + std::to_string(ws.tasks.size()) + " tasks, " + options.search +
                         " search, geometry " + (model ? "on" : "off") + ", answers " + (mode.empty() ? "none" : mode));
   planner::PlanResult result = planner::Plan(ws, plan_options);
-  Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + " after " +
-                        std::to_string(result.stats.steps) + " search steps (" + std::to_string(result.stats.backtracks) +
-                        " backtracks, " + std::to_string(result.stats.conflicts) + " conflicts, " +
-                        std::to_string(result.stats.orders_tried) + " orders tried) at " +
+  Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + ": " +
+                        planner::SearchStatisticsText(result.stats) + "; at " +
                         std::to_string(static_cast<long>(ElapsedMs())) + " ms");
   return result;
 }

@@ -16,7 +16,7 @@ namespace tenon::planner {
 /// tasks 0-based indices into Workspace::tasks.
 struct SearchEvent {
   enum class Kind {
-    kSearchBegins,        ///< the search starts on one execution order
+    kSearchBegins,        ///< the search starts on one execution order; `other`: nogoods it avoids
     kCurrentChoice,       ///< `node` is its goal's current choice before propagation
     kPropagated,          ///< ACCESSIBLE `feature`, a precondition of `other`, joins the postconditions of `node`'s goal
     kCheckPostconditions, ///< `node` is checked against the postconditions of its goal
@@ -33,7 +33,8 @@ struct SearchEvent {
     kBacktrack,           ///< `node` is abandoned after being chosen
     kGoalExhausted,       ///< no candidate of task `task` holds under the choices above it
     kPlanRejected,        ///< the validator rejects the tentative plan; `text` its reason
-    kPlanChosen,          ///< the choices of a complete plan (one kCurrentChoice... per goal follows)
+    kPlanChosen,          ///< the search found a complete plan
+    kNewChoice,           ///< after a rejected plan, task `task` takes `node` instead of `other`
   };
   Kind kind = Kind::kSearchBegins;
   int task = -1;
@@ -42,6 +43,7 @@ struct SearchEvent {
   FeatureId feature;
   bool consumed = false;
   bool accessible = false;
+  bool by_geometry = false;  ///< kAlternativeChosen: what gave way was a combination the validator rejected
   AnswerSource by = AnswerSource::kDefault;
   std::string text;
 };

@@ -135,12 +135,24 @@ SearchOutcome SearchOrder(const Workspace& ws, const Database& db, const GoalNet
                           QuestionCache& cache, SearchStats& stats) {
   std::vector<Nogood> nogoods;
   SearchOutcome outcome;
+  std::vector<int> rejected;  // the choices of the last plan the validator turned down
   for (int round = 0;; ++round) {
     outcome = RunSearch(ws, db, net, order, options, presenter, cache, nogoods);
+    if (outcome.status == PlanStatus::kPlanned && !rejected.empty() && presenter.enabled())
+      for (std::size_t t = 0; t < rejected.size(); ++t) {
+        if (outcome.choice[t] == rejected[t]) continue;
+        SearchEvent e;
+        e.kind = SearchEvent::Kind::kNewChoice;
+        e.task = static_cast<int>(t);
+        e.node = outcome.choice[t];
+        e.other = rejected[t];
+        presenter.Emit(e);
+      }
     if (outcome.status != PlanStatus::kPlanned || !options.validator) break;
     std::optional<Nogood> violation = options.validator->Check(order, outcome.choice, net);
     if (!violation) break;
     ++stats.rejected_plans;
+    rejected = outcome.choice;
     if (presenter.enabled()) {
       SearchEvent e;
       e.kind = SearchEvent::Kind::kPlanRejected;
@@ -308,6 +320,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   } else {
     presenter.NoPlan(result.status == PlanStatus::kInfeasible, result.explanation);
   }
+  presenter.Statistics(result.stats);
   result.trace = trace.lines();
   return result;
 }

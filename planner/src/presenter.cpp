@@ -28,7 +28,10 @@ void Presenter::Emit(const SearchEvent& e) {
   using Kind = SearchEvent::Kind;
   switch (e.kind) {
     case Kind::kSearchBegins:
-      trace_.Line("Constraint Analysis");
+      trace_.Line(e.other == 0 ? std::string("Constraint Analysis")
+                               : "Constraint Analysis, again, without the " +
+                                     (e.other == 1 ? std::string("combination") : std::to_string(e.other) + " combinations") +
+                                     " of choices the geometric model rejected");
       return;
     case Kind::kCurrentChoice: {
       const GoalNode& current = net_.nodes[static_cast<std::size_t>(e.node)];
@@ -69,7 +72,18 @@ void Presenter::Emit(const SearchEvent& e) {
       return;
     case Kind::kAlternativeChosen:
       trace_.Line("An alternative feature subgoal " + Description(e.node) + " is chosen for the object level goal " +
-                  GoalText(e.task) + " to avoid the earlier conflict that arose from the constraint propagation.");
+                  GoalText(e.task) +
+                  (e.by_geometry ? " to avoid the combination of choices the geometric model rejected."
+                                 : " to avoid the earlier conflict that arose from the constraint propagation."));
+      return;
+    case Kind::kNogoodCompleted:
+      trace_.Line("Feature level subgoal " + Description(e.node) +
+                  " is set aside: with the choices already made it repeats the plan the geometric model rejected (" +
+                  e.text + ").");
+      return;
+    case Kind::kNewChoice:
+      trace_.Line("After the geometric model's rejection, the object level goal " + GoalText(e.task) + " takes " +
+                  Description(e.node) + " instead of " + Description(e.other) + ".");
       return;
     case Kind::kPlanRejected:
       trace_.Line("The geometric model rejects the tentative plan: " + e.text);
@@ -79,7 +93,6 @@ void Presenter::Emit(const SearchEvent& e) {
     case Kind::kQuestionUnanswered:
     case Kind::kCandidateTried:
     case Kind::kCandidateConflict:
-    case Kind::kNogoodCompleted:
     case Kind::kCandidateAccepted:
     case Kind::kBacktrack:
     case Kind::kGoalExhausted:
@@ -136,6 +149,23 @@ void Presenter::TentativePlan(const std::vector<GoalChoice>& goals) {
     trace_.Line("  Tied at confidence " + Num(g.confidence) + " with " + others +
                 ": no rule prefers the choice to " + (g.tied_nodes.size() == 1 ? "it" : "them") + ".");
   }
+}
+
+std::string SearchStatisticsText(const SearchStats& s) {
+  auto count = [](long n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  std::string text = count(s.steps, "candidate", "candidates") + " tried, " +
+                     count(s.retries, "passed over for a conflict", "passed over for conflicts") + ", " +
+                     count(s.backtracks, "abandoned after being chosen", "abandoned after being chosen") + ", " +
+                     count(s.conflicts, "conflicting pair of choices", "conflicting pairs of choices") + " found";
+  if (s.rejected_plans > 0) text += ", " + count(s.rejected_plans, "plan", "plans") + " rejected by the geometric model";
+  return text + ", " + count(s.orders_tried, "execution order", "execution orders") + " tried";
+}
+
+void Presenter::Statistics(const SearchStats& stats) {
+  if (!trace_.enabled()) return;
+  trace_.Line("Search: " + SearchStatisticsText(stats) + ".");
 }
 
 void Presenter::NoPlan(bool infeasible, const std::string& explanation) {

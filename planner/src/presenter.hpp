@@ -46,6 +46,8 @@ class Presenter : public EventSink {
   /// The feature-level plan: the choice of each task, in task order, and
   /// the candidates it tied with.
   void TentativePlan(const std::vector<GoalChoice>& goals);
+  /// What the search did, in words.
+  void Statistics(const SearchStats& stats);
   /// The end without a plan: "No plan: ..." or "Undecided: ...".
   void NoPlan(bool infeasible, const std::string& explanation);
 

@@ -389,6 +389,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
   const int t = var_[static_cast<std::size_t>(d)];
   std::set<int> cs;
   int rejected = 0;
+  bool by_geometry = false;  // a candidate gave way to a nogood
   const bool events = events_.enabled();
   auto conflict_event = [&](int node, int other, FeatureId f) {
     if (!events) return;
@@ -437,6 +438,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       }
       if (!all) continue;
       completes_nogood = true;
+      by_geometry = true;
       cs.insert(depths.begin(), depths.end());
       attempt.conflict = nogoods_[static_cast<std::size_t>(g)].reason;
       break;
@@ -468,7 +470,14 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     out_.attempts.push_back(attempt);
     if (events) {
       Emit(SearchEvent::Kind::kCandidateAccepted, node, t);
-      if (rejected > 0) Emit(SearchEvent::Kind::kAlternativeChosen, node, t);
+      if (rejected > 0) {
+        SearchEvent e;
+        e.kind = SearchEvent::Kind::kAlternativeChosen;
+        e.task = t;
+        e.node = node;
+        e.by_geometry = by_geometry;
+        events_.Emit(e);
+      }
     }
     choice_[static_cast<std::size_t>(t)] = node;
     if (fast_) {
@@ -559,8 +568,13 @@ std::vector<std::vector<Condition>> Search::Postconditions() const {
 SearchOutcome Search::Run() {
   out_.order = order_;
   if (events_.enabled()) {
-    Emit(SearchEvent::Kind::kSearchBegins, -1);
-    for (int t = 0; t < n_; ++t) Emit(SearchEvent::Kind::kCurrentChoice, domain_[static_cast<std::size_t>(t)].front(), t);
+    SearchEvent begins;
+    begins.kind = SearchEvent::Kind::kSearchBegins;
+    begins.other = static_cast<int>(nogoods_.size());
+    events_.Emit(begins);
+    // The current choices are the same in every round: said once.
+    if (nogoods_.empty())
+      for (int t = 0; t < n_; ++t) Emit(SearchEvent::Kind::kCurrentChoice, domain_[static_cast<std::size_t>(t)].front(), t);
   }
   try {
     std::vector<int> hall_tasks, hall_features;

@@ -408,13 +408,36 @@ TEST(Cli, DashReadsTheWorkspaceFromStandardInput) {
 TEST(Cli, SummaryLinesCountInTheSingularAndLeaveOutNoTurn) {
   const Outcome huber = Tenon("plan " + Example("huber.yaml"));
   ASSERT_EQ(huber.status, 0) << huber.err;
-  EXPECT_NE(huber.out.find("(confidence 0.5, 1 alternative, turn 1170 deg)"), std::string::npos) << huber.out;
+  EXPECT_NE(huber.out.find("(confidence 0.5, 1 alternative, turn 1170 deg; tied with part-d.d2 -> part-b.b3)"),
+            std::string::npos)
+      << huber.out;
   EXPECT_NE(huber.out.find("(confidence 0.833333, 2 alternatives, rotate up to 180 deg)"), std::string::npos) << huber.out;
   // Arbib's parts are round: any angle goes, and no "rotate up to 0 deg".
   const Outcome arbib = Tenon("plan " + Example("arbib.yaml"));
   ASSERT_EQ(arbib.status, 0) << arbib.err;
   EXPECT_EQ(arbib.out.find("rotate up to 0 deg"), std::string::npos) << arbib.out;
-  EXPECT_NE(arbib.out.find("(confidence 0.25, 3 alternatives)"), std::string::npos) << arbib.out;
+  EXPECT_NE(arbib.out.find("(confidence 0.25, 3 alternatives; tied with "), std::string::npos) << arbib.out;
   const Outcome solve = Tenon("solve " + Example("peg-in-block.yaml"));
   EXPECT_NE(solve.out.find(", 1 degree of freedom\n"), std::string::npos) << solve.out;
+}
+
+TEST(Cli, PlanReportsTiesPinsAndProfileRejections) {
+  const std::string data = std::string(TENON_SOURCE_DIR) + "/tests/data/planner/";
+  const Outcome pen = Tenon("plan --json " + data + "pen.yaml");
+  ASSERT_EQ(pen.status, 0) << pen.err;
+  const nlohmann::json doc = nlohmann::json::parse(pen.out);
+  EXPECT_EQ(doc["goals"][0]["tied_with"], nlohmann::json::parse(R"([[["refill.rear", "barrel.bore"]]])"));
+  const Outcome text = Tenon("plan " + data + "pen.yaml");
+  EXPECT_NE(text.out.find("; tied with refill.rear -> barrel.bore)"), std::string::npos) << text.out;
+  // No tie: no key.
+  const Outcome pinned = Tenon("plan --json " + data + "pen-pinned.yaml");
+  ASSERT_EQ(pinned.status, 0) << pinned.err;
+  EXPECT_FALSE(nlohmann::json::parse(pinned.out)["goals"][0].contains("tied_with"));
+  const Outcome unknown = Tenon("plan " + data + "pen-unknown-feature.yaml");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_TRUE(unknown.out.empty());
+  EXPECT_NE(unknown.err.find("pen-unknown-feature.yaml:39:5: task 1"), std::string::npos) << unknown.err;
+  const Outcome slot = Tenon("plan " + data + "pin-in-slot.yaml");
+  EXPECT_EQ(slot.status, 1);
+  EXPECT_NE(slot.err.find("cannot pass plate.slot"), std::string::npos) << slot.err;
 }

@@ -2,3 +2,4 @@ tenon_add_test(planner_golden_test SOURCES planner_golden_test.cpp LIBS tenon_pl
 tenon_add_test(planner_property_test SOURCES planner_property_test.cpp LIBS tenon_planner tenon_instances)
 tenon_add_test(goal_network_test SOURCES goal_network_test.cpp LIBS tenon_planner)
 tenon_add_test(operation_test SOURCES operation_test.cpp LIBS tenon_planner)
+tenon_add_test(planner_regression_test SOURCES planner_regression_test.cpp LIBS tenon_planner)

@@ -126,6 +126,10 @@ struct SearchStats {
   int orders_tried = 0;
 };
 
+/// The statistics in words: `3 candidates tried, 0 passed over for
+/// conflicts, ..., 1 execution order tried`.
+std::string SearchStatisticsText(const SearchStats& stats);
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kUndecided;
   std::vector<int> sequence;       ///< execution order, indices into Workspace::tasks (0-based)
