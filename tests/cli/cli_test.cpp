@@ -352,7 +352,7 @@ relations:
   // Our own diagnostics are behind -v.
   const Outcome v = Tenon("plan -v --geometry off --answers yes " + Example("arbib.yaml"));
   EXPECT_EQ(v.status, 0);
-  EXPECT_NE(v.err.find("tenon: plan planned after"), std::string::npos) << v.err;
+  EXPECT_NE(v.err.find("tenon: plan planned: 2 candidates tried"), std::string::npos) << v.err;
   EXPECT_EQ(Tenon("plan --geometry off --answers yes " + Example("arbib.yaml")).err, "");
 }
 
