@@ -83,10 +83,8 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
   Diagnose(options, std::string("planning ") + std::to_string(ws.tasks.size()) + " tasks, " + options.search +
                         " search, geometry " + (model ? "on" : "off") + ", answers " + (mode.empty() ? "none" : mode));
   planner::PlanResult result = planner::Plan(ws, plan_options);
-  Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + " after " +
-                        std::to_string(result.stats.steps) + " search steps (" + std::to_string(result.stats.backtracks) +
-                        " backtracks, " + std::to_string(result.stats.conflicts) + " conflicts, " +
-                        std::to_string(result.stats.orders_tried) + " orders tried) at " +
+  Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + ": " +
+                        planner::SearchStatisticsText(result.stats) + "; at " +
                         std::to_string(static_cast<long>(ElapsedMs())) + " ms");
   return result;
 }
@@ -109,6 +107,15 @@ int Plan(const Options& options) {
                  {"mating", mating},
                  {"confidence", g.confidence},
                  {"alternatives", g.alternatives}};
+      if (!g.tied_with.empty()) {
+        Json tied = Json::array();
+        for (const auto& pairs : g.tied_with) {
+          Json candidate = Json::array();
+          for (const auto& [a, b] : pairs) candidate.push_back(Json::array({a, b}));
+          tied.push_back(candidate);
+        }
+        jg["tied_with"] = tied;
+      }
       for (const StructureSlot& slot : Spec(g.operation).Slots(g.op)) jg[std::string(slot.key)] = slot.value;
       goals.push_back(jg);
     }
@@ -152,6 +159,15 @@ int Plan(const Options& options) {
           os << (i ? "; " : "") << g.mating_names[i].first << " -> " << g.mating_names[i].second;
         os << "  (confidence " << Num(g.confidence) << ", " << g.alternatives << (g.alternatives == 1 ? " alternative" : " alternatives");
         os << Spec(g.operation).SummaryText(g.op);
+        // A tie the planner broke by its rule: name what it tied with.
+        for (std::size_t k = 0; k < g.tied_with.size() && k < 3; ++k) {
+          os << (k == 0 ? "; tied with " : ", ");
+          const auto& pairs = g.tied_with[k];
+          if (pairs.size() > 1) os << "(";
+          for (std::size_t i = 0; i < pairs.size(); ++i) os << (i ? "; " : "") << pairs[i].first << " -> " << pairs[i].second;
+          if (pairs.size() > 1) os << ")";
+        }
+        if (g.tied_with.size() > 3) os << " and " << g.tied_with.size() - 3 << " more";
         os << ")\n";
       }
     } else {

@@ -95,6 +95,12 @@ struct GoalChoice {
   double confidence = 0;
   int alternatives = 0;     ///< other candidates kept as choice points
   OperatorStructure op;
+  /// The other candidates of the goal whose confidence equals the chosen
+  /// one's (the planner took the chosen one by its rule for ties: the last
+  /// enumerated), best first: their feature-level nodes and their mating
+  /// pairs' names. Empty when there is no tie.
+  std::vector<int> tied_nodes;
+  std::vector<std::vector<std::pair<std::string, std::string>>> tied_with;
 };
 
 struct QuestionRecord {
@@ -119,6 +125,10 @@ struct SearchStats {
   long conflicts = 0;    ///< distinct conflicting pairs recorded
   int orders_tried = 0;
 };
+
+/// The statistics in words: `3 candidates tried, 0 passed over for
+/// conflicts, ..., 1 execution order tried`.
+std::string SearchStatisticsText(const SearchStats& stats);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kUndecided;
