@@ -47,7 +47,10 @@ include(cmake/TenonLibrary.cmake)
 # Every dependency is a Debian 12 package found on the system; nothing is
 # downloaded while configuring.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
+# The workspace reader: libfyaml for YAML, simdjson for a JSON file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FYAML REQUIRED libfyaml)
+find_package(simdjson REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)

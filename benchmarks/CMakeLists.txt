@@ -15,3 +15,8 @@ if(TENON_BUILD_BENCHMARKS)
   endforeach()
   add_subdirectory(kinematics)
 endif()
+
+# The loading benchmark's input: a large workspace written by the instance
+# generator (README.md, "Loading a large workspace"); bench.sh runs it.
+add_executable(tenon_make_workspace loader/make_workspace.cpp)
+target_link_libraries(tenon_make_workspace PRIVATE tenon_instances tenon_workspace tenon_warnings)

@@ -1,0 +1,190 @@
+// The located document tree (document.hpp), and the choice of reader.
+
+#include "document.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace tenon::loader {
+
+// --- Node ---------------------------------------------------------------
+
+const NodeData& Node::Data() const { return doc_->nodes_[index_]; }
+
+std::string_view Node::Text() const {
+  if (!IsScalar()) return {};
+  const NodeData& d = Data();
+  return d.in_arena ? std::string_view(doc_->arena_).substr(d.a, d.b) : doc_->input_.substr(d.a, d.b);
+}
+
+std::size_t Node::size() const {
+  if (!doc_) return 0;
+  const NodeData& d = Data();
+  if (d.kind == NodeData::kSequence) return d.b;
+  if (d.kind == NodeData::kMap) return d.b / 2;
+  return 0;
+}
+
+Node Node::operator[](std::size_t i) const {
+  if (!IsSequence() || i >= Data().b) return {};
+  return Node(doc_, doc_->kids_[Data().a + i]);
+}
+
+Node Node::operator[](std::string_view key) const {
+  if (!IsMap()) return {};
+  const NodeData& d = Data();
+  for (std::uint32_t k = 0; k < d.b; k += 2) {
+    const Node key_node(doc_, doc_->kids_[d.a + k]);
+    if (key_node.IsScalar() && key_node.Text() == key) return Node(doc_, doc_->kids_[d.a + k + 1]);
+  }
+  return {};
+}
+
+Node Node::Key(std::size_t i) const {
+  if (!IsMap() || 2 * i >= Data().b) return {};
+  return Node(doc_, doc_->kids_[Data().a + 2 * i]);
+}
+
+Node Node::Value(std::size_t i) const {
+  if (!IsMap() || 2 * i >= Data().b) return {};
+  return Node(doc_, doc_->kids_[Data().a + 2 * i + 1]);
+}
+
+int Node::Line() const {
+  if (!doc_ || !Data().located) return 0;
+  return doc_->LineColumn(Data().pos).first;
+}
+
+int Node::Column() const {
+  if (!doc_ || !Data().located) return 0;
+  return doc_->LineColumn(Data().pos).second;
+}
+
+// --- Document -----------------------------------------------------------
+
+Document::Document(std::string_view input) : input_(input) {
+  line_starts_.push_back(0);
+  for (std::size_t i = 0; i < input.size(); ++i)
+    if (input[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
+}
+
+std::pair<int, int> Document::LineColumn(std::size_t pos) const {
+  const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), pos);
+  const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());  // 1-based
+  const std::size_t start = line_starts_[line - 1];
+  // Columns count characters, not bytes (a UTF-8 continuation byte starts none).
+  int column = 1;
+  for (std::size_t i = start; i < pos && i < input_.size(); ++i)
+    if ((static_cast<unsigned char>(input_[i]) & 0xC0) != 0x80) ++column;
+  return {static_cast<int>(line), column};
+}
+
+std::uint32_t Document::AddScalar(std::size_t pos, std::string_view text, bool quoted) {
+  NodeData d;
+  d.pos = static_cast<std::uint32_t>(pos);
+  d.kind = NodeData::kScalar;
+  d.quoted = quoted;
+  const char* begin = input_.data();
+  if (text.data() >= begin && text.data() + text.size() <= begin + input_.size()) {
+    d.a = static_cast<std::uint32_t>(text.data() - begin);
+  } else {
+    d.in_arena = 1;
+    d.a = static_cast<std::uint32_t>(arena_.size());
+    arena_.append(text);
+  }
+  d.b = static_cast<std::uint32_t>(text.size());
+  nodes_.push_back(d);
+  return static_cast<std::uint32_t>(nodes_.size() - 1);
+}
+
+std::uint32_t Document::AddNull(std::size_t pos, bool located) {
+  NodeData d;
+  d.pos = static_cast<std::uint32_t>(pos);
+  d.located = located;
+  nodes_.push_back(d);
+  return static_cast<std::uint32_t>(nodes_.size() - 1);
+}
+
+std::uint32_t Document::AddCollection(NodeData::Kind kind, std::size_t pos, const std::uint32_t* kids,
+                                      std::size_t count) {
+  NodeData d;
+  d.pos = static_cast<std::uint32_t>(pos);
+  d.kind = kind;
+  d.a = static_cast<std::uint32_t>(kids_.size());
+  d.b = static_cast<std::uint32_t>(count);
+  kids_.insert(kids_.end(), kids, kids + count);
+  nodes_.push_back(d);
+  return static_cast<std::uint32_t>(nodes_.size() - 1);
+}
+
+// --- limits ---------------------------------------------------------------
+
+namespace {
+
+/// The node where a walk over the tree, aliases followed each time, first
+/// passes the limits, in the order the model builder reads it (a map's key
+/// before its value); reported and aborted. A tree without aliases was
+/// checked by its reader; one with aliases is checked here, by counting
+/// first (kids always precede their parent in the node list) and walking
+/// only when a limit is passed.
+void CheckExpandedSize(const Document& doc, const LoadLimits& limits, Diagnostics& diag) {
+  const std::size_t n = doc.NodeCount();
+  if (n == 0) return;
+  const std::uint64_t cap = static_cast<std::uint64_t>(limits.max_nodes) + 1;
+  std::vector<std::uint64_t> expanded(n);
+  std::vector<int> height(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const NodeData& d = doc.At(i);
+    std::uint64_t total = 1;
+    int h = 0;
+    if (d.kind == NodeData::kSequence || d.kind == NodeData::kMap) {
+      for (std::uint32_t k = 0; k < d.b; ++k) {
+        const std::uint32_t kid = doc.Kid(d.a + k);
+        total = std::min(cap, total + expanded[kid]);
+        h = std::max(h, height[kid] + 1);
+      }
+    }
+    expanded[i] = total;
+    height[i] = std::min(h, limits.max_depth + 2);
+  }
+  const std::uint32_t root_index = doc.RootIndex();
+  if (expanded[root_index] < cap && height[root_index] <= limits.max_depth) return;
+  std::size_t seen = 0;
+  struct Frame {
+    std::uint32_t node;
+    int depth;
+  };
+  std::vector<Frame> stack{{root_index, 0}};
+  while (!stack.empty()) {
+    const Frame f = stack.back();
+    stack.pop_back();
+    const Node node(&doc, f.node);
+    if (++seen > limits.max_nodes) {
+      diag.Error(diag.Loc(node.Line(), node.Column()),
+                 "the document expands to more than " + std::to_string(limits.max_nodes) +
+                     " nodes (aliases counted each time they are used)");
+      throw Abort{};
+    }
+    if (f.depth > limits.max_depth) {
+      diag.Error(diag.Loc(node.Line(), node.Column()),
+                 "nesting deeper than " + std::to_string(limits.max_depth) + " levels");
+      throw Abort{};
+    }
+    const NodeData& d = doc.At(f.node);
+    if (d.kind == NodeData::kSequence || d.kind == NodeData::kMap)
+      for (std::uint32_t k = d.b; k-- > 0;) stack.push_back({doc.Kid(d.a + k), f.depth + 1});
+  }
+}
+
+}  // namespace
+
+void ReadDocument(std::string_view text, const LoadLimits& limits, Diagnostics& diag, Document& doc,
+                  ReadReport& report) {
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string_view::npos && text[first] == '{' && ReadJson(text, limits, doc)) return;
+  if (doc.NodeCount() != 0) doc = Document(text);  // a JSON attempt left nodes behind
+  if (!ReadYaml(text, limits, diag, doc, report)) throw Abort{};
+  if (report.has_alias) CheckExpandedSize(doc, limits, diag);
+}
+
+}  // namespace tenon::loader

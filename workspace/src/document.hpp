@@ -1,0 +1,166 @@
+#pragma once
+// The located document tree: what a workspace file says, before it is read
+// into the model. Two readers fill it, libfyaml for YAML (document_yaml.cpp)
+// and simdjson for a file that is JSON (document_json.cpp); the model is
+// built from the tree alone (loader_model.cpp), so both formats give the
+// same workspace and the same located messages.
+//
+// Internal to the workspace library: no third-party type appears here.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "diagnostics.hpp"
+#include "tenon/workspace/loader.hpp"
+
+namespace tenon::loader {
+
+/// One node, 16 bytes: a scalar's text (in the input or in the document's
+/// arena) or a collection's children (a range of Document::kids_; a map's
+/// keys and values alternate). An alias is the node it names, shared.
+struct NodeData {
+  enum Kind : std::uint8_t { kNull, kScalar, kSequence, kMap };
+  std::uint32_t pos = 0;    ///< offset of the node's first character in the input
+  Kind kind = kNull;
+  std::uint8_t quoted = 0;  ///< a scalar written quoted (or as a block scalar): a string, never a number
+  std::uint8_t in_arena = 0;  ///< the text lies in Document::arena_, not in the input
+  std::uint8_t located = 1;   ///< pos is meaningful
+  std::uint32_t a = 0;      ///< scalar: text offset; collection: first kid
+  std::uint32_t b = 0;      ///< scalar: text length; collection: number of kids
+};
+
+class Document;
+class Node;
+
+/// A key and its value, as a map's iterator yields them.
+struct MapEntry;
+class MapIterator;
+
+/// A handle on a node of a Document, or on nothing (a missing key).
+class Node {
+ public:
+  Node() = default;
+  Node(const Document* doc, std::uint32_t index) : doc_(doc), index_(index) {}
+
+  explicit operator bool() const { return doc_ != nullptr; }
+  bool IsNull() const { return doc_ && Data().kind == NodeData::kNull; }
+  bool IsScalar() const { return doc_ && Data().kind == NodeData::kScalar; }
+  bool IsSequence() const { return doc_ && Data().kind == NodeData::kSequence; }
+  bool IsMap() const { return doc_ && Data().kind == NodeData::kMap; }
+  /// A scalar written in quotes: a string, never a number or a bool.
+  bool Quoted() const { return doc_ && Data().quoted; }
+  /// The scalar's text ("" for anything else).
+  std::string Scalar() const { return std::string(Text()); }
+  std::string_view Text() const;
+  /// Entries of a sequence, or of a map (key-value pairs).
+  std::size_t size() const;
+  /// The i-th entry of a sequence; nothing when out of range.
+  Node operator[](std::size_t i) const;
+  Node operator[](int i) const { return (*this)[static_cast<std::size_t>(i)]; }
+  /// The value of the first key `key` of a map; nothing when absent.
+  Node operator[](std::string_view key) const;
+  Node operator[](const char* key) const { return (*this)[std::string_view(key)]; }
+  Node operator[](const std::string& key) const { return (*this)[std::string_view(key)]; }
+  /// A map's i-th key and value.
+  Node Key(std::size_t i) const;
+  Node Value(std::size_t i) const;
+  /// 1-based line and column; 0 when unknown.
+  int Line() const;
+  int Column() const;
+
+  /// A map's entries, in file order (`it->first` the key, `it->second` the value).
+  MapIterator begin() const;
+  MapIterator end() const;
+
+  bool Same(const Node& other) const { return doc_ == other.doc_ && index_ == other.index_; }
+
+ private:
+  const NodeData& Data() const;
+  const Document* doc_ = nullptr;
+  std::uint32_t index_ = 0;
+};
+
+struct MapEntry {
+  Node first;
+  Node second;
+};
+
+class MapIterator {
+ public:
+  MapIterator(Node map, std::size_t i) : map_(map), i_(i) {}
+  const MapEntry* operator->() const {
+    entry_ = {map_.Key(i_), map_.Value(i_)};
+    return &entry_;
+  }
+  const MapEntry& operator*() const { return *operator->(); }
+  MapIterator& operator++() {
+    ++i_;
+    return *this;
+  }
+  bool operator!=(const MapIterator& other) const { return i_ != other.i_; }
+
+ private:
+  Node map_;
+  std::size_t i_;
+  mutable MapEntry entry_;
+};
+
+inline MapIterator Node::begin() const { return MapIterator(*this, 0); }
+inline MapIterator Node::end() const { return MapIterator(*this, IsMap() ? size() : 0); }
+
+/// The tree of one YAML or JSON document.
+class Document {
+ public:
+  Node Root() const { return nodes_.empty() ? Node() : Node(this, root_); }
+  bool Empty() const { return nodes_.empty() || nodes_[root_].kind == NodeData::kNull; }
+
+  // --- for the readers ---------------------------------------------------
+  explicit Document(std::string_view input);
+  std::uint32_t AddScalar(std::size_t pos, std::string_view text, bool quoted);
+  std::uint32_t AddNull(std::size_t pos, bool located = true);
+  /// A collection whose kids are `kids` (map: key, value, key, value, ...).
+  std::uint32_t AddCollection(NodeData::Kind kind, std::size_t pos, const std::uint32_t* kids, std::size_t count);
+  void SetRoot(std::uint32_t root) { root_ = root; }
+  std::size_t NodeCount() const { return nodes_.size(); }
+  const NodeData& At(std::uint32_t i) const { return nodes_[i]; }
+  std::string_view Input() const { return input_; }
+  /// Line and column (1-based) of an input offset.
+  std::pair<int, int> LineColumn(std::size_t pos) const;
+  std::uint32_t Kid(std::uint32_t i) const { return kids_[i]; }
+  std::uint32_t RootIndex() const { return root_; }
+
+ private:
+  friend class Node;
+  std::string_view input_;
+  std::vector<NodeData> nodes_;
+  std::vector<std::uint32_t> kids_;
+  std::string arena_;
+  std::vector<std::uint32_t> line_starts_;
+  std::uint32_t root_ = 0;
+};
+
+/// What a reader reports besides the tree.
+struct ReadReport {
+  bool second_document = false;       ///< the stream holds another document after the first
+  std::size_t second_document_pos = 0;
+  bool has_alias = false;  ///< some node is shared: the limits are checked over the expansion
+};
+
+/// Reads `text` (checked to be UTF-8 already) into `doc`: JSON when its
+/// first non-blank character is `{` and it parses as JSON, YAML otherwise.
+/// Syntax errors, and trees beyond `limits`, are reported to `diag` and
+/// raise Abort.
+void ReadDocument(std::string_view text, const LoadLimits& limits, Diagnostics& diag, Document& doc,
+                  ReadReport& report);
+
+/// The YAML reader (libfyaml). Returns false after reporting a syntax error.
+bool ReadYaml(std::string_view text, const LoadLimits& limits, Diagnostics& diag, Document& doc,
+              ReadReport& report);
+/// The JSON reader (simdjson). Returns false, reporting nothing, when the
+/// text is not JSON (the YAML reader then reads it and names the problem).
+bool ReadJson(std::string_view text, const LoadLimits& limits, Document& doc);
+
+}  // namespace tenon::loader

@@ -1,0 +1,72 @@
+// Sizes: the part's box given (`size`, `box`) or derived from its features,
+// and its volume and area estimated when the file does not give them.
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "loader_internal.hpp"
+
+namespace tenon::loader {
+
+void DeriveSize(Object& object, Values& values) {
+  // Without a `size`, the part's box is the box of its features: each feature
+  // is a disc (or rectangle) at its centre across its normal, swept along the
+  // normal by its depth or height. A disc of radius r with unit normal n
+  // extends r * sqrt(1 - n_i^2) along axis i.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const Feature& f : object.features) {
+    const double radius = f.ProfileSize() / 2;
+    double run = 0;
+    if (f.type == FeatureType::kCylindricalHole || f.type == FeatureType::kRectangularHole ||
+        f.type == FeatureType::kSemiCylindricalDepression)
+      run = -f.depth;
+    else if (f.type == FeatureType::kCylindricalShaft)
+      run = -f.height;
+    else if (f.type == FeatureType::kThread)
+      run = -f.width;
+    for (double t : {0.0, run}) {
+      const Eigen::Vector3d c = f.center + t * f.normal;
+      for (int i = 0; i < 3; ++i) {
+        const double e = radius * std::sqrt(std::max(0.0, 1 - f.normal[i] * f.normal[i]));
+        lo[i] = std::min(lo[i], c[i] - e);
+        hi[i] = std::max(hi[i], c[i] + e);
+      }
+    }
+  }
+  Eigen::Vector3d extent = hi - lo;
+  if (object.features.empty() || !extent.allFinite() || extent.minCoeff() <= 0) {
+    values.Error(object.location, "object " + object.name +
+                               ": `size` is missing and cannot be derived from its features "
+                               "(they span no volume); give `size` or `mesh`");
+    return;
+  }
+  std::sort(extent.data(), extent.data() + 3, std::greater<>());
+  object.size = extent;
+  object.size_derived = true;
+}
+
+void EstimateVolumeAndArea(Object& object) {
+  // Volume and area, when not given, come from the box (a cylinder when the
+  // shape says so) less the cavities of its holes: an estimate until the solid
+  // model of the part is built.
+  const double l = object.size[0], w = object.size[1], h = object.size[2];
+  const bool round = IsRoundShape(object.shape);
+  if (object.volume <= 0 && l > 0) {
+    double v = round ? M_PI / 4 * l * w * h : l * w * h;
+    for (const Feature& f : object.features) {
+      if (f.type == FeatureType::kCylindricalHole) v -= M_PI / 4 * f.diameter * f.diameter * f.depth;
+      if (f.type == FeatureType::kRectangularHole) v -= f.length * f.width * f.depth;
+    }
+    object.volume = std::max(v, 0.05 * l * w * h);
+    object.volume_derived = true;
+  }
+  if (object.area <= 0 && l > 0) {
+    object.area = round ? M_PI * l * h + M_PI / 2 * l * w : 2 * (l * w + l * h + w * h);
+    object.area_derived = true;
+  }
+}
+
+}  // namespace tenon::loader
