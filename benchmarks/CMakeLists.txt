@@ -20,3 +20,5 @@ endif()
 # generator (README.md, "Loading a large workspace"); bench.sh runs it.
 add_executable(tenon_make_workspace loader/make_workspace.cpp)
 target_link_libraries(tenon_make_workspace PRIVATE tenon_instances tenon_workspace tenon_warnings)
+add_executable(tenon_load_time loader/load_time.cpp)
+target_link_libraries(tenon_load_time PRIVATE tenon_workspace tenon_warnings)

@@ -17,7 +17,7 @@ namespace {
 
 std::string Num(double x) {
   std::ostringstream os;
-  os.precision(12);
+  os.precision(17);  // every digit of a double, as a CAD export writes them
   os << x;
   return os.str();
 }
@@ -70,14 +70,15 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < ws.objects.size(); ++i) {
       const tenon::Object& o = ws.objects[i];
       out += "  " + o.name + ":\n    shape: " + (o.name.rfind("plate", 0) == 0 ? "rectangular-plate" : "cylinder") +
-             "\n    size: " + Vec(o.size) + "\n    pose:\n      position: " + Vec(position(i)) +
+             "\n    size: " + Vec(o.size) + "\n    volume: " + Num(o.volume) + "\n    area: " + Num(o.area) +
+             "\n    fixed: false\n    friction: 0.3\n    pose:\n      position: " + Vec(position(i)) +
              "\n      rotation: [1, 0, 0, 0]\n    features:\n";
       for (const tenon::Feature& f : o.features) {
         out += "      " + f.name + ":\n        type: " + std::string(tenon::ToString(f.type)) + "\n";
         for (const auto& [k, v] : Dimensions(f)) out += "        " + k + ": " + v + "\n";
         out += "        center: " + Vec(f.center) + "\n        normal: " + Vec(f.normal) + "\n";
         if (!f.adjacent.empty()) out += "        adjacent: " + Names(f.adjacent, false) + "\n";
-        out += "        chamfer: 0\n        grasp: true\n";
+        out += "        chamfer: 0\n        grasp: true\n        hidden: false\n";
       }
     }
     out += "tasks:\n";
@@ -87,7 +88,8 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < ws.objects.size(); ++i) {
       const tenon::Object& o = ws.objects[i];
       out += std::string(i ? ",\n" : "") + "  \"" + o.name + "\": {\"shape\": \"" +
-             (o.name.rfind("plate", 0) == 0 ? "rectangular-plate" : "cylinder") + "\", \"size\": " + Vec(o.size) +
+             (o.name.rfind("plate", 0) == 0 ? "rectangular-plate" : "cylinder") + "\", \"size\": " + Vec(o.size) + ", \"volume\": " + Num(o.volume) + ", \"area\": " + Num(o.area) +
+             ", \"fixed\": false, \"friction\": 0.3" +
              ", \"pose\": {\"position\": " + Vec(position(i)) + ", \"rotation\": [1, 0, 0, 0]},\n   \"features\": {";
       for (std::size_t j = 0; j < o.features.size(); ++j) {
         const tenon::Feature& f = o.features[j];
@@ -96,7 +98,7 @@ int main(int argc, char** argv) {
         for (const auto& [k, v] : Dimensions(f)) out += ", \"" + k + "\": " + v;
         out += ", \"center\": " + Vec(f.center) + ", \"normal\": " + Vec(f.normal);
         if (!f.adjacent.empty()) out += ", \"adjacent\": " + Names(f.adjacent, true);
-        out += ", \"chamfer\": 0, \"grasp\": true}";
+        out += ", \"chamfer\": 0, \"grasp\": true, \"hidden\": false}";
       }
       out += "}}";
     }
