@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -86,7 +87,15 @@ int main(int argc, char** argv) {
   CLI::App* access = app.add_subcommand("access", "Say whether a feature is accessible after N steps of the plan");
   common(access);
   access->add_option("--after", options.after, "number of plan steps executed first")->required()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            int value = 0;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+            if (ec != std::errc() || end != text.data() + text.size() || value < 0)
+              return "expected a number of steps, 0 or more, found " + text;
+            return {};
+          },
+          "N"));
   access->add_option("--feature", options.feature, "OBJECT.FEATURE")->required();
   planning(access);
 
@@ -104,8 +113,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << "\n" << "run `tenon --help` for usage\n";
-    if (wants_json()) PrintJsonErrors({tenon::Diagnostic{{}, e.what()}}, false);
+    std::string message = e.what();
+    // A first word that is no subcommand is named, with the subcommands.
+    std::string names;
+    bool known = false;
+    for (CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known |= argc > 1 && sub->check_name(argv[1]);
+    }
+    if (argc > 1 && argv[1][0] != '-' && !known) {
+      message = std::string("unknown subcommand `") + argv[1] + "` (the subcommands are " + names + ")";
+    }
+    std::cerr << "error: " << message << "\n" << "run `tenon --help` for usage\n";
+    if (wants_json()) PrintJsonErrors({tenon::Diagnostic{{}, message}}, false);
     return kExitBadInput;
   }
 

@@ -31,6 +31,12 @@ const std::string kCorpusDir = TENON_SOURCE_DIR "/tests/data/bad";
 const std::map<std::string, std::string> kExpectedHere = {
     {"001-empty-file.yaml", "the file is empty"},
     {"003-binary-garbage.yaml", "the file is not UTF-8 text"},
+    // JSON alone, read by the JSON reader (a comment line would make them YAML).
+    {"114-json-only-string-for-number.json", "found the quoted string \"4\""},
+    {"115-json-only-duplicate-key.json", "duplicate key `size` (first given on line 2)"},
+    {"116-json-only-unclosed-brace.json", "not valid JSON (nor YAML): the file ends before the `{` opened here is closed"},
+    {"117-json-only-deep-nesting.json", "nesting deeper than 64 levels"},
+    {"118-json-only-huge-number.json", "must be a finite number, found 1e400"},
 };
 
 /// Problems with the whole file, which have no line to point at.
@@ -235,4 +241,78 @@ TEST(BadInput, AllProblemsReportedTogether) {
     const std::string what = e.what();
     EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), 2) << what;
   }
+}
+
+/// The diagnostics of a corpus file.
+std::vector<tenon::Diagnostic> Diagnose(const std::string& name) {
+  try {
+    tenon::LoadWorkspace(kCorpusDir + "/" + name);
+  } catch (const tenon::InvalidInput& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+TEST(BadInput, OneBadDimensionIsOneError) {
+  // The rejected feature is not reported again as unknown by `inclusive`.
+  const auto d = Diagnose("111-one-bad-dimension-one-error.yaml");
+  ASSERT_EQ(d.size(), 1u) << (d.empty() ? "" : d.back().Format());
+  EXPECT_EQ(d[0].location.line, 16);
+}
+
+TEST(BadInput, RejectedTaskGivesNoOrderErrors) {
+  const auto d = Diagnose("112-rejected-task-no-order-errors.yaml");
+  ASSERT_EQ(d.size(), 1u) << (d.size() > 1 ? d[1].Format() : "");
+  EXPECT_NE(d[0].message.find("no object named `pin`"), std::string::npos);
+}
+
+TEST(BadInput, SyntaxErrorsSayWhatIsWrong) {
+  const auto quote = Diagnose("108-unterminated-quote.yaml");
+  ASSERT_EQ(quote.size(), 1u);
+  EXPECT_NE(quote[0].message.find("unterminated quote"), std::string::npos) << quote[0].Format();
+  EXPECT_EQ(quote[0].location.line, 5);
+  EXPECT_EQ(quote[0].location.column, 12);  // the opening quote
+  const auto tab = Diagnose("109-tab-indentation.yaml");
+  ASSERT_EQ(tab.size(), 1u);
+  EXPECT_NE(tab[0].message.find("tab character"), std::string::npos) << tab[0].Format();
+  const auto name = Diagnose("110-ten-thousand-character-name.yaml");
+  ASSERT_EQ(name.size(), 1u);
+  EXPECT_NE(name[0].message.find("a name of 10001 characters"), std::string::npos) << name[0].Format();
+  // Three different problems, three different messages.
+  EXPECT_NE(quote[0].message, tab[0].message);
+  EXPECT_NE(tab[0].message, name[0].message);
+}
+
+TEST(BadInput, NonAsciiIsPrintedAsWritten) {
+  const auto d = Diagnose("113-non-ascii-name.yaml");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(d[0].message.find("\"caf\xc3\xa9\" is not a name"), std::string::npos) << d[0].Format();
+}
+
+TEST(BadInput, JsonErrorsAreLocatedLikeYaml) {
+  // The same mistake in YAML and in JSON is the same message, each at its place.
+  const std::string yaml =
+      "tenon: 1\nobjects:\n  block:\n    size: [4, 2, 1]\n    features:\n      top: {type: circular-face, "
+      "diameter: \"2\"}\n";
+  const std::string json =
+      "{\"tenon\": 1, \"objects\": {\"block\": {\"size\": [4, 2, 1],\n \"features\": {\"top\": "
+      "{\"type\": \"circular-face\", \"diameter\": \"2\"}}}}}";
+  std::vector<tenon::Diagnostic> from_yaml, from_json;
+  try {
+    tenon::ParseWorkspace(yaml, "a.yaml");
+  } catch (const tenon::InvalidInput& e) {
+    from_yaml = e.diagnostics();
+  }
+  try {
+    tenon::ParseWorkspace(json, "a.json");
+  } catch (const tenon::InvalidInput& e) {
+    from_json = e.diagnostics();
+  }
+  ASSERT_EQ(from_yaml.size(), 1u);
+  ASSERT_EQ(from_json.size(), 1u);
+  EXPECT_EQ(from_yaml[0].message, from_json[0].message);
+  EXPECT_EQ(from_yaml[0].location.line, 6);
+  EXPECT_EQ(from_yaml[0].location.column, 44);  // the opening quote of "2"
+  EXPECT_EQ(from_json[0].location.line, 2);
+  EXPECT_EQ(from_json[0].location.column, 60);
 }

@@ -63,6 +63,12 @@ int Node::Column() const {
 // --- Document -----------------------------------------------------------
 
 Document::Document(std::string_view input) : input_(input) {
+  // About one node in five bytes of a workspace file, one kid each; a plain
+  // scalar's text may be copied. Reserving spares the copies of growth.
+  nodes_.reserve(input.size() / 5 + 16);
+  kids_.reserve(input.size() / 5 + 16);
+  arena_.reserve(input.size() / 4 + 16);
+  line_starts_.reserve(input.size() / 24 + 16);
   line_starts_.push_back(0);
   for (std::size_t i = 0; i < input.size(); ++i)
     if (input[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
@@ -181,9 +187,16 @@ void CheckExpandedSize(const Document& doc, const LoadLimits& limits, Diagnostic
 void ReadDocument(std::string_view text, const LoadLimits& limits, Diagnostics& diag, Document& doc,
                   ReadReport& report) {
   const std::size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string_view::npos && text[first] == '{' && ReadJson(text, limits, doc)) return;
+  const bool json = first != std::string_view::npos && text[first] == '{';
+  if (json && ReadJson(text, limits, doc)) return;
   if (doc.NodeCount() != 0) doc = Document(text);  // a JSON attempt left nodes behind
-  if (!ReadYaml(text, limits, diag, doc, report)) throw Abort{};
+  if (!ReadYaml(text, limits, diag, doc, report)) {
+    // A file that looks like JSON is neither: say both.
+    const std::string prefix = "not valid YAML: ";
+    if (json && !diag.errors().empty() && diag.errors().back().message.rfind(prefix, 0) == 0)
+      diag.errors().back().message = "not valid JSON (nor YAML): " + diag.errors().back().message.substr(prefix.size());
+    throw Abort{};
+  }
   if (report.has_alias) CheckExpandedSize(doc, limits, diag);
 }
 

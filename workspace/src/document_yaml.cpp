@@ -8,6 +8,7 @@
 
 #include <map>
 #include <memory>
+#include <tuple>
 #include <string>
 
 #include "document.hpp"
@@ -201,9 +202,49 @@ bool ReadYaml(std::string_view text, const LoadLimits& limits, Diagnostics& diag
     if (fdiag) {
       void* iter = nullptr;
       if (fy_diag_error* e = fy_diag_errors_iterate(fdiag.get(), &iter)) {
-        line = e->line + 1;
-        column = e->column + 1;
+        line = e->line;  // libfyaml's collected errors count from 1
+        column = e->column;
         if (e->msg) message = e->msg;
+        // A quoted string the parser ran on past its line is, far more
+        // often than not, a missing closing quote: say so, at the quote.
+        const fy_mark* mark = e->fyt ? fy_token_start_mark(e->fyt) : nullptr;
+        if (mark && message.find("quoted scalar") != std::string::npos) {
+          std::size_t pos = mark->input_pos;
+          if (pos < text.size() && text[pos] != '"' && text[pos] != '\'' && pos > 0) --pos;
+          if (pos < text.size() && (text[pos] == '"' || text[pos] == '\'')) {
+            const char quote = text[pos];
+            bool closed = false;
+            for (std::size_t i = pos + 1; i < text.size() && text[i] != '\n'; ++i) {
+              if (quote == '"' && text[i] == '\\') {
+                ++i;
+              } else if (text[i] == quote) {
+                if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+                  ++i;
+                } else {
+                  closed = true;
+                  break;
+                }
+              }
+            }
+            if (!closed) {
+              std::tie(line, column) = doc.LineColumn(pos);
+              message = std::string("unterminated quote: the string opened by ") + quote +
+                        " here is not closed on its line (" + message + ")";
+            }
+          }
+        }
+      }
+    }
+    // Run out of text inside a flow collection: name the bracket not closed.
+    const std::size_t last = text.find_last_not_of(" \t\r\n");
+    if (depth > 0 && last != std::string_view::npos && message.find("quote") == std::string::npos) {
+      const auto [end_line, end_column] = doc.LineColumn(last);
+      const Frame& open_frame = stack[depth - 1];
+      const std::size_t at = open_frame.pos;
+      if ((line > end_line || (line == end_line && column > end_column)) && at < text.size() &&
+          (text[at] == '{' || text[at] == '[')) {
+        std::tie(line, column) = doc.LineColumn(at);
+        message = std::string("the file ends before the `") + text[at] + "` opened here is closed (" + message + ")";
       }
     }
     diag.Error(diag.Loc(line, column), "not valid YAML: " + message);

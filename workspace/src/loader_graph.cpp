@@ -8,7 +8,7 @@
 
 namespace tenon::loader {
 
-void CompleteGraph(Object& object, Values& values) {
+void CompleteGraph(Object& object, const std::set<std::string>& rejected, Values& values) {
   // The loader completes symmetric relations (adjacent, overlapping) and the
   // inverse pair inclusive/encompassing, and rejects what cannot hold.
   auto index = [&](const std::string& n) { return object.FeatureIndex(n); };
@@ -29,7 +29,8 @@ void CompleteGraph(Object& object, Values& values) {
         return -1;
       }
       const int j = index(other);
-      if (j < 0)
+      // A feature already reported as bad is not reported again as unknown.
+      if (j < 0 && !rejected.count(other))
         values.Error(f.location, what + ": `" + std::string(relation) + "` names `" + other +
                               "`, which is no feature of " + object.name);
       return j;

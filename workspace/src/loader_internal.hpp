@@ -35,6 +35,9 @@ bool IsName(std::string_view s);
 std::string Echo(std::string_view s);
 std::string JoinWords(const std::vector<std::string>& words);
 
+/// The longest name (of an object, feature or class) the loader accepts.
+constexpr std::size_t kMaxNameLength = 256;
+
 /// The largest coordinate (of a position, centre or size) the loader
 /// accepts, in the file's unit (docs/format-extensions.md).
 constexpr double kMaxCoordinate = 1e9;
@@ -86,7 +89,9 @@ class Values {
 /// Completes symmetric relations (adjacent, overlapping) and the inverse
 /// pair inclusive/encompassing of one object's features, and reports what
 /// cannot hold (unknown names, a feature inside two, containment cycles).
-void CompleteGraph(Object& object, Values& values);
+/// Names in `rejected` (features already reported as bad) are not reported
+/// again.
+void CompleteGraph(Object& object, const std::set<std::string>& rejected, Values& values);
 
 // --- sizes (loader_sizes.cpp) --------------------------------------------
 

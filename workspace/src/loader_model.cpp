@@ -55,6 +55,8 @@ class ModelBuilder {
   Values& v_;
   std::map<std::string, Node> classes_;
   std::map<std::string, Node> class_keys_;
+  std::size_t file_tasks_ = 0;      ///< entries of `tasks` in the file
+  std::set<int> rejected_tasks_;    ///< their numbers (from 1) that were reported as bad
 };
 
 void ModelBuilder::ReadTolerances(const Node& n, Tolerances& t) {
@@ -296,16 +298,25 @@ void ModelBuilder::ReadObject(const std::string& name, const Node& key, const No
       feature_keys[*fname] = it->first;
     }
   }
+  std::set<std::string> rejected;
   for (const std::string& fname : names) {
     const Layers& fl = feature_layers[fname];
     bool maps_ok = true;
     for (const Node& m : fl.maps)
       if (!v_.CheckMap(m, "feature " + name + "." + fname, {})) maps_ok = false;
-    if (!maps_ok) continue;
-    if (auto f = ReadFeature(name, fname, feature_keys[fname], fl)) object.features.push_back(*f);
+    if (!maps_ok) {
+      rejected.insert(fname);
+      continue;
+    }
+    if (auto f = ReadFeature(name, fname, feature_keys[fname], fl))
+      object.features.push_back(*f);
+    else
+      rejected.insert(fname);
   }
-  CompleteGraph(object, v_);
-  if (!size_given) DeriveSize(object, v_);
+  CompleteGraph(object, rejected, v_);
+  // Without all its features, a part's box cannot be derived; the bad
+  // feature is reported already.
+  if (!size_given && rejected.empty()) DeriveSize(object, v_);
   if (!has_size && !object.size_derived) return;
   EstimateVolumeAndArea(object);
 }
@@ -316,7 +327,15 @@ void ModelBuilder::ReadTasks(const Node& n, Workspace& ws) {
     v_.Error(n, "tasks: expected a list of instructions");
     return;
   }
+  // A task rejected here is remembered, so that `order` does not report
+  // it again (as out of range, or shifting the numbers after it).
+  file_tasks_ = n.size();
+  std::size_t size_before = ws.tasks.size();
   for (std::size_t i = 0; i < n.size(); ++i) {
+    if (i > 0) {
+      if (ws.tasks.size() == size_before) rejected_tasks_.insert(static_cast<int>(i));
+      size_before = ws.tasks.size();
+    }
     const Node t = n[i];
     const std::string what = "task " + std::to_string(i + 1);
     if (!t.IsScalar()) {
@@ -353,6 +372,7 @@ void ModelBuilder::ReadTasks(const Node& n, Workspace& ws) {
       for (const Diagnostic& d : e.diagnostics()) v_.Error(d.location, d.message);
     }
   }
+  if (n.size() > 0 && ws.tasks.size() == size_before) rejected_tasks_.insert(static_cast<int>(n.size()));
 }
 
 void ModelBuilder::ReadOrder(const Node& n, Workspace& ws) {
@@ -361,7 +381,7 @@ void ModelBuilder::ReadOrder(const Node& n, Workspace& ws) {
     v_.Error(n, "order: expected a list of `I precedes J`");
     return;
   }
-  const int count = static_cast<int>(ws.tasks.size());
+  const int count = static_cast<int>(rejected_tasks_.empty() ? ws.tasks.size() : file_tasks_);
   std::vector<std::vector<int>> after(static_cast<std::size_t>(count) + 1);
   std::vector<Node> nodes;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -372,6 +392,7 @@ void ModelBuilder::ReadOrder(const Node& n, Workspace& ws) {
     }
     try {
       auto [a, b] = ParseOrderConstraint(c.Scalar(), v_.Loc(c));
+      if (rejected_tasks_.count(a) || rejected_tasks_.count(b)) continue;  // that task is reported already
       if (a > count || b > count) {
         v_.Error(c, "order \"" + Echo(c.Scalar()) + "\": there " + (count == 1 ? "is only 1 task" : "are only " + std::to_string(count) + " tasks"));
         continue;

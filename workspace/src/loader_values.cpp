@@ -22,12 +22,20 @@ bool IsName(std::string_view s) {
 }
 
 std::string Echo(std::string_view s) {
+  // The text is UTF-8 (CheckBytes): other scripts are printed as written,
+  // control characters as '?'; at most 60 characters.
   std::string out;
-  for (char c : s.substr(0, 60)) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (u >= 0x20 && u < 0x7f) ? c : '?';
+  std::size_t chars = 0, i = 0;
+  for (; i < s.size() && chars < 60; ++chars) {
+    const auto u = static_cast<unsigned char>(s[i]);
+    const std::size_t len = u < 0x80 ? 1 : (u & 0xE0) == 0xC0 ? 2 : (u & 0xF0) == 0xE0 ? 3 : 4;
+    if (u < 0x80)
+      out += (u >= 0x20 && u < 0x7f) ? s[i] : '?';
+    else
+      out.append(s.substr(i, len));
+    i += len;
   }
-  if (s.size() > 60) out += "...";
+  if (i < s.size()) out += "...";
   return out;
 }
 
@@ -99,6 +107,11 @@ std::optional<std::string> Values::String(const Node& n, const std::string& what
 
 std::optional<std::string> Values::Name(const Node& n, const std::string& what) {
   auto s = String(n, what);
+  if (s && s->size() > kMaxNameLength) {
+    Error(n, what + ": a name of " + std::to_string(s->size()) + " characters; names have at most " +
+                 std::to_string(kMaxNameLength) + " (\"" + Echo(*s) + "\")");
+    return std::nullopt;
+  }
   if (s && !IsName(*s)) {
     Error(n, what + ": \"" + Echo(*s) + "\" is not a name (a letter, then letters, digits, _ or -)");
     return std::nullopt;

@@ -1,0 +1,5 @@
+# expect: "café" is not a name
+tenon: 1
+objects:
+  café:
+    size: [4, 2, 1]
