@@ -1,6 +1,8 @@
 // Fuzzes the workspace loader: any input must either load or raise
 // tenon::InvalidInput; anything else (a crash, another exception, a
-// sanitizer report, a hang) is a bug.
+// sanitizer report, a hang) is a bug. Both readers are reached: an input
+// starting with `{` goes to the JSON reader (simdjson) first, anything else
+// to the YAML reader (libfyaml); the corpus seeds both.
 
 #include <cstddef>
 #include <cstdint>
@@ -11,7 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    tenon::ParseWorkspace(text, "fuzz.yaml", "/nonexistent-fuzz-dir");
+    tenon::ParseWorkspaceWithWarnings(text, "fuzz.yaml", "/nonexistent-fuzz-dir");
   } catch (const tenon::InvalidInput&) {
   }
   return 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "warnings.hpp"
 #include "tenon/core/text.hpp"
 #include "tenon/workspace/loader.hpp"
 
@@ -59,6 +60,7 @@ int NoVerdict(const Options& options, const std::string& status, const std::stri
   if (options.json) {
     Json out = {{"status", status}, {"accessible", nullptr}, {"blocked_by", Json::array()}, {"explanation", explanation}};
     if (options.trace) out["trace"] = trace;
+    AddWarnings(out);
     std::cout << out.dump(2) << "\n";
   } else if (options.trace) {
     for (const auto& line : trace) std::cout << line << "\n";
@@ -106,6 +108,7 @@ int Access(const Options& options) {
       relations.push_back({ToString(e.relation), g.names[static_cast<std::size_t>(e.a)], g.names[static_cast<std::size_t>(e.b)]});
     out["subassembly"] = {{"parts", g.parts}, {"features", g.names}, {"relations", relations}};
     if (options.trace) out["trace"] = plan.trace;
+    AddWarnings(out);
     std::cout << out.dump(2) << "\n";
   } else {
     if (options.trace) {

@@ -23,6 +23,7 @@ struct Options {
   int after = 0;
   std::string feature;
   bool verbose = false;  ///< -v: the command's own diagnostics on stderr
+  bool strict = false;   ///< --strict: the file's warnings are errors (exit 2)
   bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
 };
 

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "tenon/workspace/loader.hpp"
+#include "warnings.hpp"
 
 namespace tenon::cli {
 
@@ -25,9 +26,22 @@ void Diagnose(const Options& options, const std::string& text) {
   if (options.verbose) std::cerr << "tenon: " << text << "\n";
 }
 
+namespace {
+
+/// The file's warnings: on stderr, and kept for a --json document; with
+/// --strict, errors.
+Workspace Warned(LoadResult loaded, const Options& options) {
+  if (options.strict && !loaded.warnings.empty()) throw InvalidInput(std::move(loaded.warnings));
+  for (const Diagnostic& w : loaded.warnings) std::cerr << FormatWarning(w) << "\n";
+  SetLoadWarnings(std::move(loaded.warnings));
+  return std::move(loaded.workspace);
+}
+
+}  // namespace
+
 Workspace LoadInput(const Options& options) {
   if (options.file != "-") {
-    Workspace ws = LoadWorkspace(options.file);
+    Workspace ws = Warned(LoadWorkspaceWithWarnings(options.file), options);
     Diagnose(options, "read " + options.file + " at " + std::to_string(static_cast<long>(ElapsedMs())) + " ms");
     return ws;
   }
@@ -42,7 +56,7 @@ Workspace LoadInput(const Options& options) {
       throw InvalidInput(SourceLocation{"<stdin>", 0, 0},
                          "input too large: more than " + std::to_string(limits.max_bytes) + " bytes (the limit)");
   }
-  Workspace ws = ParseWorkspace(text, "<stdin>", ".", limits);
+  Workspace ws = Warned(ParseWorkspaceWithWarnings(text, "<stdin>", ".", limits), options);
   Diagnose(options, "read <stdin> (" + std::to_string(text.size()) + " bytes) at " +
                         std::to_string(static_cast<long>(ElapsedMs())) + " ms");
   return ws;

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     sub->add_option("FILE", options.file, "workspace file (YAML or JSON); - reads standard input")->required();
     json_flags.push_back(sub->add_flag("--json", options.json, "print one JSON document"));
     sub->add_flag("-v,--verbose", options.verbose, "print the command's own diagnostics on stderr");
+    sub->add_flag("--strict", options.strict, "treat the workspace file's warnings as errors (exit 2)");
   };
   // What the subcommands that plan take (plan, access).
   auto planning = [&](CLI::App* sub) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "warnings.hpp"
 #include "format.hpp"
 #include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/loader.hpp"
@@ -133,6 +134,7 @@ int Plan(const Options& options) {
     if (options.trace) out["trace"] = result.trace;
     if (refined && refined->ok) out["steps"] = Json::parse(commands::StepsJson(refined->steps));
     if (refined && !refined->ok) out["commands_failure"] = refined->reason;
+    AddWarnings(out);
     std::cout << out.dump(2) << "\n";
   } else {
     std::ostringstream os;

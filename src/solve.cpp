@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "warnings.hpp"
 #include "format.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "tenon/assembly/relation_compiler.hpp"
@@ -82,6 +83,7 @@ int Solve(const Options& options) {
       for (const auto& a : s.alternatives) alts.push_back(a.label);
       out["alternatives"] = alts;
     }
+    AddWarnings(out);
     std::cout << out.dump(2) << "\n";
   } else {
     std::ostringstream os;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "warnings.hpp"
 #include "format.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "tenon/assembly/geometric_model.hpp"
@@ -153,7 +154,7 @@ int Validate(const Options& options) {
   // Building the solid model checks every mesh (closed, manifold, oriented).
   const assembly::GeometricModel model(ws);
   if (options.json)
-    std::cout << WorkspaceJson(ws).dump(2) << "\n";
+    std::cout << [&] { Json out = WorkspaceJson(ws); AddWarnings(out); return out; }().dump(2) << "\n";
   else
     std::cout << WorkspaceText(ws);
   return 0;

@@ -69,6 +69,10 @@ class Values {
 
   std::optional<double> Number(const Node& n, const std::string& what);
   std::optional<double> Positive(const Node& n, const std::string& what);
+  /// A length > 0 and at most kMaxCoordinate.
+  std::optional<double> Length(const Node& n, const std::string& what);
+  /// A point [x, y, z], each |coordinate| at most kMaxCoordinate.
+  std::optional<Eigen::Vector3d> Point(const Node& n, const std::string& what);
   std::optional<bool> Bool(const Node& n, const std::string& what);
   std::optional<std::string> String(const Node& n, const std::string& what);
   std::optional<std::string> Name(const Node& n, const std::string& what);
@@ -76,8 +80,10 @@ class Values {
   std::vector<std::string> NameList(const Node& n, const std::string& what);
   /// Reports duplicate and unknown keys of a map; false if `n` is no map.
   bool CheckMap(const Node& n, const std::string& what, const std::set<std::string>& allowed);
-  /// `[min, max]`: both numbers (> 0 when `positive`, else >= 0), min <= max.
-  std::optional<Range> ReadRange(const Node& n, const std::string& what, bool positive);
+  /// What a range's ends may be.
+  enum class Ends { kAny, kNonNegative, kPositive };
+  /// `[min, max]`: two numbers as `ends` says, min <= max.
+  std::optional<Range> ReadRange(const Node& n, const std::string& what, Ends ends);
   void ReadPose(const Node& n, const std::string& what, kinematics::Pose& pose);
 
  private:

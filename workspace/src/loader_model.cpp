@@ -4,6 +4,7 @@
 // own files' jobs (loader_internal.hpp).
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -30,7 +31,7 @@ std::vector<std::string> DimensionKeys(FeatureType type) {
   return keys;
 }
 
-const std::set<std::string> kObjectKeys = {"shape", "size", "volume", "area", "pose", "fixed",
+const std::set<std::string> kObjectKeys = {"shape", "size", "box", "volume", "area", "pose", "fixed",
                                            "mesh", "features", "class", "mass", "friction"};
 
 class ModelBuilder {
@@ -187,7 +188,7 @@ std::optional<Feature> ModelBuilder::ReadFeature(const std::string& object, cons
       if (auto b = v_.Bool(v, what + ".internal")) f.internal = *b; else ok = false;
       continue;
     }
-    auto x = v_.Positive(v, what + "." + d);
+    auto x = v_.Length(v, what + "." + d);
     if (!x) {
       ok = false;
       continue;
@@ -200,11 +201,15 @@ std::optional<Feature> ModelBuilder::ReadFeature(const std::string& object, cons
     else if (d == "pitch") f.pitch = *x;
   }
   if (const Node c = layers.Get("center")) {
-    if (auto v = v_.Vector(c, what + ".center", false)) f.center = *v; else ok = false;
+    if (auto v = v_.Point(c, what + ".center")) f.center = *v; else ok = false;
   }
   if (const Node nn = layers.Get("normal")) {
     if (auto v = v_.Vector(nn, what + ".normal", true)) {
-      if (v->norm() < 1e-9) {
+      if (!std::isfinite(v->norm())) {
+        v_.Error(nn, what + ".normal: its length overflows a double when normalised; give the direction "
+                         "with smaller numbers (only its direction matters), e.g. [1, 1, 0]");
+        ok = false;
+      } else if (v->norm() < 1e-9) {
         v_.Error(nn, what + ".normal: the normal axis must not be zero");
         ok = false;
       } else {
@@ -249,18 +254,8 @@ void ModelBuilder::ReadObject(const std::string& name, const Node& key, const No
   if (const Node v = layers.Get("shape")) {
     if (auto s = v_.String(v, what + ".shape")) object.shape = *s;
   }
-  bool has_size = false;
-  const bool size_given = static_cast<bool>(layers.Get("size"));
-  if (const Node v = layers.Get("size")) {
-    if (auto s = v_.Vector(v, what + ".size", false)) {
-      if ((*s).minCoeff() <= 0)
-        v_.Error(v, what + ".size: every extent must be greater than 0");
-      else if ((*s)[0] < (*s)[1] || (*s)[1] < (*s)[2])
-        v_.Error(v, what + ".size: list [length, width, height], largest first");
-      else
-        object.size = *s, has_size = true;
-    }
-  }
+  const bool size_given = static_cast<bool>(layers.Get("size")) || static_cast<bool>(layers.Get("box"));
+  const bool has_size = ReadSize(layers, what, object, v_);
   for (auto [k, slot] : {std::pair{"volume", &object.volume}, std::pair{"area", &object.area}}) {
     if (const Node v = layers.Get(k)) {
       if (auto x = v_.Positive(v, what + "." + k)) *slot = *x;

@@ -66,7 +66,7 @@ void ReadRobot(const Node& n, Robot& robot, Values& values) {
               if (auto x = values.Number(rows[i][k], w + "." + k)) *slot = *x;
             }
           if (rows[i]["limits"]) {
-            if (auto r = values.ReadRange(rows[i]["limits"], w + ".limits", false); r) row.limits = *r;
+            if (auto r = values.ReadRange(rows[i]["limits"], w + ".limits", Values::Ends::kAny); r) row.limits = *r;
           }
           robot.dh.push_back(row);
         }
@@ -77,10 +77,10 @@ void ReadRobot(const Node& n, Robot& robot, Values& values) {
   if (const Node g = n["gripper"]; g && values.CheckMap(g, "robot.gripper", {"opening", "finger", "force", "friction"})) {
     robot.gripper.given = true;
     if (g["opening"]) {
-      if (auto r = values.ReadRange(g["opening"], "robot.gripper.opening", false)) robot.gripper.opening = *r;
+      if (auto r = values.ReadRange(g["opening"], "robot.gripper.opening", Values::Ends::kNonNegative)) robot.gripper.opening = *r;
     }
     if (g["force"]) {
-      if (auto r = values.ReadRange(g["force"], "robot.gripper.force", false)) robot.gripper.force = *r;
+      if (auto r = values.ReadRange(g["force"], "robot.gripper.force", Values::Ends::kNonNegative)) robot.gripper.force = *r;
     }
     if (g["finger"]) {
       if (auto v = values.Vector(g["finger"], "robot.gripper.finger", false)) {
@@ -115,7 +115,7 @@ void ReadRobot(const Node& n, Robot& robot, Values& values) {
     for (auto [k, slot] : {std::pair{"lateral", &robot.lateral}, std::pair{"axial", &robot.axial},
                            std::pair{"angular", &robot.angular}, std::pair{"center", &robot.center}})
       if (c[k]) {
-        if (auto r = values.ReadRange(c[k], std::string("robot.compliance.") + k, std::string(k) != "center")) *slot = *r;
+        if (auto r = values.ReadRange(c[k], std::string("robot.compliance.") + k, std::string(k) != "center" ? Values::Ends::kPositive : Values::Ends::kNonNegative)) *slot = *r;
       }
   }
 }

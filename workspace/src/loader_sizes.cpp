@@ -5,10 +5,73 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <sstream>
 
 #include "loader_internal.hpp"
 
 namespace tenon::loader {
+
+namespace {
+
+std::string List(const Eigen::Vector3d& v) {
+  std::ostringstream os;
+  os << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+  return os.str();
+}
+
+/// Extents: three numbers, each > 0 and within the bound of coordinates.
+std::optional<Eigen::Vector3d> Extents(const Node& n, const std::string& what, Values& values) {
+  auto v = values.Vector(n, what, false);
+  if (!v) return std::nullopt;
+  if (v->minCoeff() <= 0) {
+    values.Error(n, what + ": every extent must be greater than 0");
+    return std::nullopt;
+  }
+  if (v->maxCoeff() > kMaxCoordinate) {
+    values.Error(n, what + ": an extent of " + Echo(n[static_cast<std::size_t>(v->maxCoeff() == (*v)[0] ? 0 : v->maxCoeff() == (*v)[1] ? 1 : 2)].Text()) +
+                        " is beyond the bound of lengths (at most 1e9 in the file's unit), and its volume "
+                        "cannot be computed");
+    return std::nullopt;
+  }
+  return v;
+}
+
+}  // namespace
+
+bool ReadSize(const Layers& layers, const std::string& what, Object& object, Values& values) {
+  // `box` gives the extents along the part's own axes; `size` is them
+  // sorted largest first (workspace-format: Object).
+  const Node box_node = layers.Get("box");
+  const Node size_node = layers.Get("size");
+  std::optional<Eigen::Vector3d> box, size;
+  if (box_node && !(box = Extents(box_node, what + ".box", values))) return false;
+  if (size_node && !(size = Extents(size_node, what + ".size", values))) return false;
+  if (box) {
+    Eigen::Vector3d sorted = *box;
+    std::sort(sorted.data(), sorted.data() + 3, std::greater<>());
+    if (size && (*size - sorted).cwiseAbs().maxCoeff() > 1e-9 * sorted[0]) {
+      values.Error(size_node, what + ".size: " + List(*size) + " does not agree with box " + List(*box) +
+                                  " (size is the box's extents largest first, " + List(sorted) +
+                                  "; give one of them)");
+      return false;
+    }
+    object.box = *box;
+    object.size = sorted;
+    return true;
+  }
+  if (!size) return false;
+  if ((*size)[0] < (*size)[1] || (*size)[1] < (*size)[2]) {
+    Eigen::Vector3d sorted = *size;
+    std::sort(sorted.data(), sorted.data() + 3, std::greater<>());
+    values.Error(size_node, what + ".size: list [length, width, height], largest first (" + List(sorted) +
+                                "); for the extents along the part's own x, y, z axes, write `box: " +
+                                List(*size) + "` instead");
+    return false;
+  }
+  object.size = *size;
+  return true;
+}
 
 void DeriveSize(Object& object, Values& values) {
   // Without a `size`, the part's box is the box of its features: each feature

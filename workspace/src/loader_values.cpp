@@ -86,6 +86,24 @@ std::optional<double> Values::Positive(const Node& n, const std::string& what) {
   return v;
 }
 
+std::optional<double> Values::Length(const Node& n, const std::string& what) {
+  auto v = Positive(n, what);
+  if (v && *v > kMaxCoordinate) {
+    Error(n, what + ": " + Echo(n.Text()) + " is beyond the bound of lengths (at most 1e9 in the file's unit)");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<Eigen::Vector3d> Values::Point(const Node& n, const std::string& what) {
+  auto v = Vector(n, what, false);
+  if (v && v->cwiseAbs().maxCoeff() > kMaxCoordinate) {
+    Error(n, what + ": a coordinate beyond the bound (|x| at most 1e9 in the file's unit)");
+    return std::nullopt;
+  }
+  return v;
+}
+
 std::optional<bool> Values::Bool(const Node& n, const std::string& what) {
   if (n.IsScalar() && !n.Quoted()) {
     const std::string_view s = n.Text();
@@ -204,11 +222,12 @@ bool Values::CheckMap(const Node& n, const std::string& what, const std::set<std
   return true;
 }
 
-std::optional<Range> Values::ReadRange(const Node& n, const std::string& what, bool positive) {
+std::optional<Range> Values::ReadRange(const Node& n, const std::string& what, Ends ends) {
   if (!n.IsSequence() || n.size() != 2) {
     Error(n, what + ": expected a list [min, max]");
     return std::nullopt;
   }
+  const bool positive = ends == Ends::kPositive;
   auto lo = positive ? Positive(n[0], what + " min") : Number(n[0], what + " min");
   auto hi = positive ? Positive(n[1], what + " max") : Number(n[1], what + " max");
   if (!lo || !hi) return std::nullopt;
@@ -216,7 +235,7 @@ std::optional<Range> Values::ReadRange(const Node& n, const std::string& what, b
     Error(n, what + ": the range is empty, min " + Echo(n[0].Text()) + " > max " + Echo(n[1].Text()));
     return std::nullopt;
   }
-  if (!positive && *lo < 0) {
+  if (ends == Ends::kNonNegative && *lo < 0) {
     Error(n, what + ": must be 0 or more, found " + Echo(n[0].Text()));
     return std::nullopt;
   }
@@ -249,6 +268,10 @@ void Values::ReadPose(const Node& n, const std::string& what, kinematics::Pose& 
       }
     }
     if (!ok) return;
+    if (mat.topRightCorner<3, 1>().cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      Error(m, what + ".matrix: a coordinate beyond the bound (|x| at most 1e9 in the file's unit)");
+      return;
+    }
     // Typed-in matrices carry rounding (0.7071...), so the rotation block is
     // accepted within 1e-4 and then made exactly orthonormal.
     if (!kinematics::IsRigid(mat, 1e-4)) {
@@ -264,7 +287,7 @@ void Values::ReadPose(const Node& n, const std::string& what, kinematics::Pose& 
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector4d wxyz(1, 0, 0, 0);
   if (n["position"]) {
-    auto p = Vector(n["position"], what + ".position", false);
+    auto p = Point(n["position"], what + ".position");
     if (!p) return;
     position = *p;
   }

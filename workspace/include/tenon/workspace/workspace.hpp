@@ -112,6 +112,9 @@ struct Object {
   std::string shape;
   std::string class_name;  ///< the class it was made from, or empty
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< length >= width >= height
+  /// The file's `box`: extents along the object frame's x, y, z (any order
+  /// of size); zero when the file gave none, and then `size` lies along x, y, z.
+  Eigen::Vector3d box = Eigen::Vector3d::Zero();
   double volume = 0;
   double area = 0;
   bool size_derived = false, volume_derived = false, area_derived = false;
