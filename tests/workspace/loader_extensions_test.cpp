@@ -145,7 +145,7 @@ TEST(Json, AJsonFileLoadsAsItsYaml) {
   EXPECT_EQ(a.objects[0].features[0].center, b.objects[0].features[0].center);
   EXPECT_FALSE(b.objects[0].features[0].graspable);
   EXPECT_EQ(b.objects[0].features[0].location.line, 1);
-  EXPECT_EQ(b.objects[0].features[0].location.column, 61);
+  EXPECT_EQ(b.objects[0].features[0].location.column, 63);  // the key's opening quote
 }
 
 }  // namespace
