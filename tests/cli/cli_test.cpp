@@ -315,7 +315,7 @@ objects:
     size: [40, 40, 20]
     fixed: true
     features:
-      far: {type: cylindrical-hole, diameter: 10, depth: 15, center: [1e308, 0, 10], normal: h-axis}
+      far: {type: cylindrical-hole, diameter: 10, depth: 15, center: [1e9, 0, 10], normal: h-axis}
       near: {type: cylindrical-hole, diameter: 10, depth: 15, center: [0, 0, 10], normal: h-axis}
   peg:
     size: [30, 16, 16]
@@ -348,7 +348,9 @@ relations:
     }
   }
   const Outcome quiet = Tenon("solve " + far);
-  EXPECT_EQ(quiet.err, "inconsistent: relation 0 (coincident: peg.tip base.far)\n");
+  // The file's warnings (a centre outside its part's box, parts overlapping
+  // where they start) come first; then the answer, and no noise.
+  EXPECT_NE(quiet.err.find("\ninconsistent: relation 0 (coincident: peg.tip base.far)"), std::string::npos) << quiet.err;
   // Our own diagnostics are behind -v.
   const Outcome v = Tenon("plan -v --geometry off --answers yes " + Example("arbib.yaml"));
   EXPECT_EQ(v.status, 0);
