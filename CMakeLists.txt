@@ -14,6 +14,7 @@ endif()
 option(TENON_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TENON_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(TENON_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(TENON_BUILD_PYTHON "Build the Python module tenon (python/, pybind11)" ON)
 set(TENON_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 find_program(CCACHE_PROGRAM ccache)
@@ -68,6 +69,15 @@ add_subdirectory(planner)
 add_subdirectory(assembly)
 add_subdirectory(commands)
 add_subdirectory(src)
+# The Python module (docs/python.md); not in sanitizer or fuzzing builds,
+# whose runtime an unsanitized interpreter cannot load.
+if(TENON_BUILD_PYTHON AND NOT TENON_SANITIZE AND NOT TENON_BUILD_FUZZERS)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  add_subdirectory(python)
+endif()
 
 if(TENON_BUILD_TESTS OR TENON_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # the random-instance generators live there

@@ -18,6 +18,7 @@ set(rank_tenon_planner 3)
 set(rank_tenon_assembly 4)
 set(rank_tenon_commands 5)
 set(rank_tenon 9)
+set(rank_tenon_python 9)  # python/: the module tenon, beside the command
 # Header folders (tenon/FOLDER/...) and the library they belong to.
 set(folder_core tenon_core)
 set(folder_kinematics tenon_kinematics)
