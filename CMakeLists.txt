@@ -69,15 +69,6 @@ add_subdirectory(planner)
 add_subdirectory(assembly)
 add_subdirectory(commands)
 add_subdirectory(src)
-# The Python module (docs/python.md); not in sanitizer or fuzzing builds,
-# whose runtime an unsanitized interpreter cannot load.
-if(TENON_BUILD_PYTHON AND NOT TENON_SANITIZE AND NOT TENON_BUILD_FUZZERS)
-  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
-  endif()
-  set(PYBIND11_FINDPYTHON ON)
-  add_subdirectory(python)
-endif()
 
 if(TENON_BUILD_TESTS OR TENON_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # the random-instance generators live there
@@ -88,6 +79,17 @@ if(TENON_BUILD_TESTS)
 endif()
 if(TENON_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+# The Python module (docs/python.md); not in sanitizer or fuzzing builds,
+# whose runtime an unsanitized interpreter cannot load.
+if(TENON_BUILD_PYTHON AND NOT TENON_SANITIZE AND NOT TENON_BUILD_FUZZERS)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  # pybind11 finds it with FindPython, whose hint is Python_EXECUTABLE.
+  set(Python_EXECUTABLE "${Python3_EXECUTABLE}")
+  set(PYBIND11_FINDPYTHON ON)
+  add_subdirectory(python)
 endif()
 
 install(EXPORT tenonTargets NAMESPACE tenon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tenon)

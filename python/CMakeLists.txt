@@ -29,3 +29,16 @@ set(TENON_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CAC
     "Where `cmake --install` puts the tenon Python package (relative to the prefix)")
 install(TARGETS tenon_python LIBRARY DESTINATION "${TENON_PYTHON_INSTALL_DIR}/tenon")
 install(FILES ${copied} DESTINATION "${TENON_PYTHON_INSTALL_DIR}/tenon")
+
+# The pytest suites (tests/python), run by ctest and so by scripts/test.sh:
+# the bindings against the command, and the viewer in headless Chromium.
+if(TENON_BUILD_TESTS)
+  foreach(suite bindings viewer)
+    add_test(NAME python_${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_${suite}.py
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_${suite} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TENON_CLI=$<TARGET_FILE:tenon>"
+      TIMEOUT 900)
+  endforeach()
+endif()

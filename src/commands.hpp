@@ -24,6 +24,7 @@ struct Options {
   std::string feature;
   bool verbose = false;  ///< -v: the command's own diagnostics on stderr
   bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
+  std::string output;     ///< view, export: -o, the file written
 };
 
 /// Reads the workspace named by `options.file`; `-` reads standard input,
@@ -47,5 +48,7 @@ int Validate(const Options& options);
 int Plan(const Options& options);
 int Solve(const Options& options);
 int Access(const Options& options);
+int View(const Options& options);    // view.cpp
+int Export(const Options& options);  // export.cpp
 
 }  // namespace tenon::cli

@@ -90,6 +90,18 @@ int main(int argc, char** argv) {
   access->add_option("--feature", options.feature, "OBJECT.FEATURE")->required();
   planning(access);
 
+  CLI::App* view = app.add_subcommand("view", "Write the plan as one self-contained HTML page with a 3D view");
+  common(view);
+  planning(view);
+  view->add_option("-o,--output", options.output, "the page to write (default plan.html)");
+
+  CLI::App* export_ = app.add_subcommand("export", "Write the subassembly after N steps as a .glb, .stl or .off file");
+  common(export_);
+  planning(export_);
+  export_->add_option("--after", options.after, "number of plan steps executed first")->required()
+      ->check(CLI::NonNegativeNumber);
+  export_->add_option("-o,--output", options.output, "the file to write: .glb, .stl or .off")->required();
+
   // With --json on the command line (as far as CLI11 read it), failures
   // are one JSON document on stdout too.
   auto wants_json = [&] {
@@ -116,6 +128,8 @@ int main(int argc, char** argv) {
     if (plan->parsed()) return tenon::cli::Plan(options);
     if (solve->parsed()) return tenon::cli::Solve(options);
     if (access->parsed()) return tenon::cli::Access(options);
+    if (view->parsed()) return tenon::cli::View(options);
+    if (export_->parsed()) return tenon::cli::Export(options);
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);
