@@ -14,7 +14,7 @@ target_link_libraries(tenon_python PRIVATE tenon_commands tenon_assembly tenon_p
                       tenon_workspace tenon_warnings)
 
 # The pure-Python files, copied next to the extension at build time.
-set(python_sources __init__.py)
+set(python_sources __init__.py plots.py sweep.py)
 set(copied "")
 foreach(f IN LISTS python_sources)
   add_custom_command(OUTPUT "${TENON_PYTHON_PACKAGE_DIR}/${f}"

@@ -22,6 +22,23 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+# npm for the viewer's three.js (Debian's nodejs and npm, unless a node is
+# there already).
+if ! command -v npm >/dev/null; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm >&2
+fi
+# three.js for `tenon view`, from the npm registry as viewer/package-lock.json
+# pins it, into build/viewer/node_modules (never committed); again only when
+# the lock file changed.
+mkdir -p build/viewer
+if ! cmp -s viewer/package-lock.json build/viewer/package-lock.json || [ ! -f build/viewer/node_modules/three/build/three.min.js ]; then
+  cp viewer/package.json viewer/package-lock.json build/viewer/
+  (cd build/viewer && npm ci --no-audit --no-fund --loglevel=error) >&2
+fi
+
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >&2
 cmake --build build -j "$jobs" >&2

@@ -17,7 +17,15 @@ add_custom_command(OUTPUT "${viewer_assets}"
   COMMAND ${CMAKE_COMMAND} -DTHREE=${TENON_THREE_JS} -DSCRIPT=${PROJECT_SOURCE_DIR}/viewer/viewer.js
           -DPAGE=${PROJECT_SOURCE_DIR}/viewer/page.html -DOUT=${viewer_assets} -P ${PROJECT_SOURCE_DIR}/viewer/embed.cmake
   DEPENDS ${viewer_inputs} COMMENT "Embedding the viewer's assets")
-target_sources(tenon PRIVATE scene.cpp view.cpp export.cpp "${viewer_assets}")
+target_sources(tenon PRIVATE scene.cpp view.cpp export.cpp generate.cpp bench.cpp "${viewer_assets}")
+# bench: the suite file (yaml-cpp), and the Python that draws its plots
+# (python/tenon/plots.py, from the build tree).
+target_link_libraries(tenon PRIVATE yaml-cpp)
+if(NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+target_compile_definitions(tenon PRIVATE TENON_PYTHON="${Python3_EXECUTABLE}"
+                           TENON_PYTHON_DIR="${CMAKE_BINARY_DIR}/python")
 target_link_libraries(tenon PRIVATE tenon_commands tenon_assembly tenon_planner tenon_solver tenon_workspace
                       nlohmann_json::nlohmann_json CLI11::CLI11 glog::glog tenon_warnings)
 target_compile_definitions(tenon PRIVATE TENON_VERSION="${PROJECT_VERSION}")

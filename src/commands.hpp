@@ -4,6 +4,7 @@
 // 3 undecided. Bad input is raised as tenon::InvalidInput.
 // docs/cli.md is the reference of what is here.
 
+#include <cstdint>
 #include <string>
 
 #include "tenon/assembly/geometric_model.hpp"
@@ -50,5 +51,9 @@ int Solve(const Options& options);
 int Access(const Options& options);
 int View(const Options& options);    // view.cpp
 int Export(const Options& options);  // export.cpp
+int Generate(const Options& options, const std::string& family, std::uint64_t seed, int size);  // generate.cpp
+/// bench.cpp: `options.file` is the suite; `list` prints its runs, `run`
+/// >= 0 runs only that one.
+int Bench(const Options& options, int jobs, bool list, long run);
 
 }  // namespace tenon::cli

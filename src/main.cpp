@@ -102,6 +102,26 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   export_->add_option("-o,--output", options.output, "the file to write: .glb, .stl or .off")->required();
 
+  std::string family;
+  std::uint64_t seed = 0;
+  int size = 3;
+  CLI::App* generate = app.add_subcommand("generate", "Write a random workspace of a family (docs/cli.md)");
+  generate->add_option("FAMILY", family, "plates-and-pegs, staples, bolts, mixed, symmetric, pigeonholes or clutter")->required();
+  generate->add_option("--seed", seed, "the random seed")->required();
+  generate->add_option("--size", size, "moving parts (1 to 200; default 3)");
+  generate->add_option("-o,--output", options.output, "the file to write (default: standard output)");
+
+  int jobs = 1;
+  bool list_runs = false;
+  long run_index = -1;
+  CLI::App* bench = app.add_subcommand("bench", "Run plan, access and commands over a suite of generated workspaces");
+  bench->add_option("SUITE", options.file, "the suite (YAML)")->required();
+  bench->add_option("-j,--jobs", jobs, "runs at once (default 1)");
+  bench->add_option("-o,--output", options.output, "the JSON lines to write; plots beside them");
+  bench->add_flag("--list", list_runs, "print the suite's runs, one JSON line each");
+  bench->add_option("--run", run_index, "run only the run of this index (0-based) and print its line")
+      ->check(CLI::NonNegativeNumber);
+
   // With --json on the command line (as far as CLI11 read it), failures
   // are one JSON document on stdout too.
   auto wants_json = [&] {
@@ -130,6 +150,8 @@ int main(int argc, char** argv) {
     if (access->parsed()) return tenon::cli::Access(options);
     if (view->parsed()) return tenon::cli::View(options);
     if (export_->parsed()) return tenon::cli::Export(options);
+    if (generate->parsed()) return tenon::cli::Generate(options, family, seed, size);
+    if (bench->parsed()) return tenon::cli::Bench(options, jobs, list_runs, run_index);
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);
