@@ -80,7 +80,7 @@ endif()
 if(TENON_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
-# The Python module (docs/python.md); not in sanitizer or fuzzing builds,
+# The Python module (python/README.md); not in sanitizer or fuzzing builds,
 # whose runtime an unsanitized interpreter cannot load.
 if(TENON_BUILD_PYTHON AND NOT TENON_SANITIZE AND NOT TENON_BUILD_FUZZERS)
   if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

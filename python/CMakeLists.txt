@@ -1,4 +1,4 @@
-# The Python module `tenon` (docs/python.md): a compiled core, `tenon._tenon`
+# The Python module `tenon` (python/README.md): a compiled core, `tenon._tenon`
 # (pybind11), under a pure-Python package. The package is assembled in
 # ${CMAKE_BINARY_DIR}/python/tenon, so that PYTHONPATH=build/python imports
 # it from the build tree; `cmake --install` puts it under
@@ -33,7 +33,7 @@ install(FILES ${copied} DESTINATION "${TENON_PYTHON_INSTALL_DIR}/tenon")
 # The pytest suites (tests/python), run by ctest and so by scripts/test.sh:
 # the bindings against the command, and the viewer in headless Chromium.
 if(TENON_BUILD_TESTS)
-  foreach(suite bindings viewer)
+  foreach(suite bindings viewer bench)
     add_test(NAME python_${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_${suite}.py
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

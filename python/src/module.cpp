@@ -1,5 +1,5 @@
 // tenon._tenon: the compiled core of the Python module `tenon`
-// (docs/python.md). A thin layer over the public C++ APIs: the workspace
+// (python/README.md). A thin layer over the public C++ APIs: the workspace
 // loader, planner::Plan with the geometric model's answerer and validator,
 // solver::Solve (on a workspace or on a Problem built in Python), the
 // geometric model's accessibility check and commands::Refine. Results are
@@ -14,6 +14,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -347,7 +348,7 @@ py::dict WorkspaceSummary(const WorkspaceHandle& h) {
 
 PYBIND11_MODULE(_tenon, m) {
   using namespace tenon::python;
-  m.doc() = "The compiled core of the tenon module (docs/python.md); use `import tenon`.";
+  m.doc() = "The compiled core of the tenon module (python/README.md); use `import tenon`.";
 
   // tenon.InputError(ValueError): .diagnostics is a list of
   // (file, line, column, message); the Python side makes them objects.
@@ -392,6 +393,21 @@ PYBIND11_MODULE(_tenon, m) {
       .def_readwrite("trace", &PlanArgs::trace);
 
   m.def("plan", &Plan, py::arg("workspace"), py::arg("args"), py::arg("commands"));
+  // For benchmarks/python_overhead.py: `count` plans of the workspace timed
+  // in C++, each building the geometric model as tenon.plan does, with no
+  // Python in the loop: (seconds per call, search steps summed).
+  m.def("time_plan_in_cpp", [](const WorkspaceHandle& h, const PlanArgs& args, int count) {
+    long steps = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < count; ++i) {
+      std::optional<tenon::assembly::GeometricModel> model;
+      if (args.geometry) model.emplace(*h.ws);
+      const tenon::planner::PlanResult r = RunPlan(*h.ws, args, model ? &*model : nullptr);
+      steps += r.stats.steps;  // used, so that nothing is optimised away
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / count;
+    return py::make_tuple(seconds, steps);
+  }, py::arg("workspace"), py::arg("args"), py::arg("count"));
   m.def("access", &Access, py::arg("workspace"), py::arg("after"), py::arg("feature"), py::arg("args"));
   m.def("solve_workspace", &SolveWorkspace, py::arg("workspace"));
 

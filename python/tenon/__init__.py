@@ -1,5 +1,5 @@
 """Tenon from Python: load a workspace, plan, solve, check access, refine to
-robot commands (docs/python.md).
+robot commands (python/README.md).
 
     import tenon
     ws = tenon.load("examples/huber.yaml")

@@ -1,4 +1,4 @@
-"""Shared fixtures of the Python tests (docs/python.md).
+"""Shared fixtures of the Python tests (python/README.md).
 
 Run from the top of a build:
 
