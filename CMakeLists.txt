@@ -14,6 +14,7 @@ endif()
 option(TENON_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TENON_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(TENON_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(TENON_BUILD_PYTHON "Build the Python module tenon (python/, pybind11)" ON)
 set(TENON_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 find_program(CCACHE_PROGRAM ccache)
@@ -81,6 +82,17 @@ if(TENON_BUILD_TESTS)
 endif()
 if(TENON_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+# The Python module (python/README.md); not in sanitizer or fuzzing builds,
+# whose runtime an unsanitized interpreter cannot load.
+if(TENON_BUILD_PYTHON AND NOT TENON_SANITIZE AND NOT TENON_BUILD_FUZZERS)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  # pybind11 finds it with FindPython, whose hint is Python_EXECUTABLE.
+  set(Python_EXECUTABLE "${Python3_EXECUTABLE}")
+  set(PYBIND11_FINDPYTHON ON)
+  add_subdirectory(python)
 endif()
 
 install(EXPORT tenonTargets NAMESPACE tenon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tenon)
