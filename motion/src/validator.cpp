@@ -1,0 +1,146 @@
+// The robot's check of a tentative plan, and the planning loop that moves a
+// blocking task earlier when the order allows it.
+
+#include "tenon/motion/validator.hpp"
+
+#include <algorithm>
+#include <functional>
+
+#include "tenon/commands/refine.hpp"
+#include "tenon/workspace/operation.hpp"
+
+namespace tenon::motion {
+
+namespace {
+
+/// The PlanResult the commands refine: the order and the chosen nodes.
+planner::PlanResult AsPlan(const Workspace& ws, const std::vector<int>& order, const std::vector<int>& choice,
+                           const planner::GoalNetwork& network) {
+  planner::PlanResult plan;
+  plan.status = planner::PlanStatus::kPlanned;
+  plan.sequence = order;
+  for (std::size_t t = 0; t < ws.tasks.size(); ++t) {
+    const planner::GoalNode& node = network.nodes[static_cast<std::size_t>(choice[t])];
+    planner::GoalChoice g;
+    g.task = static_cast<int>(t);
+    g.instruction = ws.tasks[t].text;
+    g.operation = ws.tasks[t].operation;
+    g.mating = node.mating;
+    g.op = node.op;
+    plan.goals.push_back(g);
+  }
+  return plan;
+}
+
+/// Whether adding before -> after keeps the order constraints acyclic.
+bool Acyclic(std::size_t n, const std::vector<std::pair<int, int>>& order) {
+  std::vector<std::vector<int>> next(n);
+  for (auto [a, b] : order) next[static_cast<std::size_t>(a)].push_back(b);
+  std::vector<int> state(n, 0);
+  std::function<bool(int)> visit = [&](int v) {
+    state[static_cast<std::size_t>(v)] = 1;
+    for (int w : next[static_cast<std::size_t>(v)]) {
+      if (state[static_cast<std::size_t>(w)] == 1) return false;
+      if (state[static_cast<std::size_t>(w)] == 0 && !visit(w)) return false;
+    }
+    state[static_cast<std::size_t>(v)] = 2;
+    return true;
+  };
+  for (std::size_t v = 0; v < n; ++v)
+    if (state[v] == 0 && !visit(static_cast<int>(v))) return false;
+  return true;
+}
+
+}  // namespace
+
+PathValidator::PathValidator(const Workspace& workspace, const RobotModel& robot, const PathOptions& options)
+    : workspace_(workspace), robot_(robot), options_(options) {}
+
+std::optional<planner::Nogood> PathValidator::Check(const std::vector<int>& order, const std::vector<int>& choice,
+                                                    const planner::GoalNetwork& network) {
+  const Workspace& ws = workspace_;
+  paths_.clear();
+  const planner::PlanResult plan = AsPlan(ws, order, choice, network);
+  const commands::Refinement refined = commands::Refine(ws, plan);
+  const std::vector<StepScene> scenes = StepScenes(ws, refined.steps);
+  // Which step last moved each object (its task), for the nogood.
+  std::vector<int> moved_by(ws.objects.size(), -1);
+  std::vector<std::pair<int, int>> prefix;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const int t = order[k];
+    prefix.push_back({t, choice[static_cast<std::size_t>(t)]});
+    auto found = cache_.find(prefix);
+    if (found == cache_.end()) found = cache_.emplace(prefix, PlanStep(ws, robot_, scenes[k], options_)).first;
+    const StepPath& path = found->second;
+    paths_.push_back(path);
+    if (!path.ok) {
+      planner::Nogood nogood;
+      nogood.choices = {prefix.back()};
+      nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + "): " + path.reason;
+      for (int o : path.obstacles) {
+        if (o >= static_cast<int>(ws.objects.size())) continue;
+        const int by = moved_by[static_cast<std::size_t>(o)];
+        if (by >= 0) {
+          // An earlier step put it in the way: that choice is part of the conflict.
+          const std::pair<int, int> c{by, choice[static_cast<std::size_t>(by)]};
+          if (std::find(nogood.choices.begin(), nogood.choices.end(), c) == nogood.choices.end()) nogood.choices.push_back(c);
+        } else if (!suggestion_) {
+          // A later task moves it away: doing that task first may clear the way.
+          for (std::size_t k2 = k + 1; k2 < order.size(); ++k2) {
+            const Task& later = ws.tasks[static_cast<std::size_t>(order[k2])];
+            const std::string& name = ws.objects[static_cast<std::size_t>(o)].name;
+            if (later.first == name || later.second == name) {
+              suggestion_ = std::pair<int, int>{order[k2], t};
+              break;
+            }
+          }
+        }
+      }
+      return nogood;
+    }
+    for (int o : scenes[k].carried) moved_by[static_cast<std::size_t>(o)] = t;
+  }
+  if (!refined.ok) return std::nullopt;  // the commands' own failure is reported by their caller
+  return std::nullopt;
+}
+
+planner::PlanResult PlanWithReordering(const Workspace& workspace, const planner::PlanOptions& options,
+                                       PathValidator& validator, Workspace* planned) {
+  Workspace ws = workspace;
+  validator.ClearSuggestion();
+  planner::PlanResult result = planner::Plan(ws, options);
+  std::vector<std::pair<int, int>> added;
+  for (std::size_t round = 0; round < ws.tasks.size() && result.status != planner::PlanStatus::kPlanned; ++round) {
+    const std::optional<std::pair<int, int>> s = validator.Suggestion();
+    if (!s || std::find(added.begin(), added.end(), *s) != added.end()) break;
+    std::vector<std::pair<int, int>> order = ws.order;
+    order.push_back(*s);
+    if (!Acyclic(ws.tasks.size(), order)) break;
+    Workspace next = ws;
+    next.order = order;
+    next.has_order = true;
+    validator.ClearSuggestion();
+    planner::PlanResult again = planner::Plan(next, options);
+    added.push_back(*s);
+    ws = std::move(next);
+    result = std::move(again);
+  }
+  if (planned) *planned = ws;
+  return result;
+}
+
+PlannedMotions PlanMotions(const Workspace& workspace, const RobotModel& robot, const std::vector<commands::Step>& steps,
+                           const PathOptions& options) {
+  PlannedMotions out;
+  for (const StepScene& sc : StepScenes(workspace, steps)) {
+    out.paths.push_back(PlanStep(workspace, robot, sc, options));
+    if (!out.paths.back().ok) {
+      out.reason = out.paths.back().reason;
+      return out;
+    }
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace tenon::motion
