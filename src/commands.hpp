@@ -5,9 +5,14 @@
 // docs/cli.md is the reference of what is here.
 
 #include <string>
+#include <vector>
 
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/planner/planner.hpp"
+
+namespace tenon::motion {
+struct StepPath;
+}  // namespace tenon::motion
 
 namespace tenon::cli {
 
@@ -24,6 +29,8 @@ struct Options {
   std::string feature;
   bool verbose = false;  ///< -v: the command's own diagnostics on stderr
   bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
+  int step = 0;           ///< path: the plan step (1-based)
+  bool robot_paths = true;  ///< plan: check each step's reach and path when the robot has an arm
 };
 
 /// Reads the workspace named by `options.file`; `-` reads standard input,
@@ -38,8 +45,11 @@ void Diagnose(const Options& options, const std::string& text);
 double ElapsedMs();
 
 /// Plans a loaded workspace with the command's options; `model` (may be
-/// null) answers questions and checks the plan on the solid model.
-planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model);
+/// null) answers questions and checks the plan on the solid model; with a
+/// robot arm (and options.robot_paths) the robot's reach and paths check it
+/// too, and `paths` (if not null) receives the plan's step paths.
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model,
+                               std::vector<motion::StepPath>* paths = nullptr);
 /// The exit status of a planning outcome.
 int ExitStatus(planner::PlanStatus status);
 
@@ -47,5 +57,6 @@ int Validate(const Options& options);
 int Plan(const Options& options);
 int Solve(const Options& options);
 int Access(const Options& options);
+int Path(const Options& options);
 
 }  // namespace tenon::cli

@@ -90,6 +90,11 @@ int main(int argc, char** argv) {
   access->add_option("--feature", options.feature, "OBJECT.FEATURE")->required();
   planning(access);
 
+  CLI::App* path = app.add_subcommand("path", "Plan the robot's motion for one step of the plan (docs/motion.md)");
+  common(path);
+  planning(path);
+  path->add_option("--step", options.step, "the plan step, from 1")->required()->check(CLI::PositiveNumber);
+
   // With --json on the command line (as far as CLI11 read it), failures
   // are one JSON document on stdout too.
   auto wants_json = [&] {
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
     if (plan->parsed()) return tenon::cli::Plan(options);
     if (solve->parsed()) return tenon::cli::Solve(options);
     if (access->parsed()) return tenon::cli::Access(options);
+    if (path->parsed()) return tenon::cli::Path(options);
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);

@@ -15,6 +15,8 @@
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/planner/planner.hpp"
+#include "tenon/motion/path_json.hpp"
+#include "tenon/motion/validator.hpp"
 
 namespace tenon::cli {
 
@@ -54,7 +56,8 @@ int ExitStatus(planner::PlanStatus status) {
   return 3;
 }
 
-planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model) {
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model,
+                               std::vector<motion::StepPath>* paths) {
   planner::PlanOptions plan_options;
   plan_options.trace = options.trace;
   plan_options.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
@@ -77,12 +80,20 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
     chain.Add(by_geometry.get());
     validators.Add(validator.get());
   }
+  // With an arm: every step's grasp reached and its path planned (issue 11).
+  const std::optional<motion::RobotModel> robot = options.robot_paths ? motion::MakeRobot(ws) : std::nullopt;
+  std::unique_ptr<motion::PathValidator> by_robot;
+  if (robot) {
+    by_robot = std::make_unique<motion::PathValidator>(ws, *robot);
+    validators.Add(by_robot.get());
+  }
   if (!validators.empty()) plan_options.validator = &validators;
   if (fallback) chain.Add(fallback.get());
   plan_options.answerer = &chain;
   Diagnose(options, std::string("planning ") + std::to_string(ws.tasks.size()) + " tasks, " + options.search +
                         " search, geometry " + (model ? "on" : "off") + ", answers " + (mode.empty() ? "none" : mode));
-  planner::PlanResult result = planner::Plan(ws, plan_options);
+  planner::PlanResult result = by_robot ? motion::PlanWithReordering(ws, plan_options, *by_robot) : planner::Plan(ws, plan_options);
+  if (by_robot && paths && result.status == planner::PlanStatus::kPlanned) *paths = by_robot->Paths();
   Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + " after " +
                         std::to_string(result.stats.steps) + " search steps (" + std::to_string(result.stats.backtracks) +
                         " backtracks, " + std::to_string(result.stats.conflicts) + " conflicts, " +
@@ -95,7 +106,8 @@ int Plan(const Options& options) {
   const Workspace ws = LoadInput(options);
   std::optional<assembly::GeometricModel> model;
   if (options.geometry) model.emplace(ws);
-  const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr);
+  std::vector<motion::StepPath> paths;
+  const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr, &paths);
   std::optional<commands::Refinement> refined;
   if (options.commands && result.status == planner::PlanStatus::kPlanned) refined = commands::Refine(ws, result);
   if (options.json) {
@@ -132,6 +144,11 @@ int Plan(const Options& options) {
                      {"orders_tried", result.stats.orders_tried}};
     if (options.trace) out["trace"] = result.trace;
     if (refined && refined->ok) out["steps"] = Json::parse(commands::StepsJson(refined->steps));
+    if (refined && refined->ok && paths.size() == refined->steps.size())
+      for (std::size_t k = 0; k < paths.size(); ++k) {
+        const Json p = Json::parse(motion::PathJson(ws, paths[k]));
+        for (auto it = p.begin(); it != p.end(); ++it) out["steps"][k][it.key()] = it.value();
+      }
     if (refined && !refined->ok) out["commands_failure"] = refined->reason;
     std::cout << out.dump(2) << "\n";
   } else {
@@ -160,6 +177,10 @@ int Plan(const Options& options) {
     for (const auto& q : result.questions)
       os << "question: " << q.text << " -> " << (q.accessible ? "yes" : "no") << " (by " << planner::ToString(q.by) << ")\n";
     if (refined && refined->ok) os << "commands:\n" << commands::StepsText(refined->steps);
+    if (refined && refined->ok && paths.size() == refined->steps.size()) {
+      os << "paths:\n";
+      for (std::size_t k = 0; k < paths.size(); ++k) os << "step " << k + 1 << ":\n" << motion::PathText(ws, paths[k]);
+    }
     std::cout << os.str();
   }
   if (refined && !refined->ok) {

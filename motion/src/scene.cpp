@@ -202,6 +202,7 @@ Scene::Scene(const Workspace& ws, const RobotModel& robot, const StepScene& step
     }
   }
   m.object_T_body.assign(m.bodies.size(), Pose::Identity());
+  for (Impl::Body& b : m.bodies) b.object->setUserData(nullptr);
   // The carried parts at their grasp.
   for (int o : step.carried) {
     Impl::Body h;
@@ -216,6 +217,7 @@ Scene::Scene(const Workspace& ws, const RobotModel& robot, const StepScene& step
     } else {
       h.object = std::make_unique<fcl::CollisionObjectd>(bvhs[static_cast<std::size_t>(o)]);
     }
+    h.object->setUserData(nullptr);
     m.bodies.push_back(std::move(h));
     m.segment_joint.push_back(-1);
     m.object_T_body.push_back(object_T_body);

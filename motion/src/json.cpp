@@ -1,0 +1,105 @@
+// The path of a step in JSON and text.
+
+#include "tenon/motion/path_json.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "tenon/core/text.hpp"
+
+namespace tenon::motion {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr double kPi = 3.14159265358979323846;
+
+/// Degrees, rounded to 1e-6 (the planner's last digits are noise).
+double Deg(double rad) {
+  const double r = std::round(rad * 180 / kPi * 1e6) / 1e6;
+  return r == 0 ? 0.0 : r;
+}
+double Clean(double x) {
+  const double r = std::round(x * 1e6) / 1e6;
+  return r == 0 ? 0.0 : r;
+}
+Json Joints(const JointVector& q) {
+  Json a = Json::array();
+  for (int i = 0; i < q.size(); ++i) a.push_back(Deg(q[i]));
+  return a;
+}
+Json PoseJson(const Pose& p) {
+  const Eigen::Quaterniond q(p.linear());
+  const Eigen::Vector3d t = p.translation();
+  return {{"position", Json::array({Clean(t.x()), Clean(t.y()), Clean(t.z())})},
+          {"rotation", Json::array({Clean(q.w()), Clean(q.x()), Clean(q.y()), Clean(q.z())})}};
+}
+Json Names(const Workspace& ws, const std::vector<int>& obstacles) {
+  Json a = Json::array();
+  for (int o : obstacles) a.push_back(ObstacleNames(ws, {o}));
+  return a;
+}
+
+}  // namespace
+
+std::string PathJson(const Workspace& ws, const StepPath& path) {
+  Json out = Json::object();
+  Json reach = Json::array();
+  for (std::size_t i = 0; i < path.grasps.size(); ++i) {
+    const GraspTry& g = path.grasps[i];
+    Json j = {{"grasp", g.label}, {"reachable", g.reachable}};
+    if (!g.reachable) j["reason"] = g.reason;
+    if (g.reachable) j["pose"] = PoseJson(g.world_T_gripper);
+    reach.push_back(j);
+  }
+  if (!path.ok) {
+    out["path_failure"] = path.reason;
+    out["obstacles"] = Names(ws, path.obstacles);
+    out["obstacles_found_by"] = path.obstacles_found_by;
+    out["reach"] = reach;
+    return out.dump();
+  }
+  Json p = Json::array(), held = Json::array(), approach = Json::array(), approach_held = Json::array();
+  for (const JointVector& q : path.path) p.push_back(Joints(q));
+  for (const Pose& h : path.held) held.push_back(PoseJson(h));
+  for (const JointVector& q : path.approach) approach.push_back(Joints(q));
+  for (const Pose& h : path.approach_held) approach_held.push_back(PoseJson(h));
+  out["path"] = p;
+  out["joints_at"] = {{"pick", Joints(path.pick)}, {"pre_insert", Joints(path.pre_insert)}, {"final", Joints(path.final_q)}};
+  out["held"] = held;
+  out["approach"] = approach;
+  out["approach_held"] = approach_held;
+  out["lift_waypoints"] = path.lift;
+  out["same_branch"] = path.same_branch;
+  out["path_length_deg"] = Deg(path.length);
+  out["planner_iterations"] = path.iterations;
+  out["reach"] = reach;
+  return out.dump();
+}
+
+std::string PathText(const Workspace& ws, const StepPath& path) {
+  std::ostringstream os;
+  for (const GraspTry& g : path.grasps)
+    os << "  grasp " << g.label << ": " << (g.reachable ? "reachable" : "rejected: " + g.reason) << "\n";
+  if (!path.ok) {
+    os << "  no path: " << path.reason << "\n";
+    if (!path.obstacles.empty()) os << "  obstacles: " << ObstacleNames(ws, path.obstacles) << " (by " << path.obstacles_found_by << ")\n";
+    return os.str();
+  }
+  auto joints = [&](const JointVector& q) {
+    std::string s = "[";
+    for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + FormatNumber(Deg(q[i]));
+    return s + "]";
+  };
+  os << "  joints at the pick " << joints(path.pick) << ", pre-insertion " << joints(path.pre_insert) << ", final "
+     << joints(path.final_q) << (path.same_branch ? " (one IK branch)" : " (the branch changes)") << "\n";
+  os << "  path: " << path.path.size() << " waypoints (lift " << path.lift << "), " << FormatNumber(Deg(path.length))
+     << " deg of joint motion, " << path.iterations << " planner iterations; approach " << path.approach.size()
+     << " waypoints along the insertion axis\n";
+  return os.str();
+}
+
+}  // namespace tenon::motion

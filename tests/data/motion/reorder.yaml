@@ -1,0 +1,45 @@
+# A spacer lies on the block beside its bore, where the fingers must go to
+# fit the peg (issue 11: a scene where moving one task earlier clears the
+# path). Task 2 takes the spacer away to its holder; done first, it clears
+# the way for task 1.
+tenon: 1
+units: mm
+objects:
+  block:
+    size: [80, 60, 40]
+    fixed: true
+    pose: {position: [450, 150, 20]}
+    features:
+      top: {type: rectangular-face, length: 80, width: 60, center: [0, 0, 20], normal: h-axis, inclusive: [bore]}
+      bore: {type: cylindrical-hole, diameter: 10, depth: 20, center: [-20, 0, 20], normal: h-axis}
+  peg:
+    size: [20, 20, 20]
+    pose: {position: [350, -200, 25]}
+    features:
+      tip: {type: cylindrical-shaft, diameter: 9.8, height: 15, center: [0, 0, -10], normal: neg-h-axis}
+      side-1: {type: rectangular-face, length: 20, width: 20, center: [0, 10, 0], normal: w-axis}
+      side-2: {type: rectangular-face, length: 20, width: 20, center: [0, -10, 0], normal: neg-w-axis}
+  spacer:
+    size: [60, 24, 20]
+    pose: {position: [440, 175, 50]}
+    features:
+      post: {type: cylindrical-shaft, diameter: 8, height: 10, center: [0, 0, 10], normal: h-axis}
+      front: {type: rectangular-face, length: 60, width: 20, center: [0, 12, 0], normal: w-axis}
+      back: {type: rectangular-face, length: 60, width: 20, center: [0, -12, 0], normal: neg-w-axis}
+  holder:
+    size: [60, 60, 30]
+    fixed: true
+    pose: {position: [250, 300, 15]}
+    features:
+      socket: {type: cylindrical-hole, diameter: 8.2, depth: 10, center: [0, 0, 15], normal: h-axis}
+tasks:
+  - fit peg into block
+  - fit spacer into holder
+robot:
+  arm: ur5e
+  base: {position: [0, 0, 0], rotation: [1, 0, 0, 0]}
+  gripper:
+    opening: [0, 85]
+    finger: [20, 8, 40]
+    force: [5, 140]
+    friction: 0.8

@@ -1,0 +1,1 @@
+tenon_add_test(motion_test SOURCES path_test.cpp LIBS tenon_motion tenon_commands tenon_assembly tenon_planner tenon_workspace)

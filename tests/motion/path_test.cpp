@@ -1,0 +1,177 @@
+// Motion: every step of a workspace with a robot has a reachable grasp and a
+// collision-free path, re-checked densely here in the exact FCL model; a
+// wall between the parts and the assembly makes the plan infeasible naming
+// the wall; a part in the way that a later task takes away is cleared by
+// doing that task first.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/refine.hpp"
+#include "tenon/motion/motion.hpp"
+#include "tenon/motion/validator.hpp"
+#include "tenon/planner/planner.hpp"
+#include "tenon/workspace/loader.hpp"
+
+namespace tenon::motion {
+namespace {
+
+std::string Data(const std::string& name) { return std::string(TENON_SOURCE_DIR) + "/tests/data/motion/" + name; }
+
+/// Plans as `tenon plan` does with a robot: the solid model first, then the robot's check.
+struct Planned {
+  Workspace ws;
+  Workspace planned_on;
+  RobotModel robot;
+  planner::PlanResult result;
+};
+
+Planned PlanFile(const std::string& name) {
+  Planned p;
+  p.ws = LoadWorkspace(Data(name));
+  p.robot = *MakeRobot(p.ws);
+  assembly::GeometricModel model(p.ws);
+  assembly::GeometryAnswerer answerer(model);
+  assembly::GeometryValidator geometry(model);
+  PathValidator paths(p.ws, p.robot);
+  planner::ChainValidator chain;
+  chain.Add(&geometry);
+  chain.Add(&paths);
+  planner::FixedAnswerer no(false);
+  planner::ChainAnswerer answers;
+  answers.Add(&answerer);
+  answers.Add(&no);
+  planner::PlanOptions po;
+  po.answerer = &answers;
+  po.validator = &chain;
+  p.result = PlanWithReordering(p.ws, po, paths, &p.planned_on);
+  return p;
+}
+
+/// Every joint vector between a and b, no joint turning more than 0.002 rad
+/// from one to the next, is free in the exact model.
+void ExpectFree(const Scene& scene, const JointVector& a, const JointVector& b, const std::vector<Contact>& allowed,
+                const std::string& what) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / 0.002)));
+  for (int i = 0; i <= n; ++i) {
+    const JointVector q = a + (b - a) * (static_cast<double>(i) / n);
+    const std::vector<Contact> c = scene.Collisions(q, allowed);
+    ASSERT_TRUE(c.empty()) << what << ": " << scene.BodyName(c[0].body) << " meets " << scene.ObstacleName(c[0].obstacle)
+                           << " at " << i << "/" << n;
+  }
+}
+
+void ExpectDenselyFree(const Workspace& ws, const RobotModel& robot, const StepScene& sc, const StepPath& path) {
+  ASSERT_TRUE(path.ok) << path.reason;
+  ASSERT_GE(path.grasp, 0);
+  Scene exact(ws, robot, sc, 0);
+  exact.SetGrasp(path.grasps[static_cast<std::size_t>(path.grasp)].world_T_gripper);
+  const kinematics::SerialArm& arm = robot.arm;
+  // The key poses are the step's: the gripper at the pick, the moving part at the end.
+  EXPECT_TRUE(arm.WorldTTool(path.pick).isApprox(path.grasps[static_cast<std::size_t>(path.grasp)].world_T_gripper, 1e-6));
+  EXPECT_TRUE(exact.MovingAt(path.final_q).isApprox(sc.world_T_moving_final, 1e-6));
+  EXPECT_TRUE(exact.MovingAt(path.pre_insert).translation().isApprox(
+      sc.world_T_moving_final.translation() - sc.insert_direction * sc.pre_distance, 1e-6));
+  ASSERT_GE(path.path.size(), 2u);
+  EXPECT_TRUE(path.path.front().isApprox(path.pick));
+  EXPECT_TRUE(path.path.back().isApprox(path.pre_insert));
+  for (const JointVector& q : path.path) EXPECT_TRUE(arm.WithinLimits(q, 1e-9));
+  // The lift may leave the part's support; from there on nothing may touch.
+  for (std::size_t i = 1; i < path.path.size(); ++i)
+    ExpectFree(exact, path.path[i - 1], path.path[i], static_cast<int>(i) <= path.lift ? path.allowed_lift : std::vector<Contact>{},
+               "path segment " + std::to_string(i));
+  for (std::size_t i = 1; i < path.approach.size(); ++i)
+    ExpectFree(exact, path.approach[i - 1], path.approach[i], path.allowed_approach, "approach segment " + std::to_string(i));
+  // The approach is straight along the insertion axis.
+  const Eigen::Vector3d start = arm.WorldTTool(path.approach.front()).translation();
+  for (const JointVector& q : path.approach) {
+    const Eigen::Vector3d d = arm.WorldTTool(q).translation() - start;
+    EXPECT_LT((d - sc.insert_direction * d.dot(sc.insert_direction)).norm(), 1e-6);
+  }
+  // The lift's contacts are the carried part's only.
+  for (const Contact& c : path.allowed_lift)
+    EXPECT_NE(std::find(sc.carried.begin(), sc.carried.end(), ws.ObjectIndex(exact.BodyName(c.body))), sc.carried.end());
+}
+
+TEST(Motion, EveryStepOfTheCellHasACollisionFreePathCheckedDensely) {
+  Planned p = PlanFile("cell.yaml");
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  const commands::Refinement refined = commands::Refine(p.ws, p.result);
+  ASSERT_TRUE(refined.ok) << refined.reason;
+  const std::vector<StepScene> scenes = StepScenes(p.ws, refined.steps);
+  ASSERT_EQ(scenes.size(), 2u);
+  for (const StepScene& sc : scenes) {
+    SCOPED_TRACE("step " + std::to_string(sc.step + 1));
+    const StepPath path = PlanStep(p.ws, p.robot, sc);
+    ExpectDenselyFree(p.ws, p.robot, sc, path);
+  }
+}
+
+TEST(Motion, ThePathIsTheSameWhateverRanBefore) {
+  Planned p = PlanFile("cell.yaml");
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  const commands::Refinement refined = commands::Refine(p.ws, p.result);
+  const std::vector<StepScene> scenes = StepScenes(p.ws, refined.steps);
+  const StepPath first = PlanStep(p.ws, p.robot, scenes[1]);
+  const StepPath other = PlanStep(p.ws, p.robot, scenes[0]);
+  const StepPath again = PlanStep(p.ws, p.robot, scenes[1]);
+  ASSERT_TRUE(first.ok && other.ok && again.ok);
+  ASSERT_EQ(first.path.size(), again.path.size());
+  for (std::size_t i = 0; i < first.path.size(); ++i) EXPECT_EQ(first.path[i], again.path[i]);
+  EXPECT_EQ(first.iterations, again.iterations);
+}
+
+TEST(Motion, AWallBetweenThePartsAndTheAssemblyIsNamed) {
+  Planned p = PlanFile("wall.yaml");
+  ASSERT_NE(p.result.status, planner::PlanStatus::kPlanned);
+  EXPECT_EQ(p.result.status, planner::PlanStatus::kInfeasible) << p.result.explanation;
+  EXPECT_NE(p.result.explanation.find("wall"), std::string::npos) << p.result.explanation;
+  // The step alone says the same, with the wall among its obstacles.
+  Workspace ws = LoadWorkspace(Data("wall.yaml"));
+  planner::PlanResult plain = planner::Plan(ws);
+  ASSERT_EQ(plain.status, planner::PlanStatus::kPlanned);
+  const commands::Refinement refined = commands::Refine(ws, plain);
+  const std::vector<StepScene> scenes = StepScenes(ws, refined.steps);
+  const StepPath path = PlanStep(ws, p.robot, scenes[0]);
+  EXPECT_FALSE(path.ok);
+  EXPECT_NE(std::find(path.obstacles.begin(), path.obstacles.end(), ws.ObjectIndex("wall")), path.obstacles.end()) << path.reason;
+}
+
+TEST(Motion, ATaskThatClearsTheWayIsMovedEarlier) {
+  // In the file's order the spacer is in the way of the peg's fingers.
+  Workspace ws = LoadWorkspace(Data("reorder.yaml"));
+  const RobotModel robot = *MakeRobot(ws);
+  planner::PlanResult plain = planner::Plan(ws);
+  ASSERT_EQ(plain.status, planner::PlanStatus::kPlanned);
+  ASSERT_EQ(plain.sequence, (std::vector<int>{0, 1}));
+  const commands::Refinement refined = commands::Refine(ws, plain);
+  const std::vector<StepScene> scenes = StepScenes(ws, refined.steps);
+  const StepPath blocked = PlanStep(ws, robot, scenes[0]);
+  ASSERT_FALSE(blocked.ok);
+  EXPECT_NE(std::find(blocked.obstacles.begin(), blocked.obstacles.end(), ws.ObjectIndex("spacer")), blocked.obstacles.end())
+      << blocked.reason;
+  // The planner with the robot's check takes the spacer away first.
+  Planned p = PlanFile("reorder.yaml");
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  EXPECT_EQ(p.result.sequence, (std::vector<int>{1, 0}));
+  const commands::Refinement again = commands::Refine(p.ws, p.result);
+  ASSERT_TRUE(again.ok) << again.reason;
+  const std::vector<StepScene> ordered = StepScenes(p.ws, again.steps);
+  for (const StepScene& sc : ordered) {
+    SCOPED_TRACE("step " + std::to_string(sc.step + 1));
+    ExpectDenselyFree(p.ws, p.robot, sc, PlanStep(p.ws, p.robot, sc));
+  }
+}
+
+TEST(Motion, NoArmNoRobot) {
+  Workspace ws = LoadWorkspace(Data("cell.yaml"));
+  ws.robot.arm.clear();
+  EXPECT_FALSE(MakeRobot(ws).has_value());
+}
+
+}  // namespace
+}  // namespace tenon::motion
