@@ -1,7 +1,7 @@
-# A spacer lies on the block beside its bore, where the fingers must go to
-# fit the peg (issue 11: a scene where moving one task earlier clears the
-# path). Task 2 takes the spacer away to its holder; done first, it clears
-# the way for task 1.
+# A spacer stands beside the peg, where the fingers must go to pick the peg
+# up (issue 11: a scene where moving one task earlier clears the path).
+# Task 2 puts the spacer into its holder; done first, it clears the way for
+# task 1. The spacer is held across x, so the peg is not in its way.
 tenon: 1
 units: mm
 objects:
@@ -20,18 +20,18 @@ objects:
       side-1: {type: rectangular-face, length: 20, width: 20, center: [0, 10, 0], normal: w-axis}
       side-2: {type: rectangular-face, length: 20, width: 20, center: [0, -10, 0], normal: neg-w-axis}
   spacer:
-    size: [60, 24, 20]
-    pose: {position: [440, 175, 50]}
+    size: [20, 20, 20]
+    pose: {position: [350, -176, 25]}
     features:
-      post: {type: cylindrical-shaft, diameter: 8, height: 10, center: [0, 0, 10], normal: h-axis}
-      front: {type: rectangular-face, length: 60, width: 20, center: [0, 12, 0], normal: w-axis}
-      back: {type: rectangular-face, length: 60, width: 20, center: [0, -12, 0], normal: neg-w-axis}
+      tip: {type: cylindrical-shaft, diameter: 7.8, height: 15, center: [0, 0, -10], normal: neg-h-axis}
+      end-1: {type: rectangular-face, length: 20, width: 20, center: [10, 0, 0], normal: l-axis}
+      end-2: {type: rectangular-face, length: 20, width: 20, center: [-10, 0, 0], normal: neg-l-axis}
   holder:
     size: [60, 60, 30]
     fixed: true
     pose: {position: [250, 300, 15]}
     features:
-      socket: {type: cylindrical-hole, diameter: 8.2, depth: 10, center: [0, 0, 15], normal: h-axis}
+      socket: {type: cylindrical-hole, diameter: 8, depth: 15, center: [0, 0, 15], normal: h-axis}
 tasks:
   - fit peg into block
   - fit spacer into holder
