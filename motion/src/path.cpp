@@ -379,7 +379,17 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
         failure = why;
       }
     };
+    // The pick's branches, those nearest a pre-insertion solution of their
+    // own first (one IK branch along the step where possible).
+    std::vector<std::pair<double, JointVector>> ordered;
     for (const JointVector& qp : picks.solutions) {
+      kinematics::IkOptions near;
+      near.reference = qp;
+      const kinematics::IkResult pre = kinematics::SolveIk(arm, pre_g, near);
+      ordered.push_back({pre.solutions.empty() ? 1e9 : (pre.solutions.front() - qp).norm(), qp});
+    }
+    std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [distance, qp] : ordered) {
       Reached r;
       r.pick = qp;
       // At the pick the carried part may rest on anything; nothing else may touch.
@@ -432,8 +442,15 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
         const JointVector& qf = fins.solutions.front();
         Reached::Goal goal;
         goal.pre = qq;
+        // The carried parts enter the stationary ones (their holes are solid here).
+        for (int b = 0; b < exact.Bodies(); ++b)
+          if (std::find(sc.carried.begin(), sc.carried.end(), ws.ObjectIndex(exact.BodyName(b))) != sc.carried.end())
+            for (int o : sc.stationary) {
+              goal.allowed_exact.push_back({b, o});
+              goal.allowed_plan.push_back({b, o});
+            }
         bool ok = true;
-        for (const Contact& c : exact.Collisions(qf)) {
+        for (const Contact& c : exact.Collisions(qf, goal.allowed_exact)) {
           if (stationary(c.obstacle) && (exact.BodyName(c.body).rfind("arm link", 0) != 0)) {
             goal.allowed_exact.push_back(c);
             continue;
@@ -443,7 +460,7 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
           break;
         }
         if (!ok) continue;
-        for (const Contact& c : plan.Collisions(qf))
+        for (const Contact& c : plan.Collisions(qf, goal.allowed_plan))
           if (stationary(c.obstacle)) goal.allowed_plan.push_back(c);
         if (!Chain(robot, plan_check, qq, sc.insert_direction * sc.pre_distance, goal.allowed_plan, goal.approach, why, hit)) {
           fail(6, "on the approach along the insertion axis, " + std::string(hit ? Meets(plan, *hit) : why), hit);
@@ -485,7 +502,16 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
   std::map<int, int> hits;
   plan_check.hits = &hits;
   int iterations = 0;
-  std::optional<std::vector<JointVector>> raw = Search(robot, plan_check, reached->lift.back(), goals, options, iterations);
+  // The nearest pre-insertion branch alone first, with half the budget; then any.
+  PathOptions half = options;
+  half.max_iterations = std::max(1, options.max_iterations / 2);
+  std::optional<std::vector<JointVector>> raw =
+      Search(robot, plan_check, reached->lift.back(), {goals.front()}, goals.size() > 1 ? half : options, iterations);
+  if (!raw && goals.size() > 1) {
+    int more = 0;
+    raw = Search(robot, plan_check, reached->lift.back(), goals, half, more);
+    iterations += more;
+  }
   plan_check.hits = nullptr;
   out.iterations = iterations;
   if (!raw) {

@@ -333,6 +333,7 @@ std::string Scene::ObstacleName(int obstacle) const {
 }
 
 int Scene::Obstacles() const { return impl_->n_objects + 1; }
+int Scene::Bodies() const { return static_cast<int>(impl_->bodies.size()); }
 long Scene::Checks() const { return impl_->checks; }
 
 }  // namespace tenon::motion

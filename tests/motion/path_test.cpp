@@ -167,6 +167,31 @@ TEST(Motion, ATaskThatClearsTheWayIsMovedEarlier) {
   }
 }
 
+TEST(Motion, APillarInTheWayIsPassedByTheSearchOrNamedWhenTheBudgetIsTooSmall) {
+  Planned p = PlanFile("pillar.yaml");
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  const commands::Refinement refined = commands::Refine(p.ws, p.result);
+  ASSERT_TRUE(refined.ok) << refined.reason;
+  const std::vector<StepScene> scenes = StepScenes(p.ws, refined.steps);
+  int searched = -1;
+  for (const StepScene& sc : scenes) {
+    SCOPED_TRACE("step " + std::to_string(sc.step + 1));
+    const StepPath path = PlanStep(p.ws, p.robot, sc);
+    ExpectDenselyFree(p.ws, p.robot, sc, path);
+    if (path.iterations > 1 && searched < 0) searched = sc.step;
+  }
+  // The pillar stands between the pick and the block for some step: the
+  // straight joint motion does not pass and the search goes round it.
+  ASSERT_GE(searched, 0);
+  PathOptions tiny;
+  tiny.max_iterations = 1;
+  const StepPath blocked = PlanStep(p.ws, p.robot, scenes[static_cast<std::size_t>(searched)], tiny);
+  ASSERT_FALSE(blocked.ok);
+  EXPECT_EQ(blocked.obstacles, (std::vector<int>{p.ws.ObjectIndex("pillar")})) << blocked.reason;
+  EXPECT_EQ(blocked.obstacles_found_by, "removal");
+  EXPECT_NE(blocked.reason.find("blocked by pillar"), std::string::npos) << blocked.reason;
+}
+
 TEST(Motion, NoArmNoRobot) {
   Workspace ws = LoadWorkspace(Data("cell.yaml"));
   ws.robot.arm.clear();

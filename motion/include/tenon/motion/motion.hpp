@@ -110,6 +110,8 @@ class Scene {
   /// An object's name, or "table".
   std::string ObstacleName(int obstacle) const;
   int Obstacles() const;
+  /// Number of robot bodies (link segments, palm, fingers, carried parts).
+  int Bodies() const;
   /// Number of collision checks (narrow-phase queries) so far.
   long Checks() const;
 
