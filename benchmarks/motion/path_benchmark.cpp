@@ -86,11 +86,11 @@ int main(int argc, char** argv) {
   std::vector<int> sizes;
   for (int i = 2; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {10, 30, 100};
-  std::printf("| parts | tables | success | median CPU s | p95 CPU s | median path length (rad) | median narrow-phase checks |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| parts | tables | success | median CPU s | p95 CPU s | median path length (rad) | searched (> 1 iteration) | max iterations |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int parts : sizes) {
-    std::vector<double> times, lengths, checks;
-    int ok = 0, planned = 0;
+    std::vector<double> times, lengths;
+    int ok = 0, planned = 0, searched = 0, most = 0;
     for (int t = 0; t < tables; ++t) {
       const std::string file = "/tmp/tenon_motion_bench_" + std::to_string(parts) + "_" + std::to_string(t) + ".yaml";
       if (FILE* f = std::fopen(file.c_str(), "w")) {
@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
       const double t0 = CpuSeconds();
       const tenon::motion::StepPath path = tenon::motion::PlanStep(ws, robot, scenes[0]);
       times.push_back(CpuSeconds() - t0);
+      if (path.iterations > 1) ++searched;
+      most = std::max(most, path.iterations);
       if (path.ok) {
         ++ok;
         lengths.push_back(path.length);
@@ -122,9 +124,8 @@ int main(int argc, char** argv) {
       std::sort(v.begin(), v.end());
       return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1))];
     };
-    std::printf("| %d | %d | %d/%d | %.3f | %.3f | %.2f | - |\n", parts, planned, ok, planned, quantile(times, 0.5),
-                quantile(times, 0.95), quantile(lengths, 0.5));
-    (void)checks;
+    std::printf("| %d | %d | %d/%d | %.3f | %.3f | %.2f | %d | %d |\n", parts, planned, ok, planned, quantile(times, 0.5),
+                quantile(times, 0.95), quantile(lengths, 0.5), searched, most);
   }
   return 0;
 }
