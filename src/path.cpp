@@ -35,7 +35,8 @@ int Path(const Options& options) {
   const commands::Refinement refined = commands::Refine(ws, result);
   if (options.step < 1 || options.step > static_cast<int>(result.sequence.size()))
     throw InvalidInput(SourceLocation{ws.file, 0, 0}, "tenon path: --step " + std::to_string(options.step) +
-                                                          ": the plan has " + std::to_string(result.sequence.size()) + " steps");
+                                                          ": the plan has " + std::to_string(result.sequence.size()) +
+                                                          (result.sequence.size() == 1 ? " step" : " steps"));
   if (static_cast<int>(refined.steps.size()) < options.step) {
     std::cerr << "infeasible: " << refined.reason << "\n";
     if (options.json) std::cout << nlohmann::ordered_json{{"status", "infeasible"}, {"explanation", refined.reason}}.dump(2) << "\n";

@@ -76,7 +76,16 @@ std::optional<planner::Nogood> PathValidator::Check(const std::vector<int>& orde
     if (!path.ok) {
       planner::Nogood nogood;
       nogood.choices = {prefix.back()};
-      nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + "): " + path.reason;
+      std::string features;
+      for (const MatingPair& m : network.nodes[static_cast<std::size_t>(prefix.back().second)].mating) {
+        auto nm = [&](FeatureId f) {
+          const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
+          return o.name + "." + o.features[static_cast<std::size_t>(f.feature)].name;
+        };
+        features += (features.empty() ? "" : ", ") + nm(m.first) + " -> " + nm(m.second);
+      }
+      nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + ", " + features +
+                      "): " + path.reason;
       for (int o : path.obstacles) {
         if (o >= static_cast<int>(ws.objects.size())) continue;
         const int by = moved_by[static_cast<std::size_t>(o)];
