@@ -93,7 +93,7 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
   Diagnose(options, std::string("planning ") + std::to_string(ws.tasks.size()) + " tasks, " + options.search +
                         " search, geometry " + (model ? "on" : "off") + ", answers " + (mode.empty() ? "none" : mode));
   planner::PlanResult result = by_robot ? motion::PlanWithReordering(ws, plan_options, *by_robot) : planner::Plan(ws, plan_options);
-  if (by_robot && paths && result.status == planner::PlanStatus::kPlanned) *paths = by_robot->Paths();
+  if (by_robot && paths && result.status == planner::PlanStatus::kPlanned) *paths = by_robot->PathsOf(result);
   Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + " after " +
                         std::to_string(result.stats.steps) + " search steps (" + std::to_string(result.stats.backtracks) +
                         " backtracks, " + std::to_string(result.stats.conflicts) + " conflicts, " +

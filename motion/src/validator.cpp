@@ -51,7 +51,29 @@ bool Acyclic(std::size_t n, const std::vector<std::pair<int, int>>& order) {
   return true;
 }
 
+/// A plan prefix's step: its task and mating pairs.
+void AppendKey(std::vector<int>& key, int task, const std::vector<MatingPair>& mating) {
+  key.push_back(task);
+  for (const MatingPair& m : mating) key.insert(key.end(), {m.first.object, m.first.feature, m.second.object, m.second.feature});
+  key.push_back(-1);
+}
+
 }  // namespace
+
+std::vector<StepPath> PathValidator::PathsOf(const planner::PlanResult& plan) {
+  std::vector<StepPath> out;
+  const commands::Refinement refined = commands::Refine(workspace_, plan);
+  const std::vector<StepScene> scenes = StepScenes(workspace_, refined.steps);
+  std::vector<int> key;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const int t = plan.sequence[k];
+    AppendKey(key, t, plan.goals[static_cast<std::size_t>(t)].mating);
+    auto found = cache_.find(key);
+    if (found == cache_.end()) found = cache_.emplace(key, PlanStep(workspace_, robot_, scenes[k], options_)).first;
+    out.push_back(found->second);
+  }
+  return out;
+}
 
 PathValidator::PathValidator(const Workspace& workspace, const RobotModel& robot, const PathOptions& options)
     : workspace_(workspace), robot_(robot), options_(options) {}
@@ -66,11 +88,13 @@ std::optional<planner::Nogood> PathValidator::Check(const std::vector<int>& orde
   // Which step last moved each object (its task), for the nogood.
   std::vector<int> moved_by(ws.objects.size(), -1);
   std::vector<std::pair<int, int>> prefix;
+  std::vector<int> key;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
     const int t = order[k];
     prefix.push_back({t, choice[static_cast<std::size_t>(t)]});
-    auto found = cache_.find(prefix);
-    if (found == cache_.end()) found = cache_.emplace(prefix, PlanStep(ws, robot_, scenes[k], options_)).first;
+    AppendKey(key, t, network.nodes[static_cast<std::size_t>(prefix.back().second)].mating);
+    auto found = cache_.find(key);
+    if (found == cache_.end()) found = cache_.emplace(key, PlanStep(ws, robot_, scenes[k], options_)).first;
     const StepPath& path = found->second;
     paths_.push_back(path);
     if (!path.ok) {

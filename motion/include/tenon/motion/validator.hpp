@@ -31,6 +31,9 @@ class PathValidator : public planner::PlanValidator {
   /// The paths of the last plan checked, in its execution order (up to the
   /// step that failed).
   const std::vector<StepPath>& Paths() const { return paths_; }
+  /// The paths of a planned plan's steps, in execution order (those the
+  /// checks found, else planned now).
+  std::vector<StepPath> PathsOf(const planner::PlanResult& plan);
 
  private:
   const Workspace& workspace_;
@@ -38,8 +41,8 @@ class PathValidator : public planner::PlanValidator {
   PathOptions options_;
   std::optional<std::pair<int, int>> suggestion_;
   std::vector<StepPath> paths_;
-  /// Per plan prefix (its (task, node) choices in order), the step's path.
-  std::map<std::vector<std::pair<int, int>>, StepPath> cache_;
+  /// Per plan prefix (its tasks and their mating pairs in order), the step's path.
+  std::map<std::vector<int>, StepPath> cache_;
 };
 
 /// Plans with `options` (whose validator chain must hold `validator`); when

@@ -1,0 +1,92 @@
+// `tenon plan --commands` with a robot attaches each step's path; `tenon
+// path FILE --step N` plans one step alone; exit codes and determinism.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Outcome Tenon(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(getpid());
+  const std::string out = (dir / ("tenon_motion_out." + tag)).string(), err = (dir / ("tenon_motion_err." + tag)).string();
+  const std::string command = std::string(TENON_BINARY) + " " + args + " </dev/null >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+std::string Data(const std::string& name) { return std::string(TENON_SOURCE_DIR) + "/tests/data/motion/" + name; }
+
+TEST(MotionCli, PlanCommandsAttachesAPathToEveryStep) {
+  const Outcome r = Tenon("plan " + Data("cell.yaml") + " --commands --json --answers no");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["steps"].size(), 2u);
+  for (const auto& s : j["steps"]) {
+    ASSERT_TRUE(s.contains("path")) << s.dump();
+    EXPECT_GE(s["path"].size(), 2u);
+    EXPECT_EQ(s["path"].size(), s["held"].size());
+    EXPECT_EQ(s["path"].front(), s["joints_at"]["pick"]);
+    EXPECT_EQ(s["path"].back(), s["joints_at"]["pre_insert"]);
+    EXPECT_EQ(s["approach"].back(), s["joints_at"]["final"]);
+    EXPECT_EQ(s["path"][0].size(), 6u);
+  }
+  // Byte-identical on a second run.
+  EXPECT_EQ(Tenon("plan " + Data("cell.yaml") + " --commands --json --answers no").out, r.out);
+  // The text names the paths too.
+  const Outcome text = Tenon("plan " + Data("cell.yaml") + " --commands --answers no");
+  EXPECT_NE(text.out.find("paths:\nstep 1:"), std::string::npos) << text.out;
+}
+
+TEST(MotionCli, PathOfOneStep) {
+  const Outcome r = Tenon("path " + Data("pillar.yaml") + " --step 1 --json --answers no");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "found");
+  EXPECT_EQ(j["step"], 1);
+  EXPECT_GE(j["path"].size(), 2u);
+}
+
+TEST(MotionCli, AWallIsNamedAndExitIsOne) {
+  const Outcome plan = Tenon("plan " + Data("wall.yaml") + " --answers no");
+  EXPECT_EQ(plan.status, 1);
+  EXPECT_NE(plan.err.find("wall"), std::string::npos) << plan.err;
+  const Outcome path = Tenon("path " + Data("wall.yaml") + " --step 1 --json --answers no");
+  EXPECT_EQ(path.status, 1);
+  const nlohmann::json j = nlohmann::json::parse(path.out);
+  EXPECT_EQ(j["status"], "infeasible");
+  const auto& obstacles = j["obstacles"];
+  EXPECT_NE(std::find(obstacles.begin(), obstacles.end(), "wall"), obstacles.end()) << path.out;
+}
+
+TEST(MotionCli, BadStepOrNoArmIsBadInput) {
+  EXPECT_EQ(Tenon("path " + Data("cell.yaml") + " --step 3 --answers no").status, 2);
+  EXPECT_EQ(Tenon("path " + Data("cell.yaml") + " --step 0 --answers no").status, 2);
+  const Outcome r = Tenon("path " + std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml --step 1 --answers no");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no robot arm"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+}  // namespace
