@@ -14,6 +14,7 @@ if(TENON_BUILD_BENCHMARKS)
     endif()
   endforeach()
   add_subdirectory(kinematics)
+  add_subdirectory(motion)
 endif()
 
 # The loading benchmark's input: a large workspace written by the instance

@@ -6,9 +6,14 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/planner/planner.hpp"
+
+namespace tenon::motion {
+struct StepPath;
+}  // namespace tenon::motion
 
 namespace tenon::cli {
 
@@ -27,6 +32,8 @@ struct Options {
   bool strict = false;   ///< --strict: the file's warnings are errors (exit 2)
   bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
   std::string output;     ///< view, export: -o, the file written
+  int step = 0;           ///< path: the plan step (1-based)
+  bool robot_paths = true;  ///< plan: check each step's reach and path when the robot has an arm
 };
 
 /// Reads the workspace named by `options.file`; `-` reads standard input,
@@ -41,8 +48,11 @@ void Diagnose(const Options& options, const std::string& text);
 double ElapsedMs();
 
 /// Plans a loaded workspace with the command's options; `model` (may be
-/// null) answers questions and checks the plan on the solid model.
-planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model);
+/// null) answers questions and checks the plan on the solid model; with a
+/// robot arm (and options.robot_paths) the robot's reach and paths check it
+/// too, and `paths` (if not null) receives the plan's step paths.
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model,
+                               std::vector<motion::StepPath>* paths = nullptr);
 /// The exit status of a planning outcome.
 int ExitStatus(planner::PlanStatus status);
 
@@ -56,5 +66,6 @@ int Generate(const Options& options, const std::string& family, std::uint64_t se
 /// bench.cpp: `options.file` is the suite; `list` prints its runs, `run`
 /// >= 0 runs only that one.
 int Bench(const Options& options, int jobs, bool list, long run);
+int Path(const Options& options);
 
 }  // namespace tenon::cli

@@ -132,6 +132,11 @@ int main(int argc, char** argv) {
   bench->add_option("--run", run_index, "run only the run of this index (0-based) and print its line")
       ->check(CLI::NonNegativeNumber);
 
+  CLI::App* path = app.add_subcommand("path", "Plan the robot's motion for one step of the plan (docs/motion.md)");
+  common(path);
+  planning(path);
+  path->add_option("--step", options.step, "the plan step, from 1")->required()->check(CLI::PositiveNumber);
+
   // With --json on the command line (as far as CLI11 read it), failures
   // are one JSON document on stdout too.
   auto wants_json = [&] {
@@ -173,6 +178,7 @@ int main(int argc, char** argv) {
     if (export_->parsed()) return tenon::cli::Export(options);
     if (generate->parsed()) return tenon::cli::Generate(options, family, seed, size);
     if (bench->parsed()) return tenon::cli::Bench(options, jobs, list_runs, run_index);
+    if (path->parsed()) return tenon::cli::Path(options);
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);

@@ -17,6 +17,7 @@ set(rank_tenon_geometry 3)
 set(rank_tenon_planner 3)
 set(rank_tenon_assembly 4)
 set(rank_tenon_commands 5)
+set(rank_tenon_motion 6)
 set(rank_tenon 9)
 set(rank_tenon_python 9)  # python/: the module tenon, beside the command
 # Header folders (tenon/FOLDER/...) and the library they belong to.
@@ -28,6 +29,7 @@ set(folder_geometry tenon_geometry)
 set(folder_planner tenon_planner)
 set(folder_assembly tenon_assembly)
 set(folder_commands tenon_commands)
+set(folder_motion tenon_motion)
 
 set(failures "")
 
