@@ -70,6 +70,13 @@ objects:
         diameter: 0.5
         center: [-2, 0, 0]
         normal: neg-l-axis
+# The paper gives these parts nominal sizes: every fit is line to line (no
+# clearance) and no hole has a chamfer. In Whitney's quasi-static model such
+# a fit takes a peg only when it arrives without lateral or angular error,
+# so the robot here is an ideal one (docs/commands.md). Without this section
+# `tenon plan --commands` says which step cannot be inserted and why.
+robot:
+  accuracy: {position: 0, angle: 0}
 tasks:
   - fit part-f into part-e
   - fit part-g into part-e

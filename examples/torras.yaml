@@ -96,6 +96,13 @@ objects:
       k1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, 0, -0.25], normal: neg-h-axis, adjacent: [k2]}
       k2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0, 0], normal: l-axis, adjacent: [k3]}
       k3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, 0, -0.25], normal: neg-h-axis}
+# The paper gives these parts nominal sizes: every fit is line to line (no
+# clearance) and no hole has a chamfer. In Whitney's quasi-static model such
+# a fit takes a peg only when it arrives without lateral or angular error,
+# so the robot here is an ideal one (docs/commands.md). Without this section
+# `tenon plan --commands` says which step cannot be inserted and why.
+robot:
+  accuracy: {position: 0, angle: 0}
 tasks:
   - double-insert part-i into part-h
   - double-insert part-j into part-h

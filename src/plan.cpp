@@ -14,6 +14,7 @@
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
+#include "tenon/commands/validator.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tenon::cli {
@@ -76,6 +77,13 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
     validator = std::make_unique<assembly::GeometryValidator>(*model);
     chain.Add(by_geometry.get());
     validators.Add(validator.get());
+  }
+  // With --commands, a plan whose step has no feasible grasp or insertion
+  // is turned down too, and the search tries other choices.
+  std::unique_ptr<commands::CommandsValidator> by_commands;
+  if (options.commands) {
+    by_commands = std::make_unique<commands::CommandsValidator>(ws);
+    validators.Add(by_commands.get());
   }
   if (!validators.empty()) plan_options.validator = &validators;
   if (fallback) chain.Add(fallback.get());

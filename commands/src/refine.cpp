@@ -107,6 +107,8 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
     };
     if (fa >= 0 && fb >= 0) {
       out.reason = where + ": neither part can move: " + held(a, fa) + " and " + held(b, fb);
+      out.failed_step = static_cast<int>(k);
+      out.failed_what = "fixed";
       return out;
     } else if (fa >= 0) {
       first_moves = false;
@@ -233,48 +235,6 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
     step.dof = solved.dof;
     for (const solver::FreeMotion& f : solved.free_motions) step.free_motions.push_back(f.description);
 
-    // Compliance from Whitney's model (insertions): the hollow feature is
-    // the hole, the other the peg, whichever moves.
-    ComplianceChoice& cc = step.compliance;
-    {
-      const Feature& hole = IsHollow(feature(goal.mating[0].second).type) ? feature(goal.mating[0].second) : feature(goal.mating[0].first);
-      const Feature& peg = &hole == &feature(goal.mating[0].second) ? feature(goal.mating[0].first) : feature(goal.mating[0].second);
-      const double D = hole.ProfileSize(), d = peg.ProfileSize();
-      cc.clearance_ratio = task.operation == Operation::kThread ? 0 : ClearanceRatio(D, d);
-      cc.friction = std::min(ws.objects[static_cast<std::size_t>(a)].friction, ws.objects[static_cast<std::size_t>(b)].friction);
-      cc.lateral_error = robot.accuracy_position;
-      cc.angular_error = robot.accuracy_angle * kPi / 180;
-      cc.chamfer = hole.chamfer + peg.chamfer;
-      cc.center = std::clamp(0.0, robot.center.min, robot.center.max);
-      if (task.operation == Operation::kThread) {
-        cc.chamfer_crossing = CrossesChamfer(cc.lateral_error, cc.chamfer, D, D);
-        cc.wedging_free = true;
-        cc.measure = 5;
-        cc.why = "thread: not modelled by Whitney's peg-in-hole; a middling compliance";
-      } else {
-        cc.chamfer_crossing = CrossesChamfer(cc.lateral_error, cc.chamfer, D, d);
-        cc.wedging_free = WedgingImpossible(cc.angular_error, cc.clearance_ratio, cc.friction);
-        // How much of the tolerance budget the errors use: the lateral error
-        // against chamfer plus radial clearance, the angular error against
-        // Whitney's wedging bound c / mu. Measure = 10 r / (1 + r).
-        const double lateral_budget = cc.chamfer + std::max(0.0, (D - d) / 2);
-        const double r1 = lateral_budget > 0 ? cc.lateral_error / lateral_budget : 1e9;
-        const double r2 = cc.clearance_ratio > 0 ? cc.angular_error * cc.friction / cc.clearance_ratio : 1e9;
-        const double r = std::max(r1, r2);
-        cc.measure = 10 * r / (1 + r);
-        cc.why = std::string(cc.chamfer_crossing ? "the lateral error " + FormatNumber(cc.lateral_error) + " is within chamfer + clearance " + FormatNumber(lateral_budget)
-                                                 : "the lateral error " + FormatNumber(cc.lateral_error) + " exceeds chamfer + clearance " + FormatNumber(lateral_budget) + ": the peg may land on the rim") +
-                 "; " + (cc.wedging_free ? "wedging impossible: angular error " + FormatNumber(cc.angular_error) + " rad < c / mu = " + FormatNumber(cc.friction > 0 ? cc.clearance_ratio / cc.friction : 0)
-                                         : "wedging possible: angular error " + FormatNumber(cc.angular_error) + " rad >= c / mu = " + FormatNumber(cc.friction > 0 ? cc.clearance_ratio / cc.friction : 0)) +
-                 "; compliance centre at the tip (Whitney's remote-centre rule)";
-      }
-      // The across compliance grows with the measure, geometrically over the
-      // robot's range; firm along the axis (the insertion is driven).
-      const double s = cc.measure / 10;
-      const double across = robot.lateral.min * std::pow(robot.lateral.max / robot.lateral.min, s);
-      cc.compliance = Eigen::Vector3d(robot.axial.min, across, across);
-    }
-
     // The commands.
     const std::string verb(spec.Name());
     auto entity = [&](Entity::Kind kind, const Eigen::Vector3d& p, const Eigen::Vector3d& d, std::string frame, std::string nm) {
@@ -290,11 +250,115 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
     Grasp grasp = ChooseGrasp(ws, mover, old_T, excluded, carried_mass, options.grip_safety, grasp_ok);
     if (!grasp_ok) {
       out.reason = where + ": no feasible grasp: " + grasp.why;
+      out.failed_step = static_cast<int>(k);
+      out.failed_what = "grasp";
       return out;
     }
     for (const auto& pr : pairs) {
       const Feature& mf = feature(pr.first);
       grasp.mating_axes.push_back(entity(Entity::Kind::kAxis, old_T * mf.center, old_T.linear() * mf.normal, "workspace", name(pr.first) + ".axis"));
+    }
+
+    // Compliance: NLopt over Whitney's quasi-static model (FIT,
+    // DOUBLE-INSERT: the first pair; the hollow feature is the hole, the
+    // other the peg, whichever moves) or the thread-start model.
+    ComplianceChoice& cc = step.compliance;
+    const Robot::Gripper gripper = EffectiveGripper(ws);
+    const double weight = carried_mass * 9.81;
+    {
+      const Feature& hole = IsHollow(feature(goal.mating[0].second).type) ? feature(goal.mating[0].second) : feature(goal.mating[0].first);
+      const Feature& peg = &hole == &feature(goal.mating[0].second) ? feature(goal.mating[0].first) : feature(goal.mating[0].second);
+      const double D = hole.ProfileSize(), d = peg.ProfileSize();
+      const Eigen::Vector3d axis = (old_T.linear() * m0.normal).normalized();
+      cc.tip_distance = std::abs((old_T * m0.center - grasp.world_T_gripper.translation()).dot(axis));
+      cc.friction = std::min(ws.objects[static_cast<std::size_t>(a)].friction, ws.objects[static_cast<std::size_t>(b)].friction);
+      cc.lateral_error = robot.accuracy_position;
+      cc.angular_error = robot.accuracy_angle * kPi / 180;
+      cc.chamfer = hole.chamfer + peg.chamfer;
+      ComplianceRanges ranges{robot.lateral.min, robot.lateral.max, robot.axial.min, robot.axial.max,
+                              robot.angular.min, robot.angular.max, robot.center.min, robot.center.max};
+      const double reference = 2 * gripper.friction * gripper.force.min;
+      bool feasible = false;
+      std::string why;
+      if (task.operation == Operation::kThread) {
+        cc.model = "thread-start";
+        ThreadTask tt;
+        tt.diameter = D;
+        tt.pitch = std::max(hole.pitch, peg.pitch);
+        tt.chamfer = cc.chamfer;
+        tt.friction = cc.friction;
+        tt.tip_distance = cc.tip_distance;
+        tt.lateral_error = cc.lateral_error;
+        tt.angular_error = cc.angular_error;
+        tt.start_force = reference;
+        const ThreadSolution ts = OptimizeThreadCompliance(tt, ranges);
+        feasible = ts.feasible;
+        why = ts.why;
+        cc.chamfer_crossing = cc.lateral_error <= tt.chamfer + tt.pitch / 2;
+        cc.lateral = ts.compliance.lateral;
+        cc.axial = ts.compliance.axial;
+        cc.angular = ts.compliance.angular;
+        cc.center = ts.compliance.center;
+        cc.peak_force = ts.axial_force;
+        cc.peak_phase = "thread start";
+        cc.measure = ts.measure;
+        cc.evaluations = ts.evaluations;
+      } else {
+        cc.model = "peg-in-hole";
+        cc.clearance_ratio = ClearanceRatio(D, d);
+        InsertionTask it;
+        it.hole_diameter = D;
+        it.peg_diameter = d;
+        it.friction = cc.friction;
+        it.chamfer = cc.chamfer;
+        it.depth = depth;
+        it.tip_distance = cc.tip_distance;
+        it.lateral_error = cc.lateral_error;
+        it.angular_error = cc.angular_error;
+        it.hold_force = 2 * gripper.friction * gripper.force.max / options.grip_safety - weight;
+        it.reference_force = reference;
+        const ComplianceSolution cs = OptimizeCompliance(it, ranges);
+        feasible = cs.feasible;
+        why = cs.why;
+        cc.chamfer_crossing = cc.lateral_error <= std::max(0.0, (D - d) / 2) + cc.chamfer + 1e-12;
+        cc.wedging_free = feasible && !cs.worst.wedging;
+        cc.jamming_free = feasible && !cs.worst.jamming;
+        cc.two_point = cs.worst.two_point;
+        cc.two_point_depth = std::isfinite(cs.worst.two_point_depth) ? cs.worst.two_point_depth : 0;
+        cc.tilt = cs.worst.tilt;
+        cc.lateral = cs.compliance.lateral;
+        cc.axial = cs.compliance.axial;
+        cc.angular = cs.compliance.angular;
+        cc.center = cs.compliance.center;
+        cc.peak_force = cs.worst.peak_force;
+        cc.peak_phase = cs.worst.phase;
+        cc.required_lateral = cs.required_lateral;
+        cc.measure = cs.measure;
+        cc.evaluations = cs.evaluations;
+      }
+      cc.why = why;
+      if (!feasible) {
+        out.reason = where + ": no feasible insertion of " + name(pairs[0].first) + " into " + name(pairs[0].second) + ": " + why;
+        out.failed_step = static_cast<int>(k);
+        out.failed_what = "insertion";
+        return out;
+      }
+      cc.compliance = Eigen::Vector3d(cc.axial, cc.lateral, cc.lateral);
+    }
+    // The grip holds the weight and the peak push by friction, with the
+    // safety factor: 2 mu F >= safety (m g + peak).
+    {
+      const double needed = options.grip_safety * (weight + cc.peak_force) / (2 * std::max(gripper.friction, 1e-9));
+      if (needed > gripper.force.max) {
+        out.reason = where + ": no feasible grasp: holding " + step.moving + " (" + FormatNumber(carried_mass) + " kg) against a push of " +
+                     FormatNumber(cc.peak_force) + " N needs " + FormatNumber(needed) + " N > " + FormatNumber(gripper.force.max) + " N";
+        out.failed_step = static_cast<int>(k);
+        out.failed_what = "grasp";
+        return out;
+      }
+      grasp.force = std::max(gripper.force.min, needed);
+      grasp.why += "; grip force " + FormatNumber(grasp.force) + " N holds the weight " + FormatNumber(weight) + " N and the peak push " +
+                   FormatNumber(cc.peak_force) + " N with safety " + FormatNumber(options.grip_safety);
     }
     grasp.compliance_measure = cc.measure;
     grasp.operation = verb;

@@ -25,6 +25,11 @@ struct Refinement {
   bool ok = false;
   std::vector<Step> steps;  ///< in execution order
   std::string reason;       ///< when !ok: the step and what failed
+  /// When !ok: the position in `plan.sequence` of the step that failed
+  /// (-1 when the plan itself was not refinable), and what failed: "grasp",
+  /// "insertion", "fixed".
+  int failed_step = -1;
+  std::string failed_what;
 };
 
 /// Refines every step of a planned `plan` (status planned) on `workspace`:

@@ -72,18 +72,29 @@ struct Command {
   std::string why;
 };
 
-/// What the peg-in-hole model (whitney.hpp) says of a step's insertion.
+/// What the insertion model (whitney.hpp) and NLopt chose for a step.
 struct ComplianceChoice {
+  std::string model;              ///< "peg-in-hole" (Whitney 1982) or "thread-start"
   double clearance_ratio = 0;     ///< (D - d) / D
   double friction = 0;
   double lateral_error = 0;       ///< length, from the robot's accuracy
   double angular_error = 0;       ///< rad
   double chamfer = 0;             ///< length, hole's plus peg's
+  double tip_distance = 0;        ///< fingertips to the moving feature's centre along the axis
   bool chamfer_crossing = true;   ///< the lateral error is within the chamfer and the clearance
-  bool wedging_free = true;       ///< angular error < clearance ratio / friction
-  double center = 0;              ///< compliance centre ahead of the fingertips, length (at the tip)
+  bool wedging_free = true;       ///< over the whole error box
+  bool jamming_free = true;       ///< over the whole error box
+  bool two_point = false;         ///< two-point contact somewhere in the box
+  double two_point_depth = 0;     ///< the shallowest, length
+  double tilt = 0;                ///< the largest tilt entering the hole, rad
+  double peak_force = 0;          ///< worst-case peak insertion push, N
+  std::string peak_phase;         ///< chamfer, one-point, two-point, free
+  double lateral = 0, axial = 0, angular = 0;  ///< the chosen compliances
+  double center = 0;              ///< compliance centre ahead of the fingertips, length
   Eigen::Vector3d compliance = Eigen::Vector3d::Zero();  ///< [along, across, across]
+  double required_lateral = 0;    ///< the tip compliance the errors need (the measure's input)
   double measure = 0;             ///< 0..10
+  int evaluations = 0;            ///< model evaluations by NLopt
   std::string why;
 };
 
