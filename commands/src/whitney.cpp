@@ -286,8 +286,9 @@ ComplianceSolution OptimizeCompliance(const InsertionTask& t, const ComplianceRa
   p.evaluate = [&](const Compliance& k, std::array<double, 4>& g) {
     const InsertionForces w = WorstCase(t, k);
     const double axial_push = k.axial > 0 ? t.lateral_error / k.axial : 0;  // the robot's axial error on the spring
-    g[0] = std::isfinite(tilt_bound) && D > d ? (w.tilt - tilt_bound) / std::max(tilt_bound, 1e-12) : (w.wedging ? 1.0 : -1.0);
-    g[1] = std::isfinite(w.jam_margin) ? -w.jam_margin / std::max(t.depth, 1e-12) : -1.0;
+    // Kept a hair inside the bounds, so that the exact flags agree at the optimum.
+    g[0] = std::isfinite(tilt_bound) && D > d ? (w.tilt - (1 - 1e-6) * tilt_bound) / std::max(tilt_bound, 1e-12) : (w.wedging ? 1.0 : -1.0);
+    g[1] = std::isfinite(w.jam_margin) ? 1e-6 - w.jam_margin / std::max(t.depth, 1e-12) : -1.0;
     const double peak = std::max(w.peak_force, axial_push);
     g[2] = std::isfinite(t.hold_force) && t.hold_force < 1e299 ? peak / std::max(t.hold_force, 1e-12) - 1 : -1.0;
     // The axial spring carries the push within the depth's stroke.
@@ -305,8 +306,13 @@ ComplianceSolution OptimizeCompliance(const InsertionTask& t, const ComplianceRa
       {ranges.lateral_max, ranges.axial_max, ranges.angular_max, tip_center},
       {ranges.lateral_min, ranges.axial_min, ranges.angular_min, ranges.center_min}};
   double value = 0;
-  const bool found = Minimize(p, ranges, starts, out.compliance, value);
+  bool found = Minimize(p, ranges, starts, out.compliance, value);
   out.evaluations = p.evaluations;
+  if (found) {
+    // The exact model has the last word.
+    const InsertionForces w = WorstCase(t, out.compliance);
+    found = !w.wedging && !w.jamming && w.crosses_chamfer;
+  }
   // The measure: the tip compliance the errors need so that the lateral
   // contact force stays within the reference force.
   const double delta = std::max(0.0, e_tip - s);

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
+#include "tenon/commands/validator.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "tenon/workspace/operation.hpp"
@@ -191,7 +193,7 @@ objects:
   plate:
     size: [50, 50, 10]
     features:
-      hole: {type: cylindrical-hole, diameter: 10, depth: 10, center: [0, 0, 5], normal: h-axis}
+      hole: {type: cylindrical-hole, diameter: 10, depth: 10, center: [0, 0, 5], normal: h-axis, chamfer: 0.5}
   peg:
     shape: rod
     size: [30, 12, 12]
@@ -199,6 +201,8 @@ objects:
     features:
       tip: {type: cylindrical-shaft, diameter: )") + std::to_string(peg) + R"(, height: 20, center: [15, 0, 0], normal: l-axis}
       collar: {type: cylindrical-surface, diameter: 12, height: 10, center: [-15, 0, 0], normal: neg-l-axis}
+robot:
+  accuracy: {position: 0.1, angle: 0.1}
 tasks:
   - fit peg into plate
 )";
@@ -220,6 +224,83 @@ TEST(Refine, MassDefaultsToSteelInTheFileUnit) {
   EXPECT_NEAR(Mass(o, "cm"), 7.85, 1e-9);
   o.mass = 2.5;
   EXPECT_EQ(Mass(o, "mm"), 2.5);
+}
+
+
+constexpr const char* kTwoHoles = R"(tenon: 1
+units: mm
+objects:
+  plate:
+    size: [80, 50, 10]
+    fixed: true
+    features:
+      near: {type: cylindrical-hole, diameter: 10, depth: 10, center: [-20, 0, 5], normal: h-axis, chamfer: CHAMFER_NEAR}
+      far: {type: cylindrical-hole, diameter: 10, depth: 10, center: [20, 0, 5], normal: h-axis, chamfer: CHAMFER_FAR}
+  peg:
+    shape: rod
+    size: [30, 12, 12]
+    pose: {position: [100, 0, 6]}
+    features:
+      tip: {type: cylindrical-shaft, diameter: 9.98, height: 20, center: [15, 0, 0], normal: l-axis}
+      collar: {type: cylindrical-surface, diameter: 12, height: 10, center: [-15, 0, 0], normal: neg-l-axis}
+robot:
+  accuracy: {position: 0.5, angle: 0.1}
+COMPLIANCEtasks:
+  - fit peg into plate
+)";
+
+// An uncompliant wrist: every compliance range a single, stiff value.
+constexpr const char* kStiff =
+    "  compliance: {lateral: [0.001, 0.001], axial: [0.001, 0.001], angular: [1.0e-6, 1.0e-6], center: [0, 0]}\n";
+
+std::string TwoHoles(const std::string& near, const std::string& far, const std::string& compliance = "") {
+  std::string text = kTwoHoles;
+  text.replace(text.find("COMPLIANCE"), 10, compliance);
+  text.replace(text.find("CHAMFER_NEAR"), 12, near);
+  text.replace(text.find("CHAMFER_FAR"), 11, far);
+  return text;
+}
+
+planner::PlanResult PlanWithCommands(const Workspace& ws) {
+  planner::FixedAnswerer yes(true);
+  CommandsValidator validator(ws);
+  planner::PlanOptions po;
+  po.answerer = &yes;
+  po.validator = &validator;
+  return planner::Plan(ws, po);
+}
+
+TEST(CommandsValidator, AnUncompliantWristWithErrorBeyondTheChamferIsInfeasibleNamingTheStep) {
+  // Both holes have a chamfer of 0.2 < the error 0.5: no insertion, the
+  // plan is infeasible and the reason names the step and the features.
+  const Workspace ws = ParseWorkspace(TwoHoles("0.2", "0.2", kStiff), "two.yaml", ".");
+  const planner::PlanResult plan = PlanWithCommands(ws);
+  EXPECT_EQ(plan.status, planner::PlanStatus::kInfeasible);
+  EXPECT_NE(plan.explanation.find("step 1 (task 1: fit peg into plate)"), std::string::npos) << plan.explanation;
+  EXPECT_NE(plan.explanation.find("lands on the rim"), std::string::npos) << plan.explanation;
+  EXPECT_NE(plan.explanation.find("plate.near"), std::string::npos) << plan.explanation;
+  EXPECT_NE(plan.explanation.find("plate.far"), std::string::npos) << plan.explanation;
+  // Without the validator the rules alone plan it.
+  planner::PlanResult rules_only;
+  const Refinement r = RefineFile(ws, rules_only);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failed_step, 0);
+  EXPECT_EQ(r.failed_what, "insertion");
+}
+
+TEST(CommandsValidator, TheSearchTakesTheOtherHoleWhenOneCannotBeInserted) {
+  // Whichever hole the rules prefer, only the one with the wide chamfer can
+  // take the peg: the validator's nogood sends the search to it.
+  for (const auto& [near, far, want] : {std::tuple{"0.2", "1.0", "plate.far"}, std::tuple{"1.0", "0.2", "plate.near"}}) {
+    const Workspace ws = ParseWorkspace(TwoHoles(near, far), "two.yaml", ".");
+    const planner::PlanResult plan = PlanWithCommands(ws);
+    ASSERT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
+    EXPECT_EQ(plan.goals[0].mating_names[0].second, want);
+    const Refinement r = Refine(ws, plan);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_TRUE(r.steps[0].compliance.wedging_free);
+    EXPECT_TRUE(r.steps[0].compliance.jamming_free);
+  }
 }
 
 }  // namespace
