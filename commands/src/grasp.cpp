@@ -1,28 +1,100 @@
-// The grasp: a simple explicit rule, not an optimiser (issue 10 item 3 asks
-// for NLopt over the candidates' continuous parameters; not done yet).
+// The grasp, chosen by NLopt: candidates on the moving part, each one's
+// position and turn optimised for the grasp quality under the opening, the
+// fingers' clearance on the solid model and the forbidden features.
 
 #include "tenon/commands/grasp.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
+#include <nlopt.hpp>
 
 #include "tenon/core/text.hpp"
+#include "tenon/geometry/part_geometry.hpp"
 
 namespace tenon::commands {
 
 namespace {
 
-struct Candidate {
-  std::vector<int> features;  // indices into the object's features, or empty for the body
-  Eigen::Vector3d a, b;       // contact points, object frame
-  double opening = 0;
-  std::string name;
-};
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.81;
 
 bool Round(FeatureType t) { return t == FeatureType::kCylindricalSurface || t == FeatureType::kCylindricalShaft; }
 bool Face(FeatureType t) { return t == FeatureType::kRectangularFace || t == FeatureType::kCircularFace; }
+
+/// The in-plane length direction of a face, as the solid model takes it.
+Eigen::Vector3d LengthDirection(const Eigen::Vector3d& n) {
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(Eigen::Vector3d::UnitX()), Eigen::Vector3d(Eigen::Vector3d::UnitY())}) {
+    const Eigen::Vector3d p = c - n * n.dot(c);
+    if (p.norm() > 1e-6) return p.normalized();
+  }
+  return n.unitOrthogonal();
+}
+
+/// One way to hold the part, with its two parameters' meaning.
+struct Candidate {
+  enum class Kind { kRound, kFaces } kind = Kind::kRound;
+  std::vector<int> features;  // the features touched; empty: the body
+  std::string name;
+  // kRound: axis `axis`, contacts span [lo, hi] along it from `origin`, radius.
+  // kFaces: closing along -n_a from face a at `origin` + n_a gap / 2; the
+  // contact slides along `u` over [lo, hi].
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ(), u = Eigen::Vector3d::UnitX();
+  double lo = 0, hi = 0, radius = 0, gap = 0;
+  double opening = 0;
+};
+
+struct Placement {
+  Eigen::Vector3d a, b;     // contacts, object frame
+  Eigen::Vector3d x;        // closing direction, a to b
+  Eigen::Vector3d fingers;  // finger length direction (toward the palm), object frame
+};
+
+Placement Place(const Candidate& c, double s, double phi) {
+  Placement p;
+  const double along = c.lo + s * (c.hi - c.lo);
+  const double t = 2 * kPi * phi;
+  if (c.kind == Candidate::Kind::kRound) {
+    const Eigen::Vector3d e1 = c.axis.unitOrthogonal(), e2 = c.axis.cross(e1);
+    p.x = std::cos(t) * e1 + std::sin(t) * e2;
+    const Eigen::Vector3d mid = c.origin + c.axis * along;
+    p.a = mid - p.x * c.radius;
+    p.b = mid + p.x * c.radius;
+    p.fingers = c.axis.cross(p.x);
+  } else {
+    p.x = -c.axis;  // axis: face a's outward normal
+    const Eigen::Vector3d v = c.axis.cross(c.u);
+    const Eigen::Vector3d mid = c.origin + c.u * along;
+    p.a = mid + c.axis * c.gap / 2;
+    p.b = mid - c.axis * c.gap / 2;
+    p.fingers = std::cos(t) * c.u + std::sin(t) * v;
+  }
+  return p;
+}
+
+/// The two finger boxes in the object frame: thickness outward from each
+/// contact, width across, length from the fingertip (at the contact) toward
+/// the palm.
+std::array<Box, 2> Fingers(const Placement& p, const Robot::Gripper& g, double lift) {
+  const double width = g.finger[0], thick = g.finger[1], length = g.finger[2];
+  std::array<Box, 2> out;
+  Eigen::Matrix3d r;
+  r.col(0) = p.x;
+  r.col(1) = p.fingers;
+  r.col(2) = p.x.cross(p.fingers);
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d contact = k == 0 ? p.a : p.b;
+    const double side = k == 0 ? -1 : 1;
+    Box& b = out[static_cast<std::size_t>(k)];
+    b.world_T_box = kinematics::Pose::Identity();
+    b.world_T_box.linear() = r;
+    b.world_T_box.translation() = contact + side * p.x * (thick / 2 + lift) + p.fingers * (length / 2);
+    b.half = Eigen::Vector3d(thick / 2, length / 2, width / 2);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -33,115 +105,354 @@ Robot::Gripper EffectiveGripper(const Workspace& workspace) {
   if (largest <= 0) largest = 100;
   Robot::Gripper g;
   g.opening = {0, 1.25 * largest};
-  g.finger = Eigen::Vector3d(0.3, 0.1, 0.5) * largest;
+  g.finger = Eigen::Vector3d(0.15, 0.05, 0.5) * largest;
   return g;
 }
 
-Grasp ChooseGrasp(const Workspace& workspace, int object, const kinematics::Pose& world_T_object,
-                  const std::vector<int>& excluded, double mass, double safety, bool& ok) {
-  const Object& o = workspace.objects[static_cast<std::size_t>(object)];
-  const Robot::Gripper gripper = EffectiveGripper(workspace);
+double GraspQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Robot::Gripper& gripper,
+                    const GraspProblem& problem, const Eigen::Vector3d& gravity) {
+  const Eigen::Vector3d g = (a + b) / 2;
+  const double opening = (b - a).norm();
+  const Eigen::Vector3d x = opening > 0 ? Eigen::Vector3d((b - a) / opening) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d weight = problem.mass * kG * gravity;
+  const Eigen::Vector3d push = -problem.push * problem.load_axis.normalized();
+  const Eigen::Vector3d force = weight + push;
+  const Eigen::Vector3d torque = (Eigen::Vector3d::Zero() - g).cross(weight) + (problem.load_point - g).cross(push) +
+                                 problem.torque * problem.load_axis.normalized();
+  const double mu = gripper.friction, f = gripper.force.max;
+  const double rho = gripper.finger[0] / 3;  // soft finger: (2/3) mu F R on a pad of radius R = width / 2
+  const double tangential = (force - x * x.dot(force)).norm();
+  const double about_x = std::abs(torque.dot(x));
+  const double across = (torque - x * x.dot(torque)).norm();
+  double worst = 0;  // the load's share of each capacity
+  worst = std::max(worst, tangential / std::max(2 * mu * f, 1e-12));
+  worst = std::max(worst, about_x / std::max(2 * mu * f * rho, 1e-12));
+  worst = std::max(worst, across / std::max(mu * f * opening, 1e-12));
+  return worst > 0 ? std::min(1.0 / worst, 1e6) : 1e6;
+}
+
+Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const GraspOptions& options) {
+  const Object& o = ws.objects[static_cast<std::size_t>(pr.object)];
+  Robot::Gripper gripper = EffectiveGripper(ws);
+  if (!ws.robot.gripper.given) {
+    // The default fingers are sized to the part they hold: width, thickness
+    // and length 0.25, 0.1 and 1 of its smallest extent.
+    const double small = o.size.minCoeff() > 0 ? o.size.minCoeff() : o.size.maxCoeff();
+    if (small > 0) gripper.finger = Eigen::Vector3d(0.25, 0.1, 1.0) * small;
+  }
+  const double width = gripper.finger[0], thick = gripper.finger[1];
+  const double scale = std::max(o.size.maxCoeff(), 1e-9);
   Grasp grasp;
-  std::vector<Candidate> candidates;
-  auto allowed = [&](int i, std::vector<std::string>* reasons) {
+  ok = false;
+  // Forbidden features: excluded (mating, used), hidden, grasp: false.
+  std::vector<int> forbidden;
+  for (int i = 0; i < static_cast<int>(o.features.size()); ++i) {
     const Feature& f = o.features[static_cast<std::size_t>(i)];
-    const std::string name = o.name + "." + f.name;
-    if (std::find(excluded.begin(), excluded.end(), i) != excluded.end()) {
-      if (reasons && (Round(f.type) || Face(f.type))) reasons->push_back(name + ": a mating feature");
-      return false;
+    const bool excluded = std::find(pr.excluded.begin(), pr.excluded.end(), i) != pr.excluded.end();
+    if (excluded || !f.graspable) forbidden.push_back(i);
+    if (Round(f.type) || Face(f.type)) {
+      if (excluded) grasp.rejected.push_back(o.name + "." + f.name + ": a mating feature of this or an earlier step");
+      else if (!f.graspable) grasp.rejected.push_back(o.name + "." + f.name + ": marked grasp: false");
     }
-    if (!f.graspable) {
-      if (reasons) reasons->push_back(name + ": marked grasp: false");
-      return false;
-    }
-    return !f.hidden;
+  }
+  auto allowed = [&](int i) { return std::find(forbidden.begin(), forbidden.end(), i) == forbidden.end(); };
+
+  // The candidates.
+  std::vector<Candidate> features, body;
+  auto round = [&](std::vector<int> fs, std::string name, const Eigen::Vector3d& centre_of_span, const Eigen::Vector3d& axis,
+                   double span, double diameter) {
+    Candidate c;
+    c.kind = Candidate::Kind::kRound;
+    c.features = std::move(fs);
+    c.name = std::move(name);
+    c.axis = axis.normalized();
+    c.origin = centre_of_span;
+    const double free = std::max(0.0, span - width) / 2;
+    c.lo = -free;
+    c.hi = free;
+    c.radius = diameter / 2;
+    c.opening = diameter;
+    return c;
+  };
+  auto faces = [&](std::vector<int> fs, std::string name, const Eigen::Vector3d& mid, const Eigen::Vector3d& n, double gap,
+                   const Eigen::Vector3d& u, double extent) {
+    Candidate c;
+    c.kind = Candidate::Kind::kFaces;
+    c.features = std::move(fs);
+    c.name = std::move(name);
+    c.axis = n.normalized();
+    c.u = u.normalized();
+    c.origin = mid;
+    c.gap = gap;
+    const double free = std::max(0.0, extent - width) / 2;
+    c.lo = -free;
+    c.hi = free;
+    c.opening = gap;
+    return c;
   };
   for (int i = 0; i < static_cast<int>(o.features.size()); ++i) {
     const Feature& f = o.features[static_cast<std::size_t>(i)];
-    if (!Round(f.type) || !allowed(i, &grasp.rejected)) continue;
-    // The jaws across the diameter, at the feature's centre line.
-    const Eigen::Vector3d across = f.normal.unitOrthogonal();
-    const Eigen::Vector3d mid = f.center - f.normal * (f.height > 0 ? f.height / 2 : 0);
-    candidates.push_back({{i}, mid + across * f.diameter / 2, mid - across * f.diameter / 2, f.diameter, o.name + "." + f.name});
+    if (!Round(f.type) || !allowed(i)) continue;
+    const Eigen::Vector3d n = f.normal.normalized();
+    const Eigen::Vector3d mid = f.type == FeatureType::kCylindricalShaft ? Eigen::Vector3d(f.center - n * f.height / 2) : f.center;
+    features.push_back(round({i}, o.name + "." + f.name, mid, n, f.height, f.diameter));
   }
   for (int i = 0; i < static_cast<int>(o.features.size()); ++i) {
     const Feature& fi = o.features[static_cast<std::size_t>(i)];
-    if (!Face(fi.type) || !allowed(i, &grasp.rejected)) continue;
+    if (!Face(fi.type) || !allowed(i)) continue;
     for (int j = i + 1; j < static_cast<int>(o.features.size()); ++j) {
       const Feature& fj = o.features[static_cast<std::size_t>(j)];
-      if (!Face(fj.type) || !allowed(j, nullptr)) continue;
-      if (fi.normal.dot(fj.normal) > -0.999) continue;  // not opposite
-      const double gap = (fi.center - fj.center).dot(fi.normal);
+      if (!Face(fj.type) || !allowed(j)) continue;
+      const Eigen::Vector3d ni = fi.normal.normalized();
+      if (ni.dot(fj.normal.normalized()) > -0.999) continue;  // not opposite
+      const double gap = (fi.center - fj.center).dot(ni);
       if (gap <= 0) continue;  // facing each other: a slot, not an outside grasp
-      // Contacts: each face's centre, projected so the jaws close along the normal.
+      const Eigen::Vector3d u = LengthDirection(ni);
+      const double extent = std::min(fi.type == FeatureType::kCircularFace ? fi.diameter : fi.length,
+                                     fj.type == FeatureType::kCircularFace ? fj.diameter : fj.length);
       const Eigen::Vector3d mid = (fi.center + fj.center) / 2;
-      candidates.push_back({{i, j}, mid + fi.normal * gap / 2, mid - fi.normal * gap / 2, gap,
-                            o.name + "." + fi.name + " and " + o.name + "." + fj.name});
+      features.push_back(faces({i, j}, o.name + "." + fi.name + " and " + o.name + "." + fj.name, mid, ni, gap, u, extent));
     }
   }
-  const Candidate* best = nullptr;
-  for (const Candidate& c : candidates) {
-    if (c.opening > gripper.opening.max) {
-      grasp.rejected.push_back(c.name + ": opening " + FormatNumber(c.opening) + " > " + FormatNumber(gripper.opening.max));
-      continue;
-    }
-    if (c.opening < gripper.opening.min) {
-      grasp.rejected.push_back(c.name + ": opening " + FormatNumber(c.opening) + " < " + FormatNumber(gripper.opening.min));
-      continue;
-    }
-    if (!best || c.opening > best->opening) best = &c;
-  }
-  Candidate body;
-  if (!best) {
-    // Across the body's smallest extent (size is length >= width >= height,
-    // along the object's x, y, z).
-    const double h = o.size[2];
-    if (h > 0 && h <= gripper.opening.max && h >= gripper.opening.min) {
-      body = {{}, Eigen::Vector3d(0, 0, h / 2), Eigen::Vector3d(0, 0, -h / 2), h, o.name + ".body"};
-      best = &body;
+  {
+    // The body: across a round part's diameter, or across a box's sides.
+    const Eigen::Vector3d sz = o.size;
+    if (geometry::BaseShapeFromName(o.shape) == geometry::BaseShape::kCylinder) {
+      const bool z_axis = sz[0] - sz[1] <= sz[1] - sz[2];
+      const Eigen::Vector3d axis = z_axis ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+      body.push_back(round({}, o.name + ".body", Eigen::Vector3d::Zero(), axis, z_axis ? sz[2] : sz[0], z_axis ? sz[0] : std::max(sz[1], sz[2])));
+    } else {
+      for (int k = 2; k >= 0; --k) {
+        const Eigen::Vector3d n = Eigen::Vector3d::Unit(k), u = Eigen::Vector3d::Unit((k + 1) % 3);
+        body.push_back(faces({}, o.name + ".body", Eigen::Vector3d::Zero(), n, sz[k], u, sz[(k + 1) % 3]));
+      }
     }
   }
-  ok = best != nullptr;
-  if (!best) {
-    grasp.why = "no grasp of " + o.name + " fits the gripper (opening " + FormatNumber(gripper.opening.min) + " to " +
+
+  const Eigen::Vector3d gravity = pr.world_T_final.linear().transpose() * -Eigen::Vector3d::UnitZ();
+  struct Eval {
+    double quality = 0;
+    double clear = 0;   // <= 0 feasible
+    double forbid = 0;  // <= 0 feasible
+    std::string blocked;  // why, when not
+  };
+  int evaluations = 0;
+  auto evaluate = [&](const Candidate& c, double s, double phi) {
+    ++evaluations;
+    Eval e;
+    const Placement p = Place(c, s, phi);
+    e.quality = GraspQuality(p.a, p.b, gripper, pr, gravity);
+    // Forbidden contact: a pad (radius width / 2) on a forbidden feature's footprint.
+    e.forbid = -1;
+    for (int i : forbidden) {
+      const Feature& f = o.features[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d n = f.normal.normalized();
+      for (const Eigen::Vector3d& q : {p.a, p.b}) {
+        double overlap = -1;
+        if (Round(f.type) || (f.type == FeatureType::kThread && !f.internal)) {
+          const double span = f.type == FeatureType::kThread ? f.width : f.height;
+          const Eigen::Vector3d start = f.type == FeatureType::kCylindricalSurface ? Eigen::Vector3d(f.center + n * span / 2) : f.center;
+          const double t = (start - q).dot(n);  // how far back from the end
+          const double radial = ((q - start) - n * n.dot(q - start)).norm();
+          if (std::abs(radial - f.diameter / 2) < 1e-6 * scale + 1e-9)
+            overlap = std::min(t + width / 2, span - t + width / 2) / scale;
+        } else {
+          const double off = std::abs((q - f.center).dot(n));
+          const double lateral = ((q - f.center) - n * n.dot(q - f.center)).norm();
+          if (off < 1e-6 * scale + 1e-9) overlap = (f.ProfileSize() / 2 + width / 2 - lateral) / scale;
+        }
+        if (overlap > e.forbid) {
+          e.forbid = overlap;
+          if (overlap > 0) e.blocked = "a finger touches " + o.name + "." + f.name;
+        }
+      }
+    }
+    // Clearance on the solid model.
+    e.clear = -1;
+    if (pr.solids) {
+      double least = std::numeric_limits<double>::infinity();
+      std::string where;
+      const auto fingers = Fingers(p, gripper, 0);
+      for (int k = 4; k >= 0; --k) {
+        kinematics::Pose shift = kinematics::Pose::Identity();
+        shift.translation() = -pr.approach.normalized() * pr.standoff * (4 - k) / 4.0;
+        const kinematics::Pose world_T_part = shift * pr.world_T_final;
+        for (const GraspProblem::Obstacle& ob : pr.obstacles) {
+          if (ob.carried) continue;  // they move with the part: not the stationary subassembly
+          const kinematics::Pose& world_T_ob = ob.world_T_object;
+          for (const Box& f : fingers) {
+            Box w = f;
+            w.world_T_box = world_T_part * f.world_T_box;
+            const double cl = pr.solids->Clearance(w, ob.object, world_T_ob);
+            if (cl < least) {
+              least = cl;
+              where = "fingers hit " + ws.objects[static_cast<std::size_t>(ob.object)].name +
+                      (k == 4 ? " at the final pose" : " on the last approach");
+            }
+          }
+        }
+      }
+      // Exact contact is not a collision (as in the accessibility query): a
+      // finger may rest flush on a part, not cut into it.
+      e.clear = (-1e-3 * thick - least) / std::max(thick, 1e-12);
+      if (e.clear > 0 && e.blocked.empty()) e.blocked = where;
+    }
+    return e;
+  };
+
+  struct Best {
+    bool found = false;
+    double quality = 0, s = 0, phi = 0;
+    const Candidate* c = nullptr;
+  } best;
+  auto optimise = [&](const Candidate& c, std::string& reason) -> std::optional<std::pair<double, double>> {
+    double bq = -1, bs = 0, bp = 0;
+    Eval least_bad;
+    double least_violation = std::numeric_limits<double>::infinity();
+    auto consider = [&](double s, double phi, const Eval& e) {
+      const double violation = std::max(e.clear, e.forbid);
+      if (violation <= 0 && e.quality > bq) bq = e.quality, bs = s, bp = phi;
+      if (violation > 0 && violation < least_violation) least_violation = violation, least_bad = e;
+    };
+    if (options.search == GraspSearch::kGrid) {
+      const int n = std::max(options.grid, 2);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const double s = static_cast<double>(i) / (n - 1), phi = static_cast<double>(j) / n;
+          consider(s, phi, evaluate(c, s, phi));
+        }
+    } else {
+      // COBYLA asks for the objective and each constraint at one point in
+      // turn: one evaluation serves the three.
+      struct Data {
+        decltype(evaluate)* f;
+        const Candidate* c;
+        decltype(consider)* keep;
+        double x0 = -1, x1 = -1;
+        Eval last;
+        const Eval& At(const double* x) {
+          if (x[0] != x0 || x[1] != x1) {
+            last = (*f)(*c, x[0], x[1]);
+            (*keep)(x[0], x[1], last);
+            x0 = x[0];
+            x1 = x[1];
+          }
+          return last;
+        }
+      } data{&evaluate, &c, &consider};
+      const std::array<std::array<double, 2>, 6> starts = {{{0.5, 0.0}, {0.5, 0.25}, {0.0, 0.125}, {1.0, 0.375}, {0.0, 0.625}, {1.0, 0.875}}};
+      for (const auto& st : starts) {
+        nlopt::opt opt(nlopt::LN_COBYLA, 2);
+        opt.set_lower_bounds({0.0, 0.0});
+        opt.set_upper_bounds({1.0, 1.0});
+        opt.set_min_objective(
+            [](unsigned, const double* x, double*, void* raw) -> double {
+              const Eval& e = static_cast<Data*>(raw)->At(x);
+              return -std::log(std::max(e.quality, 1e-300));
+            },
+            &data);
+        opt.add_inequality_constraint(
+            [](unsigned, const double* x, double*, void* raw) -> double {
+              return static_cast<Data*>(raw)->At(x).clear;
+            },
+            &data, 1e-9);
+        opt.add_inequality_constraint(
+            [](unsigned, const double* x, double*, void* raw) -> double {
+              return static_cast<Data*>(raw)->At(x).forbid;
+            },
+            &data, 1e-9);
+        opt.set_xtol_rel(1e-4);
+        opt.set_maxeval(40);
+        opt.set_initial_step(std::vector<double>{0.25, 0.125});
+        std::vector<double> x = {st[0], st[1]};
+        double v = 0;
+        try {
+          opt.optimize(x, v);
+        } catch (const std::exception&) {
+          // roundoff or the like: the points seen are kept by `consider`.
+        }
+      }
+    }
+    if (bq < 0) {
+      reason = least_bad.blocked.empty() ? "no position clear of the other parts" : least_bad.blocked;
+      return std::nullopt;
+    }
+    return std::pair{bs, bp};
+  };
+
+  auto try_all = [&](const std::vector<Candidate>& cs) {
+    for (const Candidate& c : cs) {
+      if (c.opening > gripper.opening.max) {
+        grasp.rejected.push_back(c.name + ": opening " + FormatNumber(c.opening) + " > " + FormatNumber(gripper.opening.max));
+        continue;
+      }
+      if (c.opening < gripper.opening.min) {
+        grasp.rejected.push_back(c.name + ": opening " + FormatNumber(c.opening) + " < " + FormatNumber(gripper.opening.min));
+        continue;
+      }
+      std::string reason;
+      const auto at = optimise(c, reason);
+      if (!at) {
+        grasp.rejected.push_back(c.name + ": " + reason);
+        continue;
+      }
+      const Placement p = Place(c, at->first, at->second);
+      const double q = GraspQuality(p.a, p.b, gripper, pr, gravity);
+      // The least force that holds the loads with the safety factor.
+      const double force = gripper.force.max * pr.safety / q;
+      if (force > gripper.force.max) {
+        grasp.rejected.push_back(c.name + ": holding the loads with safety " + FormatNumber(pr.safety) + " needs " +
+                                 FormatNumber(force) + " N > " + FormatNumber(gripper.force.max) + " N");
+        continue;
+      }
+      if (!best.found || q > best.quality * (1 + 1e-9)) best = {true, q, at->first, at->second, &c};
+    }
+  };
+  try_all(features);
+  if (!best.found) try_all(body);
+  grasp.evaluations = evaluations;
+  if (!best.found) {
+    grasp.why = "no grasp of " + o.name + " is feasible (opening " + FormatNumber(gripper.opening.min) + " to " +
                 FormatNumber(gripper.opening.max) + ")";
+    for (std::size_t i = 0; i < grasp.rejected.size(); ++i) grasp.why += (i ? "; " : ": ") + grasp.rejected[i];
     return grasp;
   }
-  const Eigen::Vector3d pa = world_T_object * best->a, pb = world_T_object * best->b;
-  if (best->features.empty()) {
-    grasp.features = {{best->name, pa}, {best->name, pb}};
+  ok = true;
+  const Candidate& c = *best.c;
+  const Placement p = Place(c, best.s, best.phi);
+  const Eigen::Vector3d pa = pr.world_T_pick * p.a, pb = pr.world_T_pick * p.b;
+  if (c.features.empty()) {
+    grasp.features = {{c.name, pa}, {c.name, pb}};
   } else {
     for (std::size_t k = 0; k < 2; ++k) {
-      const int fi = best->features[std::min(k, best->features.size() - 1)];
+      const int fi = c.features[std::min(k, c.features.size() - 1)];
       grasp.features.push_back({o.name + "." + o.features[static_cast<std::size_t>(fi)].name, k == 0 ? pa : pb});
     }
   }
-  // Gripper frame: x closes the jaws (from a to b), z the approach, chosen
-  // as near to straight down as x allows.
-  const Eigen::Vector3d x = (pb - pa).normalized();
-  Eigen::Vector3d z = -Eigen::Vector3d::UnitZ() - x * x.dot(-Eigen::Vector3d::UnitZ());
-  if (z.norm() < 1e-6) z = x.unitOrthogonal();
-  z.normalize();
+  // Gripper frame at the pick: x closes the jaws, z the approach (from the
+  // palm toward the part), y = z x x; at the midpoint of the contacts.
   Eigen::Matrix3d r;
-  r.col(0) = x;
-  r.col(1) = z.cross(x);
-  r.col(2) = z;
+  r.col(0) = (pr.world_T_pick.linear() * p.x).normalized();
+  r.col(2) = (pr.world_T_pick.linear() * -p.fingers).normalized();
+  r.col(1) = r.col(2).cross(r.col(0));
   grasp.world_T_gripper = kinematics::Pose::Identity();
   grasp.world_T_gripper.linear() = r;
   grasp.world_T_gripper.translation() = (pa + pb) / 2;
-  grasp.opening = best->opening;
-  // Two friction contacts hold the weight: 2 mu F >= safety m g.
-  const double needed = safety * mass * 9.81 / (2 * std::max(gripper.friction, 1e-6));
-  grasp.force = std::clamp(needed, gripper.force.min, gripper.force.max);
-  grasp.why = (best->features.empty() ? "no allowed grasp feature; across the body's height, opening "
-                                      : "the widest allowed grasp, opening ") +
-              FormatNumber(best->opening) + "; force " + FormatNumber(grasp.force) + " N holds " +
-              FormatNumber(mass) + " kg with safety " + FormatNumber(safety);
-  if (needed > gripper.force.max) {
-    ok = false;
-    grasp.why = "holding " + o.name + " (" + FormatNumber(mass) + " kg) needs " + FormatNumber(needed) + " N > " +
-                FormatNumber(gripper.force.max) + " N";
+  grasp.opening = c.opening;
+  grasp.quality = best.quality;
+  grasp.force = std::max(gripper.force.min, gripper.force.max * pr.safety / best.quality);
+  grasp.position = best.s;
+  grasp.turn = best.phi * 360;
+  grasp.candidate = c.name;
+  for (const Box& f : Fingers(p, gripper, 0)) {
+    Box w = f;
+    w.world_T_box = pr.world_T_final * f.world_T_box;
+    grasp.fingers.push_back(w);
   }
+  grasp.why = std::string(c.features.empty() ? "no allowed grasp feature fits; across the body, " : "") + c.name +
+              ": NLopt COBYLA over the position along it and the turn (" + std::to_string(evaluations) +
+              " evaluations), grasp quality " + FormatNumber(best.quality) + " (the loads may grow that much before the full grip slips), opening " +
+              FormatNumber(c.opening) + ", fingers clear of the other parts at the final pose and on the last approach";
   return grasp;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -83,6 +84,10 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
   };
   auto name = [&](FeatureId f) { return ws.objects[static_cast<std::size_t>(f.object)].name + "." + feature(f).name; };
   const Robot& robot = ws.robot;
+  std::optional<Solids> own_solids;
+  const Solids* solids = options.solids;
+  if (!solids) solids = &own_solids.emplace(ws);
+  long& grasp_evaluations = out.grasp_evaluations;
 
   for (std::size_t k = 0; k < plan.sequence.size(); ++k) {
     const int t = plan.sequence[k];
@@ -246,120 +251,159 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
       if (u.object == mover) excluded.push_back(u.feature);
     double carried_mass = 0;
     for (int o : members(gm)) carried_mass += Mass(ws.objects[static_cast<std::size_t>(o)], ws.units);
+    const double standoff = options.approach_distance > 0 ? options.approach_distance : std::max(m0.ProfileSize(), 1e-3);
+    // The grasp problem: the part at the pick and at its final pose, the last
+    // approach along the stationary feature's normal, every other part to
+    // clear (those carried with it at the final pose, moved with it).
+    const kinematics::Pose delta_T = step.world_T_moving * old_T.inverse();
+    GraspProblem gp;
+    gp.object = mover;
+    gp.world_T_pick = old_T;
+    gp.world_T_final = step.world_T_moving;
+    gp.approach = -s_normal;
+    gp.standoff = standoff;
+    gp.excluded = excluded;
+    gp.mass = carried_mass;
+    gp.safety = options.grip_safety;
+    gp.load_point = m0.center;
+    gp.load_axis = m0.normal;
+    for (std::size_t o = 0; o < n; ++o) {
+      if (static_cast<int>(o) == mover) continue;
+      const bool with_it = bench.group[o] == gm;
+      gp.obstacles.push_back({static_cast<int>(o), with_it ? delta_T * bench.world_T_object[o] : bench.world_T_object[o], with_it});
+    }
+    gp.solids = options.finger_clearance ? solids : nullptr;
     bool grasp_ok = false;
-    Grasp grasp = ChooseGrasp(ws, mover, old_T, excluded, carried_mass, options.grip_safety, grasp_ok);
-    if (!grasp_ok) {
+    Grasp grasp = ChooseGrasp(ws, gp, grasp_ok, options.grasp);
+    grasp_evaluations += grasp.evaluations;
+    auto no_grasp = [&]() {
       out.reason = where + ": no feasible grasp: " + grasp.why;
       out.failed_step = static_cast<int>(k);
       out.failed_what = "grasp";
       return out;
-    }
+    };
+    if (!grasp_ok) return no_grasp();
     for (const auto& pr : pairs) {
       const Feature& mf = feature(pr.first);
       grasp.mating_axes.push_back(entity(Entity::Kind::kAxis, old_T * mf.center, old_T.linear() * mf.normal, "workspace", name(pr.first) + ".axis"));
     }
-
-    // Compliance: NLopt over Whitney's quasi-static model (FIT,
-    // DOUBLE-INSERT: the first pair; the hollow feature is the hole, the
-    // other the peg, whichever moves) or the thread-start model.
     ComplianceChoice& cc = step.compliance;
     const Robot::Gripper gripper = EffectiveGripper(ws);
     const double weight = carried_mass * 9.81;
+    double thread_diameter = 0;
+    auto choose_compliance = [&]() -> bool {
+      // Compliance: NLopt over Whitney's quasi-static model (FIT,
+      // DOUBLE-INSERT: the first pair; the hollow feature is the hole, the
+      // other the peg, whichever moves) or the thread-start model.
+      ComplianceChoice& cc = step.compliance;
+      const Robot::Gripper gripper = EffectiveGripper(ws);
+      const double weight = carried_mass * 9.81;
+      {
+        const Feature& hole = IsHollow(feature(goal.mating[0].second).type) ? feature(goal.mating[0].second) : feature(goal.mating[0].first);
+        const Feature& peg = &hole == &feature(goal.mating[0].second) ? feature(goal.mating[0].first) : feature(goal.mating[0].second);
+        const double D = hole.ProfileSize(), d = peg.ProfileSize();
+        thread_diameter = D;
+        const Eigen::Vector3d axis = (old_T.linear() * m0.normal).normalized();
+        cc.tip_distance = std::abs((old_T * m0.center - grasp.world_T_gripper.translation()).dot(axis));
+        cc.friction = std::min(ws.objects[static_cast<std::size_t>(a)].friction, ws.objects[static_cast<std::size_t>(b)].friction);
+        cc.lateral_error = robot.accuracy_position;
+        cc.angular_error = robot.accuracy_angle * kPi / 180;
+        cc.chamfer = hole.chamfer + peg.chamfer;
+        ComplianceRanges ranges{robot.lateral.min, robot.lateral.max, robot.axial.min, robot.axial.max,
+                                robot.angular.min, robot.angular.max, robot.center.min, robot.center.max};
+        const double reference = 2 * gripper.friction * gripper.force.min;
+        bool feasible = false;
+        std::string why;
+        if (task.operation == Operation::kThread) {
+          cc.model = "thread-start";
+          ThreadTask tt;
+          tt.diameter = D;
+          tt.pitch = std::max(hole.pitch, peg.pitch);
+          tt.chamfer = cc.chamfer;
+          tt.friction = cc.friction;
+          tt.tip_distance = cc.tip_distance;
+          tt.lateral_error = cc.lateral_error;
+          tt.angular_error = cc.angular_error;
+          tt.start_force = reference;
+          const ThreadSolution ts = OptimizeThreadCompliance(tt, ranges);
+          feasible = ts.feasible;
+          why = ts.why;
+          cc.chamfer_crossing = cc.lateral_error <= tt.chamfer + tt.pitch / 2;
+          cc.lateral = ts.compliance.lateral;
+          cc.axial = ts.compliance.axial;
+          cc.angular = ts.compliance.angular;
+          cc.center = ts.compliance.center;
+          cc.peak_force = ts.axial_force;
+          cc.peak_phase = "thread start";
+          cc.measure = ts.measure;
+          cc.evaluations = ts.evaluations;
+          out.compliance_evaluations += ts.evaluations;
+        } else {
+          cc.model = "peg-in-hole";
+          cc.clearance_ratio = ClearanceRatio(D, d);
+          InsertionTask it;
+          it.hole_diameter = D;
+          it.peg_diameter = d;
+          it.friction = cc.friction;
+          it.chamfer = cc.chamfer;
+          it.depth = depth;
+          it.tip_distance = cc.tip_distance;
+          it.lateral_error = cc.lateral_error;
+          it.angular_error = cc.angular_error;
+          it.hold_force = 2 * gripper.friction * gripper.force.max / options.grip_safety - weight;
+          it.reference_force = reference;
+          const ComplianceSolution cs = OptimizeCompliance(it, ranges);
+          feasible = cs.feasible;
+          why = cs.why;
+          cc.chamfer_crossing = cc.lateral_error <= std::max(0.0, (D - d) / 2) + cc.chamfer + 1e-12;
+          cc.wedging_free = feasible && !cs.worst.wedging;
+          cc.jamming_free = feasible && !cs.worst.jamming;
+          cc.two_point = cs.worst.two_point;
+          cc.two_point_depth = std::isfinite(cs.worst.two_point_depth) ? cs.worst.two_point_depth : 0;
+          cc.tilt = cs.worst.tilt;
+          cc.lateral = cs.compliance.lateral;
+          cc.axial = cs.compliance.axial;
+          cc.angular = cs.compliance.angular;
+          cc.center = cs.compliance.center;
+          cc.peak_force = cs.worst.peak_force;
+          cc.peak_phase = cs.worst.phase;
+          cc.required_lateral = cs.required_lateral;
+          cc.measure = cs.measure;
+          cc.evaluations = cs.evaluations;
+          out.compliance_evaluations += cs.evaluations;
+        }
+        cc.why = why;
+        if (!feasible) {
+          out.reason = where + ": no feasible insertion of " + name(pairs[0].first) + " into " + name(pairs[0].second) + ": " + why;
+          out.failed_step = static_cast<int>(k);
+          out.failed_what = "insertion";
+          return false;
+        }
+        cc.compliance = Eigen::Vector3d(cc.axial, cc.lateral, cc.lateral);
+      }
+
+      return true;
+    };
+    if (!choose_compliance()) return out;
+    // With the insertion's push (and a thread's torque) known, the grasp
+    // again under those loads; the compliance again if the tip moved.
+    gp.push = cc.peak_force;
+    gp.torque = task.operation == Operation::kThread ? cc.friction * cc.peak_force * thread_diameter / 2 : 0;
     {
-      const Feature& hole = IsHollow(feature(goal.mating[0].second).type) ? feature(goal.mating[0].second) : feature(goal.mating[0].first);
-      const Feature& peg = &hole == &feature(goal.mating[0].second) ? feature(goal.mating[0].first) : feature(goal.mating[0].second);
-      const double D = hole.ProfileSize(), d = peg.ProfileSize();
+      std::vector<Entity> axes = grasp.mating_axes;
+      grasp = ChooseGrasp(ws, gp, grasp_ok, options.grasp);
+      grasp_evaluations += grasp.evaluations;
+      if (!grasp_ok) return no_grasp();
+      grasp.mating_axes = axes;
+    }
+    {
       const Eigen::Vector3d axis = (old_T.linear() * m0.normal).normalized();
-      cc.tip_distance = std::abs((old_T * m0.center - grasp.world_T_gripper.translation()).dot(axis));
-      cc.friction = std::min(ws.objects[static_cast<std::size_t>(a)].friction, ws.objects[static_cast<std::size_t>(b)].friction);
-      cc.lateral_error = robot.accuracy_position;
-      cc.angular_error = robot.accuracy_angle * kPi / 180;
-      cc.chamfer = hole.chamfer + peg.chamfer;
-      ComplianceRanges ranges{robot.lateral.min, robot.lateral.max, robot.axial.min, robot.axial.max,
-                              robot.angular.min, robot.angular.max, robot.center.min, robot.center.max};
-      const double reference = 2 * gripper.friction * gripper.force.min;
-      bool feasible = false;
-      std::string why;
-      if (task.operation == Operation::kThread) {
-        cc.model = "thread-start";
-        ThreadTask tt;
-        tt.diameter = D;
-        tt.pitch = std::max(hole.pitch, peg.pitch);
-        tt.chamfer = cc.chamfer;
-        tt.friction = cc.friction;
-        tt.tip_distance = cc.tip_distance;
-        tt.lateral_error = cc.lateral_error;
-        tt.angular_error = cc.angular_error;
-        tt.start_force = reference;
-        const ThreadSolution ts = OptimizeThreadCompliance(tt, ranges);
-        feasible = ts.feasible;
-        why = ts.why;
-        cc.chamfer_crossing = cc.lateral_error <= tt.chamfer + tt.pitch / 2;
-        cc.lateral = ts.compliance.lateral;
-        cc.axial = ts.compliance.axial;
-        cc.angular = ts.compliance.angular;
-        cc.center = ts.compliance.center;
-        cc.peak_force = ts.axial_force;
-        cc.peak_phase = "thread start";
-        cc.measure = ts.measure;
-        cc.evaluations = ts.evaluations;
-      } else {
-        cc.model = "peg-in-hole";
-        cc.clearance_ratio = ClearanceRatio(D, d);
-        InsertionTask it;
-        it.hole_diameter = D;
-        it.peg_diameter = d;
-        it.friction = cc.friction;
-        it.chamfer = cc.chamfer;
-        it.depth = depth;
-        it.tip_distance = cc.tip_distance;
-        it.lateral_error = cc.lateral_error;
-        it.angular_error = cc.angular_error;
-        it.hold_force = 2 * gripper.friction * gripper.force.max / options.grip_safety - weight;
-        it.reference_force = reference;
-        const ComplianceSolution cs = OptimizeCompliance(it, ranges);
-        feasible = cs.feasible;
-        why = cs.why;
-        cc.chamfer_crossing = cc.lateral_error <= std::max(0.0, (D - d) / 2) + cc.chamfer + 1e-12;
-        cc.wedging_free = feasible && !cs.worst.wedging;
-        cc.jamming_free = feasible && !cs.worst.jamming;
-        cc.two_point = cs.worst.two_point;
-        cc.two_point_depth = std::isfinite(cs.worst.two_point_depth) ? cs.worst.two_point_depth : 0;
-        cc.tilt = cs.worst.tilt;
-        cc.lateral = cs.compliance.lateral;
-        cc.axial = cs.compliance.axial;
-        cc.angular = cs.compliance.angular;
-        cc.center = cs.compliance.center;
-        cc.peak_force = cs.worst.peak_force;
-        cc.peak_phase = cs.worst.phase;
-        cc.required_lateral = cs.required_lateral;
-        cc.measure = cs.measure;
-        cc.evaluations = cs.evaluations;
-      }
-      cc.why = why;
-      if (!feasible) {
-        out.reason = where + ": no feasible insertion of " + name(pairs[0].first) + " into " + name(pairs[0].second) + ": " + why;
-        out.failed_step = static_cast<int>(k);
-        out.failed_what = "insertion";
-        return out;
-      }
-      cc.compliance = Eigen::Vector3d(cc.axial, cc.lateral, cc.lateral);
+      const double tip = std::abs((old_T * m0.center - grasp.world_T_gripper.translation()).dot(axis));
+      if (std::abs(tip - cc.tip_distance) > 1e-9 * std::max(1.0, tip) && !choose_compliance()) return out;
     }
-    // The grip holds the weight and the peak push by friction, with the
-    // safety factor: 2 mu F >= safety (m g + peak).
-    {
-      const double needed = options.grip_safety * (weight + cc.peak_force) / (2 * std::max(gripper.friction, 1e-9));
-      if (needed > gripper.force.max) {
-        out.reason = where + ": no feasible grasp: holding " + step.moving + " (" + FormatNumber(carried_mass) + " kg) against a push of " +
-                     FormatNumber(cc.peak_force) + " N needs " + FormatNumber(needed) + " N > " + FormatNumber(gripper.force.max) + " N";
-        out.failed_step = static_cast<int>(k);
-        out.failed_what = "grasp";
-        return out;
-      }
-      grasp.force = std::max(gripper.force.min, needed);
-      grasp.why += "; grip force " + FormatNumber(grasp.force) + " N holds the weight " + FormatNumber(weight) + " N and the peak push " +
-                   FormatNumber(cc.peak_force) + " N with safety " + FormatNumber(options.grip_safety);
-    }
+    grasp.why += "; grip force " + FormatNumber(grasp.force) + " N holds the weight " + FormatNumber(weight) + " N and the push " +
+                 FormatNumber(cc.peak_force) + " N" + (gp.torque > 0 ? " and the turning torque " + FormatNumber(gp.torque) + " N length" : "") +
+                 " with safety " + FormatNumber(options.grip_safety);
     grasp.compliance_measure = cc.measure;
     grasp.operation = verb;
     Command g;
@@ -388,7 +432,6 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
                 entity(Entity::Kind::kAxis, world_T_s * sf.center, world_T_s.linear() * sf.normal, "workspace", name(pr.second) + ".axis")};
       step.commands.push_back(c);
     }
-    const double standoff = options.approach_distance > 0 ? options.approach_distance : std::max(m0.ProfileSize(), 1e-3);
     {
       Command c;
       c.command = "approach";

@@ -1,10 +1,11 @@
 #pragma once
-// The grasp of a moving part by a parallel-jaw gripper: a simple, explicit
-// rule (no optimiser yet; docs/commands.md).
+// The grasp of a moving part by a parallel-jaw gripper, chosen by NLopt
+// (docs/commands.md, "Grasp").
 
 #include <string>
 #include <vector>
 
+#include "tenon/commands/clearance.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/workspace/workspace.hpp"
 
@@ -12,22 +13,70 @@ namespace tenon::commands {
 
 /// The gripper `robot` describes, or, without `gripper`, a default sized to
 /// the parts: opening [0, 1.25 x the largest extent of any object], fingers
-/// 0.3, 0.1 and 0.5 of it, force [5, 140] N, pad friction 0.8.
+/// 0.15, 0.05 and 0.5 of it, force [5, 140] N, pad friction 0.8.
 Robot::Gripper EffectiveGripper(const Workspace& workspace);
 
-/// Chooses how to hold `object` (index into workspace.objects) at its pose
-/// `world_T_object`. Candidates: a cylindrical surface or shaft (the jaws
-/// across its diameter) and each pair of opposite faces (normals opposed,
-/// the jaws the faces' distance apart); never a feature in `excluded`
-/// (this step's mating features and those used by earlier steps), a hidden
-/// one, or one marked `grasp: false`. A candidate is rejected, with its
-/// reason, when its opening is outside the gripper's range. The widest
-/// admissible candidate wins (the largest moment arm against a turn about
-/// the closing axis); with none, the jaws close across the body's smallest
-/// extent if it fits (`part.body`). The grip force holds the weight `mass`
-/// (kg) by friction with `safety`; `ok` is false when nothing fits or the
-/// force exceeds the range, with the reason in `why`.
-Grasp ChooseGrasp(const Workspace& workspace, int object, const kinematics::Pose& world_T_object,
-                  const std::vector<int>& excluded, double mass, double safety, bool& ok);
+/// What the grasp must do and where it must stay clear.
+struct GraspProblem {
+  int object = -1;                      ///< the moving part (index into objects)
+  kinematics::Pose world_T_pick = kinematics::Pose::Identity();   ///< its pose where it is picked
+  kinematics::Pose world_T_final = kinematics::Pose::Identity();  ///< its pose after the step
+  /// The last approach: the part comes to world_T_final along `approach`
+  /// (world, unit, the direction of motion) over `standoff`.
+  Eigen::Vector3d approach = -Eigen::Vector3d::UnitZ();
+  double standoff = 0;
+  /// Features the fingers must not touch (this step's mating features and
+  /// those used by earlier steps), indices into the object's features.
+  std::vector<int> excluded;
+  double mass = 0;                      ///< kg, what the grasp carries
+  double safety = 2;                    ///< on every load
+  /// The insertion's push on the part (N), along -normal of the moving
+  /// feature, at its centre (`load_point`, object frame; `load_axis` the
+  /// feature's normal, object frame); a thread's turning torque (N length) about it.
+  double push = 0;
+  double torque = 0;
+  Eigen::Vector3d load_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d load_axis = Eigen::Vector3d::UnitZ();
+  /// The parts the fingers must clear: object and world pose at the final
+  /// pose; `carried` ones move with the part along the approach.
+  struct Obstacle {
+    int object = -1;
+    kinematics::Pose world_T_object = kinematics::Pose::Identity();
+    bool carried = false;
+  };
+  std::vector<Obstacle> obstacles;
+  const Solids* solids = nullptr;       ///< nullptr: no clearance check
+};
+
+enum class GraspSearch { kNlopt, kGrid };
+
+struct GraspOptions {
+  GraspSearch search = GraspSearch::kNlopt;
+  int grid = 64;  ///< kGrid: samples per parameter
+};
+
+/// Chooses the grasp. Candidates: each cylindrical surface or shaft of the
+/// part (jaws across the diameter) and each pair of opposite outward faces;
+/// never an excluded, hidden or `grasp: false` feature; when none is
+/// feasible, the part's own body (across a cylinder's diameter or a box's
+/// sides), with no contact on a forbidden feature. Each candidate's two
+/// continuous parameters, where along the feature and the turn about the
+/// closing axis (or, on a round feature, about its axis), are chosen by
+/// NLopt (COBYLA) to maximise the grasp quality under the constraints: the
+/// opening within the gripper's range; both fingers clear of the other parts
+/// at the final pose and at four more points of the last approach; no
+/// forbidden contact. The force is then the least that holds the loads with
+/// the safety factor; beyond the gripper's force the candidate is rejected.
+/// `ok` false when no candidate is left; `why` and `rejected` say why.
+Grasp ChooseGrasp(const Workspace& workspace, const GraspProblem& problem, bool& ok, const GraspOptions& options = {});
+
+/// The grasp quality (docs/commands.md): the largest factor by which the
+/// loads (weight at the centre of mass, the push at the load point, the
+/// torque) can grow before a two-pad soft-finger grasp with the gripper's
+/// full force slips, the task-oriented measure of Li and Sastry (1988) for
+/// a parallel-jaw grasp. `a`, `b` the contacts, `approach` the finger
+/// direction, object frame; `gravity` the unit weight direction, object frame.
+double GraspQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Robot::Gripper& gripper,
+                    const GraspProblem& problem, const Eigen::Vector3d& gravity);
 
 }  // namespace tenon::commands

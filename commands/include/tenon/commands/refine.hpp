@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tenon/commands/grasp.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/workspace/workspace.hpp"
@@ -18,6 +19,17 @@ struct Options {
   double approach_distance = 0;
   /// Safety factor of the grip on the part's weight.
   double grip_safety = 2.0;
+  /// The parts' solids for the fingers' clearance; nullptr: Refine builds
+  /// them (once per call; the validator keeps one).
+  const Solids* solids = nullptr;
+  /// Check the fingers' clearance on the solid model. The paper's examples,
+  /// built from primitives, leave the moving part inside the stationary one
+  /// at its final pose (a peg body thinner than the depth it is inserted
+  /// by), so no finger can be clear there; tests of their other numbers
+  /// turn this off.
+  bool finger_clearance = true;
+  /// How the grasp's parameters are searched (NLopt, or a grid for the benchmark).
+  GraspOptions grasp;
 };
 
 /// The commands of a plan, or why there are none.
@@ -30,6 +42,10 @@ struct Refinement {
   /// "insertion", "fixed".
   int failed_step = -1;
   std::string failed_what;
+  /// Model evaluations: grasp candidates' (GraspQuality with clearance) and
+  /// the insertion model's (WorstCase), over all steps.
+  long grasp_evaluations = 0;
+  long compliance_evaluations = 0;
 };
 
 /// Refines every step of a planned `plan` (status planned) on `workspace`:

@@ -35,6 +35,12 @@ struct Subgoal {
   std::string note;        ///< why relaxed, how applied
 };
 
+/// An oriented box: its centre and axes (world_T_box) and half extents.
+struct Box {
+  kinematics::Pose world_T_box = kinematics::Pose::Identity();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+};
+
 /// The paper's grasp command's object structure (section 3.3) and the
 /// gripper's configuration.
 struct Grasp {
@@ -51,6 +57,11 @@ struct Grasp {
   double force = 0;                  ///< N
   std::string why;                   ///< why this grasp
   std::vector<std::string> rejected; ///< each rejected candidate with its reason
+  std::string candidate;             ///< the chosen candidate, in words
+  double quality = 0;                ///< GraspQuality of the chosen grasp
+  double position = 0, turn = 0;     ///< its parameters: along the feature (0..1), turn (deg)
+  int evaluations = 0;               ///< grasp evaluations over all candidates
+  std::vector<Box> fingers;          ///< both fingers at the part's final pose, workspace
 };
 
 /// One command of section 3.3, or one of the additions (approach, retreat, release).

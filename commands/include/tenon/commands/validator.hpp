@@ -20,7 +20,9 @@ namespace tenon::commands {
 class CommandsValidator : public planner::PlanValidator {
  public:
   explicit CommandsValidator(const Workspace& workspace, Options options = {})
-      : workspace_(workspace), options_(options) {}
+      : workspace_(workspace), options_(options), solids_(workspace) {
+    if (!options_.solids) options_.solids = &solids_;
+  }
   std::optional<planner::Nogood> Check(const std::vector<int>& order, const std::vector<int>& choice,
                                        const planner::GoalNetwork& network) override;
   /// Plans checked so far.
@@ -29,6 +31,7 @@ class CommandsValidator : public planner::PlanValidator {
  private:
   const Workspace& workspace_;
   Options options_;
+  Solids solids_;
   int checked_ = 0;
 };
 
