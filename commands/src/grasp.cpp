@@ -340,7 +340,12 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
           return last;
         }
       } data{&evaluate, &c, &consider};
-      const std::array<std::array<double, 2>, 6> starts = {{{0.5, 0.0}, {0.5, 0.25}, {0.0, 0.125}, {1.0, 0.375}, {0.0, 0.625}, {1.0, 0.875}}};
+      // Starts: both ends and the middle of the feature, four turns each
+      // (the fingers' clearance makes the landscape patchy); a short COBYLA
+      // run from each.
+      std::vector<std::array<double, 2>> starts;
+      for (double s0 : {0.0, 0.5, 1.0})
+        for (double p0 : {0.0, 0.25, 0.5, 0.75}) starts.push_back({s0, p0});
       for (const auto& st : starts) {
         nlopt::opt opt(nlopt::LN_COBYLA, 2);
         opt.set_lower_bounds({0.0, 0.0});
@@ -362,8 +367,8 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
             },
             &data, 1e-9);
         opt.set_xtol_rel(1e-4);
-        opt.set_maxeval(40);
-        opt.set_initial_step(std::vector<double>{0.25, 0.125});
+        opt.set_maxeval(15);
+        opt.set_initial_step(std::vector<double>{0.2, 0.1});
         std::vector<double> x = {st[0], st[1]};
         double v = 0;
         try {
