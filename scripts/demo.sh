@@ -10,7 +10,12 @@ for example in huber arbib torras; do
   build/src/tenon plan "examples/$example.yaml" </dev/null
 done
 echo "== tenon plan examples/huber.yaml --commands   (what the robot does, step by step)"
-build/src/tenon plan examples/huber.yaml --commands </dev/null
+# The grasps are checked on the solid model: Huber's part-d ends inside
+# part-c at step 3 (the example's primitive geometry), so no finger is clear
+# there and the planner says so, step by step (exit 1; docs/commands.md).
+build/src/tenon plan examples/huber.yaml --commands </dev/null || echo "(exit $?)"
+echo "== tenon plan examples/arbib.yaml --commands"
+build/src/tenon plan examples/arbib.yaml --commands </dev/null
 echo "== tenon access examples/huber.yaml --after 1 --feature part-a.a4"
 build/src/tenon access examples/huber.yaml --after 1 --feature part-a.a4 </dev/null
 echo "== tenon solve examples/peg-in-block.yaml"

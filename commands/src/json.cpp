@@ -53,6 +53,11 @@ Json CommandJson(const Command& c) {
     j["gripper"] = {{"pose", PoseJson(g.world_T_gripper)}, {"opening", Clean(g.opening)}, {"force", Clean(g.force)}};
     j["why"] = g.why;
     if (!g.rejected.empty()) j["rejected"] = g.rejected;
+    j["candidate"] = g.candidate;
+    j["quality"] = Clean(g.quality);
+    j["position"] = Clean(g.position);
+    j["turn"] = Clean(g.turn);
+    j["evaluations"] = g.evaluations;
     return j;
   }
   if (!c.object.empty()) j["object"] = c.object;
