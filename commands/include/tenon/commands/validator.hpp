@@ -23,6 +23,8 @@ class CommandsValidator : public planner::PlanValidator {
       : workspace_(workspace), options_(options), solids_(workspace) {
     if (!options_.solids) options_.solids = &solids_;
   }
+  CommandsValidator(const CommandsValidator&) = delete;  // options_ points at solids_
+  CommandsValidator& operator=(const CommandsValidator&) = delete;
   std::optional<planner::Nogood> Check(const std::vector<int>& order, const std::vector<int>& choice,
                                        const planner::GoalNetwork& network) override;
   /// Plans checked so far.
