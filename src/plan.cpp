@@ -15,6 +15,7 @@
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
+#include "tenon/commands/validator.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/motion/path_json.hpp"
 #include "tenon/motion/validator.hpp"
@@ -80,6 +81,13 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
     validator = std::make_unique<assembly::GeometryValidator>(*model);
     chain.Add(by_geometry.get());
     validators.Add(validator.get());
+  }
+  // With --commands, a plan whose step has no feasible grasp or insertion
+  // is turned down too, and the search tries other choices.
+  std::unique_ptr<commands::CommandsValidator> by_commands;
+  if (options.commands) {
+    by_commands = std::make_unique<commands::CommandsValidator>(ws);
+    validators.Add(by_commands.get());
   }
   // With an arm: every step's grasp reached and its path planned (issue 11).
   const std::optional<motion::RobotModel> robot = options.robot_paths ? motion::MakeRobot(ws) : std::nullopt;

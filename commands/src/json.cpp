@@ -53,6 +53,11 @@ Json CommandJson(const Command& c) {
     j["gripper"] = {{"pose", PoseJson(g.world_T_gripper)}, {"opening", Clean(g.opening)}, {"force", Clean(g.force)}};
     j["why"] = g.why;
     if (!g.rejected.empty()) j["rejected"] = g.rejected;
+    j["candidate"] = g.candidate;
+    j["quality"] = Clean(g.quality);
+    j["position"] = Clean(g.position);
+    j["turn"] = Clean(g.turn);
+    j["evaluations"] = g.evaluations;
     return j;
   }
   if (!c.object.empty()) j["object"] = c.object;
@@ -107,14 +112,28 @@ Json StepJson(const Step& s) {
           {"dof", s.dof},
           {"free_motions", s.free_motions},
           {"insertion_model",
-           {{"clearance_ratio", Clean(cc.clearance_ratio)},
+           {{"model", cc.model},
+            {"clearance_ratio", Clean(cc.clearance_ratio)},
             {"friction", Clean(cc.friction)},
             {"lateral_error", Clean(cc.lateral_error)},
             {"angular_error", Clean(cc.angular_error)},
             {"chamfer", Clean(cc.chamfer)},
+            {"tip_distance", Clean(cc.tip_distance)},
             {"chamfer_crossing", cc.chamfer_crossing},
             {"wedging_free", cc.wedging_free},
+            {"jamming_free", cc.jamming_free},
+            {"two_point_contact", cc.two_point},
+            {"two_point_depth", Clean(cc.two_point_depth)},
+            {"tilt", Clean(cc.tilt)},
+            {"peak_force", Clean(cc.peak_force)},
+            {"peak_phase", cc.peak_phase},
+            {"lateral", Clean(cc.lateral)},
+            {"axial", Clean(cc.axial)},
+            {"angular", Clean(cc.angular)},
             {"center", Clean(cc.center)},
+            {"required_lateral", Clean(cc.required_lateral)},
+            {"measure", Clean(cc.measure)},
+            {"evaluations", cc.evaluations},
             {"why", cc.why}}},
           {"commands", commands}};
 }

@@ -35,6 +35,12 @@ struct Subgoal {
   std::string note;        ///< why relaxed, how applied
 };
 
+/// An oriented box: its centre and axes (world_T_box) and half extents.
+struct Box {
+  kinematics::Pose world_T_box = kinematics::Pose::Identity();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+};
+
 /// The paper's grasp command's object structure (section 3.3) and the
 /// gripper's configuration.
 struct Grasp {
@@ -51,6 +57,11 @@ struct Grasp {
   double force = 0;                  ///< N
   std::string why;                   ///< why this grasp
   std::vector<std::string> rejected; ///< each rejected candidate with its reason
+  std::string candidate;             ///< the chosen candidate, in words
+  double quality = 0;                ///< GraspQuality of the chosen grasp
+  double position = 0, turn = 0;     ///< its parameters: along the feature (0..1), turn (deg)
+  int evaluations = 0;               ///< grasp evaluations over all candidates
+  std::vector<Box> fingers;          ///< both fingers at the part's final pose, workspace
 };
 
 /// One command of section 3.3, or one of the additions (approach, retreat, release).
@@ -72,18 +83,29 @@ struct Command {
   std::string why;
 };
 
-/// What the peg-in-hole model (whitney.hpp) says of a step's insertion.
+/// What the insertion model (whitney.hpp) and NLopt chose for a step.
 struct ComplianceChoice {
+  std::string model;              ///< "peg-in-hole" (Whitney 1982) or "thread-start"
   double clearance_ratio = 0;     ///< (D - d) / D
   double friction = 0;
   double lateral_error = 0;       ///< length, from the robot's accuracy
   double angular_error = 0;       ///< rad
   double chamfer = 0;             ///< length, hole's plus peg's
+  double tip_distance = 0;        ///< fingertips to the moving feature's centre along the axis
   bool chamfer_crossing = true;   ///< the lateral error is within the chamfer and the clearance
-  bool wedging_free = true;       ///< angular error < clearance ratio / friction
-  double center = 0;              ///< compliance centre ahead of the fingertips, length (at the tip)
+  bool wedging_free = true;       ///< over the whole error box
+  bool jamming_free = true;       ///< over the whole error box
+  bool two_point = false;         ///< two-point contact somewhere in the box
+  double two_point_depth = 0;     ///< the shallowest, length
+  double tilt = 0;                ///< the largest tilt entering the hole, rad
+  double peak_force = 0;          ///< worst-case peak insertion push, N
+  std::string peak_phase;         ///< chamfer, one-point, two-point, free
+  double lateral = 0, axial = 0, angular = 0;  ///< the chosen compliances
+  double center = 0;              ///< compliance centre ahead of the fingertips, length
   Eigen::Vector3d compliance = Eigen::Vector3d::Zero();  ///< [along, across, across]
+  double required_lateral = 0;    ///< the tip compliance the errors need (the measure's input)
   double measure = 0;             ///< 0..10
+  int evaluations = 0;            ///< model evaluations by NLopt
   std::string why;
 };
 
