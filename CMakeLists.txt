@@ -67,6 +67,7 @@ add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(assembly)
 add_subdirectory(commands)
+add_subdirectory(execution)
 add_subdirectory(src)
 
 if(TENON_BUILD_TESTS OR TENON_BUILD_BENCHMARKS)

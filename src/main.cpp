@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "execute.hpp"
 #include "tenon/core/error.hpp"
 
 namespace {
@@ -90,6 +91,16 @@ int main(int argc, char** argv) {
   access->add_option("--feature", options.feature, "OBJECT.FEATURE")->required();
   planning(access);
 
+  CLI::App* execute = app.add_subcommand("execute", "Run the plan on a simulated robot, with faults and repairs (docs/execution.md)");
+  common(execute);
+  planning(execute);
+  tenon::cli::ExecuteArgs execute_args;
+  CLI::Option* faults_flag = execute->add_option("--faults", execute_args.faults, "faults to inject, a YAML file");
+  execute->add_option("--fault-rate", execute_args.fault_rate, "faults at random: the chance that a command fails, in [0, 1]")
+      ->excludes(faults_flag);
+  execute->add_option("--seed", execute_args.seed, "seed of the simulated errors and random faults");
+  execute->add_option("--trials", execute_args.trials, "run N seeds and print the success rates")->check(CLI::PositiveNumber);
+
   // With --json on the command line (as far as CLI11 read it), failures
   // are one JSON document on stdout too.
   auto wants_json = [&] {
@@ -116,6 +127,7 @@ int main(int argc, char** argv) {
     if (plan->parsed()) return tenon::cli::Plan(options);
     if (solve->parsed()) return tenon::cli::Solve(options);
     if (access->parsed()) return tenon::cli::Access(options);
+    if (execute->parsed()) return tenon::cli::Execute(options, execute_args);
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);

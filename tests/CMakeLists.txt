@@ -8,6 +8,7 @@ add_subdirectory(geometry)
 add_subdirectory(solver)
 add_subdirectory(cli)
 add_subdirectory(kinematics)
+add_subdirectory(execution)
 # docs/architecture.md's arrows: no target or public header uses a higher room.
 add_test(NAME architecture_dependencies_point_down
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}/architecture-work

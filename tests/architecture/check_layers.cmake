@@ -17,6 +17,7 @@ set(rank_tenon_geometry 3)
 set(rank_tenon_planner 3)
 set(rank_tenon_assembly 4)
 set(rank_tenon_commands 5)
+set(rank_tenon_execution 7)
 set(rank_tenon 9)
 # Header folders (tenon/FOLDER/...) and the library they belong to.
 set(folder_core tenon_core)
@@ -27,6 +28,7 @@ set(folder_geometry tenon_geometry)
 set(folder_planner tenon_planner)
 set(folder_assembly tenon_assembly)
 set(folder_commands tenon_commands)
+set(folder_execution tenon_execution)
 
 set(failures "")
 

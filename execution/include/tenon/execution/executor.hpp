@@ -1,0 +1,123 @@
+#pragma once
+// A plan executed on the simulated tactical level, with the strategic
+// planner repairing it from the feedback (section 4 and figure 4 of the
+// paper: "problems encountered at any of the levels will percolate to change
+// decisions made at higher levels"; docs/execution.md).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/step.hpp"
+#include "tenon/execution/faults.hpp"
+#include "tenon/execution/world.hpp"
+#include "tenon/planner/planner.hpp"
+#include "tenon/workspace/workspace.hpp"
+
+namespace tenon::execution {
+
+/// The section 3.3 feedback of one command (the fields its command has).
+struct Feedback {
+  /// `success`, `failure`, `dropped` (a motion), `pose-not-achieved` (a motion).
+  std::string result = "success";
+  std::string phase;   ///< grasp failure: `preshape` or `grip`
+  std::string reason;  ///< in words: `obstacle box`, `unstable`, `jammed`, ...
+  /// insert, double-insert: the actual insertion amount (length).
+  std::optional<double> inserted;
+  /// thread: rotation achieved (degrees), travel along the axis (length),
+  /// termination torque (N x length).
+  std::optional<double> rotation, travel, torque;
+  /// pose not achieved: the held part's current pose and the unexecuted
+  /// path segment [from, to] (positions of the part's origin, workspace).
+  std::optional<kinematics::Pose> pose;
+  std::vector<Eigen::Vector3d> unexecuted;
+  /// dropped: where the part came to rest.
+  std::optional<kinematics::Pose> landed;
+  std::string fault;   ///< the injected fault behind it, if any
+};
+
+/// One event of the log: a command, what the tactical level said, and the
+/// strategic planner's repair when it failed.
+struct Event {
+  int step = 0;         ///< 1-based position in the plan's sequence
+  int task = 0;         ///< 1-based task
+  std::string command;  ///< a command name, or `fixture`, `back-out`, `return`, `replan`
+  std::string object;
+  Feedback feedback;
+  std::string repair;   ///< empty when the command succeeded
+  std::string repair_kind;  ///< `more-compliance`, `regrip`, `another-grasp`, `regrasp-dropped`, `another-path`, `nogood`
+};
+
+struct ExecuteOptions {
+  std::uint64_t seed = 1;
+  /// Faults at random: each command execution fails with this probability
+  /// (docs/execution.md says which fault each command gets). 0: none.
+  double fault_rate = 0;
+  std::vector<Fault> faults;  ///< from a file
+  /// Stop at the first failure instead of repairing.
+  bool replan = true;
+  /// Called after every event with the world and the log so far.
+  std::function<void(const WorldState&, const std::vector<Event>&)> on_event;
+  /// Repairs before the run gives up (a guard against endless loops).
+  int max_repairs = 200;
+};
+
+/// The outcome of one run.
+struct RunResult {
+  bool assembled = false;
+  std::vector<Event> events;
+  int repairs = 0;
+  int failures = 0;
+  int executed = 0;               ///< steps completed
+  int replans = 0;                ///< times the strategic planner replanned
+  std::map<std::string, int> failures_by_kind;
+  std::map<std::string, int> repairs_by_kind;
+  std::vector<double> repair_ms;  ///< wall time of each strategic repair that replanned
+  planner::PlanResult plan;       ///< the plan finally executed
+  std::vector<commands::Step> steps;
+  WorldState world;
+  std::string reason;             ///< when not assembled: the step and what failed
+};
+
+/// The strategic planner with run-time knowledge: the workspace, the solid
+/// model (may be null: the rules alone) and the planner's options (its
+/// answerer; the validator is set here).
+class Executor {
+ public:
+  Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options);
+
+  /// Plans and refines the first plan (no run-time knowledge). Returns false
+  /// with the reason when there is no plan or no commands.
+  bool Prepare(std::string& reason);
+  const planner::PlanResult& initial_plan() const { return plan_; }
+  const std::vector<commands::Step>& initial_steps() const { return steps_; }
+  /// The step command names and the features, for checking a faults file.
+  FaultScope Scope() const;
+
+  /// Executes the prepared plan once. Deterministic for given options.
+  RunResult Run(const ExecuteOptions& options) const;
+
+ private:
+  const Workspace& ws_;
+  const assembly::GeometricModel* model_;
+  planner::PlanOptions plan_options_;
+  planner::PlanResult plan_;
+  std::vector<commands::Step> steps_;
+};
+
+/// The invariant of the log (docs/execution.md): every event names a step
+/// and a command and says a result; a failure has a repair unless it ended
+/// the run; every step executed ends with a successful manipulation and a
+/// release, in plan order. Empty when it holds.
+std::vector<std::string> CheckLog(const std::vector<Event>& events, int steps_executed);
+
+/// The JSON document of one run (docs/execution.md), given the plan's JSON.
+std::string RunJson(const Workspace& workspace, const RunResult& run, const std::string& plan_json);
+/// The log in text, one event a line, and the outcome.
+std::string RunText(const Workspace& workspace, const RunResult& run);
+
+}  // namespace tenon::execution

@@ -1,0 +1,284 @@
+// The simulated execution and the strategic repairs (docs/execution.md): the
+// acceptance cases of the execution issue, and the invariant after every
+// event of many seeded runs.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/execution/executor.hpp"
+#include "tenon/execution/faults.hpp"
+#include "tenon/planner/questions.hpp"
+#include "tenon/workspace/loader.hpp"
+
+namespace tenon::execution {
+namespace {
+
+/// A workspace with its solid model and a prepared executor, as `tenon
+/// execute --answers no` builds them.
+struct Fixture {
+  explicit Fixture(const std::string& file) : ws(LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file)), model(ws),
+                                                 answerer(model), no(false) {
+    chain.Add(&answerer);
+    chain.Add(&no);
+    planner::PlanOptions options;
+    options.answerer = &chain;
+    executor = std::make_unique<Executor>(ws, &model, options);
+    std::string reason;
+    prepared = executor->Prepare(reason);
+  }
+  std::vector<Fault> Faults(const std::string& yaml) { return ParseFaults(yaml, "faults.yaml", executor->Scope()); }
+  Workspace ws;
+  assembly::GeometricModel model;
+  assembly::GeometryAnswerer answerer;
+  planner::FixedAnswerer no;
+  planner::ChainAnswerer chain;
+  std::unique_ptr<Executor> executor;
+  bool prepared = false;
+};
+
+/// Runs with the invariant checked after every event.
+RunResult Checked(const Fixture& f, ExecuteOptions options) {
+  const WorldState initial = InitialWorld(f.ws);
+  std::vector<std::string> problems;
+  std::size_t events = 0;
+  options.on_event = [&](const WorldState& w, const std::vector<Event>& log) {
+    ++events;
+    EXPECT_EQ(log.size(), events) << "an event was not reported";
+    for (const std::string& p : CheckWorld(f.ws, w, initial)) problems.push_back("after event " + std::to_string(log.size()) + " (" + log.back().command + "): " + p);
+  };
+  RunResult run = f.executor->Run(options);
+  for (const std::string& p : CheckLog(run.events, run.executed)) problems.push_back("log: " + p);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  return run;
+}
+
+const Event* Find(const RunResult& run, const std::string& command, const std::string& result) {
+  for (const Event& e : run.events)
+    if (e.command == command && e.feedback.result == result) return &e;
+  return nullptr;
+}
+
+TEST(Execution, HuberRunsCleanWithoutFaults) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  const RunResult run = Checked(f, {});
+  EXPECT_TRUE(run.assembled) << run.reason;
+  EXPECT_EQ(run.repairs, 0);
+  EXPECT_EQ(run.executed, 3);
+  // Every part ends mated in one group.
+  for (std::size_t o = 0; o < f.ws.objects.size(); ++o) EXPECT_EQ(run.world.group[o], run.world.group[0]);
+  // A threading reports the rotation asked and a travel and torque.
+  const Event* thread = Find(run, "thread", "success");
+  ASSERT_NE(thread, nullptr);
+  EXPECT_GT(*thread->feedback.rotation, 0);
+  EXPECT_GT(*thread->feedback.travel, 0);
+  EXPECT_GT(*thread->feedback.torque, 0);
+}
+
+TEST(Execution, HuberJamAtStepOneEndsAssembledAfterAnExplainedRepair) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 1, command: insert, fault: jam}\n");
+  const RunResult run = Checked(f, options);
+  EXPECT_TRUE(run.assembled) << run.reason;
+  const Event* jam = Find(run, "insert", "failure");
+  ASSERT_NE(jam, nullptr);
+  EXPECT_EQ(jam->step, 1);
+  EXPECT_EQ(jam->feedback.fault, "jam");
+  ASSERT_TRUE(jam->feedback.inserted);
+  EXPECT_GT(*jam->feedback.inserted, 0);
+  EXPECT_LT(*jam->feedback.inserted, f.executor->initial_steps()[0].commands.back().amount + 10);
+  EXPECT_NE(jam->repair.find("more compliance"), std::string::npos) << jam->repair;
+  // The part is backed out before the retry.
+  const auto at = std::find_if(run.events.begin(), run.events.end(), [&](const Event& e) { return &e == jam; });
+  ASSERT_NE(at + 1, run.events.end());
+  EXPECT_EQ((at + 1)->command, "back-out");
+  EXPECT_EQ(run.repairs, 1);
+  EXPECT_EQ(run.replans, 0);
+}
+
+TEST(Execution, HuberPersistentJamMakesThePairANogoodAndTheNextCandidateIsTaken) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  const MatingPair before = f.executor->initial_plan().goals[0].mating[0];
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 1, command: insert, fault: jam, persistent: true}\n");
+  const RunResult run = Checked(f, options);
+  EXPECT_GE(run.replans, 1);
+  ASSERT_NE(Find(run, "replan", "success"), nullptr);
+  if (run.assembled) {
+    const MatingPair after = run.plan.goals[0].mating[0];
+    EXPECT_FALSE(after.first == before.first && after.second == before.second) << "the jammed pair was used again";
+  } else {
+    EXPECT_NE(run.reason.find("step 1"), std::string::npos) << run.reason;
+  }
+}
+
+TEST(Execution, ADroppedPartIsRegraspedWhereItLies) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 2, command: move, fault: drop}\n");
+  const RunResult run = Checked(f, options);
+  EXPECT_TRUE(run.assembled) << run.reason;
+  const auto drop = std::find_if(run.events.begin(), run.events.end(), [](const Event& e) { return e.feedback.result == "dropped"; });
+  ASSERT_NE(drop, run.events.end());
+  EXPECT_EQ(drop->step, 2);
+  ASSERT_TRUE(drop->feedback.landed);
+  EXPECT_NE(drop->repair.find("re-grasp"), std::string::npos);
+  // It came to rest on the table: its box's lowest corner at the table.
+  const int o = f.ws.ObjectIndex(drop->object);
+  const Object& obj = f.ws.objects[static_cast<std::size_t>(o)];
+  double lowest = 1e300;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c((i & 1 ? 0.5 : -0.5) * obj.size.x(), (i & 2 ? 0.5 : -0.5) * obj.size.y(), (i & 4 ? 0.5 : -0.5) * obj.size.z());
+    lowest = std::min(lowest, (*drop->feedback.landed * c).z());
+  }
+  EXPECT_NEAR(lowest, InitialWorld(f.ws).table_height, 1e-9);
+  // The next event grasps the same part again.
+  ASSERT_NE(drop + 1, run.events.end());
+  EXPECT_EQ((drop + 1)->command, "grasp");
+  EXPECT_EQ((drop + 1)->object, drop->object);
+  EXPECT_EQ((drop + 1)->feedback.result, "success");
+}
+
+TEST(Execution, TorrasFailedInsertionMovesToAnotherHoleAndKeepsTheOtherSteps) {
+  Fixture f("examples/torras.yaml");
+  ASSERT_TRUE(f.prepared);
+  const planner::PlanResult& first = f.executor->initial_plan();
+  ASSERT_EQ(first.sequence.size(), 3u);
+  const int last = first.sequence[2];
+  const MatingPair failed = first.goals[static_cast<std::size_t>(last)].mating[0];
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 3, command: double-insert, fault: jam, persistent: true}\n");
+  const RunResult run = Checked(f, options);
+  ASSERT_TRUE(run.assembled) << run.reason;
+  EXPECT_GE(run.replans, 1);
+  // The other two steps are kept, in order, with their choices.
+  EXPECT_EQ(run.plan.sequence, first.sequence);
+  for (int i = 0; i < 2; ++i) {
+    const int t = first.sequence[static_cast<std::size_t>(i)];
+    EXPECT_EQ(run.plan.goals[static_cast<std::size_t>(t)].mating_names, first.goals[static_cast<std::size_t>(t)].mating_names);
+  }
+  // The failed peg went into another hole.
+  bool moved = false;
+  for (const MatingPair& p : run.plan.goals[static_cast<std::size_t>(last)].mating) {
+    EXPECT_FALSE(p.first == failed.first && p.second == failed.second) << "the failed pair was used again";
+    if (p.first == failed.first) moved = !(p.second == failed.second);
+  }
+  EXPECT_TRUE(moved);
+}
+
+TEST(Execution, AFaultWithNoAlternativeEndsWithTheReason) {
+  Fixture f("examples/torras.yaml");
+  ASSERT_TRUE(f.prepared);
+  const planner::PlanResult& first = f.executor->initial_plan();
+  const int last = first.sequence[2];
+  // Block the hole the last part needs: the holes left free are the two it
+  // uses, so with one blocked no placement of it remains.
+  const std::string hole = first.goals[static_cast<std::size_t>(last)].mating_names[0].second;
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 3, fault: blocked-feature, feature: " + hole + "}\n");
+  const RunResult run = Checked(f, options);
+  EXPECT_FALSE(run.assembled);
+  EXPECT_NE(run.reason.find("step 3"), std::string::npos) << run.reason;
+  EXPECT_NE(run.reason.find(hole), std::string::npos) << run.reason;
+  EXPECT_NE(run.reason.find("no alternative"), std::string::npos) << run.reason;
+  EXPECT_EQ(run.executed, 2);
+}
+
+TEST(Execution, WithoutReplanningTheFirstFailureEndsTheRun) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 1, command: insert, fault: jam}\n");
+  options.replan = false;
+  const RunResult run = Checked(f, options);
+  EXPECT_FALSE(run.assembled);
+  EXPECT_EQ(run.repairs, 0);
+  EXPECT_NE(run.reason.find("no replanning"), std::string::npos);
+}
+
+TEST(Execution, SameSeedSameRun) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  ExecuteOptions options;
+  options.fault_rate = 0.2;
+  options.seed = 42;
+  const RunResult a = f.executor->Run(options), b = f.executor->Run(options);
+  EXPECT_EQ(RunJson(f.ws, a, "{}"), RunJson(f.ws, b, "{}"));
+  options.seed = 43;
+  const RunResult c = f.executor->Run(options);
+  EXPECT_NE(RunJson(f.ws, a, "{}"), RunJson(f.ws, c, "{}")) << "the seed changes nothing";
+}
+
+TEST(Execution, TheInvariantHoldsAfterEveryEventOfManySeededRuns) {
+  int runs = 0, assembled = 0, failures = 0;
+  for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml"}) {
+    Fixture f(file);
+    ASSERT_TRUE(f.prepared) << file;
+    for (double rate : {0.01, 0.05, 0.2})
+      for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+        ExecuteOptions options;
+        options.fault_rate = rate;
+        options.seed = seed;
+        const RunResult run = Checked(f, options);
+        ++runs;
+        assembled += run.assembled;
+        failures += run.failures;
+        if (!run.assembled) EXPECT_FALSE(run.reason.empty());
+        if (HasFailure()) return;
+      }
+  }
+  EXPECT_EQ(runs, 1350);
+  EXPECT_GT(failures, 0) << "no fault was injected";
+  EXPECT_GT(assembled, 0);
+}
+
+TEST(World, BoxesInterpenetrateOnlyWhenTheyOverlap) {
+  Workspace ws;
+  Object a, b;
+  a.name = "a";
+  b.name = "b";
+  a.size = b.size = Eigen::Vector3d(2, 2, 2);
+  ws.objects = {a, b};
+  WorldState w = InitialWorld(ws);
+  w.world_T_object[1].translation() = Eigen::Vector3d(1.5, 0, 0);
+  EXPECT_TRUE(BoxesInterpenetrate(ws, w, 0, 1, 1e-6));
+  w.world_T_object[1].translation() = Eigen::Vector3d(2.0, 0, 0);  // touching faces
+  EXPECT_FALSE(BoxesInterpenetrate(ws, w, 0, 1, 1e-6));
+  // Turned 45 degrees about z: the corner reaches sqrt(2) from its centre.
+  w.world_T_object[1].linear() = Eigen::AngleAxisd(3.14159265358979 / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  w.world_T_object[1].translation() = Eigen::Vector3d(2.3, 0, 0);
+  EXPECT_TRUE(BoxesInterpenetrate(ws, w, 0, 1, 1e-6));
+  w.world_T_object[1].translation() = Eigen::Vector3d(2.5, 0, 0);
+  EXPECT_FALSE(BoxesInterpenetrate(ws, w, 0, 1, 1e-6));
+}
+
+TEST(World, CheckWorldFindsAPartInTwoPlacesAndAFeatureConsumedTwice) {
+  Fixture f("examples/huber.yaml");
+  WorldState w = InitialWorld(f.ws);
+  const WorldState initial = w;
+  EXPECT_TRUE(CheckWorld(f.ws, w, initial).empty());
+  w.place[0] = Place::kHeld;  // held, yet the gripper is empty
+  EXPECT_FALSE(CheckWorld(f.ws, w, initial).empty());
+  w = initial;
+  w.occupied = {FeatureId{0, 0}};
+  w.consumed = {{FeatureId{0, 0}, 1}, {FeatureId{0, 0}, 2}};
+  const auto problems = CheckWorld(f.ws, w, initial);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_NE(problems[0].find("consumed twice"), std::string::npos);
+  w = initial;
+  w.world_T_object[1] = w.world_T_object[0];  // two parts in one place
+  w.place[1] = Place::kTable;
+  const auto overlap = CheckWorld(f.ws, w, initial);
+  ASSERT_EQ(overlap.size(), 1u);
+  EXPECT_NE(overlap[0].find("interpenetrate"), std::string::npos) << overlap[0];
+}
+
+}  // namespace
+}  // namespace tenon::execution
