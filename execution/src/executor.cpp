@@ -121,11 +121,31 @@ Pose Translated(const Pose& p, const Eigen::Vector3d& by) {
   return q;
 }
 
-Pose Interpolate(const Pose& a, const Pose& b, double s) {
+/// A pose a fraction `s` along the gross motion from `a` to `b`: up to the
+/// height `safe`, across, and down (no path planner here: the motion keeps
+/// above every part), the orientation turned in proportion.
+Pose Interpolate(const Pose& a, const Pose& b, double s, double safe) {
+  const Eigen::Vector3d pa = a.translation(), pb = b.translation();
+  const Eigen::Vector3d ua(pa.x(), pa.y(), std::max(safe, pa.z())), ub(pb.x(), pb.y(), std::max(safe, pb.z()));
+  const double l1 = (ua - pa).norm(), l2 = (ub - ua).norm(), l3 = (pb - ub).norm(), total = l1 + l2 + l3;
   Pose p = Pose::Identity();
-  p.translation() = (1 - s) * a.translation() + s * b.translation();
+  double d = s * total;
+  if (total <= 0) p.translation() = pa;
+  else if (d <= l1) p.translation() = pa + (l1 > 0 ? d / l1 : 0) * (ua - pa);
+  else if ((d -= l1) <= l2) p.translation() = ua + (l2 > 0 ? d / l2 : 0) * (ub - ua);
+  else p.translation() = ub + (l3 > 0 ? (d - l2) / l3 : 0) * (pb - ub);
   p.linear() = Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
   return p;
+}
+
+/// A height above every part by the largest part's size.
+double SafeHeight(const Workspace& ws, const WorldState& w) {
+  double top = w.table_height, size = 0;
+  for (std::size_t o = 0; o < ws.objects.size(); ++o) {
+    top = std::max(top, w.world_T_object[o].translation().z() + ws.objects[o].size.norm() / 2);
+    size = std::max(size, ws.objects[o].size.norm());
+  }
+  return top + size;
 }
 
 void MoveGroup(WorldState& w, int object, const Pose& to) {
@@ -615,7 +635,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
           e.object = step.moving;
           const std::optional<Strike> s = strike(c.command);
           if (s && s->kind == FaultKind::kDrop) {
-            const Pose falling = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform());
+            const Pose falling = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform(), SafeHeight(ws, w));
             MoveGroup(w, mover, falling);
             w.held = -1;
             w.mating_with = -1;
@@ -644,7 +664,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
             break;
           }
           if (s && s->kind == FaultKind::kObstacle) {
-            const Pose stop = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform());
+            const Pose stop = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform(), SafeHeight(ws, w));
             MoveGroup(w, mover, stop);
             e.feedback.result = "pose-not-achieved";
             e.feedback.reason = "obstacle " + (s->object.empty() ? std::string("on the path") : s->object);

@@ -1,0 +1,3 @@
+add_executable(execution_bench execution_bench.cpp)
+target_link_libraries(execution_bench PRIVATE tenon_execution tenon_instances tenon_assembly tenon_planner tenon_workspace tenon_warnings)
+target_compile_definitions(execution_bench PRIVATE TENON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,78 @@
+// Side-by-side harness (docs/execution.md, benchmarks/README.md): the share
+// of runs that end assembled with replanning and with abort-on-first-failure
+// (the same runs: a run without replanning assembles exactly when it meets
+// no failure), and the wall time of each strategic repair that replanned.
+//
+//   build/benchmarks/execution/execution_bench [RUNS]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "instances.hpp"
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/execution/executor.hpp"
+#include "tenon/planner/questions.hpp"
+#include "tenon/workspace/loader.hpp"
+
+namespace {
+
+void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry, int runs) {
+  std::optional<tenon::assembly::GeometricModel> model;
+  if (geometry) model.emplace(ws);
+  std::optional<tenon::assembly::GeometryAnswerer> answerer;
+  tenon::planner::FixedAnswerer no(false);
+  tenon::planner::ChainAnswerer chain;
+  if (model) {
+    answerer.emplace(*model);
+    chain.Add(&*answerer);
+  }
+  chain.Add(&no);
+  tenon::planner::PlanOptions options;
+  options.answerer = &chain;
+  tenon::execution::Executor executor(ws, model ? &*model : nullptr, options);
+  std::string reason;
+  if (!executor.Prepare(reason)) {
+    std::printf("| %s | no plan: %s |\n", name.c_str(), reason.c_str());
+    return;
+  }
+  for (double rate : {0.01, 0.05, 0.2}) {
+    int assembled = 0, without = 0;
+    std::vector<double> repair_ms;
+    std::vector<std::string> unrecoverable;
+    for (int s = 1; s <= runs; ++s) {
+      tenon::execution::ExecuteOptions run_options;
+      run_options.fault_rate = rate;
+      run_options.seed = static_cast<std::uint64_t>(s);
+      const auto run = executor.Run(run_options);
+      assembled += run.assembled;
+      without += run.assembled && run.failures == 0;
+      repair_ms.insert(repair_ms.end(), run.repair_ms.begin(), run.repair_ms.end());
+      if (!run.assembled) unrecoverable.push_back("seed " + std::to_string(s) + ": " + run.reason);
+    }
+    std::sort(repair_ms.begin(), repair_ms.end());
+    const double median = repair_ms.empty() ? 0 : repair_ms[repair_ms.size() / 2];
+    std::printf("| %s | %zu | %.2f | %d/%d | %d/%d | %zu | %.3f |\n", name.c_str(), executor.initial_steps().size(), rate, assembled, runs,
+                without, runs, repair_ms.size(), median);
+    for (std::size_t i = 0; i < unrecoverable.size() && i < 3; ++i) std::fprintf(stderr, "  %s @%.2f %s\n", name.c_str(), rate, unrecoverable[i].c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
+  std::printf("| workspace | steps | fault rate | assembled, replanning | assembled, abort on first failure | replans | median replan ms |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml"})
+    Measure(file, tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file), true, runs);
+  for (int tasks : {10, 50, 100})
+    Measure("ManyTasks(" + std::to_string(tasks) + ", seed 7), geometry off", tenon::instances::ManyTasks(tasks, 3 * tasks, 7), false,
+            std::max(1, runs / 5));
+  return 0;
+}
