@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "tenon/assembly/geometric_model.hpp"
+#include "tenon/core/text.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/execution/executor.hpp"
 #include "tenon/workspace/operation.hpp"
@@ -43,9 +44,9 @@ std::string PlanJson(const planner::PlanResult& plan, const std::vector<commands
 }  // namespace
 
 int Execute(const Options& options, const ExecuteArgs& args) {
-  if (args.fault_rate >= 0 && !(args.fault_rate <= 1))
+  if (args.rate_given && !(args.fault_rate >= 0 && args.fault_rate <= 1))
     throw InvalidInput(SourceLocation{"<command line>", 0, 0},
-                       "--fault-rate " + std::to_string(args.fault_rate) + " is outside [0, 1]");
+                       "--fault-rate " + FormatNumber(args.fault_rate) + " is outside [0, 1]");
   if (args.trials < 0 || args.trials > 1000000)
     throw InvalidInput(SourceLocation{"<command line>", 0, 0}, "--trials must be in [1, 1000000]");
   const Workspace ws = LoadInput(options);
@@ -78,7 +79,7 @@ int Execute(const Options& options, const ExecuteArgs& args) {
   }
   execution::ExecuteOptions run_options;
   if (!args.faults.empty()) run_options.faults = execution::LoadFaults(args.faults, executor.Scope());
-  if (args.fault_rate >= 0) run_options.fault_rate = args.fault_rate;
+  if (args.rate_given) run_options.fault_rate = args.fault_rate;
   run_options.seed = static_cast<std::uint64_t>(args.seed);
   Diagnose(options, "planned " + std::to_string(executor.initial_steps().size()) + " steps at " +
                         std::to_string(static_cast<long>(ElapsedMs())) + " ms");

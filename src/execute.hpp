@@ -9,7 +9,8 @@ namespace tenon::cli {
 
 struct ExecuteArgs {
   std::string faults;        ///< --faults FILE
-  double fault_rate = -1;    ///< --fault-rate R; < 0: not given
+  double fault_rate = 0;     ///< --fault-rate R
+  bool rate_given = false;   ///< whether --fault-rate was given
   long long seed = 1;        ///< --seed S
   int trials = 0;            ///< --trials N; 0: one run
 };

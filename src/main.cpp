@@ -96,8 +96,9 @@ int main(int argc, char** argv) {
   planning(execute);
   tenon::cli::ExecuteArgs execute_args;
   CLI::Option* faults_flag = execute->add_option("--faults", execute_args.faults, "faults to inject, a YAML file");
-  execute->add_option("--fault-rate", execute_args.fault_rate, "faults at random: the chance that a command fails, in [0, 1]")
-      ->excludes(faults_flag);
+  CLI::Option* rate_flag =
+      execute->add_option("--fault-rate", execute_args.fault_rate, "faults at random: the chance that a command fails, in [0, 1]")
+          ->excludes(faults_flag);
   execute->add_option("--seed", execute_args.seed, "seed of the simulated errors and random faults");
   execute->add_option("--trials", execute_args.trials, "run N seeds and print the success rates")->check(CLI::PositiveNumber);
 
@@ -127,7 +128,10 @@ int main(int argc, char** argv) {
     if (plan->parsed()) return tenon::cli::Plan(options);
     if (solve->parsed()) return tenon::cli::Solve(options);
     if (access->parsed()) return tenon::cli::Access(options);
-    if (execute->parsed()) return tenon::cli::Execute(options, execute_args);
+    if (execute->parsed()) {
+      execute_args.rate_given = rate_flag->count() > 0;
+      return tenon::cli::Execute(options, execute_args);
+    }
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);
