@@ -66,6 +66,7 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each row as soon as it is measured
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
   std::printf("| workspace | steps | fault rate | assembled, replanning | assembled, abort on first failure | replans | median replan ms |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
