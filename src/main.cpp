@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "execute.hpp"
 #include "tenon/core/error.hpp"
 
 namespace {
@@ -137,6 +138,17 @@ int main(int argc, char** argv) {
   planning(path);
   path->add_option("--step", options.step, "the plan step, from 1")->required()->check(CLI::PositiveNumber);
 
+  CLI::App* execute = app.add_subcommand("execute", "Run the plan on a simulated robot, with faults and repairs (docs/execution.md)");
+  common(execute);
+  planning(execute);
+  tenon::cli::ExecuteArgs execute_args;
+  CLI::Option* faults_flag = execute->add_option("--faults", execute_args.faults, "faults to inject, a YAML file");
+  CLI::Option* rate_flag =
+      execute->add_option("--fault-rate", execute_args.fault_rate, "faults at random: the chance that a command fails, in [0, 1]")
+          ->excludes(faults_flag);
+  execute->add_option("--seed", execute_args.seed, "seed of the simulated errors and random faults");
+  execute->add_option("--trials", execute_args.trials, "run N seeds and print the success rates")->check(CLI::PositiveNumber);
+
   // With --json on the command line (as far as CLI11 read it), failures
   // are one JSON document on stdout too.
   auto wants_json = [&] {
@@ -179,6 +191,10 @@ int main(int argc, char** argv) {
     if (generate->parsed()) return tenon::cli::Generate(options, family, seed, size);
     if (bench->parsed()) return tenon::cli::Bench(options, jobs, list_runs, run_index);
     if (path->parsed()) return tenon::cli::Path(options);
+    if (execute->parsed()) {
+      execute_args.rate_given = rate_flag->count() > 0;
+      return tenon::cli::Execute(options, execute_args);
+    }
   } catch (const tenon::InvalidInput& e) {
     std::cerr << e.what() << "\n";
     if (options.json) PrintJsonErrors(e.diagnostics(), false);
