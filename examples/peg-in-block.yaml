@@ -9,7 +9,7 @@ objects:
       top: {type: rectangular-face, length: 40, width: 40, center: [0, 0, 10], normal: h-axis, inclusive: [bore]}
       bore: {type: cylindrical-hole, diameter: 10, depth: 15, center: [0, 0, 10], normal: h-axis}
   peg:
-    size: [30, 16, 16]
+    box: [16, 16, 30]   # extents along the peg's own x, y, z: its axis is z
     pose: {position: [50, 20, 5], rotation: [0.7071068, 0.7071068, 0, 0]}
     features:
       tip: {type: cylindrical-shaft, diameter: 9.8, height: 15, center: [0, 0, -15], normal: neg-h-axis}

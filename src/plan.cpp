@@ -86,7 +86,9 @@ planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, cons
   // is turned down too, and the search tries other choices.
   std::unique_ptr<commands::CommandsValidator> by_commands;
   if (options.commands) {
-    by_commands = std::make_unique<commands::CommandsValidator>(ws);
+    commands::Options refine_options;
+    refine_options.finger_clearance = options.finger_clearance;
+    by_commands = std::make_unique<commands::CommandsValidator>(ws, refine_options);
     validators.Add(by_commands.get());
   }
   // With an arm: every step's grasp reached and its path planned (issue 11).
@@ -116,7 +118,11 @@ int Plan(const Options& options) {
   std::vector<motion::StepPath> paths;
   const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr, &paths);
   std::optional<commands::Refinement> refined;
-  if (options.commands && result.status == planner::PlanStatus::kPlanned) refined = commands::Refine(ws, result);
+  if (options.commands && result.status == planner::PlanStatus::kPlanned) {
+    commands::Options refine_options;
+    refine_options.finger_clearance = options.finger_clearance;
+    refined = commands::Refine(ws, result, refine_options);
+  }
   if (options.json) {
     Json goals = Json::array();
     for (const auto& g : result.goals) {

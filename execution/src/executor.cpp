@@ -477,6 +477,18 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
         }
       return excluded;
     };
+    // A grasp of the part where it is now, for the step's final pose (the
+    // simulator checks no finger clearance: the commands did at planning).
+    auto grasp_problem = [&](const Pose& world_T_pick) {
+      commands::GraspProblem gp;
+      gp.object = mover;
+      gp.world_T_pick = world_T_pick;
+      gp.world_T_final = final_pose;
+      gp.excluded = excluded_for_grasp();
+      gp.mass = mass;
+      gp.safety = 2.0;
+      return gp;
+    };
     auto contact_names = [](const commands::Grasp& g) {
       std::vector<std::string> names;
       for (const auto& c : g.features) names.push_back(c.feature);
@@ -486,7 +498,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
     auto another_grasp = [&]() -> bool {
       tried_grasps.push_back(contact_names(grasp));
       bool ok = false;
-      commands::Grasp g = commands::ChooseGrasp(ws, mover, w.world_T_object[static_cast<std::size_t>(mover)], excluded_for_grasp(), mass, 2.0, ok);
+      commands::Grasp g = commands::ChooseGrasp(ws, grasp_problem(w.world_T_object[static_cast<std::size_t>(mover)]), ok);
       if (!ok) return false;
       for (const auto& tried : tried_grasps)
         if (tried == contact_names(g)) return false;
@@ -553,7 +565,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
           const Eigen::Vector3d here = now * feature_of(pairs[0].first).center;
           if ((expected - here).norm() > 1e-9 * std::max(1.0, expected.norm())) {
             bool ok = false;
-            commands::Grasp g = commands::ChooseGrasp(ws, mover, now, excluded_for_grasp(), mass, 2.0, ok);
+            commands::Grasp g = commands::ChooseGrasp(ws, grasp_problem(now), ok);
             if (ok) {
               grasp = g;
               force = g.force;

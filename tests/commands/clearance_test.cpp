@@ -56,7 +56,9 @@ Refinement RefinePeg(const Workspace& ws, planner::PlanResult& plan) {
   po.answerer = &yes;
   plan = planner::Plan(ws, po);
   EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
-  return Refine(ws, plan);
+  Options options;
+  options.finger_clearance = true;  // the check under test (off by default)
+  return Refine(ws, plan, options);
 }
 
 using Model = fcl::BVHModel<fcl::OBBRSSd>;

@@ -72,7 +72,8 @@ def read_workspace(path):
         text = f.read().decode("utf-8")
     if path.endswith(".json"):
         return json.loads(text)
-    return yaml.load(text, Loader=Yaml12Loader)
+    # Tenon reads the first document of a stream (a second one is a warning).
+    return next(iter(yaml.load_all(text, Loader=Yaml12Loader)), None)
 
 
 class Checker:

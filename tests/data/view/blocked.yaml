@@ -16,13 +16,13 @@ objects:
     shape: cylinder
     pose: {position: [15, 0, 30]}
     features:
-      s1: {type: cylindrical-shaft, diameter: 9.8, height: 20, center: [0, 0, -10], normal: neg-h-axis}
+      s1: {type: cylindrical-shaft, diameter: 9.8, height: 20, center: [-10, 0, 0], normal: neg-l-axis}
   peg-2:
     size: [20, 5.8, 5.8]
     shape: cylinder
     pose: {position: [60, 40, 10]}
     features:
-      s2: {type: cylindrical-shaft, diameter: 5.8, height: 20, center: [0, 0, -10], normal: neg-h-axis}
+      s2: {type: cylindrical-shaft, diameter: 5.8, height: 20, center: [-10, 0, 0], normal: neg-l-axis}
 tasks:
   - fit peg-1 into block
   - fit peg-2 into block

@@ -22,12 +22,13 @@ struct Options {
   /// The parts' solids for the fingers' clearance; nullptr: Refine builds
   /// them (once per call; the validator keeps one).
   const Solids* solids = nullptr;
-  /// Check the fingers' clearance on the solid model. The paper's examples,
-  /// built from primitives, leave the moving part inside the stationary one
-  /// at its final pose (a peg body thinner than the depth it is inserted
-  /// by), so no finger can be clear there; tests of their other numbers
-  /// turn this off.
-  bool finger_clearance = true;
+  /// Check the fingers' clearance on the solid model (`tenon plan
+  /// --commands --finger-clearance`). Off by default: the check counts a
+  /// part's cavities as material and has no envelope rule for a part built
+  /// from its size around a buried shaft (docs/geometry.md), so it rejects
+  /// fingers that are in fact clear, e.g. every grasp of the paper's Huber
+  /// and Torras examples and of a peg entering a block's hole.
+  bool finger_clearance = false;
   /// How the grasp's parameters are searched (NLopt, or a grid for the benchmark).
   GraspOptions grasp;
 };

@@ -69,7 +69,7 @@ struct Compliance {
   double center = 0;   ///< compliance centre, length ahead of the fingertips
 };
 
-/// The ranges the optimiser keeps to (shared/spec/robot-and-commands.md `compliance`).
+/// The ranges the optimiser keeps to (docs/workspace-format.md, the robot section's `compliance`).
 struct ComplianceRanges {
   double lateral_min = 0.001, lateral_max = 1.0;
   double axial_min = 0.001, axial_max = 1.0;
