@@ -24,20 +24,7 @@ namespace g = geometry;
 // solids private, so the scene builds its own copy from the same inputs.
 g::PartGeometry PartOf(const Object& o) {
   std::vector<g::FeatureGeometry> features;
-  for (const Feature& f : o.features) {
-    g::FeatureGeometry out;
-    out.name = f.name;
-    out.type = f.type;
-    out.internal = f.internal;
-    out.center = f.center;
-    out.normal = f.normal;
-    out.diameter = f.diameter;
-    out.depth = f.depth;
-    out.length = f.length;
-    out.width = f.width;
-    out.height = f.height;
-    features.push_back(out);
-  }
+  for (const Feature& f : o.features) features.emplace_back(f);
   if (!o.mesh.empty()) return g::PartGeometry::FromMeshFile(o.mesh, std::move(features));
   return g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features));
 }

@@ -16,21 +16,6 @@ namespace tenon::commands {
 
 namespace {
 
-geometry::FeatureGeometry ToGeometry(const Feature& f) {
-  geometry::FeatureGeometry out;
-  out.name = f.name;
-  out.type = f.type;
-  out.internal = f.internal;
-  out.center = f.center;
-  out.normal = f.normal;
-  out.diameter = f.diameter;
-  out.depth = f.depth;
-  out.length = f.length;
-  out.width = f.width;
-  out.height = f.height;
-  return out;
-}
-
 /// Separation of a triangle (box frame) from the box [-h, h] along the 13 axes.
 double Separation(const std::array<Eigen::Vector3d, 3>& v, const Eigen::Vector3d& h) {
   double best = -std::numeric_limits<double>::infinity();
@@ -77,7 +62,7 @@ bool Inside(const geometry::TriangleMesh& m, const Eigen::Vector3d& p) {
 Solids::Solids(const Workspace& workspace) {
   for (const Object& o : workspace.objects) {
     std::vector<geometry::FeatureGeometry> features;
-    for (const Feature& f : o.features) features.push_back(ToGeometry(f));
+    for (const Feature& f : o.features) features.emplace_back(f);
     std::shared_ptr<const geometry::PartGeometry> part;
     if (!o.mesh.empty()) {
       try {

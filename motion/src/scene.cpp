@@ -30,27 +30,12 @@ using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 
 namespace {
 
-g::FeatureGeometry ToGeometry(const Feature& f) {
-  g::FeatureGeometry out;
-  out.name = f.name;
-  out.type = f.type;
-  out.internal = f.internal;
-  out.center = f.center;
-  out.normal = f.normal;
-  out.diameter = f.diameter;
-  out.depth = f.depth;
-  out.length = f.length;
-  out.width = f.width;
-  out.height = f.height;
-  return out;
-}
-
 /// The part's solid model as the geometric model builds it (its mesh, or
 /// its box or cylinder with shafts and threads; holes are cavities there and
 /// solid here).
 g::PartGeometry PartOf(const Object& o) {
   std::vector<g::FeatureGeometry> features;
-  for (const Feature& f : o.features) features.push_back(ToGeometry(f));
+  for (const Feature& f : o.features) features.emplace_back(f);
   if (!o.mesh.empty()) return g::PartGeometry::FromMeshFile(o.mesh, std::move(features));
   return g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features));
 }
