@@ -90,7 +90,7 @@ int Access(const Options& options) {
   for (int k = 0; k < options.after; ++k) {
     const int t = plan.sequence[static_cast<std::size_t>(k)];
     const auto& goal = plan.goals[static_cast<std::size_t>(t)];
-    const int node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
+    const int node = plan.network.Goal(t).subgoals.front();
     model.Execute(state, t, node, goal.mating);
   }
   const geometry::AccessResult a = model.Check(state, id);

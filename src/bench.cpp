@@ -195,7 +195,7 @@ Json RunOne(const Suite& suite, std::size_t index, const Options& options) {
       assembly::AssemblyState state = model.Initial();
       for (std::size_t k = 0; k + 1 < plan.sequence.size(); ++k) {
         const int t = plan.sequence[k];
-        model.Execute(state, t, plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front(),
+        model.Execute(state, t, plan.network.Goal(t).subgoals.front(),
                       plan.goals[static_cast<std::size_t>(t)].mating);
       }
       const auto& last = plan.goals[static_cast<std::size_t>(plan.sequence.back())];

@@ -43,7 +43,7 @@ PlanScene BuildScene(const Workspace& ws, const assembly::GeometricModel& model,
   if (scene.plan.status != planner::PlanStatus::kPlanned) return scene;
   for (int t : scene.plan.sequence) {
     assembly::AssemblyState next = scene.states.back();
-    const int node = scene.plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
+    const int node = scene.plan.network.Goal(t).subgoals.front();
     model.Execute(next, t, node, scene.plan.goals[static_cast<std::size_t>(t)].mating);
     scene.states.push_back(std::move(next));
   }
