@@ -121,7 +121,8 @@ TEST(Interference, BoxThatWouldBuryItsShaftIsOnlyAnEnvelope) {
 
 TEST(Interference, MaterialLeavesOutTheCavities) {
   // The plate's material is its box less the hole: 10 x 10 x 2 - pi x 2.
-  const MaterialSamples& m = Plate()->material_samples();
+  const auto plate = Plate();  // keeps the part (and its samples) alive
+  const MaterialSamples& m = plate->material_samples();
   EXPECT_NEAR(m.volume(), 200.0 - 2.0 * std::numbers::pi, 0.01 * 200.0);
   EXPECT_FALSE(Plate()->IsMaterial({0, 0, 0}));
   EXPECT_TRUE(Plate()->IsMaterial({3, 0, 0}));
