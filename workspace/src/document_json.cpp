@@ -83,7 +83,8 @@ class JsonReader {
         return true;
       }
       case od::json_type::null: {
-        if (!value.is_null()) return false;
+        bool is_null = false;  // the error-code form: the bool conversion throws
+        if (value.is_null().get(is_null) || !is_null) return false;
         out = doc_.AddNull(pos);
         return true;
       }
@@ -117,7 +118,7 @@ class JsonReader {
 
 }  // namespace
 
-bool ReadJson(std::string_view text, const LoadLimits& limits, Document& doc) {
+bool ReadJson(std::string_view text, const LoadLimits& limits, Document& doc) try {
   const simdjson::padded_string padded(text.data(), text.size());
   od::parser parser;
   od::document json;
@@ -131,6 +132,10 @@ bool ReadJson(std::string_view text, const LoadLimits& limits, Document& doc) {
   if (json.current_location().error() != simdjson::OUT_OF_BOUNDS) return false;
   doc.SetRoot(node);
   return true;
+} catch (const simdjson::simdjson_error&) {
+  // No simdjson exception crosses the reader: a value of an unexpected
+  // type is text the YAML reader then names.
+  return false;
 }
 
 }  // namespace tenon::loader
