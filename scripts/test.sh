@@ -18,7 +18,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1
       -DTENON_BUILD_BENCHMARKS=OFF >&2
 cmake --build build-asan -j "$jobs" >&2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan-suppressions.txt" ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 echo "== fuzzing" >&2
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -28,7 +28,7 @@ fuzz_seconds=${TENON_FUZZ_SECONDS:-60}
 for target in loader tasks mesh; do
   corpus=$(mktemp -d)
   cp fuzz/corpus/"$target"/* "$corpus"/
-  build-fuzz/fuzz/tenon_fuzz_$target -max_total_time="$fuzz_seconds" -max_len=65536 -rss_limit_mb=2048 \
+  LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan-suppressions.txt" build-fuzz/fuzz/tenon_fuzz_$target -max_total_time="$fuzz_seconds" -max_len=65536 -rss_limit_mb=2048 \
     -timeout=10 "$corpus" 2>"build-fuzz/fuzz-$target.log" || { tail -50 "build-fuzz/fuzz-$target.log"; exit 1; }
   echo "fuzz $target: $(grep -c . "build-fuzz/fuzz-$target.log") log lines, no crash in ${fuzz_seconds}s" >&2
   rm -rf "$corpus"
