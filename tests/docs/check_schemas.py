@@ -237,7 +237,11 @@ class Checker:
             runs.append((["plan", f, "--json", "--geometry", "off"], "plan"))  # undecided where a question is left
             runs.append((["plan", f, "--json", "--commands", "--answers", "no"], "plan"))
             runs.append((["solve", f, "--json"], "solve"))
-        for f in examples:
+        # Workspaces with an arm: their steps carry the robot's reach and paths.
+        arms = [f for f in self.files("tests/data/motion", (".yaml",)) if not f.endswith("wall.yaml")]
+        for f in arms:
+            runs.append((["plan", f, "--json", "--commands", "--answers", "no"], "plan"))
+        for f in examples + arms:
             status, _ = self.run(["plan", f, "--json", "--commands", "--answers", "no"], f)
             if status == 0:
                 runs.append((["plan", f, "--json", "--commands", "--answers", "no"], "commands"))
