@@ -73,6 +73,7 @@ add_subdirectory(assembly)
 add_subdirectory(commands)
 add_subdirectory(motion)
 add_subdirectory(execution)
+add_subdirectory(pipeline)
 add_subdirectory(src)
 
 if(TENON_BUILD_TESTS OR TENON_BUILD_BENCHMARKS)

@@ -10,7 +10,7 @@ pybind11_add_module(tenon_python MODULE src/module.cpp)
 set_target_properties(tenon_python PROPERTIES
   OUTPUT_NAME _tenon
   LIBRARY_OUTPUT_DIRECTORY "${TENON_PYTHON_PACKAGE_DIR}")
-target_link_libraries(tenon_python PRIVATE tenon_commands tenon_assembly tenon_planner tenon_solver
+target_link_libraries(tenon_python PRIVATE tenon_pipeline tenon_commands tenon_assembly tenon_planner tenon_solver
                       tenon_workspace tenon_warnings)
 
 # The pure-Python files, copied next to the extension at build time.

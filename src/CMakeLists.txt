@@ -27,7 +27,7 @@ if(NOT Python3_EXECUTABLE)
 endif()
 target_compile_definitions(tenon PRIVATE TENON_PYTHON="${Python3_EXECUTABLE}"
                            TENON_PYTHON_DIR="${CMAKE_BINARY_DIR}/python")
-target_link_libraries(tenon PRIVATE tenon_execution tenon_motion tenon_commands tenon_assembly tenon_planner tenon_solver tenon_workspace
+target_link_libraries(tenon PRIVATE tenon_pipeline tenon_execution tenon_motion tenon_commands tenon_assembly tenon_planner tenon_solver tenon_workspace
                       nlohmann_json::nlohmann_json CLI11::CLI11 glog::glog tenon_warnings)
 target_compile_definitions(tenon PRIVATE TENON_VERSION="${PROJECT_VERSION}")
 install(TARGETS tenon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

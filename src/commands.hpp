@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tenon/assembly/geometric_model.hpp"
+#include "tenon/pipeline/pipeline.hpp"
 #include "tenon/planner/planner.hpp"
 
 namespace tenon::motion {
@@ -48,12 +49,15 @@ void Diagnose(const Options& options, const std::string& text);
 /// Milliseconds since the process started (for -v).
 double ElapsedMs();
 
-/// Plans a loaded workspace with the command's options; `model` (may be
-/// null) answers questions and checks the plan on the solid model; with a
-/// robot arm (and options.robot_paths) the robot's reach and paths check it
-/// too, and `paths` (if not null) receives the plan's step paths.
-planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model,
-                               std::vector<motion::StepPath>* paths = nullptr);
+/// Plans a loaded workspace with the command's options through the one
+/// pipeline (tenon/pipeline): `model` (may be null) answers questions and
+/// checks the plan on the solid model; with --commands the commands'
+/// feasibility checks it and the outcome holds the refinement; with a robot
+/// arm (and options.robot_paths) the robot's reach and paths check it too,
+/// and the outcome holds the step paths.
+pipeline::Outcome RunPipeline(const Workspace& ws, const Options& options, const assembly::GeometricModel* model);
+/// The plan alone of `RunPipeline`.
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model);
 /// The exit status of a planning outcome.
 int ExitStatus(planner::PlanStatus status);
 

@@ -15,10 +15,9 @@
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
-#include "tenon/commands/validator.hpp"
+#include "tenon/pipeline/pipeline.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/motion/path_json.hpp"
-#include "tenon/motion/validator.hpp"
 
 namespace tenon::cli {
 
@@ -58,71 +57,45 @@ int ExitStatus(planner::PlanStatus status) {
   return 3;
 }
 
-planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model,
-                               std::vector<motion::StepPath>* paths) {
-  planner::PlanOptions plan_options;
-  plan_options.trace = options.trace;
-  plan_options.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
-                                                          : planner::SearchStrategy::kConflictDirected;
-  if (options.max_steps > 0) plan_options.max_steps = options.max_steps;
-  // Questions go to the geometry first, then to the user or the flag.
+pipeline::Outcome RunPipeline(const Workspace& ws, const Options& options, const assembly::GeometricModel* model) {
+  pipeline::Options run;
+  run.plan.trace = options.trace;
+  run.plan.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
+                                                      : planner::SearchStrategy::kConflictDirected;
+  if (options.max_steps > 0) run.plan.max_steps = options.max_steps;
+  run.model = model;
+  // What the solid model does not answer goes to the user or the flag.
   std::unique_ptr<planner::Answerer> fallback;
   const std::string mode = options.answers.empty() && isatty(STDIN_FILENO) ? "ask" : options.answers;
   if (mode == "yes" || mode == "no")
     fallback = std::make_unique<planner::FixedAnswerer>(mode == "yes");
   else if (mode == "ask")
     fallback = std::make_unique<planner::UserAnswerer>(AskOnTerminal);
-  planner::ChainAnswerer chain;
-  std::unique_ptr<assembly::GeometryAnswerer> by_geometry;
-  std::unique_ptr<assembly::GeometryValidator> validator;
-  planner::ChainValidator validators;
-  if (model) {
-    by_geometry = std::make_unique<assembly::GeometryAnswerer>(*model);
-    validator = std::make_unique<assembly::GeometryValidator>(*model);
-    chain.Add(by_geometry.get());
-    validators.Add(validator.get());
-  }
-  // With --commands, a plan whose step has no feasible grasp or insertion
-  // is turned down too, and the search tries other choices.
-  std::unique_ptr<commands::CommandsValidator> by_commands;
-  if (options.commands) {
-    commands::Options refine_options;
-    refine_options.finger_clearance = options.finger_clearance;
-    by_commands = std::make_unique<commands::CommandsValidator>(ws, refine_options);
-    validators.Add(by_commands.get());
-  }
-  // With an arm: every step's grasp reached and its path planned (issue 11).
-  const std::optional<motion::RobotModel> robot = options.robot_paths ? motion::MakeRobot(ws) : std::nullopt;
-  std::unique_ptr<motion::PathValidator> by_robot;
-  if (robot) {
-    by_robot = std::make_unique<motion::PathValidator>(ws, *robot);
-    validators.Add(by_robot.get());
-  }
-  if (!validators.empty()) plan_options.validator = &validators;
-  if (fallback) chain.Add(fallback.get());
-  plan_options.answerer = &chain;
+  run.fallback = fallback.get();
+  run.commands = options.commands;
+  run.commands_options.finger_clearance = options.finger_clearance;
+  run.robot_paths = options.robot_paths;
   Diagnose(options, std::string("planning ") + std::to_string(ws.tasks.size()) + " tasks, " + options.search +
                         " search, geometry " + (model ? "on" : "off") + ", answers " + (mode.empty() ? "none" : mode));
-  planner::PlanResult result = by_robot ? motion::PlanWithReordering(ws, plan_options, *by_robot) : planner::Plan(ws, plan_options);
-  if (by_robot && paths && result.status == planner::PlanStatus::kPlanned) *paths = by_robot->PathsOf(result);
-  Diagnose(options, std::string("plan ") + std::string(planner::ToString(result.status)) + ": " +
-                        planner::SearchStatisticsText(result.stats) + "; at " +
+  pipeline::Outcome out = pipeline::Run(ws, run);
+  Diagnose(options, std::string("plan ") + std::string(planner::ToString(out.plan.status)) + ": " +
+                        planner::SearchStatisticsText(out.plan.stats) + "; at " +
                         std::to_string(static_cast<long>(ElapsedMs())) + " ms");
-  return result;
+  return out;
+}
+
+planner::PlanResult RunPlanner(const Workspace& ws, const Options& options, const assembly::GeometricModel* model) {
+  return RunPipeline(ws, options, model).plan;
 }
 
 int Plan(const Options& options) {
   const Workspace ws = LoadInput(options);
   std::optional<assembly::GeometricModel> model;
   if (options.geometry) model.emplace(ws);
-  std::vector<motion::StepPath> paths;
-  const planner::PlanResult result = RunPlanner(ws, options, model ? &*model : nullptr, &paths);
-  std::optional<commands::Refinement> refined;
-  if (options.commands && result.status == planner::PlanStatus::kPlanned) {
-    commands::Options refine_options;
-    refine_options.finger_clearance = options.finger_clearance;
-    refined = commands::Refine(ws, result, refine_options);
-  }
+  const pipeline::Outcome outcome = RunPipeline(ws, options, model ? &*model : nullptr);
+  const planner::PlanResult& result = outcome.plan;
+  const std::vector<motion::StepPath>& paths = outcome.paths;
+  const std::optional<commands::Refinement>& refined = outcome.refinement;
   if (options.json) {
     Json goals = Json::array();
     for (const auto& g : result.goals) {

@@ -26,6 +26,7 @@
 #include "tenon/commands/refine.hpp"
 #include "tenon/core/error.hpp"
 #include "tenon/core/text.hpp"
+#include "tenon/pipeline/pipeline.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/solver/problem.hpp"
 #include "tenon/solver/solve.hpp"
@@ -70,37 +71,33 @@ struct PlanArgs {
   bool trace = false;
 };
 
-planner::PlanResult RunPlan(const Workspace& ws, const PlanArgs& args, const assembly::GeometricModel* model) {
+/// Plans through the pipeline the command uses (tenon/pipeline), so that
+/// both give the same answers: the solid model, then `answers`, answer the
+/// questions; with `commands` the commands' feasibility checks the plan and
+/// the outcome holds the refinement; with an arm, the robot's paths check it.
+pipeline::Outcome RunPlan(const Workspace& ws, const PlanArgs& args, const assembly::GeometricModel* model,
+                          bool with_commands = false) {
   if (args.search != "fast" && args.search != "chronological")
     throw InvalidInput(SourceLocation{}, "search: `" + args.search + "` is not fast or chronological");
   if (args.answers && *args.answers != "yes" && *args.answers != "no")
     throw InvalidInput(SourceLocation{}, "answers: `" + *args.answers + "` is not yes, no or None");
   if (args.max_steps < 0) throw InvalidInput(SourceLocation{}, "max_steps: must be >= 0");
-  planner::PlanOptions options;
-  options.trace = args.trace;
-  options.search = args.search == "chronological" ? planner::SearchStrategy::kChronological
-                                                  : planner::SearchStrategy::kConflictDirected;
-  if (args.max_steps > 0) options.max_steps = args.max_steps;
-  std::unique_ptr<planner::Answerer> fallback;
-  if (args.answers) fallback = std::make_unique<planner::FixedAnswerer>(*args.answers == "yes");
-  planner::ChainAnswerer chain;
-  std::unique_ptr<assembly::GeometryAnswerer> by_geometry;
-  std::unique_ptr<assembly::GeometryValidator> validator;
-  planner::ChainValidator validators;
-  if (model) {
-    by_geometry = std::make_unique<assembly::GeometryAnswerer>(*model);
-    validator = std::make_unique<assembly::GeometryValidator>(*model);
-    chain.Add(by_geometry.get());
-    validators.Add(validator.get());
-    options.validator = &validators;
-  }
-  if (fallback) chain.Add(fallback.get());
-  options.answerer = &chain;
-  return planner::Plan(ws, options);
+  pipeline::Options options;
+  options.plan.trace = args.trace;
+  options.plan.search = args.search == "chronological" ? planner::SearchStrategy::kChronological
+                                                       : planner::SearchStrategy::kConflictDirected;
+  if (args.max_steps > 0) options.plan.max_steps = args.max_steps;
+  options.model = model;
+  std::optional<planner::FixedAnswerer> fallback;
+  if (args.answers) fallback.emplace(*args.answers == "yes");
+  if (fallback) options.fallback = &*fallback;
+  options.commands = with_commands;
+  return pipeline::Run(ws, options);
 }
 
 /// The plan as the CLI's `plan --json` document says it (task numbers from 1).
-py::dict PlanDict(const Workspace& ws, const planner::PlanResult& r, const PlanArgs& args, bool with_commands) {
+py::dict PlanDict(const pipeline::Outcome& outcome, const PlanArgs& args, bool with_commands) {
+  const planner::PlanResult& r = outcome.plan;
   py::dict out;
   out["status"] = planner::ToString(r.status);
   py::list sequence;
@@ -146,7 +143,7 @@ py::dict PlanDict(const Workspace& ws, const planner::PlanResult& r, const PlanA
     if (r.status != planner::PlanStatus::kPlanned) {
       out["commands_failure"] = "the plan is " + planner::ToString(r.status);
     } else {
-      const commands::Refinement refined = commands::Refine(ws, r);
+      const commands::Refinement& refined = *outcome.refinement;
       if (refined.ok)
         out["steps_json"] = commands::StepsJson(refined.steps);
       else
@@ -159,8 +156,7 @@ py::dict PlanDict(const Workspace& ws, const planner::PlanResult& r, const PlanA
 py::dict Plan(const WorkspaceHandle& h, const PlanArgs& args, bool with_commands) {
   std::optional<assembly::GeometricModel> model;
   if (args.geometry) model.emplace(*h.ws);
-  const planner::PlanResult r = RunPlan(*h.ws, args, model ? &*model : nullptr);
-  return PlanDict(*h.ws, r, args, with_commands);
+  return PlanDict(RunPlan(*h.ws, args, model ? &*model : nullptr, with_commands), args, with_commands);
 }
 
 /// The name among `names` that is `wanted`, else the unique case-insensitive
@@ -194,7 +190,7 @@ py::dict Access(const WorkspaceHandle& h, int after, const std::string& feature,
                                              std::to_string(ws.tasks.size()) + ", the number of tasks");
   const FeatureId id{ws.ObjectIndex(o.name), o.FeatureIndex(*fname)};
   const assembly::GeometricModel model(ws);
-  const planner::PlanResult plan = RunPlan(ws, args, args.geometry ? &model : nullptr);
+  const planner::PlanResult plan = RunPlan(ws, args, args.geometry ? &model : nullptr).plan;
   py::dict out;
   out["feature"] = o.name + "." + *fname;
   out["after"] = after;
@@ -402,7 +398,7 @@ PYBIND11_MODULE(_tenon, m) {
     for (int i = 0; i < count; ++i) {
       std::optional<tenon::assembly::GeometricModel> model;
       if (args.geometry) model.emplace(*h.ws);
-      const tenon::planner::PlanResult r = RunPlan(*h.ws, args, model ? &*model : nullptr);
+      const tenon::planner::PlanResult r = RunPlan(*h.ws, args, model ? &*model : nullptr).plan;
       steps += r.stats.steps;  // used, so that nothing is optimised away
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / count;

@@ -19,6 +19,7 @@ set(rank_tenon_assembly 4)
 set(rank_tenon_commands 5)
 set(rank_tenon_motion 6)
 set(rank_tenon_execution 7)
+set(rank_tenon_pipeline 8)
 set(rank_tenon 9)
 set(rank_tenon_python 9)  # python/: the module tenon, beside the command
 # Header folders (tenon/FOLDER/...) and the library they belong to.
@@ -32,6 +33,7 @@ set(folder_assembly tenon_assembly)
 set(folder_commands tenon_commands)
 set(folder_motion tenon_motion)
 set(folder_execution tenon_execution)
+set(folder_pipeline tenon_pipeline)
 
 set(failures "")
 

@@ -1,0 +1,46 @@
+#pragma once
+// The planning pipeline: a workspace's plan with the engines that answer the
+// planner's questions and turn down its plans, then the plan refined to robot
+// commands. The command (`tenon plan`, `access`, `view`, `bench`) and the
+// Python module both plan through `Run`, so they give the same answers.
+
+#include <optional>
+#include <vector>
+
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/refine.hpp"
+#include "tenon/motion/motion.hpp"
+#include "tenon/planner/planner.hpp"
+#include "tenon/workspace/workspace.hpp"
+
+namespace tenon::pipeline {
+
+struct Options {
+  /// The search's own options (trace, strategy, step limit). Its `answerer`
+  /// and `validator` are ignored: `Run` sets them from the fields below.
+  planner::PlanOptions plan;
+  /// The solid model: when set, it answers accessibility questions and turns
+  /// down steps whose features are blocked or whose parts interfere.
+  const assembly::GeometricModel* model = nullptr;
+  /// Asked what the solid model does not answer (the user, or a fixed answer).
+  planner::Answerer* fallback = nullptr;
+  /// Turn down plans with a step that has no feasible grasp or insertion, and
+  /// refine the plan to commands.
+  bool commands = false;
+  commands::Options commands_options;
+  /// With a robot arm in the workspace: every step's grasp reached and its
+  /// path planned, the order changed around blocked paths.
+  bool robot_paths = true;
+};
+
+struct Outcome {
+  planner::PlanResult plan;
+  /// One path a step when the workspace has an arm and the plan succeeded.
+  std::vector<motion::StepPath> paths;
+  /// The commands, when `Options::commands` and the plan succeeded.
+  std::optional<commands::Refinement> refinement;
+};
+
+Outcome Run(const Workspace& workspace, const Options& options);
+
+}  // namespace tenon::pipeline
