@@ -25,8 +25,13 @@ target_link_libraries(tenon PRIVATE yaml-cpp)
 if(NOT Python3_EXECUTABLE)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
+# Installed, the command finds the package at PREFIX/TENON_PYTHON_INSTALL_DIR
+# from its own PREFIX/bin (the cache entry python/CMakeLists.txt documents).
+set(TENON_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the tenon Python package (relative to the prefix)")
 target_compile_definitions(tenon PRIVATE TENON_PYTHON="${Python3_EXECUTABLE}"
-                           TENON_PYTHON_DIR="${CMAKE_BINARY_DIR}/python")
+                           TENON_PYTHON_DIR="${CMAKE_BINARY_DIR}/python"
+                           TENON_PYTHON_INSTALL_DIR="${TENON_PYTHON_INSTALL_DIR}")
 target_link_libraries(tenon PRIVATE tenon_execution tenon_motion tenon_commands tenon_assembly tenon_planner tenon_solver tenon_workspace
                       nlohmann_json::nlohmann_json CLI11::CLI11 glog::glog tenon_warnings)
 target_compile_definitions(tenon PRIVATE TENON_VERSION="${PROJECT_VERSION}")

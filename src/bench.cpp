@@ -7,7 +7,8 @@
 // of completion: identical for the same suite except `time_ms` and
 // `rss_kb`. A progress bar on stderr; a summary table; with -o, plots by
 // `python3 -m tenon.plots` (matplotlib). `--list` prints the runs and
-// `--run I` runs one (what `python3 -m tenon.sweep` distributes).
+// `--run I [--count N]` runs N from I (the chunks that `python3 -m
+// tenon.sweep` distributes).
 
 #include <nlohmann/json.hpp>
 #include <poll.h>
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -342,11 +344,39 @@ std::string Summary(const std::vector<std::string>& lines) {
   return os.str();
 }
 
+/// The folder that holds the Python package `tenon` for the plots, looked
+/// up as the package itself is installed (python/CMakeLists.txt): beside an
+/// installed command, PREFIX/bin/tenon, it is PREFIX/TENON_PYTHON_INSTALL_DIR
+/// (or that folder itself when it is absolute); else the build tree's
+/// (TENON_PYTHON_DIR), where a command run from the build tree finds it.
+/// Empty when neither holds tenon/plots.py.
+std::string PlotsPythonDir() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path installed(TENON_PYTHON_INSTALL_DIR);
+  if (installed.is_absolute()) candidates.push_back(installed);
+  else if (!ec) candidates.push_back(exe.parent_path().parent_path() / installed);
+  candidates.push_back(fs::path(TENON_PYTHON_DIR));
+  for (const fs::path& dir : candidates)
+    if (fs::is_regular_file(dir / "tenon" / "plots.py", ec)) return dir.lexically_normal().string();
+  return "";
+}
+
 /// `python3 -m tenon.plots RESULTS`: its exit status.
-int Plot(const std::string& results) {
+int Plot(const std::string& results, const Options& options) {
+  const std::string dir = PlotsPythonDir();
+  if (dir.empty()) {
+    std::cerr << "tenon bench: no tenon/plots.py beside this command (" TENON_PYTHON_INSTALL_DIR ") nor in the build tree ("
+                 TENON_PYTHON_DIR ")\n";
+    return -1;
+  }
+  Diagnose(options, "plots by " + dir + "/tenon/plots.py");
+  std::cerr.flush();
   const pid_t pid = fork();
   if (pid == 0) {
-    std::string path = TENON_PYTHON_DIR;
+    std::string path = dir;
     if (const char* p = std::getenv("PYTHONPATH")) path += std::string(":") + p;
     setenv("PYTHONPATH", path.c_str(), 1);
     setenv("MPLBACKEND", "Agg", 1);
@@ -361,21 +391,27 @@ int Plot(const std::string& results) {
 
 }  // namespace
 
-int Bench(const Options& options, int jobs, bool list, long run_index) {
+int Bench(const Options& options, int jobs, bool list, long run_index, long count) {
   const Suite suite = ReadSuite(options.file);
   if (list) {
     for (std::size_t i = 0; i < suite.runs.size(); ++i)
       std::cout << Json{{"index", i}, {"family", suite.runs[i].family}, {"size", suite.runs[i].size}, {"seed", suite.runs[i].seed}}.dump() << "\n";
     return 0;
   }
+  if (jobs < 1) throw InvalidInput(SourceLocation{}, "--jobs " + std::to_string(jobs) + ": must be at least 1");
   if (run_index >= 0) {
-    if (run_index >= static_cast<long>(suite.runs.size()))
+    // One chunk of the suite, runs I to I + count - 1 (what a task of
+    // `python3 -m tenon.sweep` runs): their lines in order, no progress.
+    const auto total = static_cast<long>(suite.runs.size());
+    if (run_index >= total)
       throw InvalidInput(SourceLocation{}, "--run " + std::to_string(run_index) + ": the suite has " +
                                                std::to_string(suite.runs.size()) + " runs");
-    std::cout << RunAll(suite, {static_cast<std::size_t>(run_index)}, 1, options, false).front() << "\n";
+    if (count < 1) throw InvalidInput(SourceLocation{}, "--count " + std::to_string(count) + ": must be at least 1");
+    std::vector<std::size_t> chunk;
+    for (long i = run_index; i < std::min(total, run_index + count); ++i) chunk.push_back(static_cast<std::size_t>(i));
+    for (const std::string& line : RunAll(suite, chunk, jobs, options, false)) std::cout << line << "\n";
     return 0;
   }
-  if (jobs < 1) throw InvalidInput(SourceLocation{}, "--jobs " + std::to_string(jobs) + ": must be at least 1");
   if (!options.output.empty()) WriteFileAtomically(options.output, "");  // fails now, not after the runs, if it cannot
   std::vector<std::size_t> indices(suite.runs.size());
   for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
@@ -390,7 +426,7 @@ int Bench(const Options& options, int jobs, bool list, long run_index) {
   }
   WriteFileAtomically(options.output, all);
   std::cout << summary;
-  const int plotted = Plot(options.output);
+  const int plotted = Plot(options.output, options);
   if (plotted != 0) std::cerr << "tenon bench: the plots were not drawn (python3 -m tenon.plots exited " << plotted << ")\n";
   return 0;
 }

@@ -66,7 +66,7 @@ int Export(const Options& options);  // export.cpp
 int Generate(const Options& options, const std::string& family, std::uint64_t seed, int size);  // generate.cpp
 /// bench.cpp: `options.file` is the suite; `list` prints its runs, `run`
 /// >= 0 runs only that one.
-int Bench(const Options& options, int jobs, bool list, long run);
+int Bench(const Options& options, int jobs, bool list, long run, long count = 1);
 int Path(const Options& options);
 
 }  // namespace tenon::cli

@@ -29,6 +29,14 @@ constexpr double kSpacing = 20;   // hole grid, mm
 constexpr double kPlateHeight = 10;
 constexpr double kHoleDepth = 8;
 constexpr double kClearance = 0.2;
+// A nut of the bolts family: its height is the band of its thread, and of
+// the bolt's upper thread; the bolt stands this much and 2 mm more above
+// the plate once it is in its tapped hole, so the nut ends 2 mm above the
+// plate's top. The widths differ from the tapped hole's (kHoleDepth) by more
+// than `nearly_equal`, so a nut mates only a bolt's upper thread and a
+// tapped hole only a bolt's lower one (docs/workspace-format.md, THREAD).
+constexpr double kNutHeight = 5;
+constexpr double kNutStandoff = 2;
 
 class Rng {
  public:
@@ -50,7 +58,8 @@ struct Hole {
 struct Mover {
   enum Kind { kPeg, kStaple, kBolt } kind;
   double diameter;
-  double span = 0;  // staple: the distance between its two shafts
+  double span = 0;    // staple: the distance between its two shafts
+  bool nut = false;   // bolt: a nut threads onto its upper end (bolts family)
 };
 
 std::string V(double x, double y, double z) { return "[" + Num(x) + ", " + Num(y) + ", " + Num(z) + "]"; }
@@ -93,7 +102,8 @@ std::string Emit(const std::string& family, std::uint64_t seed, int size, int co
   for (const Mover& m : movers) {
     const double body = m.diameter + 6;
     const double extent = m.kind == Mover::kStaple ? m.span + body : body;
-    const double height = m.kind == Mover::kBolt ? 8 : std::min(8.0, body);
+    // A bolt with a nut is long enough to stand above the plate for it.
+    const double height = m.kind == Mover::kBolt ? kHoleDepth + (m.nut ? kNutHeight + kNutStandoff : 0) : std::min(8.0, body);
     const std::string name = std::string(m.kind == Mover::kPeg ? "peg-" : m.kind == Mover::kStaple ? "staple-" : "bolt-") +
                              std::to_string(++counts[m.kind]);
     os << "  " << name << ":\n    size: [" << Num(extent) << ", " << Num(body) << ", " << Num(height) << "]\n";
@@ -109,11 +119,32 @@ std::string Emit(const std::string& family, std::uint64_t seed, int size, int co
            << ", center: " << V((s ? 1 : -1) * m.span / 2, 0, -height / 2) << ", normal: neg-h-axis}\n";
       tasks.push_back("double-insert " + name + " into plate");
     } else {
-      os << "      s1: {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(height) << ", center: "
+      // The lower end goes into a tapped hole: its shaft and thread are the
+      // hole's depth long.
+      os << "      s1: {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(kHoleDepth) << ", center: "
          << V(0, 0, -height / 2) << ", normal: neg-h-axis, adjacent: [t1]}\n";
-      os << "      t1: {type: thread, internal: false, diameter: " << d << ", width: " << Num(height)
+      os << "      t1: {type: thread, internal: false, diameter: " << d << ", width: " << Num(kHoleDepth)
          << ", pitch: 1, center: " << V(0, 0, -height / 2) << ", normal: neg-h-axis}\n";
       tasks.push_back("thread plate with " + name);  // the enclosing (internal) thread first
+      if (m.nut) {
+        // The upper end: a thread of the nut's height, at the free end.
+        os << "      t2: {type: thread, internal: false, diameter: " << d << ", width: " << Num(kNutHeight)
+           << ", pitch: 1, center: " << V(0, 0, height / 2) << ", normal: h-axis}\n";
+        x += extent + 10;
+        // Its nut, next in the row: a block with a through hole and an
+        // internal thread of the bolt's diameter, its mouth down (it is
+        // threaded onto the bolt from above), resting on the bench.
+        const std::string nut = "nut-" + std::to_string(counts[m.kind]);
+        os << "  " << nut << ":\n    size: [" << Num(body) << ", " << Num(body) << ", " << Num(kNutHeight) << "]\n";
+        os << "    pose: {position: " << V(x + body / 2, y0, kNutHeight / 2) << "}\n    features:\n";
+        os << "      h1: {type: cylindrical-hole, diameter: " << Num(m.diameter + kClearance) << ", depth: " << Num(kNutHeight)
+           << ", center: " << V(0, 0, -kNutHeight / 2) << ", normal: neg-h-axis, adjacent: [t1]}\n";
+        os << "      t1: {type: thread, internal: true, diameter: " << d << ", width: " << Num(kNutHeight)
+           << ", pitch: 1, center: " << V(0, 0, -kNutHeight / 2) << ", normal: neg-h-axis}\n";
+        tasks.push_back("thread " + nut + " with " + name);  // after its bolt is in the plate
+        x += body + 10;
+        continue;
+      }
     }
     x += extent + 10;
   }
@@ -176,7 +207,7 @@ std::string GenerateWorkspace(const std::string& family, std::uint64_t seed, int
       Mover::Kind kind = Mover::kPeg;
       if (family == "bolts") kind = Mover::kBolt;
       if (family == "mixed") kind = rng.Below(3) == 0 ? Mover::kBolt : Mover::kPeg;
-      movers.push_back({kind, identical ? d0 : rng.Pick(diameters)});
+      movers.push_back({kind, identical ? d0 : rng.Pick(diameters), 0, family == "bolts"});
     }
     const int extra = family == "pigeonholes" ? -1 : family == "symmetric" ? 0 : family == "clutter" ? size : 1 + rng.Below(size + 1);
     const int n = std::max(1, size + extra);

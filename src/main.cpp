@@ -134,6 +134,10 @@ int main(int argc, char** argv) {
   bench->add_flag("--list", list_runs, "print the suite's runs, one JSON line each");
   bench->add_option("--run", run_index, "run only the run of this index (0-based) and print its line")
       ->check(CLI::NonNegativeNumber);
+  long run_count = 1;
+  bench->add_option("--count", run_count, "with --run I: run the N runs from I (a chunk), -j at once")
+      ->check(CLI::PositiveNumber);
+  bench->add_flag("-v,--verbose", options.verbose, "print the command's own diagnostics on stderr");
 
   CLI::App* path = app.add_subcommand("path", "Plan the robot's motion for one step of the plan (docs/motion.md)");
   common(path);
@@ -191,7 +195,7 @@ int main(int argc, char** argv) {
     if (view->parsed()) return tenon::cli::View(options);
     if (export_->parsed()) return tenon::cli::Export(options);
     if (generate->parsed()) return tenon::cli::Generate(options, family, seed, size);
-    if (bench->parsed()) return tenon::cli::Bench(options, jobs, list_runs, run_index);
+    if (bench->parsed()) return tenon::cli::Bench(options, jobs, list_runs, run_index, run_count);
     if (path->parsed()) return tenon::cli::Path(options);
     if (execute->parsed()) {
       execute_args.rate_given = rate_flag->count() > 0;

@@ -2,7 +2,8 @@
 // parts as solids at each step, a step slider, the mating features of the
 // step highlighted, the moving part's approach along its axis animated,
 // the grasp's fingers and the approach path, blocked features in red with
-// their blockers, names on hover. three.js (from the npm registry, pinned
+// their blockers, the freedom left at the moving part (an arrow per free
+// translation, an arc per free rotation), names on hover. three.js (from the npm registry, pinned
 // by viewer/package-lock.json) and viewer/viewer.js are inlined when the
 // command is built (viewer/embed.cmake), so the page opens offline.
 
@@ -15,7 +16,9 @@
 
 #include "commands.hpp"
 #include "scene.hpp"
+#include "tenon/assembly/relation_compiler.hpp"
 #include "tenon/commands/refine.hpp"
+#include "tenon/solver/solve.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "viewer_assets.hpp"
 
@@ -91,6 +94,42 @@ Json PartsJson(const Workspace& ws, const PlanScene& scene) {
   return parts;
 }
 
+/// The freedom the step's relations leave its moving part (the commands'
+/// `dof` and `free_motions`, section 4.7), each motion with its axis, for
+/// the page to draw: the refined step's relations solved again from the
+/// scene's poses of the step (moving part free, stationary part held), as
+/// commands::Refine solves them, so that the axes are those of the scene
+/// drawn; directions and points in the moving part's frame, so that they
+/// move with it along its approach. `dof` is the commands' count, which the
+/// motions' count matches (the test checks it).
+Json FreedomJson(const Workspace& ws, const commands::Step& step, const assembly::AssemblyState& state) {
+  const int mover = ws.ObjectIndex(step.moving), holder = ws.ObjectIndex(step.stationary);
+  Json freedom = {{"part", step.moving}, {"dof", step.dof}, {"motions", Json::array()}};
+  if (mover < 0 || holder < 0 || step.relations.empty()) return freedom;
+  const kinematics::Pose& world_T_m = state.world_T_object[static_cast<std::size_t>(mover)];
+  assembly::RelationCompiler compiler(ws);
+  compiler.Body(holder, state.world_T_object[static_cast<std::size_t>(holder)], true);
+  const int body = compiler.Body(mover, world_T_m, false);
+  for (std::size_t i = 0; i < step.relations.size(); ++i) compiler.Add(step.relations[i], "step relation " + std::to_string(i));
+  solver::SolverOptions so;
+  so.num_starts = 1;
+  so.find_conflicts = false;
+  const solver::Summary summary = solver::Solve(compiler.problem(), so);
+  const solver::BodySolution& solved = summary.bodies[static_cast<std::size_t>(body)];
+  const kinematics::Pose m_T_world = world_T_m.inverse();
+  for (const solver::FreeMotion& f : solved.free_motions) {
+    const char* kind = f.kind == solver::MotionKind::kRotation ? "rotation"
+                       : f.kind == solver::MotionKind::kScrew  ? "screw"
+                                                               : "translation";
+    Json motion = {{"kind", kind}, {"direction", Vec((m_T_world.linear() * f.direction).normalized())}};
+    if (f.kind != solver::MotionKind::kTranslation) motion["point"] = Vec(m_T_world * f.point);
+    if (f.kind == solver::MotionKind::kScrew) motion["pitch"] = R(f.pitch);
+    motion["description"] = f.description;
+    freedom["motions"].push_back(motion);
+  }
+  return freedom;
+}
+
 }  // namespace
 
 int View(const Options& options) {
@@ -155,6 +194,7 @@ int View(const Options& options) {
           for (const auto& contact : c.grasp->features) fingers.push_back({{"feature", contact.feature}, {"at", Vec(pick.inverse() * contact.position)}});
           step["grasp"] = {{"part", s.moving}, {"fingers", fingers}, {"opening", R(c.grasp->opening)}};
         }
+        step["freedom"] = FreedomJson(ws, s, state);
       }
     }
     // Blocked: the receiving features of the steps still to come.

@@ -5,13 +5,17 @@
 // the moving ones cyan), the moving parts' approach along the receiving
 // feature's axis animated, the grasp's fingers and the approach path,
 // features still to be mated that are blocked in red with their blockers
-// salmon, and the name of what is under the pointer.
+// salmon, the freedom the step's relations leave the moving part (an arrow
+// per free translation, an arc per free rotation, both for a screw; magenta,
+// drawn on top, moving with the part), and the name of what is under the
+// pointer.
 //
 // URL options after #, joined by &: step=K opens at step K; still stops the
 // approach animation at its start (the moving part drawn back along its
 // axis), for pictures and tests. window.tenonView is for tests: ready,
 // setStep(k), project(name) (CSS pixels of a feature's centre or a part's
-// origin), colors.
+// origin), projectPoint([x, y, z]) (CSS pixels of a world point),
+// freedom() (the drawn motions of the step, in world coordinates), colors.
 (function () {
   "use strict";
   const data = JSON.parse(document.getElementById("tenon-data").textContent);
@@ -25,6 +29,7 @@
     blocker: 0xff8c69,
     finger: 0xf0f0f0,
     path: 0xffffff,
+    freedom: 0xff30ff,
   };
   const options = {};
   for (const item of window.location.hash.replace(/^#/, "").split("&")) {
@@ -144,6 +149,85 @@
     part.group.add(mesh);
     overlays.push(mesh);
   }
+  // The freedom left: solids in the moving part's frame (the page's data
+  // gives each motion's direction and point there), added to its group, so
+  // that they come in with it. Sizes are fractions of the part's box
+  // diagonal. An arrow: a shaft and a cone from the box's centre along the
+  // direction. An arc: three quarters of a torus about the axis, centred on
+  // the axis where it passes nearest the box's centre, just outside the
+  // part, with a cone at its end pointing the way it turns (positive about
+  // the direction, right-handed).
+  const Z = new THREE.Vector3(0, 0, 1);
+  const freedomDrawn = [];  // {kind, at: [points in the part's frame], part}
+  function freedomMaterial() {
+    return new THREE.MeshBasicMaterial({ color: colors.freedom, depthTest: false, depthWrite: false });
+  }
+  function addFreedomMesh(part, geometry, name) {
+    const mesh = new THREE.Mesh(geometry, freedomMaterial());
+    mesh.renderOrder = 8;
+    mesh.userData.name = name;
+    part.group.add(mesh);
+    overlays.push(mesh);
+    return mesh;
+  }
+  function cone(radius, length, at, direction) {
+    const g = new THREE.ConeGeometry(radius, length, 24);
+    g.applyMatrix4(new THREE.Matrix4().compose(at.clone().addScaledVector(direction, length / 2),
+                                               new THREE.Quaternion().setFromUnitVectors(Y, direction),
+                                               new THREE.Vector3(1, 1, 1)));
+    return g;
+  }
+  function arrow(part, from, direction, scale, name) {
+    const length = scale * 0.7, head = scale * 0.14, shaft = length - head;
+    const g = new THREE.CylinderGeometry(scale * 0.022, scale * 0.022, shaft, 16);
+    g.applyMatrix4(new THREE.Matrix4().compose(from.clone().addScaledVector(direction, shaft / 2),
+                                               new THREE.Quaternion().setFromUnitVectors(Y, direction),
+                                               new THREE.Vector3(1, 1, 1)));
+    addFreedomMesh(part, g, name);
+    addFreedomMesh(part, cone(scale * 0.06, head, from.clone().addScaledVector(direction, shaft), direction), name);
+    // Sample points: the middle of the shaft and the head.
+    return [from.clone().addScaledVector(direction, shaft / 2), from.clone().addScaledVector(direction, shaft + head * 0.3)];
+  }
+  function arc(part, point, axis, anchor, box, scale, name) {
+    const centre = point.clone().addScaledVector(axis, anchor.clone().sub(point).dot(axis));
+    // Just outside the part: the box's corners' farthest distance from the axis.
+    let reach = 0;
+    for (let c = 0; c < 8; ++c) {
+      const corner = new THREE.Vector3(c & 1 ? box[1][0] : box[0][0], c & 2 ? box[1][1] : box[0][1], c & 4 ? box[1][2] : box[0][2]);
+      const off = corner.sub(centre);
+      reach = Math.max(reach, off.addScaledVector(axis, -off.dot(axis)).length());
+    }
+    const radius = Math.min(reach * 0.8 + scale * 0.08, scale * 1.2);
+    const sweep = Math.PI * 1.5, tube = scale * 0.02;
+    const turn = new THREE.Quaternion().setFromUnitVectors(Z, axis);
+    const place = new THREE.Matrix4().compose(centre, turn, new THREE.Vector3(1, 1, 1));
+    const g = new THREE.TorusGeometry(radius, tube, 8, 64, sweep);
+    g.applyMatrix4(place);
+    addFreedomMesh(part, g, name);
+    const onArc = (t) => new THREE.Vector3(radius * Math.cos(t), radius * Math.sin(t), 0).applyMatrix4(place);
+    const end = onArc(sweep);
+    const tangent = new THREE.Vector3(-Math.sin(sweep), Math.cos(sweep), 0).applyQuaternion(turn).normalize();
+    addFreedomMesh(part, cone(scale * 0.06, scale * 0.14, end, tangent), name);
+    return [onArc(sweep * 0.25), onArc(sweep * 0.5), onArc(sweep * 0.75)];
+  }
+  function drawFreedom(freedom) {
+    freedomDrawn.length = 0;
+    if (!freedom || !(freedom.part in byName)) return;
+    const part = parts[byName[freedom.part]];
+    const box = part.data.box;
+    const lo = unit(box[0]), hi = unit(box[1]);
+    const anchor = lo.clone().add(hi).multiplyScalar(0.5);
+    const scale = Math.max(hi.clone().sub(lo).length(), 1e-6);
+    freedom.motions.forEach((m, i) => {
+      const d = unit(m.direction).normalize();
+      const name = "free " + m.kind + " of " + freedom.part + ": " + m.description;
+      let at = [];
+      if (m.kind === "translation" || m.kind === "screw") at = at.concat(arrow(part, m.kind === "screw" ? unit(m.point).addScaledVector(d, anchor.clone().sub(unit(m.point)).dot(d)) : anchor, d, scale, name));
+      if (m.kind === "rotation" || m.kind === "screw") at = at.concat(arc(part, unit(m.point), d, anchor, box, scale, name));
+      freedomDrawn.push({ index: i, kind: m.kind, at, part });
+    });
+  }
+
   function split(name) {
     const dot = name.indexOf(".");
     return [byName[name.slice(0, dot)], name.slice(dot + 1)];
@@ -190,6 +274,13 @@
       line.userData.name = "approach of " + step.moving[0];
       scene.add(line);
       overlays.push(line);
+    }
+    if (step.freedom) {
+      drawFreedom(step.freedom);
+      lines.push("freedom left to " + step.freedom.part + ": " + (step.freedom.motions.length
+        ? step.freedom.motions.map((m) => m.description).join("; ") : "none"));
+    } else {
+      freedomDrawn.length = 0;
     }
     document.getElementById("step").value = String(current);
     document.getElementById("stepno").textContent = current + " / " + (data.steps.length - 1);
@@ -263,6 +354,11 @@
     camera.updateProjectionMatrix();
   });
 
+  function toScreen(point) {
+    const v = point.clone().project(camera);
+    return { x: (v.x + 1) / 2 * window.innerWidth, y: (1 - v.y) / 2 * window.innerHeight };
+  }
+
   setStep(options.step !== undefined ? Number(options.step) : (data.steps.length > 1 ? 1 : 0));
   renderer.render(scene, camera);
   window.tenonView = {
@@ -279,9 +375,17 @@
         const [i, f] = split(name);
         point = unit(parts[i].features[f].center).applyMatrix4(parts[i].group.matrixWorld);
       }
-      const v = point.project(camera);
-      return { x: (v.x + 1) / 2 * window.innerWidth, y: (1 - v.y) / 2 * window.innerHeight };
+      return toScreen(point);
     },
+    projectPoint: (p) => toScreen(unit(p)),
+    // The motions drawn at this step: kind and sample points on the drawn
+    // arrow or arc, in world coordinates where the part now is.
+    freedom: () => freedomDrawn.map((f) => ({
+      index: f.index,
+      kind: f.kind,
+      part: f.part.data.name,
+      at: f.at.map((p) => p.clone().applyMatrix4(f.part.group.matrixWorld).toArray()),
+    })),
   };
   requestAnimationFrame(frame);
 })();
