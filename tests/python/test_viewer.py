@@ -184,3 +184,129 @@ def test_export_bad_input_exits_2_and_writes_nothing(cli, examples, tmp_path):
     code, _, stderr = cli("view", examples / "huber.yaml", "-o", tmp_path, check_json=False)
     assert code == 2 and "cannot write" in stderr
     assert list(tmp_path.iterdir()) == []
+
+
+# --- the freedom left (issue 13: an arrow per free translation, an arc per
+# free rotation, at the moving part) ----------------------------------------
+
+def commands_freedom(cli, path):
+    """Per step of `tenon plan --commands --json`: the moving part, its dof
+    and the kinds of its free motions (the command's own words)."""
+    code, out, stderr = cli("plan", path, "--commands", "--json")
+    assert code == 0, stderr
+    return [(s["moving"], s["dof"], [m.split(" ")[0] for m in s["free_motions"]]) for s in out["steps"]]
+
+
+def world_matrix(column_major):
+    return [[column_major[c * 4 + r] for c in range(4)] for r in range(4)]
+
+
+def apply(m, p, w=1.0):
+    return [sum(m[r][c] * (p[c] if c < 3 else w) for c in range(4)) for r in range(3)]
+
+
+def distance_to_line(p, point, direction):
+    d = [p[i] - point[i] for i in range(3)]
+    along = sum(d[i] * direction[i] for i in range(3))
+    return sum((d[i] - along * direction[i]) ** 2 for i in range(3)) ** 0.5
+
+
+def count_near(image, rgb, tolerance):
+    return sum(1 for p in image.getdata() if near(p, rgb, tolerance))
+
+
+@pytest.mark.parametrize("workspace", ["examples/huber.yaml", "generated-bolts"])
+def test_the_freedom_left_is_an_arc_about_the_axis_at_the_moving_part(cli, tmp_path, browser, workspace):
+    if workspace == "generated-bolts":
+        path = tmp_path / "bolts.yaml"
+        code, _, stderr = cli("generate", "bolts", "--seed", 3, "--size", 2, "-o", path, check_json=False)
+        assert code == 0, stderr
+    else:
+        path = ROOT / workspace
+    out = view(cli, tmp_path, path, "f.html")
+    data = page_data(out)
+    names = [p["name"] for p in data["parts"]]
+    expected = commands_freedom(cli, path)
+    # The page's freedom is the commands' for every step: the same part, dof
+    # and kinds (each step of a fit or a threading keeps the turn about its
+    # axis).
+    for step, (moving, dof, kinds) in zip(data["steps"][1:], expected):
+        assert step["freedom"]["part"] == moving
+        assert step["freedom"]["dof"] == dof == len(step["freedom"]["motions"])
+        assert [m["kind"] for m in step["freedom"]["motions"]] == kinds
+    assert "freedom" not in data["steps"][0]
+    assert expected[0][2] == ["rotation"]
+
+    browser.open(out.as_uri() + "#step=1&still", ready="window.tenonView && window.tenonView.ready")
+    browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+    colors = browser.evaluate("window.tenonView.colors")
+    magenta = hexrgb(colors["freedom"])
+    assert "freedom left to " + expected[0][0] + ": rotation about" in browser.evaluate(
+        "document.getElementById('info').textContent")
+    drawn = browser.evaluate("window.tenonView.freedom()")
+    assert [d["kind"] for d in drawn] == ["rotation"] and drawn[0]["part"] == expected[0][0]
+    # Where it is drawn: on a circle about the motion's axis, which is the
+    # step's receiving feature's axis in the world where the part is now
+    # drawn (its step pose, moved back along the approach by #still).
+    step = data["steps"][1]
+    part = names.index(step["freedom"]["part"])
+    motion = step["freedom"]["motions"][0]
+    m = world_matrix(step["poses"][part])
+    if step["freedom"]["part"] in step["moving"]:
+        back = [step["approach"]["direction"][i] * step["approach"]["distance"] for i in range(3)]
+        for i in range(3):
+            m[i][3] += back[i]
+    axis_point = apply(m, motion["point"])
+    axis = apply(m, motion["direction"], 0.0)
+    assert abs(abs(axis[2]) - 1) < 1e-6  # (0, 0, 1) in the world, as the commands say
+    radii = [distance_to_line(p, axis_point, axis) for p in drawn[0]["at"]]
+    assert max(radii) - min(radii) < 1e-6 * max(radii) and min(radii) > 0, radii
+    box = data["parts"][part]["box"]
+    half_width = max(box[1][0] - box[0][0], box[1][1] - box[0][1]) / 2
+    assert min(radii) >= 0.5 * half_width, (radii, half_width)  # around the part, not inside its axis
+    # And it is there in the picture, in the freedom colour (drawn on top),
+    # where nothing else is magenta: at step 0 neither those points nor
+    # anything else is.
+    image = Image.open(io.BytesIO(browser.screenshot())).convert("RGB")
+    points = [browser.evaluate(f"window.tenonView.projectPoint({json.dumps(p)})") for p in drawn[0]["at"]]
+    hits = [near(image.getpixel((round(q["x"]), round(q["y"]))), magenta, 60) for q in points]
+    assert sum(hits) >= 2, (points, [image.getpixel((round(q["x"]), round(q["y"]))) for q in points])
+    assert count_near(image, magenta, 30) > 30
+    browser.evaluate("window.tenonView.setStep(0)")
+    image0 = Image.open(io.BytesIO(browser.screenshot())).convert("RGB")
+    assert count_near(image0, magenta, 30) == 0
+    assert browser.errors == []
+
+
+def test_a_free_translation_is_an_arrow_along_it(cli, examples, tmp_path, browser):
+    # A plan's steps leave at most the turn about the axis (section 4.7's
+    # relations), so the arrow is tested on the page's own drawing: a
+    # translation added to step 1's freedom before the step is drawn.
+    out = view(cli, tmp_path, examples / "torras.yaml", "a.html")
+    browser.open(out.as_uri() + "#step=1&still", ready="window.tenonView && window.tenonView.ready")
+    colors = browser.evaluate("window.tenonView.colors")
+    magenta = hexrgb(colors["freedom"])
+    assert browser.evaluate("window.tenonView.freedom()") == []  # a double-insert leaves nothing free
+    image0 = Image.open(io.BytesIO(browser.screenshot())).convert("RGB")
+    assert count_near(image0, magenta, 30) == 0
+    browser.evaluate("window.tenonView.data.steps[1].freedom.motions.push("
+                     "{kind: 'translation', direction: [1, 0, 0], description: 'translation along (1, 0, 0)'});"
+                     "window.tenonView.setStep(1)")
+    browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+    drawn = browser.evaluate("window.tenonView.freedom()")
+    assert [d["kind"] for d in drawn] == ["translation"]
+    shaft, head = drawn[0]["at"]
+    # Along the direction (the part's x axis where the part is drawn).
+    step = browser.evaluate("window.tenonView.data.steps[1]")
+    names = browser.evaluate("window.tenonView.data.parts.map(p => p.name)")
+    m = world_matrix(step["poses"][names.index(step["freedom"]["part"])])
+    along = [head[i] - shaft[i] for i in range(3)]
+    x_axis = apply(m, [1, 0, 0], 0.0)
+    norm = sum(a * a for a in along) ** 0.5
+    assert norm > 0 and sum(along[i] * x_axis[i] for i in range(3)) / norm > 1 - 1e-6
+    image = Image.open(io.BytesIO(browser.screenshot())).convert("RGB")
+    for p in (shaft, head):
+        q = browser.evaluate(f"window.tenonView.projectPoint({json.dumps(p)})")
+        assert near(image.getpixel((round(q["x"]), round(q["y"]))), magenta, 60), (q, image.getpixel((round(q["x"]), round(q["y"]))))
+    assert "translation along (1, 0, 0)" in browser.evaluate("document.getElementById('info').textContent")
+    assert browser.errors == []
