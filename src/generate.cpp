@@ -100,10 +100,12 @@ std::string Emit(const std::string& family, std::uint64_t seed, int size, int co
   std::vector<std::string> tasks;
   int counts[3] = {0, 0, 0};
   for (const Mover& m : movers) {
-    const double body = m.diameter + 6;
+    // A bolt with a nut is long enough to stand above the plate for it, and
+    // as wide as it is long (a size is written largest first).
+    const double height = m.kind == Mover::kBolt ? kHoleDepth + (m.nut ? kNutHeight + kNutStandoff : 0)
+                                                 : std::min(8.0, m.diameter + 6);
+    const double body = m.nut ? std::max(m.diameter + 6, height) : m.diameter + 6;
     const double extent = m.kind == Mover::kStaple ? m.span + body : body;
-    // A bolt with a nut is long enough to stand above the plate for it.
-    const double height = m.kind == Mover::kBolt ? kHoleDepth + (m.nut ? kNutHeight + kNutStandoff : 0) : std::min(8.0, body);
     const std::string name = std::string(m.kind == Mover::kPeg ? "peg-" : m.kind == Mover::kStaple ? "staple-" : "bolt-") +
                              std::to_string(++counts[m.kind]);
     os << "  " << name << ":\n    size: [" << Num(extent) << ", " << Num(body) << ", " << Num(height) << "]\n";
@@ -135,14 +137,15 @@ std::string Emit(const std::string& family, std::uint64_t seed, int size, int co
         // internal thread of the bolt's diameter, its mouth down (it is
         // threaded onto the bolt from above), resting on the bench.
         const std::string nut = "nut-" + std::to_string(counts[m.kind]);
-        os << "  " << nut << ":\n    size: [" << Num(body) << ", " << Num(body) << ", " << Num(kNutHeight) << "]\n";
-        os << "    pose: {position: " << V(x + body / 2, y0, kNutHeight / 2) << "}\n    features:\n";
+        const double across = m.diameter + 6;
+        os << "  " << nut << ":\n    size: [" << Num(across) << ", " << Num(across) << ", " << Num(kNutHeight) << "]\n";
+        os << "    pose: {position: " << V(x + across / 2, y0, kNutHeight / 2) << "}\n    features:\n";
         os << "      h1: {type: cylindrical-hole, diameter: " << Num(m.diameter + kClearance) << ", depth: " << Num(kNutHeight)
            << ", center: " << V(0, 0, -kNutHeight / 2) << ", normal: neg-h-axis, adjacent: [t1]}\n";
         os << "      t1: {type: thread, internal: true, diameter: " << d << ", width: " << Num(kNutHeight)
            << ", pitch: 1, center: " << V(0, 0, -kNutHeight / 2) << ", normal: neg-h-axis}\n";
         tasks.push_back("thread " + nut + " with " + name);  // after its bolt is in the plate
-        x += body + 10;
+        x += across + 10;
         continue;
       }
     }
