@@ -32,6 +32,9 @@ bool UsesPins(const std::vector<MatingPair>& mating, int pin_first, int pin_seco
          uses(pin_second, [](const MatingPair& p) { return p.second; });
 }
 
+/// How many mating pairs a pairing of Pairings has: one, or two.
+std::size_t PairingWidth(Operation op) { return Spec(op).Pairs() == 1 ? 1 : 2; }
+
 }  // namespace
 
 template <typename Visit>
@@ -49,7 +52,7 @@ std::size_t Refiner::Pairings(const Task& task, Visit visit) const {
     visit(m);
     ++count;
   };
-  if (Spec(task.operation).Pairs() == 1) {
+  if (PairingWidth(task.operation) == 1) {
     // The moving part's features outer, the receiver's inner, in file order.
     m.resize(1);
     for (FeatureId x : fa)
@@ -93,34 +96,43 @@ void Refiner::BuildGoals(const std::vector<std::vector<int>>& preceding) {
     for (int p : preceding[t]) net_.Goal(p).successors.push_back(static_cast<int>(t));
 }
 
-void Refiner::Enumerate(int t) {
+std::vector<MatingPair> Refiner::Admitted(int t) {
+  const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
+  std::vector<MatingPair> admitted;  // the admitted pairings, flattened
+  possibilities_[static_cast<std::size_t>(t)] = Pairings(task, [&](const std::vector<MatingPair>& mating) {
+    const bool admits = rules_.Admits(task.operation, mating, db_, ws_.tolerances);
+    if (explain_) Remember(t, mating, admits);
+    if (admits) admitted.insert(admitted.end(), mating.begin(), mating.end());
+  });
+  return admitted;
+}
+
+void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
   const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
   const int goal = net_.object_goals[static_cast<std::size_t>(t)];
+  const std::size_t width = PairingWidth(task.operation);
+  const std::size_t count = admitted.size() / width;
   std::vector<int> accepted;
-  possibilities_[static_cast<std::size_t>(t)] = Pairings(task, [&](const std::vector<MatingPair>& mating) {
-    const bool admitted = rules_.Admits(task.operation, mating, db_, ws_.tolerances);
-    if (explain_) Remember(t, mating, admitted);
-    if (!admitted) return;
+  accepted.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
     GoalNode& node = net_.nodes.emplace_back();
     node.level = GoalNode::Level::kFeature;
-    node.node_type = mating.size() > 1 ? GoalNode::NodeType::kAnd : GoalNode::NodeType::kOr;
+    node.node_type = width > 1 ? GoalNode::NodeType::kAnd : GoalNode::NodeType::kOr;
     node.parent = goal;
-    node.mating = mating;
+    node.mating.assign(admitted.begin() + static_cast<std::ptrdiff_t>(i * width),
+                       admitted.begin() + static_cast<std::ptrdiff_t>((i + 1) * width));
     node.task = t;
     node.op.operation = task.operation;
-    node.enumeration_index = static_cast<int>(accepted.size());
+    node.enumeration_index = static_cast<int>(i);
     if (Spec(task.operation).Insertion())
-      for (const MatingPair& p : mating)
+      for (const MatingPair& p : node.mating)
         node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
     node.rules_applied.emplace_back("operation-constraints");
-    accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
-  });
-  for (int s : accepted) {
-    GoalNode& node = net_.nodes[static_cast<std::size_t>(s)];
-    node.confidence = 1.0 / static_cast<double>(accepted.size());
+    node.confidence = 1.0 / static_cast<double>(count);
     node.description = Describe(node, db_);
+    accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
   }
-  net_.nodes[static_cast<std::size_t>(goal)].subgoals = accepted;
+  net_.nodes[static_cast<std::size_t>(goal)].subgoals = std::move(accepted);
   net_.nodes[static_cast<std::size_t>(goal)].rules_applied.emplace_back("operation-constraints");
 }
 
@@ -158,7 +170,18 @@ std::string Refiner::Enumerate() {
   const std::size_t n = ws_.tasks.size();
   possibilities_.assign(n, 0);
   remarks_.assign(n, {});
-  for (std::size_t t = 0; t < n; ++t) Enumerate(static_cast<int>(t));
+  // Every task's admitted pairings first, so that the network grows once.
+  std::vector<std::vector<MatingPair>> admitted(n);
+  std::size_t total = 0;
+  for (std::size_t t = 0; t < n; ++t) {
+    admitted[t] = Admitted(static_cast<int>(t));
+    total += admitted[t].size() / PairingWidth(ws_.tasks[t].operation);
+  }
+  net_.nodes.reserve(net_.nodes.size() + total);
+  for (std::size_t t = 0; t < n; ++t) {
+    AddCandidates(static_cast<int>(t), admitted[t]);
+    std::vector<MatingPair>().swap(admitted[t]);
+  }
   for (std::size_t t = 0; t < n; ++t)
     if (net_.Goal(static_cast<int>(t)).subgoals.empty()) return NoCandidate(static_cast<int>(t));
   return {};

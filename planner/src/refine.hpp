@@ -39,7 +39,13 @@ class Refiner {
   const std::vector<std::vector<Remark>>& remarks() const { return remarks_; }
 
  private:
-  void Enumerate(int t);
+  /// Task t's pairings that the rules admit, flattened (Pairs() mating
+  /// pairs each), in enumeration order; counts the possibilities and keeps
+  /// the remarks.
+  std::vector<MatingPair> Admitted(int t);
+  /// Adds task t's feature-level subgoals, one per admitted pairing, each at
+  /// the same confidence.
+  void AddCandidates(int t, const std::vector<MatingPair>& admitted);
   void Remember(int t, const std::vector<MatingPair>& mating, bool admitted);
   /// Why no pairing of task t passes, from the pairings that came furthest
   /// through the rules (reasons are built here only).

@@ -21,11 +21,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <set>
 #include <span>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 namespace tenon::planner {
 
@@ -93,6 +96,21 @@ class Search {
     depth_of_.assign(static_cast<std::size_t>(n_), 0);
     for (int d = 0; d < n_; ++d) depth_of_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d)])] = d;
     mark_.assign(static_cast<std::size_t>(feature_count_), -1);
+    // Operands by object, compared as names are (two objects of one name
+    // are the same operand): each object's name stands for the first
+    // object of that name.
+    std::unordered_map<std::string_view, int> first_of_name;
+    canonical_.reserve(ws.objects.size());
+    for (std::size_t o = 0; o < ws.objects.size(); ++o)
+      canonical_.push_back(first_of_name.emplace(ws.objects[o].name, static_cast<int>(o)).first->second);
+    auto canonical = [&](const std::string& name) {
+      auto it = first_of_name.find(name);
+      return it == first_of_name.end() ? -1 : it->second;
+    };
+    operands_.reserve(ws.tasks.size());
+    for (const Task& task : ws.tasks) operands_.push_back({canonical(task.first), canonical(task.second)});
+    record_.reserve(net.nodes.size());
+    BuildSlots();
   }
 
   SearchOutcome Run();
@@ -105,12 +123,23 @@ class Search {
   }
   int Global(FeatureId f) const { return global_[static_cast<std::size_t>(f.object)][static_cast<std::size_t>(f.feature)]; }
   bool Operand(int t, int object) const {
-    const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
-    return ws_.objects[static_cast<std::size_t>(object)].name == task.first ||
-           ws_.objects[static_cast<std::size_t>(object)].name == task.second;
+    const int c = canonical_[static_cast<std::size_t>(object)];
+    const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+    return c == first || c == second;
+  }
+  static std::uint64_t PairKey(int earlier, int later) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(earlier)) << 32) | static_cast<std::uint32_t>(later);
   }
 
   std::optional<FeatureId> Shared(int a, int b) const;
+  /// Whether the pair's check can find nothing: no shared feature, and no
+  /// feature of the later goal on an operand of the earlier (so nothing
+  /// propagates and nothing is asked).
+  bool Independent(int earlier, int later) const;
+  void RecordIndependent(std::uint64_t key);
+  void CompactIndependent();
+  /// How many distinct pairs of choices were checked.
+  std::size_t PairsChecked();
   PairCheck Check(int a, int b);
   /// Section 4.6: ACCESSIBLE f, a precondition of a later goal, goes to the
   /// postconditions of the earlier goal whose choice is `earlier` when that
@@ -132,8 +161,21 @@ class Search {
   bool Assign(int d, std::set<int>& conflict);
   bool ForwardCheck(int d, int node, std::set<int>& conflict);
   void Undo(int d);
-  bool Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const;
-  std::string FailureExplanation() const;
+  /// Whether the goals from `from_depth` on can still have distinct
+  /// features (a matching of their slots); when not, the goals and the
+  /// features of a set that needs more features than it has (Hall's
+  /// condition), from MatchingFromScratch.
+  bool Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features);
+  /// The same question answered from nothing, the reference: used when the
+  /// kept matching cannot be repaired, for the set that proves it.
+  bool MatchingFromScratch(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const;
+  /// The slots of every goal and their options, once (see Matching).
+  void BuildSlots();
+  /// Candidate `c` leaves its goal's live set, or comes back.
+  void SetLive(int c, bool live);
+  /// Kuhn's augmenting path from slot `s`, over live options.
+  bool Augment(int s);
+  std::string FailureExplanation();
   std::vector<std::vector<Condition>> Postconditions() const;
 
   const Workspace& ws_;
@@ -159,7 +201,27 @@ class Search {
   std::vector<std::size_t> feature_begin_;
   std::vector<std::vector<int>> global_;
   int feature_count_ = 0;
-  std::map<std::pair<int, int>, PairCheck> record_;  ///< every pair of choices checked
+  /// Every pair of choices checked, by PairKey(earlier, later), but the
+  /// independent ones: those are only counted, as keys in `independent_`
+  /// (repeats compacted away when it doubles: `independent_unique_` first
+  /// ones are sorted and distinct).
+  std::unordered_map<std::uint64_t, PairCheck> record_;
+  std::vector<std::uint64_t> independent_;
+  std::size_t independent_unique_ = 0;
+  std::vector<int> canonical_;  ///< per object: the first object of its name
+  std::vector<std::pair<int, int>> operands_;  ///< per task: its operands' canonical objects
+  // The kept matching (Matching): slot_begin_[t] .. slot_begin_[t + 1] are
+  // task t's slots, one per feature position of its candidates; slot s's
+  // options are the distinct features at its position,
+  // option_feature_[option_begin_[s] .. option_begin_[s + 1]), with
+  // option_live_ counting the live candidates that put that feature there;
+  // node_option_[node_option_begin_[c] + k] is candidate c's option at
+  // position k. match_[s] is the option serving slot s (or -1), owner_[f]
+  // the slot that feature f serves (or -1).
+  std::vector<int> slot_begin_, slot_task_, option_begin_, option_feature_, option_live_;
+  std::vector<int> node_option_begin_, node_option_;
+  std::vector<int> match_, owner_, visited_;
+  int visit_stamp_ = 0;
   SearchOutcome out_;
   std::string unanswered_;
   const std::vector<Nogood>& nogoods_;
@@ -215,11 +277,39 @@ void Search::EmitVerdict(int earlier, const PairCheck& check) {
   events_.Emit(e);
 }
 
+bool Search::Independent(int earlier, int later) const {
+  const int te = Node(earlier).task;
+  for (FeatureId f : Features(later))
+    if (Operand(te, f.object)) return false;
+  return !Shared(earlier, later);
+}
+
+void Search::RecordIndependent(std::uint64_t key) {
+  independent_.push_back(key);
+  if (independent_.size() >= 2 * independent_unique_ + 4096) CompactIndependent();
+}
+
+void Search::CompactIndependent() {
+  std::sort(independent_.begin(), independent_.end());
+  independent_.erase(std::unique(independent_.begin(), independent_.end()), independent_.end());
+  independent_unique_ = independent_.size();
+}
+
+std::size_t Search::PairsChecked() {
+  CompactIndependent();
+  return record_.size() + independent_.size();
+}
+
 PairCheck Search::Check(int a, int b) {
   const int ta = Node(a).task, tb = Node(b).task;
   const int earlier = position_[static_cast<std::size_t>(ta)] < position_[static_cast<std::size_t>(tb)] ? a : b;
   const int later = earlier == a ? b : a;
-  const auto key = std::make_pair(earlier, later);
+  const std::uint64_t key = PairKey(earlier, later);
+  if (Independent(earlier, later)) {
+    // Nothing to find, propagate or ask: only remembered as checked.
+    RecordIndependent(key);
+    return {};
+  }
   if (auto it = record_.find(key); it != record_.end()) return it->second;
   PairCheck check;
   const bool traced = events_.enabled() && EmitPropagation(earlier, later);
@@ -275,7 +365,7 @@ PairCheck Search::Check(int a, int b) {
     if (check.clash != Clash::kShared) out_.order_dependent = true;
   }
   if (traced) EmitVerdict(earlier, check);
-  record_[key] = check;
+  record_.emplace(key, check);
   return check;
 }
 
@@ -288,6 +378,7 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
       const int t2 = Node(c).task;
       if (depth_of_[static_cast<std::size_t>(t2)] <= d || pruned_[static_cast<std::size_t>(c)] >= 0) continue;
       pruned_[static_cast<std::size_t>(c)] = d;
+      SetLive(c, false);
       prune_log_[static_cast<std::size_t>(d)].push_back(c);
       if (--alive_[static_cast<std::size_t>(t2)] == 0 && wiped < 0) wiped = t2;
     }
@@ -312,12 +403,101 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
 void Search::Undo(int d) {
   for (int c : prune_log_[static_cast<std::size_t>(d)]) {
     pruned_[static_cast<std::size_t>(c)] = -1;
+    SetLive(c, true);
     ++alive_[static_cast<std::size_t>(Node(c).task)];
   }
   prune_log_[static_cast<std::size_t>(d)].clear();
 }
 
-bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const {
+void Search::BuildSlots() {
+  node_option_begin_.assign(net_.nodes.size(), -1);
+  slot_begin_.reserve(static_cast<std::size_t>(n_) + 1);
+  std::vector<int> option_of(static_cast<std::size_t>(feature_count_), -1);
+  for (int t = 0; t < n_; ++t) {
+    slot_begin_.push_back(static_cast<int>(option_begin_.size()));
+    const std::vector<int>& domain = domain_[static_cast<std::size_t>(t)];
+    const std::size_t width = domain.empty() ? 0 : Node(domain.front()).mating.size() * 2;
+    for (int c : domain) {
+      node_option_begin_[static_cast<std::size_t>(c)] = static_cast<int>(node_option_.size());
+      node_option_.resize(node_option_.size() + width, -1);
+    }
+    for (std::size_t k = 0; k < width; ++k) {
+      option_begin_.push_back(static_cast<int>(option_feature_.size()));
+      slot_task_.push_back(t);
+      const int first = static_cast<int>(option_feature_.size());
+      for (int c : domain) {
+        const int f = Global(Features(c)[k]);
+        int& o = option_of[static_cast<std::size_t>(f)];
+        if (o < first) {  // not yet an option of this slot
+          o = static_cast<int>(option_feature_.size());
+          option_feature_.push_back(f);
+          option_live_.push_back(0);
+        }
+        ++option_live_[static_cast<std::size_t>(o)];
+        node_option_[static_cast<std::size_t>(node_option_begin_[static_cast<std::size_t>(c)]) + k] = o;
+      }
+    }
+  }
+  slot_begin_.push_back(static_cast<int>(option_begin_.size()));
+  option_begin_.push_back(static_cast<int>(option_feature_.size()));
+  match_.assign(slot_task_.size(), -1);
+  owner_.assign(static_cast<std::size_t>(feature_count_), -1);
+  visited_.assign(static_cast<std::size_t>(feature_count_), 0);
+}
+
+void Search::SetLive(int c, bool live) {
+  const int t = Node(c).task;
+  const int width = slot_begin_[static_cast<std::size_t>(t) + 1] - slot_begin_[static_cast<std::size_t>(t)];
+  const int* options = node_option_.data() + node_option_begin_[static_cast<std::size_t>(c)];
+  for (int k = 0; k < width; ++k) option_live_[static_cast<std::size_t>(options[k])] += live ? 1 : -1;
+}
+
+bool Search::Augment(int s) {
+  const auto su = static_cast<std::size_t>(s);
+  for (int o = option_begin_[su]; o < option_begin_[su + 1]; ++o) {
+    if (option_live_[static_cast<std::size_t>(o)] == 0) continue;
+    const int f = option_feature_[static_cast<std::size_t>(o)];
+    if (visited_[static_cast<std::size_t>(f)] == visit_stamp_) continue;
+    visited_[static_cast<std::size_t>(f)] = visit_stamp_;
+    const int holder = owner_[static_cast<std::size_t>(f)];
+    if (holder < 0 || Augment(holder)) {
+      match_[su] = o;
+      owner_[static_cast<std::size_t>(f)] = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) {
+  // The matching of the last call is kept: a slot whose goal is now chosen
+  // lets its feature go, a slot whose feature no live candidate offers any
+  // longer is served anew by an augmenting path, and the others stand. Any
+  // matching answers whether one exists; when none does, the set that
+  // proves it comes from the reference (MatchingFromScratch), so that the
+  // explanation is the same whatever the kept matching was.
+  auto release = [&](std::size_t s) {
+    owner_[static_cast<std::size_t>(option_feature_[static_cast<std::size_t>(match_[s])])] = -1;
+    match_[s] = -1;
+  };
+  for (std::size_t s = 0; s < match_.size(); ++s) {
+    if (match_[s] < 0) continue;
+    if (depth_of_[static_cast<std::size_t>(slot_task_[s])] < from_depth ||
+        option_live_[static_cast<std::size_t>(match_[s])] == 0)
+      release(s);
+  }
+  for (int d = from_depth; d < n_; ++d) {
+    const auto t = static_cast<std::size_t>(var_[static_cast<std::size_t>(d)]);
+    for (int s = slot_begin_[t]; s < slot_begin_[t + 1]; ++s) {
+      if (match_[static_cast<std::size_t>(s)] >= 0) continue;
+      ++visit_stamp_;
+      if (!Augment(s)) return MatchingFromScratch(from_depth, hall_tasks, hall_features);
+    }
+  }
+  return true;
+}
+
+bool Search::MatchingFromScratch(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const {
   // Slots: each feature position of each remaining goal. A slot may take any
   // feature that some live candidate puts there; no feature serves two
   // slots. A plan gives such a matching, so its absence proves there is none.
@@ -519,15 +699,16 @@ bool Search::Assign(int d, std::set<int>& conflict) {
   return false;
 }
 
-std::string Search::FailureExplanation() const {
+std::string Search::FailureExplanation() {
   // The features fought over, and by which goals, from the conflict record.
   std::map<FeatureId, std::set<int>> contested;
   std::map<FeatureId, std::set<int>> inaccessible;
+  // Sets of tasks: the record's order does not matter.
   for (const auto& [key, check] : record_) {
     if (check.clash == Clash::kNone) continue;
     auto& target = check.clash == Clash::kShared ? contested : inaccessible;
-    target[check.feature].insert(Node(key.first).task);
-    target[check.feature].insert(Node(key.second).task);
+    target[check.feature].insert(Node(static_cast<int>(key >> 32)).task);
+    target[check.feature].insert(Node(static_cast<int>(key & 0xffffffffu)).task);
   }
   auto goals = [&](const std::set<int>& ts) {
     std::string s;
@@ -549,7 +730,7 @@ std::string Search::FailureExplanation() const {
     text += "; " + g.reason;
   }
   if (contested.size() + inaccessible.size() + nogoods_.size() > static_cast<std::size_t>(shown))
-    text += "; and more conflicts (" + std::to_string(record_.size()) + " pairs of choices recorded)";
+    text += "; and more conflicts (" + std::to_string(PairsChecked()) + " pairs of choices recorded)";
   return text;
 }
 
