@@ -205,27 +205,35 @@ bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std:
 std::string Describe(const GoalNode& subgoal, const Database& db) {
   const auto& m = subgoal.mating;
   const OperationSpec& spec = Spec(subgoal.op.operation);
-  std::string out;
-  out.reserve(96);
-  auto feature = [&](FeatureId f, bool with_object) {
-    out += "feature ";
-    out += db.feature(f).name;
-    if (with_object) {
-      out += " of ";
-      out += db.object(f.object).name;
+  // The text's pieces, given to `put` in turn: once to measure, once to
+  // write, so that the string is allocated once at its size (the network
+  // holds one per candidate).
+  auto pieces = [&](auto&& put) {
+    auto feature = [&](FeatureId f, bool with_object) {
+      put("feature ");
+      put(db.feature(f).name);
+      if (with_object) {
+        put(" of ");
+        put(db.object(f.object).name);
+      }
+    };
+    put("(");
+    put(spec.Name());
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      put(i == 0 ? " " : " and ");
+      feature(m[i].first, i == 0);
+      put(" ");
+      put(spec.DescriptionJoiner());
+      put(" ");
+      feature(m[i].second, i == 0);
     }
+    put(")");
   };
-  out += '(';
-  out += spec.Name();
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    out += i == 0 ? " " : " and ";
-    feature(m[i].first, i == 0);
-    out += ' ';
-    out += spec.DescriptionJoiner();
-    out += ' ';
-    feature(m[i].second, i == 0);
-  }
-  out += ')';
+  std::size_t size = 0;
+  pieces([&](std::string_view piece) { size += piece.size(); });
+  std::string out;
+  out.reserve(size);
+  pieces([&](std::string_view piece) { out += piece; });
   return out;
 }
 

@@ -109,8 +109,9 @@ class Search {
     };
     operands_.reserve(ws.tasks.size());
     for (const Task& task : ws.tasks) operands_.push_back({canonical(task.first), canonical(task.second)});
-    record_.reserve(net.nodes.size());
     BuildSlots();
+    BuildTouching();
+    frame_at_depth_.assign(static_cast<std::size_t>(n_), -1);
   }
 
   SearchOutcome Run();
@@ -136,8 +137,16 @@ class Search {
   /// feature of the later goal on an operand of the earlier (so nothing
   /// propagates and nothing is asked).
   bool Independent(int earlier, int later) const;
-  void RecordIndependent(std::uint64_t key);
-  void CompactIndependent();
+  /// The index of goals by the objects they work on (see `touching_`).
+  void BuildTouching();
+  /// Calls `visit(d2)` on each depth d2 < d, in increasing order, whose goal
+  /// shares an operand with task t (all depths below d without the index),
+  /// until `visit` returns false.
+  template <typename Visit>
+  void ForEachTouchingDepth(int t, int d, Visit visit) const;
+  /// The same over tasks, in increasing task order.
+  template <typename Visit>
+  void ForEachTouchingTask(int t, Visit visit) const;
   /// How many distinct pairs of choices were checked.
   std::size_t PairsChecked();
   PairCheck Check(int a, int b);
@@ -201,13 +210,36 @@ class Search {
   std::vector<std::size_t> feature_begin_;
   std::vector<std::vector<int>> global_;
   int feature_count_ = 0;
-  /// Every pair of choices checked, by PairKey(earlier, later), but the
-  /// independent ones: those are only counted, as keys in `independent_`
-  /// (repeats compacted away when it doubles: `independent_unique_` first
-  /// ones are sorted and distinct).
+  /// Every pair of choices checked that could find something, by
+  /// PairKey(earlier, later); the independent ones are found again at no
+  /// cost and are not kept.
   std::unordered_map<std::uint64_t, PairCheck> record_;
-  std::vector<std::uint64_t> independent_;
-  std::size_t independent_unique_ = 0;
+  // Which pairs were checked, for their count, without a record per pair:
+  // a candidate at depth d is checked against the choices at depths 0 ..
+  // checked - 1, the first `checked` frames of the path that leads to it.
+  // frames_ holds every choice made, with the frame of the choice one depth
+  // up (a tree of the search's paths); a candidate considered is one entry
+  // of considered_; a candidate passed over is checked against one choice
+  // (passed_over_).
+  struct Frame {
+    int parent;  ///< frame at the depth above, or -1
+    int node;
+  };
+  struct Considered {
+    int node;
+    int frame;    ///< frame at depth checked - 1
+    int checked;  ///< how many choices it was checked against
+  };
+  std::vector<Frame> frames_;
+  std::vector<int> frame_at_depth_;
+  std::vector<Considered> considered_;
+  std::vector<std::pair<int, int>> passed_over_;  ///< (candidate, choice)
+  // The index: the goals that work on each object, by depth and by task,
+  // in CSR form (touching_begin_[o] .. touching_begin_[o + 1]). Used only
+  // when every candidate's features lie on its own goal's operands (then
+  // two goals with no operand in common cannot clash, propagate or ask).
+  bool indexed_ = false;
+  std::vector<int> touching_begin_, touching_depths_, touching_tasks_;
   std::vector<int> canonical_;  ///< per object: the first object of its name
   std::vector<std::pair<int, int>> operands_;  ///< per task: its operands' canonical objects
   // The kept matching (Matching): slot_begin_[t] .. slot_begin_[t + 1] are
@@ -284,20 +316,121 @@ bool Search::Independent(int earlier, int later) const {
   return !Shared(earlier, later);
 }
 
-void Search::RecordIndependent(std::uint64_t key) {
-  independent_.push_back(key);
-  if (independent_.size() >= 2 * independent_unique_ + 4096) CompactIndependent();
-}
-
-void Search::CompactIndependent() {
-  std::sort(independent_.begin(), independent_.end());
-  independent_.erase(std::unique(independent_.begin(), independent_.end()), independent_.end());
-  independent_unique_ = independent_.size();
-}
-
 std::size_t Search::PairsChecked() {
-  CompactIndependent();
-  return record_.size() + independent_.size();
+  // A pair's deeper candidate is the one considered (a task's depth is
+  // fixed), so the pairs of different candidates differ; a candidate
+  // considered once, and never passed over, met `checked` distinct choices
+  // (one per depth). The others' choices are collected.
+  std::vector<std::pair<int, int>> entries;  // (candidate, index in considered_ or -1 - passed_over_)
+  entries.reserve(considered_.size() + passed_over_.size());
+  for (std::size_t i = 0; i < considered_.size(); ++i) entries.emplace_back(considered_[i].node, static_cast<int>(i));
+  for (std::size_t i = 0; i < passed_over_.size(); ++i) entries.emplace_back(passed_over_[i].first, -1 - static_cast<int>(i));
+  std::sort(entries.begin(), entries.end());
+  std::size_t count = 0;
+  std::vector<int> met;
+  for (std::size_t i = 0; i < entries.size();) {
+    std::size_t j = i;
+    while (j < entries.size() && entries[j].first == entries[i].first) ++j;
+    if (j == i + 1 && entries[i].second >= 0) {
+      count += static_cast<std::size_t>(considered_[static_cast<std::size_t>(entries[i].second)].checked);
+    } else {
+      met.clear();
+      for (std::size_t k = i; k < j; ++k) {
+        const int e = entries[k].second;
+        if (e < 0) {
+          met.push_back(passed_over_[static_cast<std::size_t>(-1 - e)].second);
+          continue;
+        }
+        const Considered& c = considered_[static_cast<std::size_t>(e)];
+        int frame = c.frame;
+        for (int n = 0; n < c.checked; ++n, frame = frames_[static_cast<std::size_t>(frame)].parent)
+          met.push_back(frames_[static_cast<std::size_t>(frame)].node);
+      }
+      std::sort(met.begin(), met.end());
+      count += static_cast<std::size_t>(std::unique(met.begin(), met.end()) - met.begin());
+    }
+    i = j;
+  }
+  return count;
+}
+
+void Search::BuildTouching() {
+  indexed_ = true;
+  for (const auto& [first, second] : operands_) indexed_ &= first >= 0 && second >= 0;
+  for (int t = 0; t < n_ && indexed_; ++t)
+    for (int c : domain_[static_cast<std::size_t>(t)])
+      for (FeatureId f : Features(c)) indexed_ &= Operand(t, f.object);
+  if (!indexed_) return;
+  const std::size_t objects = canonical_.size();
+  touching_begin_.assign(objects + 1, 0);
+  auto each_operand = [&](int t, auto visit) {
+    const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+    visit(first);
+    if (second != first) visit(second);
+  };
+  for (int t = 0; t < n_; ++t) each_operand(t, [&](int o) { ++touching_begin_[static_cast<std::size_t>(o) + 1]; });
+  for (std::size_t o = 0; o < objects; ++o) touching_begin_[o + 1] += touching_begin_[o];
+  touching_depths_.resize(static_cast<std::size_t>(touching_begin_[objects]));
+  touching_tasks_.resize(touching_depths_.size());
+  std::vector<int> fill(touching_begin_.begin(), touching_begin_.end() - 1);
+  for (int t = 0; t < n_; ++t)  // in task order
+    each_operand(t, [&](int o) { touching_tasks_[static_cast<std::size_t>(fill[static_cast<std::size_t>(o)]++)] = t; });
+  for (std::size_t o = 0; o < objects; ++o) {
+    const auto b = touching_begin_[o], e = touching_begin_[o + 1];
+    for (int i = b; i < e; ++i)
+      touching_depths_[static_cast<std::size_t>(i)] = depth_of_[static_cast<std::size_t>(touching_tasks_[static_cast<std::size_t>(i)])];
+    std::sort(touching_depths_.begin() + b, touching_depths_.begin() + e);
+  }
+}
+
+namespace {
+
+/// Calls `visit` on the union of two ascending ranges, ascending, values
+/// below `limit`, until it returns false.
+template <typename Visit>
+void MergeAscending(const int* a, const int* a_end, const int* b, const int* b_end, int limit, Visit visit) {
+  int last = -1;
+  while (true) {
+    const bool take_a = a != a_end && (b == b_end || *a <= *b);
+    if (!take_a && b == b_end) return;
+    const int v = take_a ? *a++ : *b++;
+    if (v >= limit) return;
+    if (v == last) continue;
+    last = v;
+    if (!visit(v)) return;
+  }
+}
+
+}  // namespace
+
+template <typename Visit>
+void Search::ForEachTouchingDepth(int t, int d, Visit visit) const {
+  if (!indexed_) {
+    for (int d2 = 0; d2 < d; ++d2)
+      if (!visit(d2)) return;
+    return;
+  }
+  const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+  const int* base = touching_depths_.data();
+  const auto f = static_cast<std::size_t>(first), s = static_cast<std::size_t>(second);
+  const bool two = second != first;
+  MergeAscending(base + touching_begin_[f], base + touching_begin_[f + 1], two ? base + touching_begin_[s] : nullptr,
+                 two ? base + touching_begin_[s + 1] : nullptr, d, visit);
+}
+
+template <typename Visit>
+void Search::ForEachTouchingTask(int t, Visit visit) const {
+  if (!indexed_) {
+    for (int l = 0; l < n_; ++l)
+      if (!visit(l)) return;
+    return;
+  }
+  const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+  const int* base = touching_tasks_.data();
+  const auto f = static_cast<std::size_t>(first), s = static_cast<std::size_t>(second);
+  const bool two = second != first;
+  MergeAscending(base + touching_begin_[f], base + touching_begin_[f + 1], two ? base + touching_begin_[s] : nullptr,
+                 two ? base + touching_begin_[s + 1] : nullptr, n_, visit);
 }
 
 PairCheck Search::Check(int a, int b) {
@@ -305,11 +438,7 @@ PairCheck Search::Check(int a, int b) {
   const int earlier = position_[static_cast<std::size_t>(ta)] < position_[static_cast<std::size_t>(tb)] ? a : b;
   const int later = earlier == a ? b : a;
   const std::uint64_t key = PairKey(earlier, later);
-  if (Independent(earlier, later)) {
-    // Nothing to find, propagate or ask: only remembered as checked.
-    RecordIndependent(key);
-    return {};
-  }
+  if (Independent(earlier, later)) return {};  // nothing to find, propagate or ask
   if (auto it = record_.find(key); it != record_.end()) return it->second;
   PairCheck check;
   const bool traced = events_.enabled() && EmitPropagation(earlier, later);
@@ -588,6 +717,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       const int by = pruned_[static_cast<std::size_t>(node)];
       const int other = choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(by)])];
       const PairCheck check = Check(node, other);
+      passed_over_.emplace_back(node, other);
       attempt.conflict = db_.Name(check.feature);
       out_.attempts.push_back(attempt);
       conflict_event(node, other, check.feature);
@@ -599,10 +729,15 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     if (events) Emit(SearchEvent::Kind::kCandidateTried, node, t);
     int bad = -1;
     PairCheck why;
-    for (int d2 = 0; d2 < d && bad < 0; ++d2) {
+    // Against the choices above, nearest the root first; the goals that
+    // share no operand with this one are skipped (nothing to find).
+    ForEachTouchingDepth(t, d, [&](int d2) {
       const PairCheck check = Check(node, choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d2)])]);
       if (check.clash != Clash::kNone) bad = d2, why = check;
-    }
+      return bad < 0;
+    });
+    if (const int checked = bad >= 0 ? bad + 1 : d; checked > 0)
+      considered_.push_back({node, frame_at_depth_[static_cast<std::size_t>(checked - 1)], checked});
     // A recorded nogood whose other choices are all made: this one completes it.
     bool completes_nogood = false;
     for (int g : by_node_[static_cast<std::size_t>(node)]) {
@@ -660,6 +795,8 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       }
     }
     choice_[static_cast<std::size_t>(t)] = node;
+    frames_.push_back({d > 0 ? frame_at_depth_[static_cast<std::size_t>(d - 1)] : -1, node});
+    frame_at_depth_[static_cast<std::size_t>(d)] = static_cast<int>(frames_.size()) - 1;
     if (fast_) {
       std::set<int> wipe;
       if (!ForwardCheck(d, node, wipe)) {
@@ -737,12 +874,13 @@ std::string Search::FailureExplanation() {
 std::vector<std::vector<Condition>> Search::Postconditions() const {
   std::vector<std::vector<Condition>> post(static_cast<std::size_t>(n_));
   for (int e = 0; e < n_; ++e)
-    for (int l = 0; l < n_; ++l) {
-      if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) continue;
+    ForEachTouchingTask(e, [&](int l) {  // the others propagate nothing to e
+      if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) return true;
       const int ce = choice_[static_cast<std::size_t>(e)], cl = choice_[static_cast<std::size_t>(l)];
       for (FeatureId f : Features(cl))
         if (Propagates(ce, f)) post[static_cast<std::size_t>(e)].push_back({Condition::Kind::kAccessible, f, l});
-    }
+      return true;
+    });
   return post;
 }
 
