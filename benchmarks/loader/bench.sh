@@ -21,17 +21,20 @@ trap 'rm -rf "$dir"' EXIT
 "$build/benchmarks/tenon_make_workspace" 1 1 7 yaml > "$dir/tiny.yaml"
 echo "files: big.yaml $(stat -c %s "$dir/big.yaml") bytes, big.json $(stat -c %s "$dir/big.json") bytes"
 # One measurement: the minimum wall time over the runs (the least disturbed
-# by other load) and the largest max RSS.
+# by other load), the minimum CPU time (user + system: on a machine shared
+# by more jobs than cores, the wall time is mostly waiting) and the largest
+# max RSS.
 measure() {  # label binary args...
   local label=$1; shift
-  local best=999999 rss=0
+  local best=999999 cpu=999999 rss=0
   for _ in $(seq "$runs"); do
-    /usr/bin/time -f "%e %M" -o "$dir/t" "$@" > "$dir/out" 2>/dev/null || true
-    read -r t m < <(tail -1 "$dir/t")
+    /usr/bin/time -f "%e %U %S %M" -o "$dir/t" "$@" > "$dir/out" 2>/dev/null || true
+    read -r t u s m < <(tail -1 "$dir/t")
     best=$(awk -v a="$best" -v b="$t" 'BEGIN { print (b < a) ? b : a }')
+    cpu=$(awk -v a="$cpu" -v b="$u" -v c="$s" 'BEGIN { print (b + c < a) ? b + c : a }')
     rss=$(( m > rss ? m : rss ))
   done
-  printf '%-52s %8.2f s %9d KB\n' "$label" "$best" "$rss"
+  printf '%-52s %8.2f s wall %6.2f s cpu %9d KB\n' "$label" "$best" "$cpu" "$rss"
 }
 # Interleaved, so that both see the same machine.
 for what in "plan --geometry off" "plan --geometry off --max-steps 1"; do  # the second: load, then one search step
@@ -41,10 +44,12 @@ for what in "plan --geometry off" "plan --geometry off --max-steps 1"; do  # the
 done
 measure "old (yaml-cpp): plan --geometry off tiny.yaml" "$old" plan --geometry off "$dir/tiny.yaml"
 measure "new (libfyaml): plan --geometry off tiny.yaml" "$new" plan --geometry off "$dir/tiny.yaml"
-# The same outputs from both.
-"$old" plan --geometry off "$dir/big.yaml" > "$dir/old.txt" || true
-"$new" plan --geometry off "$dir/big.yaml" > "$dir/new.txt" || true
-"$new" plan --geometry off "$dir/big.json" > "$dir/json.txt" || true
+# The same plans from both: the old build does not report ties (issue 14
+# item 4 came after it), so the "; tied with ..." notes are left out.
+untie() { sed 's/; tied with [^)]*)/)/'; }
+"$old" plan --geometry off "$dir/big.yaml" 2>/dev/null | untie > "$dir/old.txt" || true
+"$new" plan --geometry off "$dir/big.yaml" 2>/dev/null | untie > "$dir/new.txt" || true
+"$new" plan --geometry off "$dir/big.json" 2>/dev/null | untie > "$dir/json.txt" || true
 cmp -s "$dir/old.txt" "$dir/new.txt" && cmp -s "$dir/old.txt" "$dir/json.txt" && echo "outputs: identical" || echo "outputs: DIFFER"
 echo "in-process load (tenon_load_time):"
 "$build/benchmarks/tenon_load_time" "$runs" "$dir/big.yaml" "$dir/big.json"

@@ -3,3 +3,4 @@ tenon_add_test(planner_property_test SOURCES planner_property_test.cpp LIBS teno
 tenon_add_test(goal_network_test SOURCES goal_network_test.cpp LIBS tenon_planner)
 tenon_add_test(operation_test SOURCES operation_test.cpp LIBS tenon_planner)
 tenon_add_test(planner_regression_test SOURCES planner_regression_test.cpp LIBS tenon_planner)
+tenon_add_test(planner_counts_test SOURCES planner_counts_test.cpp LIBS tenon_planner tenon_instances)
