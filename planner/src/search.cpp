@@ -21,11 +21,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <set>
 #include <span>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 namespace tenon::planner {
 
@@ -93,6 +96,22 @@ class Search {
     depth_of_.assign(static_cast<std::size_t>(n_), 0);
     for (int d = 0; d < n_; ++d) depth_of_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d)])] = d;
     mark_.assign(static_cast<std::size_t>(feature_count_), -1);
+    // Operands by object, compared as names are (two objects of one name
+    // are the same operand): each object's name stands for the first
+    // object of that name.
+    std::unordered_map<std::string_view, int> first_of_name;
+    canonical_.reserve(ws.objects.size());
+    for (std::size_t o = 0; o < ws.objects.size(); ++o)
+      canonical_.push_back(first_of_name.emplace(ws.objects[o].name, static_cast<int>(o)).first->second);
+    auto canonical = [&](const std::string& name) {
+      auto it = first_of_name.find(name);
+      return it == first_of_name.end() ? -1 : it->second;
+    };
+    operands_.reserve(ws.tasks.size());
+    for (const Task& task : ws.tasks) operands_.push_back({canonical(task.first), canonical(task.second)});
+    BuildSlots();
+    BuildTouching();
+    frame_at_depth_.assign(static_cast<std::size_t>(n_), -1);
   }
 
   SearchOutcome Run();
@@ -105,12 +124,31 @@ class Search {
   }
   int Global(FeatureId f) const { return global_[static_cast<std::size_t>(f.object)][static_cast<std::size_t>(f.feature)]; }
   bool Operand(int t, int object) const {
-    const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
-    return ws_.objects[static_cast<std::size_t>(object)].name == task.first ||
-           ws_.objects[static_cast<std::size_t>(object)].name == task.second;
+    const int c = canonical_[static_cast<std::size_t>(object)];
+    const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+    return c == first || c == second;
+  }
+  static std::uint64_t PairKey(int earlier, int later) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(earlier)) << 32) | static_cast<std::uint32_t>(later);
   }
 
   std::optional<FeatureId> Shared(int a, int b) const;
+  /// Whether the pair's check can find nothing: no shared feature, and no
+  /// feature of the later goal on an operand of the earlier (so nothing
+  /// propagates and nothing is asked).
+  bool Independent(int earlier, int later) const;
+  /// The index of goals by the objects they work on (see `touching_`).
+  void BuildTouching();
+  /// Calls `visit(d2)` on each depth d2 < d, in increasing order, whose goal
+  /// shares an operand with task t (all depths below d without the index),
+  /// until `visit` returns false.
+  template <typename Visit>
+  void ForEachTouchingDepth(int t, int d, Visit visit) const;
+  /// The same over tasks, in increasing task order.
+  template <typename Visit>
+  void ForEachTouchingTask(int t, Visit visit) const;
+  /// How many distinct pairs of choices were checked.
+  std::size_t PairsChecked();
   PairCheck Check(int a, int b);
   /// Section 4.6: ACCESSIBLE f, a precondition of a later goal, goes to the
   /// postconditions of the earlier goal whose choice is `earlier` when that
@@ -132,8 +170,21 @@ class Search {
   bool Assign(int d, std::set<int>& conflict);
   bool ForwardCheck(int d, int node, std::set<int>& conflict);
   void Undo(int d);
-  bool Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const;
-  std::string FailureExplanation() const;
+  /// Whether the goals from `from_depth` on can still have distinct
+  /// features (a matching of their slots); when not, the goals and the
+  /// features of a set that needs more features than it has (Hall's
+  /// condition), from MatchingFromScratch.
+  bool Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features);
+  /// The same question answered from nothing, the reference: used when the
+  /// kept matching cannot be repaired, for the set that proves it.
+  bool MatchingFromScratch(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const;
+  /// The slots of every goal and their options, once (see Matching).
+  void BuildSlots();
+  /// Candidate `c` leaves its goal's live set, or comes back.
+  void SetLive(int c, bool live);
+  /// Kuhn's augmenting path from slot `s`, over live options.
+  bool Augment(int s);
+  std::string FailureExplanation();
   std::vector<std::vector<Condition>> Postconditions() const;
 
   const Workspace& ws_;
@@ -159,7 +210,50 @@ class Search {
   std::vector<std::size_t> feature_begin_;
   std::vector<std::vector<int>> global_;
   int feature_count_ = 0;
-  std::map<std::pair<int, int>, PairCheck> record_;  ///< every pair of choices checked
+  /// Every pair of choices checked that could find something, by
+  /// PairKey(earlier, later); the independent ones are found again at no
+  /// cost and are not kept.
+  std::unordered_map<std::uint64_t, PairCheck> record_;
+  // Which pairs were checked, for their count, without a record per pair:
+  // a candidate at depth d is checked against the choices at depths 0 ..
+  // checked - 1, the first `checked` frames of the path that leads to it.
+  // frames_ holds every choice made, with the frame of the choice one depth
+  // up (a tree of the search's paths); a candidate considered is one entry
+  // of considered_; a candidate passed over is checked against one choice
+  // (passed_over_).
+  struct Frame {
+    int parent;  ///< frame at the depth above, or -1
+    int node;
+  };
+  struct Considered {
+    int node;
+    int frame;    ///< frame at depth checked - 1
+    int checked;  ///< how many choices it was checked against
+  };
+  std::vector<Frame> frames_;
+  std::vector<int> frame_at_depth_;
+  std::vector<Considered> considered_;
+  std::vector<std::pair<int, int>> passed_over_;  ///< (candidate, choice)
+  // The index: the goals that work on each object, by depth and by task,
+  // in CSR form (touching_begin_[o] .. touching_begin_[o + 1]). Used only
+  // when every candidate's features lie on its own goal's operands (then
+  // two goals with no operand in common cannot clash, propagate or ask).
+  bool indexed_ = false;
+  std::vector<int> touching_begin_, touching_depths_, touching_tasks_;
+  std::vector<int> canonical_;  ///< per object: the first object of its name
+  std::vector<std::pair<int, int>> operands_;  ///< per task: its operands' canonical objects
+  // The kept matching (Matching): slot_begin_[t] .. slot_begin_[t + 1] are
+  // task t's slots, one per feature position of its candidates; slot s's
+  // options are the distinct features at its position,
+  // option_feature_[option_begin_[s] .. option_begin_[s + 1]), with
+  // option_live_ counting the live candidates that put that feature there;
+  // node_option_[node_option_begin_[c] + k] is candidate c's option at
+  // position k. match_[s] is the option serving slot s (or -1), owner_[f]
+  // the slot that feature f serves (or -1).
+  std::vector<int> slot_begin_, slot_task_, option_begin_, option_feature_, option_live_;
+  std::vector<int> node_option_begin_, node_option_;
+  std::vector<int> match_, owner_, visited_;
+  int visit_stamp_ = 0;
   SearchOutcome out_;
   std::string unanswered_;
   const std::vector<Nogood>& nogoods_;
@@ -215,11 +309,136 @@ void Search::EmitVerdict(int earlier, const PairCheck& check) {
   events_.Emit(e);
 }
 
+bool Search::Independent(int earlier, int later) const {
+  const int te = Node(earlier).task;
+  for (FeatureId f : Features(later))
+    if (Operand(te, f.object)) return false;
+  return !Shared(earlier, later);
+}
+
+std::size_t Search::PairsChecked() {
+  // A pair's deeper candidate is the one considered (a task's depth is
+  // fixed), so the pairs of different candidates differ; a candidate
+  // considered once, and never passed over, met `checked` distinct choices
+  // (one per depth). The others' choices are collected.
+  std::vector<std::pair<int, int>> entries;  // (candidate, index in considered_ or -1 - passed_over_)
+  entries.reserve(considered_.size() + passed_over_.size());
+  for (std::size_t i = 0; i < considered_.size(); ++i) entries.emplace_back(considered_[i].node, static_cast<int>(i));
+  for (std::size_t i = 0; i < passed_over_.size(); ++i) entries.emplace_back(passed_over_[i].first, -1 - static_cast<int>(i));
+  std::sort(entries.begin(), entries.end());
+  std::size_t count = 0;
+  std::vector<int> met;
+  for (std::size_t i = 0; i < entries.size();) {
+    std::size_t j = i;
+    while (j < entries.size() && entries[j].first == entries[i].first) ++j;
+    if (j == i + 1 && entries[i].second >= 0) {
+      count += static_cast<std::size_t>(considered_[static_cast<std::size_t>(entries[i].second)].checked);
+    } else {
+      met.clear();
+      for (std::size_t k = i; k < j; ++k) {
+        const int e = entries[k].second;
+        if (e < 0) {
+          met.push_back(passed_over_[static_cast<std::size_t>(-1 - e)].second);
+          continue;
+        }
+        const Considered& c = considered_[static_cast<std::size_t>(e)];
+        int frame = c.frame;
+        for (int n = 0; n < c.checked; ++n, frame = frames_[static_cast<std::size_t>(frame)].parent)
+          met.push_back(frames_[static_cast<std::size_t>(frame)].node);
+      }
+      std::sort(met.begin(), met.end());
+      count += static_cast<std::size_t>(std::unique(met.begin(), met.end()) - met.begin());
+    }
+    i = j;
+  }
+  return count;
+}
+
+void Search::BuildTouching() {
+  indexed_ = true;
+  for (const auto& [first, second] : operands_) indexed_ &= first >= 0 && second >= 0;
+  for (int t = 0; t < n_ && indexed_; ++t)
+    for (int c : domain_[static_cast<std::size_t>(t)])
+      for (FeatureId f : Features(c)) indexed_ &= Operand(t, f.object);
+  if (!indexed_) return;
+  const std::size_t objects = canonical_.size();
+  touching_begin_.assign(objects + 1, 0);
+  auto each_operand = [&](int t, auto visit) {
+    const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+    visit(first);
+    if (second != first) visit(second);
+  };
+  for (int t = 0; t < n_; ++t) each_operand(t, [&](int o) { ++touching_begin_[static_cast<std::size_t>(o) + 1]; });
+  for (std::size_t o = 0; o < objects; ++o) touching_begin_[o + 1] += touching_begin_[o];
+  touching_depths_.resize(static_cast<std::size_t>(touching_begin_[objects]));
+  touching_tasks_.resize(touching_depths_.size());
+  std::vector<int> fill(touching_begin_.begin(), touching_begin_.end() - 1);
+  for (int t = 0; t < n_; ++t)  // in task order
+    each_operand(t, [&](int o) { touching_tasks_[static_cast<std::size_t>(fill[static_cast<std::size_t>(o)]++)] = t; });
+  for (std::size_t o = 0; o < objects; ++o) {
+    const auto b = touching_begin_[o], e = touching_begin_[o + 1];
+    for (int i = b; i < e; ++i)
+      touching_depths_[static_cast<std::size_t>(i)] = depth_of_[static_cast<std::size_t>(touching_tasks_[static_cast<std::size_t>(i)])];
+    std::sort(touching_depths_.begin() + b, touching_depths_.begin() + e);
+  }
+}
+
+namespace {
+
+/// Calls `visit` on the union of two ascending ranges, ascending, values
+/// below `limit`, until it returns false.
+template <typename Visit>
+void MergeAscending(const int* a, const int* a_end, const int* b, const int* b_end, int limit, Visit visit) {
+  int last = -1;
+  while (true) {
+    const bool take_a = a != a_end && (b == b_end || *a <= *b);
+    if (!take_a && b == b_end) return;
+    const int v = take_a ? *a++ : *b++;
+    if (v >= limit) return;
+    if (v == last) continue;
+    last = v;
+    if (!visit(v)) return;
+  }
+}
+
+}  // namespace
+
+template <typename Visit>
+void Search::ForEachTouchingDepth(int t, int d, Visit visit) const {
+  if (!indexed_) {
+    for (int d2 = 0; d2 < d; ++d2)
+      if (!visit(d2)) return;
+    return;
+  }
+  const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+  const int* base = touching_depths_.data();
+  const auto f = static_cast<std::size_t>(first), s = static_cast<std::size_t>(second);
+  const bool two = second != first;
+  MergeAscending(base + touching_begin_[f], base + touching_begin_[f + 1], two ? base + touching_begin_[s] : nullptr,
+                 two ? base + touching_begin_[s + 1] : nullptr, d, visit);
+}
+
+template <typename Visit>
+void Search::ForEachTouchingTask(int t, Visit visit) const {
+  if (!indexed_) {
+    for (int l = 0; l < n_; ++l)
+      if (!visit(l)) return;
+    return;
+  }
+  const auto& [first, second] = operands_[static_cast<std::size_t>(t)];
+  const int* base = touching_tasks_.data();
+  const auto f = static_cast<std::size_t>(first), s = static_cast<std::size_t>(second);
+  const bool two = second != first;
+  MergeAscending(base + touching_begin_[f], base + touching_begin_[f + 1], two ? base + touching_begin_[s] : nullptr,
+                 two ? base + touching_begin_[s + 1] : nullptr, n_, visit);
+}
+
 PairCheck Search::Check(int a, int b) {
   const int ta = Node(a).task, tb = Node(b).task;
   const int earlier = position_[static_cast<std::size_t>(ta)] < position_[static_cast<std::size_t>(tb)] ? a : b;
   const int later = earlier == a ? b : a;
-  const auto key = std::make_pair(earlier, later);
+  const std::uint64_t key = PairKey(earlier, later);
+  if (Independent(earlier, later)) return {};  // nothing to find, propagate or ask
   if (auto it = record_.find(key); it != record_.end()) return it->second;
   PairCheck check;
   const bool traced = events_.enabled() && EmitPropagation(earlier, later);
@@ -275,7 +494,7 @@ PairCheck Search::Check(int a, int b) {
     if (check.clash != Clash::kShared) out_.order_dependent = true;
   }
   if (traced) EmitVerdict(earlier, check);
-  record_[key] = check;
+  record_.emplace(key, check);
   return check;
 }
 
@@ -288,6 +507,7 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
       const int t2 = Node(c).task;
       if (depth_of_[static_cast<std::size_t>(t2)] <= d || pruned_[static_cast<std::size_t>(c)] >= 0) continue;
       pruned_[static_cast<std::size_t>(c)] = d;
+      SetLive(c, false);
       prune_log_[static_cast<std::size_t>(d)].push_back(c);
       if (--alive_[static_cast<std::size_t>(t2)] == 0 && wiped < 0) wiped = t2;
     }
@@ -312,12 +532,101 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
 void Search::Undo(int d) {
   for (int c : prune_log_[static_cast<std::size_t>(d)]) {
     pruned_[static_cast<std::size_t>(c)] = -1;
+    SetLive(c, true);
     ++alive_[static_cast<std::size_t>(Node(c).task)];
   }
   prune_log_[static_cast<std::size_t>(d)].clear();
 }
 
-bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const {
+void Search::BuildSlots() {
+  node_option_begin_.assign(net_.nodes.size(), -1);
+  slot_begin_.reserve(static_cast<std::size_t>(n_) + 1);
+  std::vector<int> option_of(static_cast<std::size_t>(feature_count_), -1);
+  for (int t = 0; t < n_; ++t) {
+    slot_begin_.push_back(static_cast<int>(option_begin_.size()));
+    const std::vector<int>& domain = domain_[static_cast<std::size_t>(t)];
+    const std::size_t width = domain.empty() ? 0 : Node(domain.front()).mating.size() * 2;
+    for (int c : domain) {
+      node_option_begin_[static_cast<std::size_t>(c)] = static_cast<int>(node_option_.size());
+      node_option_.resize(node_option_.size() + width, -1);
+    }
+    for (std::size_t k = 0; k < width; ++k) {
+      option_begin_.push_back(static_cast<int>(option_feature_.size()));
+      slot_task_.push_back(t);
+      const int first = static_cast<int>(option_feature_.size());
+      for (int c : domain) {
+        const int f = Global(Features(c)[k]);
+        int& o = option_of[static_cast<std::size_t>(f)];
+        if (o < first) {  // not yet an option of this slot
+          o = static_cast<int>(option_feature_.size());
+          option_feature_.push_back(f);
+          option_live_.push_back(0);
+        }
+        ++option_live_[static_cast<std::size_t>(o)];
+        node_option_[static_cast<std::size_t>(node_option_begin_[static_cast<std::size_t>(c)]) + k] = o;
+      }
+    }
+  }
+  slot_begin_.push_back(static_cast<int>(option_begin_.size()));
+  option_begin_.push_back(static_cast<int>(option_feature_.size()));
+  match_.assign(slot_task_.size(), -1);
+  owner_.assign(static_cast<std::size_t>(feature_count_), -1);
+  visited_.assign(static_cast<std::size_t>(feature_count_), 0);
+}
+
+void Search::SetLive(int c, bool live) {
+  const int t = Node(c).task;
+  const int width = slot_begin_[static_cast<std::size_t>(t) + 1] - slot_begin_[static_cast<std::size_t>(t)];
+  const int* options = node_option_.data() + node_option_begin_[static_cast<std::size_t>(c)];
+  for (int k = 0; k < width; ++k) option_live_[static_cast<std::size_t>(options[k])] += live ? 1 : -1;
+}
+
+bool Search::Augment(int s) {
+  const auto su = static_cast<std::size_t>(s);
+  for (int o = option_begin_[su]; o < option_begin_[su + 1]; ++o) {
+    if (option_live_[static_cast<std::size_t>(o)] == 0) continue;
+    const int f = option_feature_[static_cast<std::size_t>(o)];
+    if (visited_[static_cast<std::size_t>(f)] == visit_stamp_) continue;
+    visited_[static_cast<std::size_t>(f)] = visit_stamp_;
+    const int holder = owner_[static_cast<std::size_t>(f)];
+    if (holder < 0 || Augment(holder)) {
+      match_[su] = o;
+      owner_[static_cast<std::size_t>(f)] = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Search::Matching(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) {
+  // The matching of the last call is kept: a slot whose goal is now chosen
+  // lets its feature go, a slot whose feature no live candidate offers any
+  // longer is served anew by an augmenting path, and the others stand. Any
+  // matching answers whether one exists; when none does, the set that
+  // proves it comes from the reference (MatchingFromScratch), so that the
+  // explanation is the same whatever the kept matching was.
+  auto release = [&](std::size_t s) {
+    owner_[static_cast<std::size_t>(option_feature_[static_cast<std::size_t>(match_[s])])] = -1;
+    match_[s] = -1;
+  };
+  for (std::size_t s = 0; s < match_.size(); ++s) {
+    if (match_[s] < 0) continue;
+    if (depth_of_[static_cast<std::size_t>(slot_task_[s])] < from_depth ||
+        option_live_[static_cast<std::size_t>(match_[s])] == 0)
+      release(s);
+  }
+  for (int d = from_depth; d < n_; ++d) {
+    const auto t = static_cast<std::size_t>(var_[static_cast<std::size_t>(d)]);
+    for (int s = slot_begin_[t]; s < slot_begin_[t + 1]; ++s) {
+      if (match_[static_cast<std::size_t>(s)] >= 0) continue;
+      ++visit_stamp_;
+      if (!Augment(s)) return MatchingFromScratch(from_depth, hall_tasks, hall_features);
+    }
+  }
+  return true;
+}
+
+bool Search::MatchingFromScratch(int from_depth, std::vector<int>* hall_tasks, std::vector<int>* hall_features) const {
   // Slots: each feature position of each remaining goal. A slot may take any
   // feature that some live candidate puts there; no feature serves two
   // slots. A plan gives such a matching, so its absence proves there is none.
@@ -408,6 +717,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       const int by = pruned_[static_cast<std::size_t>(node)];
       const int other = choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(by)])];
       const PairCheck check = Check(node, other);
+      passed_over_.emplace_back(node, other);
       attempt.conflict = db_.Name(check.feature);
       out_.attempts.push_back(attempt);
       conflict_event(node, other, check.feature);
@@ -419,10 +729,15 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     if (events) Emit(SearchEvent::Kind::kCandidateTried, node, t);
     int bad = -1;
     PairCheck why;
-    for (int d2 = 0; d2 < d && bad < 0; ++d2) {
+    // Against the choices above, nearest the root first; the goals that
+    // share no operand with this one are skipped (nothing to find).
+    ForEachTouchingDepth(t, d, [&](int d2) {
       const PairCheck check = Check(node, choice_[static_cast<std::size_t>(var_[static_cast<std::size_t>(d2)])]);
       if (check.clash != Clash::kNone) bad = d2, why = check;
-    }
+      return bad < 0;
+    });
+    if (const int checked = bad >= 0 ? bad + 1 : d; checked > 0)
+      considered_.push_back({node, frame_at_depth_[static_cast<std::size_t>(checked - 1)], checked});
     // A recorded nogood whose other choices are all made: this one completes it.
     bool completes_nogood = false;
     for (int g : by_node_[static_cast<std::size_t>(node)]) {
@@ -480,6 +795,8 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       }
     }
     choice_[static_cast<std::size_t>(t)] = node;
+    frames_.push_back({d > 0 ? frame_at_depth_[static_cast<std::size_t>(d - 1)] : -1, node});
+    frame_at_depth_[static_cast<std::size_t>(d)] = static_cast<int>(frames_.size()) - 1;
     if (fast_) {
       std::set<int> wipe;
       if (!ForwardCheck(d, node, wipe)) {
@@ -519,15 +836,16 @@ bool Search::Assign(int d, std::set<int>& conflict) {
   return false;
 }
 
-std::string Search::FailureExplanation() const {
+std::string Search::FailureExplanation() {
   // The features fought over, and by which goals, from the conflict record.
   std::map<FeatureId, std::set<int>> contested;
   std::map<FeatureId, std::set<int>> inaccessible;
+  // Sets of tasks: the record's order does not matter.
   for (const auto& [key, check] : record_) {
     if (check.clash == Clash::kNone) continue;
     auto& target = check.clash == Clash::kShared ? contested : inaccessible;
-    target[check.feature].insert(Node(key.first).task);
-    target[check.feature].insert(Node(key.second).task);
+    target[check.feature].insert(Node(static_cast<int>(key >> 32)).task);
+    target[check.feature].insert(Node(static_cast<int>(key & 0xffffffffu)).task);
   }
   auto goals = [&](const std::set<int>& ts) {
     std::string s;
@@ -549,19 +867,20 @@ std::string Search::FailureExplanation() const {
     text += "; " + g.reason;
   }
   if (contested.size() + inaccessible.size() + nogoods_.size() > static_cast<std::size_t>(shown))
-    text += "; and more conflicts (" + std::to_string(record_.size()) + " pairs of choices recorded)";
+    text += "; and more conflicts (" + std::to_string(PairsChecked()) + " pairs of choices recorded)";
   return text;
 }
 
 std::vector<std::vector<Condition>> Search::Postconditions() const {
   std::vector<std::vector<Condition>> post(static_cast<std::size_t>(n_));
   for (int e = 0; e < n_; ++e)
-    for (int l = 0; l < n_; ++l) {
-      if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) continue;
+    ForEachTouchingTask(e, [&](int l) {  // the others propagate nothing to e
+      if (position_[static_cast<std::size_t>(e)] >= position_[static_cast<std::size_t>(l)]) return true;
       const int ce = choice_[static_cast<std::size_t>(e)], cl = choice_[static_cast<std::size_t>(l)];
       for (FeatureId f : Features(cl))
         if (Propagates(ce, f)) post[static_cast<std::size_t>(e)].push_back({Condition::Kind::kAccessible, f, l});
-    }
+      return true;
+    });
   return post;
 }
 
