@@ -676,6 +676,8 @@ int main(int argc, char** argv) {
   Family family = Family::kChain;
   Joint joint = Joint::kWelded;
   int branch_width = -1;
+  bool find_conflicts = true;
+  bool placement = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--family" && i + 1 < argc) {
@@ -692,6 +694,14 @@ int main(int argc, char** argv) {
       branch_width = std::stoi(argv[++i]);
       continue;
     }
+    if (a == "--no-conflicts") {
+      find_conflicts = false;
+      continue;
+    }
+    if (a == "--no-placement") {
+      placement = false;
+      continue;
+    }
     if (a == "--seeds" && i + 1 < argc) seeds_override = std::stoi(argv[++i]);
     else if (a == "--max-n" && i + 1 < argc) max_n = std::stoi(argv[++i]);
     else if (a == "--n" && i + 1 < argc) sizes = {std::stoi(argv[++i])};
@@ -704,7 +714,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-slvs") with_slvs = false;
     else if (a == "--wall") g_wall_time = true;  // Tenon only (quick iteration; no side-by-side figures)
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W] [--no-slvs] [--wall]\n";
+      std::cerr << "usage: " << argv[0] << " [--quick] [--seeds K] [--max-n N] [--n N] [--variant full|under|redundant|conflict] [--noise small|medium|large] [--markdown FILE] [--verbose] [--t1-only] [--family chain|tree|ring|grid] [--joint welded|hinged] [--branch-width W] [--no-conflicts] [--no-placement] [--no-slvs] [--wall]\n";
       return 2;
     }
   }
@@ -720,6 +730,8 @@ int main(int argc, char** argv) {
   one.num_starts = 1;
   SolverOptions defaults;
   if (branch_width >= 0) one.branch_width = defaults.branch_width = branch_width;
+  one.find_conflicts = defaults.find_conflicts = find_conflicts;
+  one.place_sequentially = defaults.place_sequentially = placement;
   auto skip_variant = [&](int vi) {
     if (family == Family::kChain) return false;
     return !(variants[vi] == Variant::kFull || (variants[vi] == Variant::kConflict && joint == Joint::kWelded));

@@ -418,6 +418,13 @@ constexpr int kEvidenceBodies = 4;
 constexpr std::size_t kProbeMinRelations = 16;
 constexpr std::size_t kProbeRelations = 16;
 constexpr int kProbeSeeds = 4;  // open relations the probe starts from
+// After every start has failed on a component of more than
+// kProbeMinRelations relations, the conflict search grows its prefixes to at
+// most this many relations. A conflict shown inconsistent lies on at most
+// kEvidenceBodies bodies, so a larger prefix can only end in "undecided";
+// growing it to the whole component re-solves the component a dozen times
+// (a welded ring of 1,000 that did not close ran past 200 s in that search).
+constexpr std::size_t kFinalPrefixRelations = 64;
 
 // Whether `conflict` is shown inconsistent: it lies on at most
 // kEvidenceBodies moving bodies, and no start of a thorough search (at least
@@ -603,8 +610,9 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     }
     if (!starts.solved && options.find_conflicts) {
       const std::vector<double> residuals = compiled.RelationResiduals();
+      const std::size_t max_prefix = comp.relations.size() > kProbeMinRelations ? kFinalPrefixRelations : SIZE_MAX;
       std::vector<int> conflict =
-          early_conflict ? *early_conflict : FindConflict(ctx, comp.relations, residuals, state);
+          early_conflict ? *early_conflict : FindConflict(ctx, comp.relations, residuals, state, max_prefix);
       if (early_conflict || ShownInconsistent(ctx, conflict, state)) {
         summary.conflict_sets.push_back(std::move(conflict));
       } else {
