@@ -76,6 +76,26 @@ void ClosedForm(benchmark::State& state, const tenon::kinematics::IkOptions& opt
 void BM_ClosedFormIkAllSolutions(benchmark::State& state) { ClosedForm(state, {}); }
 BENCHMARK(BM_ClosedFormIkAllSolutions)->Arg(0)->Arg(1);
 
+// The same closed form into fixed storage (SolveIkClosedForm: no heap allocation).
+void BM_ClosedFormIkFixedStorage(benchmark::State& state) {
+  const SerialArm arm = ArmOf(state);
+  const std::vector<Pose> targets = Targets(arm);
+  const tenon::kinematics::IkOptions options;
+  tenon::kinematics::ClosedFormSolutions found;
+  std::size_t i = 0;
+  std::size_t solutions = 0;
+  for (auto _ : state) {
+    tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
+    solutions += static_cast<std::size_t>(found.count);
+    benchmark::DoNotOptimize(found);
+    i = (i + 1) % targets.size();
+  }
+  state.counters["solutions/pose"] =
+      benchmark::Counter(static_cast<double>(solutions) / static_cast<double>(state.iterations()));
+  state.SetLabel(arm.Name());
+}
+BENCHMARK(BM_ClosedFormIkFixedStorage)->Arg(0)->Arg(1);
+
 // The same, every solution checked by forward kinematics.
 void BM_ClosedFormIkCheckEverySolution(benchmark::State& state) {
   tenon::kinematics::IkOptions options;

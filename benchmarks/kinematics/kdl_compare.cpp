@@ -123,20 +123,56 @@ void Compare(const SerialArm& arm, int count) {
   const std::size_t n = targets.size();
   std::vector<Row> rows;
 
-  // Closed form, every solution; the mean of 5 passes.
+  // Closed form, every solution, in fixed storage (SolveIkClosedForm, no
+  // heap allocation); the mean of 5 passes.
   {
     Row row{"tenon closed form (all solutions)", "-", 0, 0, 0.0, 0.0};
     std::size_t solutions = 0;
     double cpu_sum = 0.0;
     double wall_sum = 0.0;
     constexpr int kPasses = 5;
+    const tenon::kinematics::IkOptions options;
+    tenon::kinematics::ClosedFormSolutions found;
     for (int pass = 0; pass < kPasses; ++pass) {
       int success = 0;
       solutions = 0;
       const Stamp start = Now();
       for (std::size_t i = 0; i < n; ++i) {
+        tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
+        solutions += static_cast<std::size_t>(found.count);
+        if (found.count > 0) ++success;
+      }
+      Row pass_row;
+      SetTimes(pass_row, start, n);
+      cpu_sum += pass_row.us_per_pose;
+      wall_sum += pass_row.wall_us_per_pose;
+      row.reported = success;
+    }
+    row.us_per_pose = cpu_sum / kPasses;
+    row.wall_us_per_pose = wall_sum / kPasses;
+    for (std::size_t i = 0; i < n; ++i) {
+      tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
+      bool all = found.count > 0;
+      for (int k = 0; k < found.count; ++k) {
+        const JointVector q = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(found.q[static_cast<std::size_t>(k)].data());
+        all = all && Reproduces(arm, q, targets[i]);
+      }
+      row.success += all ? 1 : 0;
+    }
+    rows.push_back(row);
+    std::printf("%s: %zu poses, %.2f closed-form solutions a pose within the limits\n", arm.Name().c_str(), n,
+                static_cast<double>(solutions) / static_cast<double>(n));
+  }  // The same through SolveIk (its vectors allocated a solution); the mean of 5 passes.
+  {
+    Row row{"tenon SolveIk (all solutions, vectors)", "-", 0, 0, 0.0, 0.0};
+    double cpu_sum = 0.0;
+    double wall_sum = 0.0;
+    constexpr int kPasses = 5;
+    for (int pass = 0; pass < kPasses; ++pass) {
+      int success = 0;
+      const Stamp start = Now();
+      for (std::size_t i = 0; i < n; ++i) {
         const tenon::kinematics::IkResult result = tenon::kinematics::SolveIk(arm, targets[i]);
-        solutions += result.solutions.size();
         if (!result.solutions.empty()) ++success;
       }
       Row pass_row;
@@ -154,9 +190,8 @@ void Compare(const SerialArm& arm, int count) {
       row.success += all ? 1 : 0;
     }
     rows.push_back(row);
-    std::printf("%s: %zu poses, %.2f closed-form solutions a pose within the limits\n", arm.Name().c_str(), n,
-                static_cast<double>(solutions) / static_cast<double>(n));
   }
+
 
   const KDL::Chain chain = ToKdl(arm);
   const KDL::JntArray q_min = ToKdl(arm.LowerLimits());

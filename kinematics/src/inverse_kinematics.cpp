@@ -35,43 +35,67 @@ struct Candidate {
   bool clamped = false;
 };
 
-// acos / asin with the edge slack; false if the argument is out of range.
-bool SafeAcos(double c, double& angle, bool& clamped) {
+// At most 8 branches (2 shoulders x 2 elbows x 2 wrists), in fixed storage.
+struct Candidates {
+  std::array<Candidate, 8> at;
+  int count = 0;
+  void Add(const Thetas& theta, bool clamped) {
+    if (count < static_cast<int>(at.size())) at[static_cast<std::size_t>(count++)] = {theta, clamped};
+  }
+};
+
+// A clamped cosine c (or sine) and the non-negative sine (cosine) of the same
+// angle, sqrt(1 - c^2): the closed forms need the angle for the answer and
+// its cosine and sine for the next step, and take the latter from here rather
+// than calling cos and sin again (the cost the profile showed). False if the
+// argument is out of range (beyond the edge slack).
+bool ClampUnit(double c, double& clamped_value, double& other, bool& clamped) {
   if (!(std::abs(c) <= 1.0 + kEdgeSlack)) return false;
   clamped = clamped || std::abs(c) > 1.0;
-  angle = std::acos(std::clamp(c, -1.0, 1.0));
+  clamped_value = std::clamp(c, -1.0, 1.0);
+  other = std::sqrt(std::max(0.0, 1.0 - clamped_value * clamped_value));
   return true;
 }
 
-bool SafeAsin(double s, double& angle, bool& clamped) {
-  if (!(std::abs(s) <= 1.0 + kEdgeSlack)) return false;
-  clamped = clamped || std::abs(s) > 1.0;
-  angle = std::asin(std::clamp(s, -1.0, 1.0));
-  return true;
-}
-
-Pose Link(const SerialArm& arm, int i, double theta) {
-  return arm.LinkTransform(i, theta - arm.Rows()[static_cast<std::size_t>(i - 1)].offset);
-}
-
-// The two angles theta with  x sin(theta) - y cos(theta) = offset: the base
-// joint that puts a point (x, y) on the plane `offset` away from the base
-// axis. One angle when the point is on the offset circle; the reference when
-// the point is on the axis and the offset is zero (the base joint is free).
-int BaseAngles(double x, double y, double offset, double reference, double out[2], bool& clamped) {
-  const double r = std::hypot(x, y);
+// The base joint's angles theta with  x sin(theta) - y cos(theta) = offset,
+// which put a point (x, y) on the plane `offset` away from the base axis, and
+// their cosines and sines (by the angle-sum formulas from the point's
+// direction and the asin, no cos or sin call). One angle when the point is on
+// the offset circle's edge; the reference when the point is on the axis and
+// the offset is zero (the base joint is free).
+int BaseAngles(double x, double y, double offset, double reference, double theta[2], double cos_theta[2],
+               double sin_theta[2], bool& clamped) {
+  const double r = std::sqrt(x * x + y * y);
   if (r <= kEdgeSlack * (1.0 + std::abs(offset))) {
     if (std::abs(offset) > kEdgeSlack) return 0;
-    out[0] = reference;
+    theta[0] = reference;
+    cos_theta[0] = std::cos(reference);
+    sin_theta[0] = std::sin(reference);
     clamped = true;  // near the axis: check by forward kinematics
     return 1;
   }
-  double s = 0.0;
-  if (!SafeAsin(offset / r, s, clamped)) return 0;
+  double ss = 0.0;
+  double cs = 0.0;
+  if (!ClampUnit(offset / r, ss, cs, clamped)) return 0;
+  const double s = std::asin(ss);
   const double phi = std::atan2(y, x);
-  out[0] = phi + s;
-  out[1] = phi + kPi - s;
+  const double cp = x / r;
+  const double sp = y / r;
+  theta[0] = phi + s;  // cos(phi + s), sin(phi + s)
+  cos_theta[0] = cp * cs - sp * ss;
+  sin_theta[0] = sp * cs + cp * ss;
+  theta[1] = phi + kPi - s;  // -cos(phi - s), -sin(phi - s)
+  cos_theta[1] = -(cp * cs + sp * ss);
+  sin_theta[1] = -(sp * cs - cp * ss);
   return 2;
+}
+
+// (c, s) scaled onto the unit circle (rounding only: the callers' pairs are
+// a cosine and a sine up to a common factor).
+void Normalise(double& c, double& s) {
+  const double n = std::sqrt(c * c + s * s);
+  c /= n;
+  s /= n;
 }
 
 // UR type (K. P. Hawkins, "Analytic inverse kinematics for the Universal
@@ -80,8 +104,11 @@ int BaseAngles(double x, double y, double offset, double reference, double out[2
 // base, giving theta1; the angle of the tool's z to z1 gives theta5; the
 // direction of z1 seen from the tool gives theta6; a planar 2R problem in
 // frame 1 gives theta2, theta3 and the sum of 2, 3 and 4 gives theta4.
-void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const Thetas& reference,
-                        std::vector<Candidate>& out) {
+// Inverse trigonometry only: one asin and atan2 for theta1, one acos a
+// shoulder, then for each wrist one atan2 (theta6), one acos (theta3), one
+// atan2 (theta2 + theta3 + theta4) and one atan2 an elbow (theta2, as one
+// difference of angles); every cosine and sine comes from those arguments.
+void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const Thetas& reference, Candidates& out) {
   const auto& rows = arm.Rows();
   const double a2 = rows[1].a;
   const double a3 = rows[2].a;
@@ -94,40 +121,54 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
   const Eigen::Vector3d p5 = base_T_flange.translation() - d6 * z6;
 
   double theta1[2];
+  double cos1[2];
+  double sin1[2];
   bool clamped1 = false;
-  const int n1 = BaseAngles(p5.x(), p5.y(), offset, reference[0], theta1, clamped1);
+  const int n1 = BaseAngles(p5.x(), p5.y(), offset, reference[0], theta1, cos1, sin1, clamped1);
   for (int i1 = 0; i1 < n1; ++i1) {
-    const double c1 = std::cos(theta1[i1]);
-    const double s1 = std::sin(theta1[i1]);
+    const double c1 = cos1[i1];
+    const double s1 = sin1[i1];
     // z1 = (s1, -c1, 0); the tool's z makes angle theta5 with it.
-    double t5 = 0.0;
+    double c5 = 0.0;
+    double s5_abs = 0.0;
     bool clamped5 = clamped1;
-    if (!SafeAcos(z6.x() * s1 - z6.y() * c1, t5, clamped5)) continue;
-    const Pose base_T_1_inverse = Link(arm, 1, theta1[i1]).inverse(Eigen::Isometry);
-    const Pose one_T_flange = base_T_1_inverse * base_T_flange;
-    for (const double theta5 : {t5, -t5}) {
-      const double s5 = std::sin(theta5);
+    if (!ClampUnit(z6.x() * s1 - z6.y() * c1, c5, s5_abs, clamped5)) continue;
+    const double t5 = std::acos(c5);
+    const Pose one_T_flange = arm.LinkTransformCosSin(1, c1, s1).inverse(Eigen::Isometry) * base_T_flange;
+    for (const double sign5 : {1.0, -1.0}) {
+      const double theta5 = sign5 * t5;
+      const double s5 = sign5 * s5_abs;
       double theta6 = reference[5];
+      double c6 = 0.0;
+      double s6 = 0.0;
       if (std::abs(s5) > kSingularSine) {
         // z1 in the flange frame is (c6 s5, -s6 s5, c5).
-        theta6 = std::atan2((-y6.x() * s1 + y6.y() * c1) / s5, (x6.x() * s1 - x6.y() * c1) / s5);
+        c6 = (x6.x() * s1 - x6.y() * c1) / s5;
+        s6 = (-y6.x() * s1 + y6.y() * c1) / s5;
+        theta6 = std::atan2(s6, c6);
+        Normalise(c6, s6);
+      } else {
+        c6 = std::cos(theta6);
+        s6 = std::sin(theta6);
       }
-      const Pose four_T_flange = Link(arm, 5, theta5) * Link(arm, 6, theta6);
+      const Pose four_T_flange = arm.LinkTransformCosSin(5, c5, s5) * arm.LinkTransformCosSin(6, c6, s6);
       const Pose one_T_4 = one_T_flange * four_T_flange.inverse(Eigen::Isometry);
       const double px = one_T_4.translation().x();
       const double py = one_T_4.translation().y();
-      double t3 = 0.0;
+      double c3 = 0.0;
+      double s3_abs = 0.0;
       bool clamped = clamped5;
-      const double c3 = (px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
-      if (!SafeAcos(c3, t3, clamped)) continue;
+      if (!ClampUnit((px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3), c3, s3_abs, clamped)) continue;
+      const double t3 = std::acos(c3);
       const double theta234 = std::atan2(one_T_4.linear()(1, 0), one_T_4.linear()(0, 0));
-      const double towards = std::atan2(py, px);
-      const double s3_abs = std::sin(t3);
-      const double along = a2 + a3 * std::cos(t3);
+      const double along = a2 + a3 * c3;
       for (const double sign : {1.0, -1.0}) {
         const double theta3 = sign * t3;
-        const double theta2 = towards - std::atan2(sign * a3 * s3_abs, along);
-        out.push_back({{theta1[i1], theta2, theta3, theta234 - theta2 - theta3, theta5, theta6}, clamped});
+        // atan2(py, px) - atan2(b, along) as one atan2 of the product of the
+        // two directions, one conjugated.
+        const double b = sign * a3 * s3_abs;
+        const double theta2 = std::atan2(py * along - px * b, px * along + py * b);
+        out.Add({theta1[i1], theta2, theta3, theta234 - theta2 - theta3, theta5, theta6}, clamped);
       }
     }
   }
@@ -138,9 +179,12 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
 // along the tool's z and depends on theta1-3 only: theta1 from its lateral
 // offset D = d2 + d3, theta2 and theta3 from a planar 2R problem with the
 // forearm (a3, d4) as one link; then R36 = Rz(theta4) Ry(-theta5) Rz(theta6),
-// a ZYZ decomposition.
+// a ZYZ decomposition. The two wrists of an arm differ by theta5 -> -theta5,
+// theta4 -> theta4 + pi, theta6 -> theta6 + pi (the third column's and the
+// product's signs flip), so one atan2 each serves both away from the wrist
+// singularity.
 void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const Thetas& reference,
-                         std::vector<Candidate>& out) {
+                         Candidates& out) {
   const auto& rows = arm.Rows();
   const double d1 = rows[0].d;
   const double a2 = rows[1].a;
@@ -148,70 +192,199 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
   const double a3 = rows[2].a;
   const double d4 = rows[3].d;
   const double d6 = rows[5].d;
-  const double forearm = std::hypot(a3, d4);
+  const double forearm = std::sqrt(a3 * a3 + d4 * d4);
   const double beta = std::atan2(d4, a3);
+  const double cos_beta = a3 / forearm;
+  const double sin_beta = d4 / forearm;
   const Eigen::Matrix3d& r06 = base_T_flange.linear();
   const Eigen::Vector3d wrist = base_T_flange.translation() - d6 * r06.col(2);
 
   double theta1[2];
+  double cos1[2];
+  double sin1[2];
   bool clamped1 = false;
-  const int n1 = BaseAngles(wrist.x(), wrist.y(), offset, reference[0], theta1, clamped1);
+  const int n1 = BaseAngles(wrist.x(), wrist.y(), offset, reference[0], theta1, cos1, sin1, clamped1);
   for (int i1 = 0; i1 < n1; ++i1) {
-    const double c1 = std::cos(theta1[i1]);
-    const double s1 = std::sin(theta1[i1]);
+    const double c1 = cos1[i1];
+    const double s1 = sin1[i1];
     const double x = c1 * wrist.x() + s1 * wrist.y();
     const double y = wrist.z() - d1;
-    double phi_abs = 0.0;
+    double cos_phi = 0.0;
+    double sin_phi_abs = 0.0;
     bool clamped = clamped1;
-    if (!SafeAcos((x * x + y * y - a2 * a2 - forearm * forearm) / (2.0 * a2 * forearm), phi_abs, clamped)) continue;
-    const double towards = std::atan2(y, x);
-    const double sin_phi_abs = std::sin(phi_abs);
-    const double along = a2 + forearm * std::cos(phi_abs);
-    for (const double phi : {phi_abs, -phi_abs}) {
-      const double theta2 = towards - std::atan2(phi > 0 ? forearm * sin_phi_abs : -forearm * sin_phi_abs, along);
-      const double theta3 = phi - beta;
+    if (!ClampUnit((x * x + y * y - a2 * a2 - forearm * forearm) / (2.0 * a2 * forearm), cos_phi, sin_phi_abs,
+                   clamped)) {
+      continue;
+    }
+    const double phi_abs = std::acos(cos_phi);
+    const double along = a2 + forearm * cos_phi;
+    for (const double sign_phi : {1.0, -1.0}) {
+      const double sin_phi = sign_phi * sin_phi_abs;
+      // theta2 = atan2(y, x) - atan2(forearm sin(phi), along), as one atan2.
+      const double b = forearm * sin_phi;
+      double c2 = x * along + y * b;
+      double s2 = y * along - x * b;
+      const double theta2 = std::atan2(s2, c2);
+      Normalise(c2, s2);
+      const double theta3 = sign_phi * phi_abs - beta;
+      const double c3 = cos_phi * cos_beta + sin_phi * sin_beta;
+      const double s3 = sin_phi * cos_beta - cos_phi * sin_beta;
       // R03 = Rz(t1) Rx(90) Rz(t2 + t3) Rx(-90) = Rz(t1) Ry(-(t2 + t3)).
-      const double c23 = std::cos(theta2 + theta3);
-      const double s23 = std::sin(theta2 + theta3);
+      const double c23 = c2 * c3 - s2 * s3;
+      const double s23 = s2 * c3 + c2 * s3;
       Eigen::Matrix3d r03;
       r03 << c1 * c23, -s1, -c1 * s23,  //
           s1 * c23, c1, -s1 * s23,      //
           s23, 0.0, c23;
       const Eigen::Matrix3d m = r03.transpose() * r06;
       // Third column of Rz(t4) Ry(-t5) Rz(t6) is (-c4 s5, -s4 s5, c5).
-      const double s5_abs = std::hypot(m(0, 2), m(1, 2));
-      for (const double sign : {1.0, -1.0}) {
-        const double theta5 = std::atan2(sign * s5_abs, m(2, 2));
-        const double norm5 = std::hypot(s5_abs, m(2, 2));
-        const double c5 = m(2, 2) / norm5;
-        const double s5 = sign * s5_abs / norm5;
-        double theta4 = reference[3];
-        double c4 = 0.0;
-        double s4 = 0.0;
-        if (s5_abs > kSingularSine) {
-          c4 = -sign * m(0, 2) / s5_abs;
-          s4 = -sign * m(1, 2) / s5_abs;
-          theta4 = std::atan2(s4, c4);
-        } else {
-          c4 = std::cos(theta4);
-          s4 = std::sin(theta4);
-        }
+      const double s5_abs = std::sqrt(m(0, 2) * m(0, 2) + m(1, 2) * m(1, 2));
+      const double norm5 = std::sqrt(s5_abs * s5_abs + m(2, 2) * m(2, 2));
+      const double c5 = m(2, 2) / norm5;
+      if (s5_abs > kSingularSine) {
+        const double theta5 = std::atan2(s5_abs, m(2, 2));
+        const double s5 = s5_abs / norm5;
+        const double c4 = -m(0, 2) / s5_abs;
+        const double s4 = -m(1, 2) / s5_abs;
+        const double theta4 = std::atan2(s4, c4);
         // Rz(theta6) = Ry(theta5) Rz(-theta4) M: theta6 from the whole
         // matrix, so that it stays exact as the wrist nears its singularity.
         // Only the first column of the product is needed.
-        const double u0 = c4 * m(0, 0) + s4 * m(1, 0);   // Rz(-theta4) M, column 0
+        const double u0 = c4 * m(0, 0) + s4 * m(1, 0);  // Rz(-theta4) M, column 0
         const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
-        const double u2 = m(2, 0);
-        const double theta6 = std::atan2(u1, c5 * u0 + s5 * u2);
-        out.push_back({{theta1[i1], theta2, theta3, theta4, theta5, theta6}, clamped});
+        const double theta6 = std::atan2(u1, c5 * u0 + s5 * m(2, 0));
+        out.Add({theta1[i1], theta2, theta3, theta4, theta5, theta6}, clamped);
+        out.Add({theta1[i1], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi}, clamped);
+      } else {
+        // Singular wrist: theta4 is free and takes the reference; theta6
+        // makes up the sum (both signs of the vanishing theta5 kept).
+        const double theta4 = reference[3];
+        const double c4 = std::cos(theta4);
+        const double s4 = std::sin(theta4);
+        const double u0 = c4 * m(0, 0) + s4 * m(1, 0);
+        const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
+        for (const double sign : {1.0, -1.0}) {
+          const double theta5 = std::atan2(sign * s5_abs, m(2, 2));
+          const double s5 = sign * s5_abs / norm5;
+          const double theta6 = std::atan2(u1, c5 * u0 + s5 * m(2, 0));
+          out.Add({theta1[i1], theta2, theta3, theta4, theta5, theta6}, clamped);
+        }
       }
     }
   }
 }
 
-double SquaredDistance(const JointVector& a, const JointVector& b) { return (a - b).squaredNorm(); }
+// Squared distance of two 6-joint vectors.
+double SquaredDistance(const Thetas& a, const Thetas& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < 6; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return sum;
+}
+
+// The closed form on a checked target and reference (6 joints, a closed-form
+// structure): every branch, checked where clamped, brought into the limits,
+// no two alike, nearest the reference first. No heap allocation.
+void ClosedFormChecked(const SerialArm& arm, const Pose& world_T_tool, const double* reference,
+                       const IkOptions& options, ClosedFormSolutions& out) {
+  out = ClosedFormSolutions{};
+  const Pose base_T_flange =
+      arm.WorldTBase().inverse(Eigen::Isometry) * world_T_tool * arm.FlangeTTool().inverse(Eigen::Isometry);
+  const auto& rows = arm.Rows();
+  Thetas reference_theta;
+  for (std::size_t i = 0; i < 6; ++i) reference_theta[i] = reference[i] + rows[i].offset;
+  Candidates candidates;
+  if (arm.Structure() == ArmStructure::kThreeParallel) {
+    SolveThreeParallel(arm, base_T_flange, reference_theta, candidates);
+  } else {
+    SolveSphericalWrist(arm, base_T_flange, reference_theta, candidates);
+  }
+
+  int reproduced = 0;
+  for (int c = 0; c < candidates.count; ++c) {
+    const Candidate& candidate = candidates.at[static_cast<std::size_t>(c)];
+    Thetas q;
+    bool finite = true;
+    for (std::size_t i = 0; i < 6; ++i) {
+      q[i] = candidate.theta[i] - rows[i].offset;
+      finite = finite && std::isfinite(q[i]);
+    }
+    if (!finite) continue;
+    // A branch computed without clamping is exact up to rounding (also near
+    // the singularities: there the free joint's error is compensated by its
+    // partner's); one whose acos or asin argument was clamped onto +-1 may
+    // miss a target just out of reach, and is kept only if it reproduces it.
+    if (candidate.clamped || options.check_every_solution) {
+      const Pose reached = arm.BaseTFlange(q.data());
+      if ((reached.translation() - base_T_flange.translation()).norm() > options.position_tolerance ||
+          detail::RotationAngle(reached.linear(), base_T_flange.linear()) > options.orientation_tolerance) {
+        continue;
+      }
+    }
+    ++reproduced;
+    if (!arm.WrapIntoLimits(q.data(), reference)) continue;
+    bool known = false;
+    for (int k = 0; k < out.count && !known; ++k) {
+      const Thetas& s = out.q[static_cast<std::size_t>(k)];
+      bool same = true;
+      for (std::size_t i = 0; i < 6 && same; ++i) same = std::abs(s[i] - q[i]) <= kSameSolution;
+      known = same;
+    }
+    if (!known) out.q[static_cast<std::size_t>(out.count++)] = q;
+  }
+  out.solutions_ignoring_limits = reproduced;
+  if (out.count > 1) {
+    // Nearest the reference first (ties in the order found).
+    Thetas ref;
+    for (std::size_t i = 0; i < 6; ++i) ref[i] = reference[i];
+    std::array<std::pair<double, int>, 8> order;
+    for (int i = 0; i < out.count; ++i) {
+      order[static_cast<std::size_t>(i)] = {SquaredDistance(out.q[static_cast<std::size_t>(i)], ref), i};
+    }
+    std::sort(order.begin(), order.begin() + out.count);
+    const std::array<Thetas, 8> unsorted = out.q;
+    for (int i = 0; i < out.count; ++i) {
+      out.q[static_cast<std::size_t>(i)] = unsorted[static_cast<std::size_t>(order[static_cast<std::size_t>(i)].second)];
+    }
+  }
+  if (out.count > 0) {
+    out.status = IkStatus::kSolved;
+  } else if (reproduced > 0) {
+    out.status = IkStatus::kOutsideLimits;
+  } else {
+    out.status = IkStatus::kUnreachable;
+  }
+}
+
+void CheckTarget(const Pose& world_T_tool) {
+  if (!IsRigid(world_T_tool.matrix(), 1e-9)) {
+    throw tenon::InvalidArgument("inverse kinematics: the target world_T_tool is not a rigid transform");
+  }
+}
+
+void CheckReference(const SerialArm& arm, const JointVector& reference) {
+  if (reference.size() != arm.Dof() || !reference.allFinite()) {
+    std::ostringstream out;
+    out << "inverse kinematics: the reference joint vector must have " << arm.Dof() << " finite values, found "
+        << reference.size() << (reference.allFinite() ? "" : " (not all finite)");
+    throw tenon::InvalidArgument(out.str());
+  }
+}
 
 }  // namespace
+
+bool SolveIkClosedForm(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options,
+                       ClosedFormSolutions& out) {
+  if (arm.Structure() == ArmStructure::kGeneral) return false;
+  CheckTarget(world_T_tool);
+  std::array<double, 6> zeros{};
+  const double* reference = zeros.data();
+  if (options.reference) {
+    CheckReference(arm, *options.reference);
+    reference = options.reference->data();
+  }
+  ClosedFormChecked(arm, world_T_tool, reference, options, out);
+  return true;
+}
 
 const char* IkStatusName(IkStatus status) {
   switch (status) {
@@ -224,16 +397,9 @@ const char* IkStatusName(IkStatus status) {
 }
 
 IkResult SolveIk(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options) {
-  if (!IsRigid(world_T_tool.matrix(), 1e-9)) {
-    throw tenon::InvalidArgument("inverse kinematics: the target world_T_tool is not a rigid transform");
-  }
+  CheckTarget(world_T_tool);
   const JointVector reference = options.reference.value_or(JointVector::Zero(arm.Dof()));
-  if (reference.size() != arm.Dof() || !reference.allFinite()) {
-    std::ostringstream out;
-    out << "inverse kinematics: the reference joint vector must have " << arm.Dof() << " finite values, found "
-        << reference.size() << (reference.allFinite() ? "" : " (not all finite)");
-    throw tenon::InvalidArgument(out.str());
-  }
+  CheckReference(arm, reference);
 
   IkResult result;
   if (arm.Structure() == ArmStructure::kGeneral || options.force_numerical) {
@@ -256,59 +422,14 @@ IkResult SolveIk(const SerialArm& arm, const Pose& world_T_tool, const IkOptions
   }
 
   result.closed_form = true;
-  const Pose base_T_flange =
-      arm.WorldTBase().inverse(Eigen::Isometry) * world_T_tool * arm.FlangeTTool().inverse(Eigen::Isometry);
-  Thetas reference_theta;
-  for (std::size_t i = 0; i < 6; ++i) reference_theta[i] = reference[static_cast<Eigen::Index>(i)] + arm.Rows()[i].offset;
-  std::vector<Candidate> candidates;
-  candidates.reserve(8);
-  if (arm.Structure() == ArmStructure::kThreeParallel) {
-    SolveThreeParallel(arm, base_T_flange, reference_theta, candidates);
-  } else {
-    SolveSphericalWrist(arm, base_T_flange, reference_theta, candidates);
+  ClosedFormSolutions found;
+  ClosedFormChecked(arm, world_T_tool, reference.data(), options, found);
+  result.solutions.reserve(static_cast<std::size_t>(found.count));
+  for (int i = 0; i < found.count; ++i) {
+    result.solutions.push_back(Eigen::Map<const Eigen::Matrix<double, 6, 1>>(found.q[static_cast<std::size_t>(i)].data()));
   }
-
-  result.solutions.reserve(candidates.size());
-  int reproduced = 0;
-  int outside_limits = 0;
-  JointVector q(6);
-  for (const Candidate& candidate : candidates) {
-    for (std::size_t i = 0; i < 6; ++i) {
-      q[static_cast<Eigen::Index>(i)] = candidate.theta[i] - arm.Rows()[i].offset;
-    }
-    if (!q.allFinite()) continue;
-    // A branch computed without clamping is exact up to rounding (also near
-    // the singularities: there the free joint's error is compensated by its
-    // partner's); one whose acos or asin argument was clamped onto +-1 may
-    // miss a target just out of reach, and is kept only if it reproduces it.
-    if (candidate.clamped || options.check_every_solution) {
-      const Pose reached = arm.BaseTFlange(q);
-      if ((reached.translation() - base_T_flange.translation()).norm() > options.position_tolerance ||
-          detail::RotationAngle(reached.linear(), base_T_flange.linear()) > options.orientation_tolerance) {
-        continue;
-      }
-    }
-    ++reproduced;
-    if (!arm.WrapIntoLimits(q, reference)) {
-      ++outside_limits;
-      continue;
-    }
-    const bool known = std::any_of(result.solutions.begin(), result.solutions.end(), [&](const JointVector& s) {
-      return (s - q).cwiseAbs().maxCoeff() <= kSameSolution;
-    });
-    if (!known) result.solutions.push_back(q);
-  }
+  const int reproduced = found.solutions_ignoring_limits;
   result.solutions_ignoring_limits = reproduced;
-  if (result.solutions.size() > 1) {
-    std::array<std::pair<double, std::size_t>, 8> order;
-    const std::size_t n = std::min<std::size_t>(result.solutions.size(), order.size());
-    for (std::size_t i = 0; i < n; ++i) order[i] = {SquaredDistance(result.solutions[i], reference), i};
-    std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n));
-    std::vector<JointVector> sorted;
-    sorted.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) sorted.push_back(std::move(result.solutions[order[i].second]));
-    result.solutions = std::move(sorted);
-  }
   if (!result.solutions.empty()) {
     result.status = IkStatus::kSolved;
   } else if (reproduced > 0) {

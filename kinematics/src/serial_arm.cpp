@@ -185,6 +185,10 @@ bool SerialArm::WithinLimits(const JointVector& q, double tolerance) const {
 bool SerialArm::WrapIntoLimits(JointVector& q, const JointVector& reference) const {
   CheckSize(q, "WrapIntoLimits");
   CheckSize(reference, "WrapIntoLimits (reference)");
+  return WrapIntoLimits(q.data(), reference.data());
+}
+
+bool SerialArm::WrapIntoLimits(double* q, const double* reference) const {
   for (int i = 0; i < Dof(); ++i) {
     const DhRow& row = rows_[static_cast<std::size_t>(i)];
     const double v = q[i];
@@ -221,11 +225,24 @@ Pose SerialArm::LinkTransform(int i, double q_i) const {
   return t;
 }
 
-Pose SerialArm::Chain(const JointVector& q, const Pose& start) const {
+Pose SerialArm::LinkTransformCosSin(int i, double ct, double st) const {
+  const std::size_t r = static_cast<std::size_t>(i - 1);
+  const DhRow& row = rows_[r];
+  const double ca = cos_alpha_[r];
+  const double sa = sin_alpha_[r];
+  Pose t;
+  t.matrix() << ct, -st * ca, st * sa, row.a * ct,  //
+      st, ct * ca, -ct * sa, row.a * st,            //
+      0.0, sa, ca, row.d,                           //
+      0.0, 0.0, 0.0, 1.0;
+  return t;
+}
+
+Pose SerialArm::Chain(const double* q, const Pose& start) const {
   Eigen::Matrix3d r = start.linear();  // column-major, as AppendLink reads it
   Eigen::Vector3d p = start.translation();
   for (std::size_t i = 0; i < rows_.size(); ++i) {
-    const double theta = q[static_cast<Eigen::Index>(i)] + rows_[i].offset;
+    const double theta = q[i] + rows_[i].offset;
     AppendLink(r.data(), p.data(), std::cos(theta), std::sin(theta), cos_alpha_[i], sin_alpha_[i], rows_[i].a,
                rows_[i].d);
   }
@@ -237,12 +254,14 @@ Pose SerialArm::Chain(const JointVector& q, const Pose& start) const {
 
 Pose SerialArm::BaseTFlange(const JointVector& q) const {
   CheckSize(q, "BaseTFlange");
-  return Chain(q, Pose::Identity());
+  return Chain(q.data(), Pose::Identity());
 }
+
+Pose SerialArm::BaseTFlange(const double* q) const { return Chain(q, Pose::Identity()); }
 
 Pose SerialArm::WorldTTool(const JointVector& q) const {
   CheckSize(q, "WorldTTool");
-  return Chain(q, world_T_base_) * flange_T_tool_;
+  return Chain(q.data(), world_T_base_) * flange_T_tool_;
 }
 
 std::vector<Pose> SerialArm::WorldTFrames(const JointVector& q) const {

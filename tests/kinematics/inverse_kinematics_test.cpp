@@ -332,3 +332,37 @@ TEST(InverseKinematics, ThrowsWhenReferenceHasWrongSizeOrTargetIsNotRigid) {
 
 }  // namespace
 }  // namespace tenon::kinematics
+
+// The fixed-storage closed form is SolveIk's: the same solutions, in the
+// same order, on 2,000 random poses of each arm, with and without a
+// reference; and it declines an arm without a closed form.
+TEST(InverseKinematics, FixedStorageGivesSolveIksSolutions) {
+  for (SerialArm arm : {Ur5e(), Puma560()}) {
+    arm.SetWorldTBase(bench::SampleWorldTBase());
+    const std::vector<JointVector> samples = bench::RandomJointSamples(arm, 2000, 51);
+    const std::vector<JointVector> references = bench::RandomJointSamples(arm, 2000, 52);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      IkOptions options;
+      if (k % 2 == 1) options.reference = references[k];
+      const Pose target = arm.WorldTTool(samples[k]);
+      const IkResult result = SolveIk(arm, target, options);
+      ClosedFormSolutions fixed;
+      ASSERT_TRUE(SolveIkClosedForm(arm, target, options, fixed));
+      EXPECT_EQ(fixed.status, result.status);
+      EXPECT_EQ(fixed.solutions_ignoring_limits, result.solutions_ignoring_limits);
+      ASSERT_EQ(static_cast<std::size_t>(fixed.count), result.solutions.size()) << arm.Name() << " sample " << k;
+      for (int i = 0; i < fixed.count; ++i)
+        for (int j = 0; j < 6; ++j)
+          EXPECT_EQ(fixed.q[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], result.solutions[static_cast<std::size_t>(i)][j]);
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  std::vector<DhRow> rows = Ur5e().Rows();
+  rows[1].alpha = 0.3;  // no longer three parallel axes
+  const SerialArm general(rows);
+  ASSERT_EQ(general.Structure(), ArmStructure::kGeneral);
+  ClosedFormSolutions untouched;
+  untouched.count = 5;
+  EXPECT_FALSE(SolveIkClosedForm(general, general.WorldTTool(JointVector::Zero(6)), {}, untouched));
+  EXPECT_EQ(untouched.count, 5);
+}

@@ -2,6 +2,7 @@
 // Inverse kinematics: every closed-form solution for UR-type and PUMA-type
 // arms, the damped least-squares solver for any other DH arm.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,5 +72,28 @@ struct IkResult {
 /// tenon::InvalidArgument if the target is not rigid or the reference has the
 /// wrong size or is not finite.
 IkResult SolveIk(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options = {});
+
+/// The closed-form solutions of a 6-joint arm in fixed storage (no heap
+/// allocation): what `SolveIk` returns for a closed-form arm, without the
+/// vectors and the reason's text.
+struct ClosedFormSolutions {
+  /// kSolved, kOutsideLimits or kUnreachable, as in `IkResult`.
+  IkStatus status = IkStatus::kUnreachable;
+  /// How many entries of `q` are solutions (0 to 8).
+  int count = 0;
+  /// As `IkResult::solutions_ignoring_limits`.
+  int solutions_ignoring_limits = 0;
+  /// The solutions (rad), within the joint limits, no two alike, nearest the
+  /// reference first: the first `count` entries.
+  std::array<std::array<double, 6>, 8> q{};
+};
+
+/// The closed form of `SolveIk` alone, writing into `out` with no heap
+/// allocation (the caller's storage; the solver for many poses of a 6-joint
+/// arm). Returns false, `out` untouched, when the arm has no closed form
+/// (ArmStructure::kGeneral); `force_numerical` and `numerical` are ignored.
+/// Throws tenon::InvalidArgument as `SolveIk` does.
+bool SolveIkClosedForm(const SerialArm& arm, const Pose& world_T_tool, const IkOptions& options,
+                       ClosedFormSolutions& out);
 
 }  // namespace tenon::kinematics

@@ -93,12 +93,20 @@ class SerialArm {
   /// if some joint has no admissible value. Values within 1e-10 rad outside a
   /// limit are clamped onto it. Throws tenon::InvalidArgument on wrong sizes.
   bool WrapIntoLimits(JointVector& q, const JointVector& reference) const;
+  /// The same on Dof() values at `q` and at `reference` (no size check, no
+  /// allocation: the closed-form solver's fixed-size storage).
+  bool WrapIntoLimits(double* q, const double* reference) const;
 
   /// DH frame i-1 to frame i (i from 1 to Dof()) at joint value q_i (rad).
   Pose LinkTransform(int i, double q_i) const;
+  /// The same from the cosine and sine of the DH theta (q_i + offset), which
+  /// the closed-form solver has without calling cos and sin.
+  Pose LinkTransformCosSin(int i, double cos_theta, double sin_theta) const;
   /// Forward kinematics to the flange: `base_T_flange` (DH frame n in frame 0).
   /// Throws tenon::InvalidArgument if q has the wrong size.
   Pose BaseTFlange(const JointVector& q) const;
+  /// The same on Dof() values at `q` (no size check, no allocation).
+  Pose BaseTFlange(const double* q) const;
   /// Forward kinematics: `world_T_tool` = world_T_base * base_T_flange(q) * flange_T_tool.
   /// Throws tenon::InvalidArgument if q has the wrong size.
   Pose WorldTTool(const JointVector& q) const;
@@ -118,7 +126,7 @@ class SerialArm {
  private:
   void CheckSize(const JointVector& q, const char* what) const;
   // start * base_T_flange(q), q of the right size.
-  Pose Chain(const JointVector& q, const Pose& start) const;
+  Pose Chain(const double* q, const Pose& start) const;
 
   std::vector<DhRow> rows_;
   std::vector<double> cos_alpha_;
