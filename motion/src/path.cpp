@@ -373,7 +373,7 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
     std::string failure;  // the furthest any IK branch got
     int stage = -1;
     auto fail = [&](int s, const std::string& why, std::optional<Contact> c) {
-      if (c) AddObstacle(t.obstacles, c->obstacle);
+      if (c && !IsSelf(c->obstacle)) AddObstacle(t.obstacles, c->obstacle);
       if (s > stage) {
         stage = s;
         failure = why;
@@ -395,7 +395,7 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
       // At the pick the carried part may rest on anything; nothing else may touch.
       bool clear = true;
       for (const Contact& c : exact.Collisions(qp)) {
-        const bool held = c.body >= 0 && std::find(sc.carried.begin(), sc.carried.end(), ws.ObjectIndex(exact.BodyName(c.body))) != sc.carried.end();
+        const bool held = !IsSelf(c.obstacle) && c.body >= 0 && std::find(sc.carried.begin(), sc.carried.end(), ws.ObjectIndex(exact.BodyName(c.body))) != sc.carried.end();
         if (held) {
           r.allowed_lift_exact.push_back(c);
           continue;
@@ -518,7 +518,7 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
     // Which parts block it: those whose removal lets a path through.
     std::vector<std::pair<int, int>> ranked;
     for (const auto& [o, count] : hits)
-      if (o < static_cast<int>(ws.objects.size())) ranked.push_back({-count, o});
+      if (!IsSelf(o) && o < static_cast<int>(ws.objects.size())) ranked.push_back({-count, o});
     std::sort(ranked.begin(), ranked.end());
     std::vector<int> candidates;
     for (const auto& [c, o] : ranked)

@@ -91,6 +91,9 @@ struct Scene::Impl {
   Pose tool_T_moving = Pose::Identity();
   StepScene step;
   std::vector<Pose> object_T_body;  // per body: carried part's frame to its collision body
+  // Pairs of robot bodies checked against each other (self-collision),
+  // lower index first.
+  std::vector<std::pair<int, int>> self_pairs;
   mutable long checks = 0;
 };
 
@@ -209,6 +212,43 @@ Scene::Scene(const Workspace& ws, const RobotModel& robot, const StepScene& step
   }
   m.step = step;
   SetGrasp(step.world_T_gripper);
+
+  // Self-collision: which pairs of the robot's own bodies are checked. Two
+  // link capsules, or a link and the hand (palm and fingers, one rigid body
+  // with the last link), are checked when the segments between them along
+  // the chain are together longer than two inflated capsule radii; closer
+  // along the chain they always overlap or touch at the joint (the
+  // adjacent pairs, and e.g. the PUMA's 20 mm elbow segment between its
+  // shoulder offset and its forearm), as MoveIt's setup assistant disables
+  // adjacent and always-colliding pairs (I. Sucan and S. Chitta, MoveIt
+  // Setup Assistant, "self-collisions" step). A carried part is checked
+  // against every link but the last (whose end holds the hand). The hand
+  // and what it carries are never checked against each other.
+  {
+    std::vector<int> links;
+    for (std::size_t i = 0; i < m.bodies.size(); ++i)
+      if (m.bodies[i].kind == Impl::Kind::kLink) links.push_back(static_cast<int>(i));
+    const double apart = 2 * (robot.link_radius + margin);
+    // Length of link segments strictly between positions a < b of `links`.
+    auto between = [&](std::size_t a, std::size_t b) {
+      double sum = 0;
+      for (std::size_t k = a + 1; k < b; ++k) sum += m.bodies[static_cast<std::size_t>(links[k])].length;
+      return sum;
+    };
+    const std::size_t n_links = links.size();
+    for (std::size_t a = 0; a < n_links; ++a) {
+      for (std::size_t b = a + 1; b < n_links; ++b)
+        if (between(a, b) > apart) m.self_pairs.push_back({links[a], links[b]});
+    }
+    for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+      const Impl::Kind kind = m.bodies[i].kind;
+      if (kind == Impl::Kind::kLink) continue;
+      for (std::size_t a = 0; a + 1 < n_links; ++a) {
+        const bool check = kind == Impl::Kind::kHeld || between(a, n_links) > apart;
+        if (check) m.self_pairs.push_back({links[a], static_cast<int>(i)});
+      }
+    }
+  }
 }
 
 void Scene::SetGrasp(const Pose& world_T_gripper) {
@@ -292,6 +332,21 @@ std::vector<Contact> Scene::Collisions(const JointVector& q, const std::vector<C
     if (b.touches_table && m.enabled.back()) Callback(b.object.get(), m.table.get(), &query);
     if (first_only && !out.empty()) return out;
   }
+  // The arm against itself (every body's pose is set above): the contact's
+  // obstacle is -1 - the other body.
+  for (const auto& [lo, hi] : m.self_pairs) {
+    const Contact c{hi, SelfObstacle(lo)};
+    if (Allowed(allowed, c)) continue;
+    const fcl::CollisionObjectd& a = *m.bodies[static_cast<std::size_t>(lo)].object;
+    const fcl::CollisionObjectd& b = *m.bodies[static_cast<std::size_t>(hi)].object;
+    if (!a.getAABB().overlap(b.getAABB())) continue;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    ++m.checks;
+    if (fcl::collide(&a, &b, request, result) == 0) continue;
+    out.push_back(c);
+    if (first_only) return out;
+  }
   return out;
 }
 
@@ -314,10 +369,12 @@ std::string Scene::BodyName(int body) const {
 }
 
 std::string Scene::ObstacleName(int obstacle) const {
+  if (IsSelf(obstacle)) return BodyName(SelfBody(obstacle)) + " (the arm itself)";
   return obstacle >= 0 && obstacle < impl_->n_objects ? impl_->ws->objects[static_cast<std::size_t>(obstacle)].name : "table";
 }
 
 int Scene::Obstacles() const { return impl_->n_objects + 1; }
+int Scene::SelfPairs() const { return static_cast<int>(impl_->self_pairs.size()); }
 int Scene::Bodies() const { return static_cast<int>(impl_->bodies.size()); }
 long Scene::Checks() const { return impl_->checks; }
 

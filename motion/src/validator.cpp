@@ -1,10 +1,10 @@
-// The robot's check of a tentative plan, and the planning loop that moves a
-// blocking task earlier when the order allows it.
+// The robot's check of a tentative plan: a step without a path is a nogood,
+// order-dependent (Nogood::precede) when a later task moves a blocking part
+// away, so that the planner's search moves that task earlier.
 
 #include "tenon/motion/validator.hpp"
 
 #include <algorithm>
-#include <functional>
 
 #include "tenon/commands/refine.hpp"
 #include "tenon/workspace/operation.hpp"
@@ -30,25 +30,6 @@ planner::PlanResult AsPlan(const Workspace& ws, const std::vector<int>& order, c
     plan.goals.push_back(g);
   }
   return plan;
-}
-
-/// Whether adding before -> after keeps the order constraints acyclic.
-bool Acyclic(std::size_t n, const std::vector<std::pair<int, int>>& order) {
-  std::vector<std::vector<int>> next(n);
-  for (auto [a, b] : order) next[static_cast<std::size_t>(a)].push_back(b);
-  std::vector<int> state(n, 0);
-  std::function<bool(int)> visit = [&](int v) {
-    state[static_cast<std::size_t>(v)] = 1;
-    for (int w : next[static_cast<std::size_t>(v)]) {
-      if (state[static_cast<std::size_t>(w)] == 1) return false;
-      if (state[static_cast<std::size_t>(w)] == 0 && !visit(w)) return false;
-    }
-    state[static_cast<std::size_t>(v)] = 2;
-    return true;
-  };
-  for (std::size_t v = 0; v < n; ++v)
-    if (state[v] == 0 && !visit(static_cast<int>(v))) return false;
-  return true;
 }
 
 /// A plan prefix's step: its task and mating pairs.
@@ -117,13 +98,16 @@ std::optional<planner::Nogood> PathValidator::Check(const std::vector<int>& orde
           // An earlier step put it in the way: that choice is part of the conflict.
           const std::pair<int, int> c{by, choice[static_cast<std::size_t>(by)]};
           if (std::find(nogood.choices.begin(), nogood.choices.end(), c) == nogood.choices.end()) nogood.choices.push_back(c);
-        } else if (!suggestion_) {
-          // A later task moves it away: doing that task first may clear the way.
+        } else {
+          // A later task moves it away: doing that task first may clear the
+          // way, an order-dependent nogood the planner's search acts on.
           for (std::size_t k2 = k + 1; k2 < order.size(); ++k2) {
             const Task& later = ws.tasks[static_cast<std::size_t>(order[k2])];
             const std::string& name = ws.objects[static_cast<std::size_t>(o)].name;
             if (later.first == name || later.second == name) {
-              suggestion_ = std::pair<int, int>{order[k2], t};
+              const std::pair<int, int> p{order[k2], t};
+              if (std::find(nogood.precede.begin(), nogood.precede.end(), p) == nogood.precede.end())
+                nogood.precede.push_back(p);
               break;
             }
           }
@@ -135,31 +119,6 @@ std::optional<planner::Nogood> PathValidator::Check(const std::vector<int>& orde
   }
   if (!refined.ok) return std::nullopt;  // the commands' own failure is reported by their caller
   return std::nullopt;
-}
-
-planner::PlanResult PlanWithReordering(const Workspace& workspace, const planner::PlanOptions& options,
-                                       PathValidator& validator, Workspace* planned) {
-  Workspace ws = workspace;
-  validator.ClearSuggestion();
-  planner::PlanResult result = planner::Plan(ws, options);
-  std::vector<std::pair<int, int>> added;
-  for (std::size_t round = 0; round < ws.tasks.size() && result.status != planner::PlanStatus::kPlanned; ++round) {
-    const std::optional<std::pair<int, int>> s = validator.Suggestion();
-    if (!s || std::find(added.begin(), added.end(), *s) != added.end()) break;
-    std::vector<std::pair<int, int>> order = ws.order;
-    order.push_back(*s);
-    if (!Acyclic(ws.tasks.size(), order)) break;
-    Workspace next = ws;
-    next.order = order;
-    next.has_order = true;
-    validator.ClearSuggestion();
-    planner::PlanResult again = planner::Plan(next, options);
-    added.push_back(*s);
-    ws = std::move(next);
-    result = std::move(again);
-  }
-  if (planned) *planned = ws;
-  return result;
 }
 
 PlannedMotions PlanMotions(const Workspace& workspace, const RobotModel& robot, const std::vector<commands::Step>& steps,

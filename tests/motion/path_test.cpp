@@ -25,7 +25,6 @@ std::string Data(const std::string& name) { return std::string(TENON_SOURCE_DIR)
 /// Plans as `tenon plan` does with a robot: the solid model first, then the robot's check.
 struct Planned {
   Workspace ws;
-  Workspace planned_on;
   RobotModel robot;
   planner::PlanResult result;
 };
@@ -48,7 +47,7 @@ Planned PlanFile(const std::string& name) {
   planner::PlanOptions po;
   po.answerer = &answers;
   po.validator = &chain;
-  p.result = PlanWithReordering(p.ws, po, paths, &p.planned_on);
+  p.result = planner::Plan(p.ws, po);  // one search: the order-dependent nogoods are the planner's
   return p;
 }
 
@@ -154,10 +153,15 @@ TEST(Motion, ATaskThatClearsTheWayIsMovedEarlier) {
   ASSERT_FALSE(blocked.ok);
   EXPECT_NE(std::find(blocked.obstacles.begin(), blocked.obstacles.end(), ws.ObjectIndex("spacer")), blocked.obstacles.end())
       << blocked.reason;
-  // The planner with the robot's check takes the spacer away first.
+  // The planner with the robot's check takes the spacer away first, in one
+  // search: the blocked path is a nogood that names the order (spacer's
+  // task before the peg's), and the search adds that precedence itself.
   Planned p = PlanFile("reorder.yaml");
   ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
   EXPECT_EQ(p.result.sequence, (std::vector<int>{1, 0}));
+  EXPECT_EQ(p.result.added_order, (std::vector<std::pair<int, int>>{{1, 0}}));
+  ASSERT_FALSE(p.result.nogoods.empty());
+  EXPECT_EQ(p.result.nogoods.front().precede, (std::vector<std::pair<int, int>>{{1, 0}}));
   const commands::Refinement again = commands::Refine(p.ws, p.result);
   ASSERT_TRUE(again.ok) << again.reason;
   const std::vector<StepScene> ordered = StepScenes(p.ws, again.steps);
@@ -190,6 +194,49 @@ TEST(Motion, APillarInTheWayIsPassedByTheSearchOrNamedWhenTheBudgetIsTooSmall) {
   EXPECT_EQ(blocked.obstacles, (std::vector<int>{p.ws.ObjectIndex("pillar")})) << blocked.reason;
   EXPECT_EQ(blocked.obstacles_found_by, "removal");
   EXPECT_NE(blocked.reason.find("blocked by pillar"), std::string::npos) << blocked.reason;
+}
+
+/// Scene 0 of the cell with every part and the table left out: only the
+/// arm's own bodies remain.
+Scene ArmAlone(const Workspace& ws, const RobotModel& robot, const StepScene& sc) {
+  Scene scene(ws, robot, sc, 0);
+  for (int o = 0; o < scene.Obstacles(); ++o) scene.SetEnabled(o, false);
+  return scene;
+}
+
+TEST(Motion, AConfigurationFoldingTheArmIntoItselfIsRejected) {
+  Workspace ws = LoadWorkspace(Data("cell.yaml"));
+  const RobotModel robot = *MakeRobot(ws);
+  ASSERT_EQ(robot.arm.Name(), "ur5e");
+  const planner::PlanResult plan = planner::Plan(ws);
+  ASSERT_EQ(plan.status, planner::PlanStatus::kPlanned);
+  const commands::Refinement refined = commands::Refine(ws, plan);
+  const std::vector<StepScene> scenes = StepScenes(ws, refined.steps);
+  ASSERT_FALSE(scenes.empty());
+  const Scene scene = ArmAlone(ws, robot, scenes[0]);
+  EXPECT_GT(scene.SelfPairs(), 0);
+  constexpr double kDeg = 3.14159265358979323846 / 180;
+  // The usual upright pose: nothing touches.
+  JointVector home(6);
+  home << 0, -90 * kDeg, 90 * kDeg, -90 * kDeg, -90 * kDeg, 0;
+  EXPECT_TRUE(scene.Free(home)) << [&] {
+    const std::vector<Contact> c = scene.Collisions(home);
+    return c.empty() ? std::string() : scene.BodyName(c[0].body) + " meets " + scene.ObstacleName(c[0].obstacle);
+  }();
+  // The elbow folded to 175 degrees: the forearm lies back along the upper
+  // arm and the wrist meets the upper arm near the shoulder.
+  JointVector folded = home;
+  folded[2] = 175 * kDeg;
+  const std::vector<Contact> contacts = scene.Collisions(folded);
+  ASSERT_FALSE(contacts.empty());
+  bool self = false;
+  for (const Contact& c : contacts) {
+    self = self || IsSelf(c.obstacle);
+    EXPECT_TRUE(IsSelf(c.obstacle)) << scene.BodyName(c.body) << " meets " << scene.ObstacleName(c.obstacle);
+  }
+  EXPECT_TRUE(self);
+  EXPECT_NE(scene.ObstacleName(contacts[0].obstacle).find("(the arm itself)"), std::string::npos);
+  EXPECT_FALSE(scene.Free(folded));
 }
 
 TEST(Motion, NoArmNoRobot) {

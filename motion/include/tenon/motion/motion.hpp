@@ -70,7 +70,9 @@ struct StepScene {
 std::vector<StepScene> StepScenes(const Workspace& workspace, const std::vector<commands::Step>& steps);
 
 /// A robot body (link segment, palm, finger, held part) touching an obstacle
-/// (a workspace object, or the table: index = number of objects).
+/// (a workspace object, or the table: index = number of objects), or
+/// another of the robot's bodies (self-collision: obstacle = SelfObstacle(
+/// that body), negative).
 struct Contact {
   int body = 0;
   int obstacle = 0;
@@ -78,10 +80,19 @@ struct Contact {
   friend auto operator<=>(const Contact&, const Contact&) = default;
 };
 
+/// The obstacle id of robot body `body` in a self-collision contact.
+constexpr int SelfObstacle(int body) { return -1 - body; }
+/// Whether an obstacle id is one of the robot's own bodies.
+constexpr bool IsSelf(int obstacle) { return obstacle < 0; }
+/// The robot body of a self-collision obstacle id.
+constexpr int SelfBody(int obstacle) { return -1 - obstacle; }
+
 /// The collision world of one step (FCL, its dynamic AABB tree as the broad
 /// phase): the arm's link capsules, the palm and fingers, the carried parts
 /// at their grasp, against every other part at its pose and the table plane
-/// (just below the lowest part on the bench). No self-collision of the arm.
+/// (just below the lowest part on the bench), and the robot against itself
+/// (link capsules not adjacent along the chain, the hand and the carried
+/// parts against the links; see the constructor's pairs in scene.cpp).
 /// With `margin` > 0 the robot's bodies are inflated by it and a carried
 /// part is its bounding box inflated by it (the planner's conservative
 /// model); with 0, the exact solids.
@@ -107,11 +118,14 @@ class Scene {
   Pose MovingAt(const JointVector& q) const;
   /// "link 3", "palm", "finger 1", "part-b" (carried).
   std::string BodyName(int body) const;
-  /// An object's name, or "table".
+  /// An object's name, "table", or for a self-collision the other body's
+  /// name followed by " (the arm itself)".
   std::string ObstacleName(int obstacle) const;
   int Obstacles() const;
   /// Number of robot bodies (link segments, palm, fingers, carried parts).
   int Bodies() const;
+  /// Number of pairs of robot bodies checked against each other.
+  int SelfPairs() const;
   /// Number of collision checks (narrow-phase queries) so far.
   long Checks() const;
 
