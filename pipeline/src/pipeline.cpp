@@ -40,8 +40,9 @@ Outcome Run(const Workspace& workspace, const Options& options) {
   plan_options.answerer = &answerers;
 
   Outcome out;
-  out.plan = by_robot ? motion::PlanWithReordering(workspace, plan_options, *by_robot)
-                      : planner::Plan(workspace, plan_options);
+  // A path blocked by a part a later task moves is an order-dependent
+  // nogood: the planner's search itself moves that task earlier.
+  out.plan = planner::Plan(workspace, plan_options);
   if (out.plan.status != planner::PlanStatus::kPlanned) return out;
   if (by_robot) out.paths = by_robot->PathsOf(out.plan);
   if (options.commands) out.refinement = commands::Refine(workspace, out.plan, options.commands_options);

@@ -215,6 +215,61 @@ OrdersOutcome SearchOrders(const Workspace& ws, const Database& db, const GoalNe
   return out;
 }
 
+/// Whether the precedences (before, after) over n tasks are acyclic.
+bool AcyclicOrder(std::size_t n, const std::vector<std::pair<int, int>>& order) {
+  std::vector<std::vector<int>> next(n);
+  for (auto [a, b] : order) next[static_cast<std::size_t>(a)].push_back(b);
+  std::vector<int> state(n, 0);
+  std::function<bool(int)> visit = [&](int v) {
+    state[static_cast<std::size_t>(v)] = 1;
+    for (int w : next[static_cast<std::size_t>(v)]) {
+      if (state[static_cast<std::size_t>(w)] == 1) return false;
+      if (state[static_cast<std::size_t>(w)] == 0 && !visit(w)) return false;
+    }
+    state[static_cast<std::size_t>(v)] = 2;
+    return true;
+  };
+  for (std::size_t v = 0; v < n; ++v)
+    if (state[v] == 0 && !visit(static_cast<int>(v))) return false;
+  return true;
+}
+
+/// The orders tried, and when none holds a plan, the validator's
+/// order-dependent nogoods (Nogood::precede) taken one at a time: the
+/// first precedence not yet added that keeps the constraints acyclic joins
+/// the `order` constraints (the file's, or none when it has no `order`
+/// section: the list order is what the precedence overturns), and the orders
+/// allowed by them are searched, with the same database, goal network and
+/// answers. At most one round a task.
+OrdersOutcome SearchOrdersLearningPrecedences(const Workspace& ws, const Database& db, const GoalNetwork& net,
+                                              const std::vector<std::vector<int>>& preceding,
+                                              const PlanOptions& options, PlanResult& result) {
+  OrdersOutcome searched = SearchOrders(ws, db, net, preceding, options, result);
+  std::vector<std::pair<int, int>> constraints = ws.has_order ? ws.order : std::vector<std::pair<int, int>>{};
+  for (std::size_t round = 0; round < ws.tasks.size() && searched.best.status != PlanStatus::kPlanned; ++round) {
+    std::optional<std::pair<int, int>> next;
+    for (const Nogood& g : searched.best.nogoods) {
+      for (const auto& p : g.precede) {
+        if (std::find(result.added_order.begin(), result.added_order.end(), p) != result.added_order.end()) continue;
+        std::vector<std::pair<int, int>> with = constraints;
+        with.push_back(p);
+        if (!AcyclicOrder(ws.tasks.size(), with)) continue;
+        next = p;
+        break;
+      }
+      if (next) break;
+    }
+    if (!next) break;
+    constraints.push_back(*next);
+    result.added_order.push_back(*next);
+    Workspace reordered = ws;
+    reordered.order = constraints;
+    reordered.has_order = true;
+    searched = SearchOrders(reordered, db, net, Preceding(reordered), options, result);
+  }
+  return searched;
+}
+
 /// The planned result: each goal's choice, its alternatives, conditions and
 /// effects, in task order.
 void ReportPlan(const Workspace& ws, const Database& db, const SearchOutcome& best, PlanResult& result) {
@@ -302,7 +357,7 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   SelectSubgoals(net, presenter);
 
   // The search with propagation (4.6), over the execution orders.
-  OrdersOutcome searched = SearchOrders(ws, db, net, preceding, options, result);
+  OrdersOutcome searched = SearchOrdersLearningPrecedences(ws, db, net, preceding, options, result);
   const SearchOutcome& best = searched.best;
   for (const auto& line : best.trace_lines) trace.Line(line);
   result.status = best.status;

@@ -32,6 +32,14 @@ enum class SearchStrategy {
 struct Nogood {
   std::vector<std::pair<int, int>> choices;  ///< (0-based task, feature-level node)
   std::string reason;                        ///< names the goals, features and parts
+  /// An order-dependent conflict: (before, after), 0-based tasks. The
+  /// rejected plan did `after` first, and the validator expects the conflict
+  /// to go away with `before` done first (e.g. a path blocked by a part that
+  /// task `before` moves away). When no plan holds in the orders searched,
+  /// the search tries again in the orders with that precedence added (see
+  /// PlanResult::added_order), as long as the `order` constraints stay
+  /// acyclic; `choices` still hold for the order they were found in.
+  std::vector<std::pair<int, int>> precede;
 };
 
 /// Checks a complete plan, step by step, against something outside the rules
@@ -144,6 +152,10 @@ struct PlanResult {
   std::vector<Attempt> attempts;
   /// What the validator found, in the order found.
   std::vector<Nogood> nogoods;
+  /// Precedences (before, after) the search added to the execution order
+  /// from the validator's order-dependent nogoods (Nogood::precede), in the
+  /// order added; empty when the file's order held.
+  std::vector<std::pair<int, int>> added_order;
   GoalNetwork network;
 };
 
