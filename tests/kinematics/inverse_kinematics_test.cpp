@@ -333,6 +333,9 @@ TEST(InverseKinematics, ThrowsWhenReferenceHasWrongSizeOrTargetIsNotRigid) {
 }  // namespace
 }  // namespace tenon::kinematics
 
+namespace tenon::kinematics {
+namespace {
+
 // The fixed-storage closed form is SolveIk's: the same solutions, in the
 // same order, on 2,000 random poses of each arm, with and without a
 // reference; and it declines an arm without a closed form.
@@ -366,3 +369,6 @@ TEST(InverseKinematics, FixedStorageGivesSolveIksSolutions) {
   EXPECT_FALSE(SolveIkClosedForm(general, general.WorldTTool(JointVector::Zero(6)), {}, untouched));
   EXPECT_EQ(untouched.count, 5);
 }
+
+}  // namespace
+}  // namespace tenon::kinematics
