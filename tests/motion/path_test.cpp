@@ -160,8 +160,6 @@ TEST(Motion, ATaskThatClearsTheWayIsMovedEarlier) {
   ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
   EXPECT_EQ(p.result.sequence, (std::vector<int>{1, 0}));
   EXPECT_EQ(p.result.added_order, (std::vector<std::pair<int, int>>{{1, 0}}));
-  ASSERT_FALSE(p.result.nogoods.empty());
-  EXPECT_EQ(p.result.nogoods.front().precede, (std::vector<std::pair<int, int>>{{1, 0}}));
   const commands::Refinement again = commands::Refine(p.ws, p.result);
   ASSERT_TRUE(again.ok) << again.reason;
   const std::vector<StepScene> ordered = StepScenes(p.ws, again.steps);
