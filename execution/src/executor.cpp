@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -102,19 +103,6 @@ class RuntimeValidator : public planner::PlanValidator {
   const Workspace& ws_;
 };
 
-planner::PlanResult PlanWith(const Workspace& ws, const assembly::GeometricModel* model, planner::PlanOptions options,
-                             RuntimeValidator& runtime) {
-  planner::ChainValidator chain;
-  chain.Add(&runtime);
-  std::optional<assembly::GeometryValidator> geometry;
-  if (model) {
-    geometry.emplace(*model);
-    chain.Add(&*geometry);
-  }
-  options.validator = &chain;
-  return planner::Plan(ws, options);
-}
-
 Pose Translated(const Pose& p, const Eigen::Vector3d& by) {
   Pose q = p;
   q.translation() += by;
@@ -168,6 +156,123 @@ bool IsMotion(const std::string& c) {
 }
 bool IsManipulation(const std::string& c) { return c == "insert" || c == "thread" || c == "double-insert"; }
 
+/// A motion of the held part: the poses it passes, in order (the part moves
+/// along straight segments between them, turning in proportion), and, on
+/// the robot's path, the joint vector at each (else empty).
+struct Track {
+  std::vector<Pose> poses;
+  std::vector<kinematics::JointVector> joints;
+  /// With joints: the arm, and the held part in its tool frame; between two
+  /// waypoints the joints move linearly (the motion room's interpolation)
+  /// and the part is where the arm's forward kinematics puts it.
+  const kinematics::SerialArm* arm = nullptr;
+  Pose tool_T_part = Pose::Identity();
+};
+
+/// The pose a fraction `f` along segment `j` of the track.
+Pose OnSegment(const Track& t, std::size_t j, double f) {
+  if (j + 1 >= t.poses.size()) return t.poses.back();
+  if (f <= 0) return t.poses[j];
+  if (f >= 1) return t.poses[j + 1];
+  if (t.arm && t.joints.size() == t.poses.size())
+    return t.arm->WorldTTool(t.joints[j] + f * (t.joints[j + 1] - t.joints[j])) * t.tool_T_part;
+  const Pose& a = t.poses[j];
+  const Pose& b = t.poses[j + 1];
+  Pose p = Pose::Identity();
+  p.translation() = a.translation() + f * (b.translation() - a.translation());
+  p.linear() = Eigen::Quaterniond(a.linear()).slerp(f, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  return p;
+}
+
+/// Segment and fraction a share `u` of the way along the track, by the
+/// travel of the part's origin (by segment count when it does not move).
+std::pair<std::size_t, double> Locate(const Track& t, double u) {
+  const std::size_t n = t.poses.size();
+  if (n < 2) return {0, 0.0};
+  double total = 0;
+  for (std::size_t j = 0; j + 1 < n; ++j) total += (t.poses[j + 1].translation() - t.poses[j].translation()).norm();
+  if (!(total > 0)) {
+    const double x = u * static_cast<double>(n - 1);
+    const std::size_t j = std::min(n - 2, static_cast<std::size_t>(x));
+    return {j, x - static_cast<double>(j)};
+  }
+  double d = u * total;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const double l = (t.poses[j + 1].translation() - t.poses[j].translation()).norm();
+    if (d <= l || j + 2 == n) return {j, l > 0 ? std::min(1.0, d / l) : 0.0};
+    d -= l;
+  }
+  return {n - 2, 1.0};
+}
+
+/// The track from segment `j` at fraction `f` on: the pose (and joints)
+/// there, then the remaining waypoints.
+Track Remainder(const Track& t, std::size_t j, double f) {
+  Track r;
+  r.arm = t.arm;
+  r.tool_T_part = t.tool_T_part;
+  r.poses.push_back(OnSegment(t, j, f));
+  if (!t.joints.empty()) {
+    const std::size_t jb = std::min(j + 1, t.joints.size() - 1);
+    r.joints.push_back(t.joints[j] + f * (t.joints[jb] - t.joints[j]));
+  }
+  for (std::size_t i = j + 1; i < t.poses.size(); ++i) {
+    r.poses.push_back(t.poses[i]);
+    if (!t.joints.empty()) r.joints.push_back(t.joints[i]);
+  }
+  return r;
+}
+
+/// Where the held group, swept along the track, first meets the point
+/// `obstacle`: the last sampled pose before the contact, as (segment,
+/// fraction), or nothing when the sweep misses it. Each member is bounded
+/// by its box of `size` (as in the world's invariant); the samples are at
+/// most a quarter of the smallest member's size apart, the turn included.
+std::optional<std::pair<std::size_t, double>> FirstContact(const Workspace& ws, const WorldState& w, int mover, const Track& t,
+                                                           const Eigen::Vector3d& obstacle) {
+  const std::vector<int> members = Members(w, w.group[static_cast<std::size_t>(mover)]);
+  const Pose mover_T_world = w.world_T_object[static_cast<std::size_t>(mover)].inverse();
+  double smallest = std::numeric_limits<double>::infinity(), reach = 0;
+  std::vector<Pose> mover_T_member;
+  for (int m : members) {
+    const Object& o = ws.objects[static_cast<std::size_t>(m)];
+    smallest = std::min(smallest, o.size.minCoeff());
+    mover_T_member.push_back(mover_T_world * w.world_T_object[static_cast<std::size_t>(m)]);
+    reach = std::max(reach, mover_T_member.back().translation().norm() + o.size.norm() / 2);
+  }
+  const double step = std::max(smallest / 4, 1e-9);
+  auto hits = [&](const Pose& world_T_mover) {
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      const Object& o = ws.objects[static_cast<std::size_t>(members[i])];
+      const Eigen::Vector3d local = (world_T_mover * mover_T_member[i]).inverse() * obstacle;
+      if ((local.cwiseAbs().array() <= (o.size / 2).array()).all()) return true;
+    }
+    return false;
+  };
+  std::size_t last_j = 0;
+  double last_f = 0;
+  if (t.poses.empty()) return std::nullopt;
+  if (hits(t.poses.front())) return std::pair<std::size_t, double>{0, 0.0};
+  for (std::size_t j = 0; j + 1 < t.poses.size(); ++j) {
+    const Pose& a = t.poses[j];
+    const Pose& b = t.poses[j + 1];
+    const double angle = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+    const double travel = (b.translation() - a.translation()).norm() + angle * reach;
+    int n = std::max(1, static_cast<int>(std::ceil(travel / step)));
+    // In joint space the part leaves the chord: at most 0.005 rad a joint
+    // between two samples as well.
+    if (t.arm && t.joints.size() == t.poses.size())
+      n = std::max(n, static_cast<int>(std::ceil((t.joints[j + 1] - t.joints[j]).cwiseAbs().maxCoeff() / 0.005)));
+    for (int i = 1; i <= n; ++i) {
+      const double f = static_cast<double>(i) / n;
+      if (hits(OnSegment(t, j, f))) return std::pair<std::size_t, double>{last_j, last_f};
+      last_j = j;
+      last_f = f;
+    }
+  }
+  return std::nullopt;
+}
+
 /// A fault that struck a command.
 struct Strike {
   FaultKind kind;
@@ -175,16 +280,42 @@ struct Strike {
   std::string object;
   std::string feature;
   std::string text;
+  std::optional<Pose> pose;  ///< an obstacle's position, when the fault gives it
 };
 
 }  // namespace
 
 Executor::Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options)
-    : ws_(workspace), model_(model), plan_options_(std::move(plan_options)) {}
+    : ws_(workspace), model_(model), plan_options_(std::move(plan_options)), robot_(motion::MakeRobot(workspace)) {
+  if (robot_) path_validator_ = std::make_unique<motion::PathValidator>(workspace, *robot_);
+}
+
+planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths) const {
+  planner::PlanOptions options = plan_options_;
+  planner::ChainValidator chain;
+  chain.Add(&runtime);
+  std::optional<assembly::GeometryValidator> geometry;
+  if (model_) {
+    geometry.emplace(*model_);
+    chain.Add(&*geometry);
+  }
+  paths.clear();
+  if (!path_validator_) {
+    options.validator = &chain;
+    return planner::Plan(ws_, options);
+  }
+  // With an arm, every step's grasp reached and its path planned, the order
+  // changed around a blocked path (docs/motion.md), as `tenon plan` does.
+  chain.Add(path_validator_.get());
+  options.validator = &chain;
+  planner::PlanResult plan = motion::PlanWithReordering(ws_, options, *path_validator_);
+  if (plan.status == planner::PlanStatus::kPlanned) paths = path_validator_->PathsOf(plan);
+  return plan;
+}
 
 bool Executor::Prepare(std::string& reason) {
   RuntimeValidator none(ws_);
-  plan_ = PlanWith(ws_, model_, plan_options_, none);
+  plan_ = PlanWith(none, paths_);
   if (plan_.status != planner::PlanStatus::kPlanned) {
     reason = "no plan (" + planner::ToString(plan_.status) + "): " + plan_.explanation;
     return false;
@@ -217,6 +348,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
   RunResult r;
   r.plan = plan_;
   r.steps = steps_;
+  r.paths = paths_;
   WorldState w = InitialWorld(ws);
   const WorldState initial = w;
   RuntimeValidator runtime(ws);
@@ -304,10 +436,10 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
         if (f.persistent ? (!bound[i].empty() && bound[i] != key) : fired[i]) continue;
         fired[i] = true;
         if (f.persistent) bound[i] = key;
-        return Strike{f.kind, f.persistent, f.object, f.feature, ToString(f.kind) + (f.persistent ? " (persistent)" : "")};
+        return Strike{f.kind, f.persistent, f.object, f.feature, ToString(f.kind) + (f.persistent ? " (persistent)" : ""), f.pose};
       }
       for (const RandomPersistent& p : random_persistent)
-        if (p.step == pos && p.command == command && p.key == key) return Strike{p.kind, true, "", "", ToString(p.kind) + " (random, persistent)"};
+        if (p.step == pos && p.command == command && p.key == key) return Strike{p.kind, true, "", "", ToString(p.kind) + " (random, persistent)", std::nullopt};
       if (options.fault_rate > 0 && randoms.Uniform() < options.fault_rate) {
         const double v = randoms.Uniform();
         FaultKind kind;
@@ -318,7 +450,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
         else kind = FaultKind::kJam;
         const bool persistent = randoms.Uniform() < 0.25;
         if (persistent) random_persistent.push_back({pos, command, key, kind});
-        return Strike{kind, persistent, "", "", ToString(kind) + (persistent ? " (random, persistent)" : " (random)")};
+        return Strike{kind, persistent, "", "", ToString(kind) + (persistent ? " (random, persistent)" : " (random)"), std::nullopt};
       }
       return std::nullopt;
     };
@@ -329,7 +461,8 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
       runtime.executed.clear();
       for (std::size_t i = 0; i < k; ++i) runtime.executed.emplace_back(r.steps[i].task, r.plan.goals[static_cast<std::size_t>(r.steps[i].task)].mating);
       const auto t0 = std::chrono::steady_clock::now();
-      planner::PlanResult plan = PlanWith(ws, model_, plan_options_, runtime);
+      std::vector<motion::StepPath> paths;
+      planner::PlanResult plan = PlanWith(runtime, paths);
       std::optional<commands::Refinement> refined;
       if (plan.status == planner::PlanStatus::kPlanned) refined = commands::Refine(ws, plan);
       r.repair_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -361,6 +494,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
       if (k == 0) e.feedback.reason = "step 1 is now task " + std::to_string(new_task + 1) + " with " + MatingText(ws, plan.goals[static_cast<std::size_t>(new_task)].mating);
       r.plan = std::move(plan);
       r.steps = std::move(refined->steps);
+      r.paths = std::move(paths);
       log(e);
       return true;
     };
@@ -461,6 +595,13 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
     Place pick_place = w.place[static_cast<std::size_t>(mover)];
     bool replanned = false;
     std::optional<MatingPair> failed_pair;
+    // With an arm, the step's motions follow the robot's path
+    // (docs/motion.md): the plan's, or one planned now on the world as it
+    // is, when that differs from what the plan assumed (a part dropped or
+    // put back elsewhere, another grasp).
+    std::optional<motion::StepPath> local_path;
+    const motion::StepPath* path = nullptr;
+    Track remaining;  // the rest of the first motion after an obstacle stopped it
     double mass = 0;
     for (int m : Members(w, w.group[static_cast<std::size_t>(mover)])) mass += commands::Mass(ws.objects[static_cast<std::size_t>(m)], ws.units);
 
@@ -505,6 +646,26 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
       grasp = g;
       force = g.force;
       return true;
+    };
+    // The robot's path for the step as the world is now: the plan's when
+    // every part is where the plan's scene of the step has it and the hand
+    // holds the part with the commands' grasp, else planned again here.
+    auto path_now = [&]() -> const motion::StepPath* {
+      const motion::StepPath* planned = k < r.paths.size() ? &r.paths[k] : nullptr;
+      const std::vector<motion::StepScene> scenes = motion::StepScenes(ws, r.steps);
+      if (k >= scenes.size()) return planned;
+      motion::StepScene scene = scenes[k];
+      bool same = planned != nullptr && grasp.world_T_gripper.isApprox(scene.world_T_gripper, 1e-9);
+      for (std::size_t o = 0; same && o < ws.objects.size(); ++o)
+        same = scene.world_T_object[o].isApprox(w.world_T_object[o], 1e-9);
+      if (same) return planned;
+      scene.world_T_object = w.world_T_object;
+      scene.world_T_moving_pick = w.world_T_object[static_cast<std::size_t>(mover)];
+      scene.world_T_gripper = grasp.world_T_gripper;
+      scene.opening = grasp.opening;
+      local_path = motion::PlanStep(ws, *robot_, scene);
+      ++r.paths_planned;
+      return &*local_path;
     };
     // Puts the held part back where it was picked.
     auto give_back = [&] {
@@ -638,6 +799,21 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
         break;
       }
       if (phase == Phase::kMove) {
+        if (robot_ && motion_from == 0 && remaining.poses.empty()) path = path_now();
+        if (path && !path->ok) {
+          Event e = event(motions.front()->command);
+          e.object = step.moving;
+          e.feedback.result = "pose-not-achieved";
+          e.feedback.reason = "no path of the robot from where " + step.moving + " is: " + path->reason;
+          e.feedback.pose = w.world_T_object[static_cast<std::size_t>(mover)];
+          e.feedback.unexecuted = {e.feedback.pose->translation(), approach.translation()};
+          if (!options.replan) {
+            fail_step(e, {});
+            break;
+          }
+          fail_step(e, choice_nogood("the robot has no path for " + step.moving + " from where it is"));
+          break;
+        }
         bool again = false;
         for (std::size_t i = motion_from; i < motions.size() && !again; ++i) {
           const commands::Command& c = *motions[i];
@@ -646,8 +822,43 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
           Event e = event(c.command);
           e.object = step.moving;
           const std::optional<Strike> s = strike(c.command);
+          // On the robot's path: the first motion follows its waypoints
+          // (the rest of them after an obstacle stopped it), the others
+          // are straight (the approach along the insertion axis).
+          Track track;
+          if (path) {
+            if (i == 0 && !remaining.poses.empty()) {
+              track = remaining;
+            } else if (i == 0) {
+              track.poses = path->held;
+              track.joints = path->path;
+              if (!track.joints.empty() && track.joints.size() == track.poses.size()) {
+                track.arm = &robot_->arm;
+                track.tool_T_part = robot_->arm.WorldTTool(track.joints.front()).inverse() * track.poses.front();
+              }
+              if (track.poses.empty() || !track.poses.front().isApprox(from, 1e-9)) {
+                track.poses.insert(track.poses.begin(), from);
+                if (!track.joints.empty()) track.joints.insert(track.joints.begin(), path->pick);
+              }
+              if (!track.poses.back().isApprox(to, 1e-9)) {
+                track.poses.push_back(to);
+                if (!track.joints.empty()) track.joints.push_back(path->pre_insert);
+              }
+            } else {
+              track.poses = {from, to};
+            }
+          }
           if (s && s->kind == FaultKind::kDrop) {
-            const Pose falling = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform(), SafeHeight(ws, w));
+            const double u = 0.2 + 0.6 * physics.Uniform();
+            Pose falling;
+            if (path) {
+              const auto [j, f] = Locate(track, u);
+              falling = OnSegment(track, j, f);
+              e.feedback.fell_from = falling;
+            } else {
+              falling = Interpolate(from, to, u, SafeHeight(ws, w));
+            }
+            remaining = Track{};
             MoveGroup(w, mover, falling);
             w.held = -1;
             w.mating_with = -1;
@@ -675,34 +886,74 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
             again = true;
             break;
           }
+          std::string clear_of_path;
           if (s && s->kind == FaultKind::kObstacle) {
-            const Pose stop = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform(), SafeHeight(ws, w));
-            MoveGroup(w, mover, stop);
-            e.feedback.result = "pose-not-achieved";
-            e.feedback.reason = "obstacle " + (s->object.empty() ? std::string("on the path") : s->object);
-            e.feedback.pose = stop;
-            e.feedback.unexecuted = {stop.translation(), to.translation()};
-            e.feedback.fault = s->text;
-            if (!options.replan) {
-              fail_step(e, {});
+            // Where the motion stops: on the robot's path, before the first
+            // contact of the held part's sweep with an obstacle put at a
+            // position, or at a random point of it; without an arm, at a
+            // random point of the gross motion.
+            std::optional<std::pair<std::size_t, double>> stop_at;
+            if (path && s->pose) {
+              stop_at = FirstContact(ws, w, mover, track, s->pose->translation());
+              if (!stop_at) {
+                const Eigen::Vector3d& o = s->pose->translation();
+                clear_of_path = "obstacle " + (s->object.empty() ? std::string("") : s->object + " ") + "at (" + FormatNumber(o.x()) + ", " +
+                                FormatNumber(o.y()) + ", " + FormatNumber(o.z()) + ") is clear of the path";
+              }
+            } else if (path) {
+              stop_at = Locate(track, 0.2 + 0.6 * physics.Uniform());
+            }
+            if (clear_of_path.empty()) {
+              Pose stop;
+              Track rest;
+              if (path) {
+                rest = Remainder(track, stop_at->first, stop_at->second);
+                stop = rest.poses.front();
+              } else {
+                stop = Interpolate(from, to, 0.2 + 0.6 * physics.Uniform(), SafeHeight(ws, w));
+              }
+              MoveGroup(w, mover, stop);
+              e.feedback.result = "pose-not-achieved";
+              e.feedback.reason = "obstacle " + (s->object.empty() ? std::string("on the path") : s->object);
+              e.feedback.pose = stop;
+              if (path) {
+                for (const Pose& p : rest.poses) e.feedback.unexecuted.push_back(p.translation());
+                e.feedback.unexecuted_joints = rest.joints;
+              } else {
+                e.feedback.unexecuted = {stop.translation(), to.translation()};
+              }
+              e.feedback.fault = s->text;
+              if (!options.replan) {
+                fail_step(e, {});
+                again = true;
+                break;
+              }
+              if (path_retries == 0) {
+                ++path_retries;
+                // The motion goes on from where it stopped (the rest of the
+                // robot's path: the motion room's scene holds the
+                // workspace's parts only, so it cannot plan around a
+                // foreign obstacle).
+                e.repair = "another path around the obstacle from the current pose";
+                e.repair_kind = "another-path";
+                log(e);
+                if (path && i == 0) remaining = rest;
+                motion_from = i;
+                again = true;
+                break;
+              }
+              fail_step(e, choice_nogood("the path to " + FeatureName(ws, pairs[0].second) + " is blocked by " +
+                                         (s->object.empty() ? std::string("an obstacle") : s->object)));
               again = true;
               break;
             }
-            if (path_retries == 0) {
-              ++path_retries;
-              e.repair = "another path around the obstacle from the current pose";
-              e.repair_kind = "another-path";
-              log(e);
-              motion_from = i;
-              again = true;
-              break;
-            }
-            fail_step(e, choice_nogood("the path to " + FeatureName(ws, pairs[0].second) + " is blocked by " +
-                                       (s->object.empty() ? std::string("an obstacle") : s->object)));
-            again = true;
-            break;
           }
+          if (i == 0) remaining = Track{};
           MoveGroup(w, mover, to);
+          if (!clear_of_path.empty()) {
+            e.feedback.reason = clear_of_path;
+            e.feedback.fault = s->text;
+          }
           w.mating_with = holder;  // at the approach, or past it
           if (c.command == "place") {
             // At the mouth the part touches the one it is mated to.

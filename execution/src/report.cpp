@@ -34,6 +34,17 @@ Json FeedbackJson(const Feedback& f) {
     for (const auto& v : f.unexecuted) seg.push_back({v.x(), v.y(), v.z()});
     j["unexecuted_segment"] = seg;
   }
+  if (!f.unexecuted_joints.empty()) {
+    // Degrees, as the plan's `path` (docs/motion.md).
+    Json joints = Json::array();
+    for (const auto& q : f.unexecuted_joints) {
+      Json row = Json::array();
+      for (Eigen::Index i = 0; i < q.size(); ++i) row.push_back(q[i] * 180 / 3.14159265358979323846);
+      joints.push_back(row);
+    }
+    j["unexecuted_path"] = joints;
+  }
+  if (f.fell_from) j["fell_from"] = PoseJson(*f.fell_from);
   if (f.landed) j["landed"] = PoseJson(*f.landed);
   if (!f.fault.empty()) j["fault"] = f.fault;
   return j;
@@ -51,6 +62,14 @@ std::string FeedbackText(const Feedback& f) {
   if (f.unexecuted.size() == 2) {
     const auto& t = f.unexecuted[1];
     s += ", unexecuted segment to (" + FormatNumber(t.x()) + ", " + FormatNumber(t.y()) + ", " + FormatNumber(t.z()) + ")";
+  } else if (f.unexecuted.size() > 2) {
+    const auto& t = f.unexecuted.back();
+    s += ", unexecuted path of " + std::to_string(f.unexecuted.size() - 1) + " segments to (" + FormatNumber(t.x()) + ", " +
+         FormatNumber(t.y()) + ", " + FormatNumber(t.z()) + ")";
+  }
+  if (f.fell_from) {
+    const auto& t = f.fell_from->translation();
+    s += ", fell from (" + FormatNumber(t.x()) + ", " + FormatNumber(t.y()) + ", " + FormatNumber(t.z()) + ") on the path";
   }
   if (f.landed) {
     const auto& t = f.landed->translation();

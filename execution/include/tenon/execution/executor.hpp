@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 #include "tenon/commands/step.hpp"
 #include "tenon/execution/faults.hpp"
 #include "tenon/execution/world.hpp"
+#include "tenon/motion/motion.hpp"
+#include "tenon/motion/validator.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/workspace/workspace.hpp"
 
@@ -32,11 +35,20 @@ struct Feedback {
   /// termination torque (N x length).
   std::optional<double> rotation, travel, torque;
   /// pose not achieved: the held part's current pose and the unexecuted
-  /// path segment [from, to] (positions of the part's origin, workspace).
+  /// path segment (positions of the part's origin, workspace): [from, to]
+  /// without an arm; with one, from the current position through the
+  /// remaining waypoints of the robot's path to the motion's end.
   std::optional<kinematics::Pose> pose;
   std::vector<Eigen::Vector3d> unexecuted;
+  /// pose not achieved with an arm: the unexecuted part of the robot's path
+  /// in joint space (the joint vector where it stopped, then the remaining
+  /// waypoints), radians.
+  std::vector<kinematics::JointVector> unexecuted_joints;
   /// dropped: where the part came to rest.
   std::optional<kinematics::Pose> landed;
+  /// dropped on the robot's path (with an arm): the pose it had at the
+  /// point of the path where it fell, from which it landed.
+  std::optional<kinematics::Pose> fell_from;
   std::string fault;   ///< the injected fault behind it, if any
 };
 
@@ -79,6 +91,12 @@ struct RunResult {
   std::vector<double> repair_ms;  ///< wall time of each strategic repair that replanned
   planner::PlanResult plan;       ///< the plan finally executed
   std::vector<commands::Step> steps;
+  /// With an arm: the robot's path of each step of `plan` (execution
+  /// order), as the motion room planned them; empty without an arm.
+  std::vector<motion::StepPath> paths;
+  /// With an arm: the steps whose path was planned again at run time on the
+  /// world as it was (a part not where the plan put it, another grasp).
+  int paths_planned = 0;
   WorldState world;
   std::string reason;             ///< when not assembled: the step and what failed
 };
@@ -95,6 +113,10 @@ class Executor {
   bool Prepare(std::string& reason);
   const planner::PlanResult& initial_plan() const { return plan_; }
   const std::vector<commands::Step>& initial_steps() const { return steps_; }
+  /// With an arm: the robot's path of each initial step (else empty).
+  const std::vector<motion::StepPath>& initial_paths() const { return paths_; }
+  /// Whether the workspace has an arm (the steps are executed on its paths).
+  bool has_robot() const { return robot_.has_value(); }
   /// The step command names and the features, for checking a faults file.
   FaultScope Scope() const;
 
@@ -107,6 +129,17 @@ class Executor {
   planner::PlanOptions plan_options_;
   planner::PlanResult plan_;
   std::vector<commands::Step> steps_;
+  std::vector<motion::StepPath> paths_;
+  std::optional<motion::RobotModel> robot_;
+  /// The robot's check of every plan (its cache of step paths is kept
+  /// across runs: a step's path depends on the step alone, not on what was
+  /// planned before, docs/motion.md).
+  std::unique_ptr<motion::PathValidator> path_validator_;
+
+  /// Plans with the run-time validator `runtime` first in the chain, then
+  /// the solid model's and, with an arm, the robot's (reordering around
+  /// blocked paths); `paths` receives the steps' paths of a plan.
+  planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths) const;
 };
 
 /// The invariant of the log (docs/execution.md): every event names a step
