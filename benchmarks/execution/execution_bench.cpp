@@ -3,7 +3,16 @@
 // (the same runs: a run without replanning assembles exactly when it meets
 // no failure), and the wall time of each strategic repair that replanned.
 //
-//   build/benchmarks/execution/execution_bench [RUNS]
+//   build/benchmarks/execution/execution_bench [RUNS] [--many-only]
+//
+// The randomised workspaces are ManyTasks(T, 7 T, seed 7): 5 T holes of five
+// diameters, so every peg's diameter has T holes and the instance plans
+// (with 3 T features, as before, ManyTasks(10, 30, 7) had two holes a
+// diameter for up to four pegs and no plan); each hole is given a chamfer
+// of 0.2 (ManyTasks' pegs are their holes' size: with no chamfer the
+// robot's lateral error of 0.1 lands every peg on the rim, and the
+// refinement finds no feasible insertion). The last column is the
+// process's peak resident memory after the row (getrusage).
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +22,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include "instances.hpp"
 #include "tenon/assembly/geometric_model.hpp"
@@ -41,6 +52,13 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
     std::printf("| %s | no plan: %s |\n", name.c_str(), reason.c_str());
     return;
   }
+  {
+    // The peak so far is the first plan's (and the workspaces before it):
+    // the rows' peaks above it are what the runs and their replans added.
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::fprintf(stderr, "  %s: planned, peak RSS %.0f MB\n", name.c_str(), static_cast<double>(usage.ru_maxrss) / 1024);
+  }
   for (double rate : {0.01, 0.05, 0.2}) {
     int assembled = 0, without = 0;
     std::vector<double> repair_ms;
@@ -57,23 +75,35 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
     }
     std::sort(repair_ms.begin(), repair_ms.end());
     const double median = repair_ms.empty() ? 0 : repair_ms[repair_ms.size() / 2];
-    std::printf("| %s | %zu | %.2f | %d/%d | %d/%d | %zu | %.3f |\n", name.c_str(), executor.initial_steps().size(), rate, assembled, runs,
-                without, runs, repair_ms.size(), median);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("| %s | %zu | %.2f | %d/%d | %d/%d | %zu | %.3f | %.0f MB |\n", name.c_str(), executor.initial_steps().size(), rate, assembled,
+                runs, without, runs, repair_ms.size(), median, static_cast<double>(usage.ru_maxrss) / 1024);
     for (std::size_t i = 0; i < unrecoverable.size() && i < 3; ++i) std::fprintf(stderr, "  %s @%.2f %s\n", name.c_str(), rate, unrecoverable[i].c_str());
   }
 }
 
 }  // namespace
 
+/// ManyTasks with chamfered holes (see the top of the file).
+tenon::Workspace Chamfered(tenon::Workspace ws) {
+  for (tenon::Object& o : ws.objects)
+    for (tenon::Feature& f : o.features)
+      if (tenon::IsHollow(f.type)) f.chamfer = 0.2;
+  return ws;
+}
+
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each row as soon as it is measured
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
-  std::printf("| workspace | steps | fault rate | assembled, replanning | assembled, abort on first failure | replans | median replan ms |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
-  for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml"})
-    Measure(file, tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file), true, runs);
+  const bool many_only = argc > 2 && std::string(argv[2]) == "--many-only";
+  std::printf("| workspace | steps | fault rate | assembled, replanning | assembled, abort on first failure | replans | median replan ms | peak RSS |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  if (!many_only)
+    for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml"})
+      Measure(file, tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file), true, runs);
   for (int tasks : {10, 50, 100})
-    Measure("ManyTasks(" + std::to_string(tasks) + ", seed 7), geometry off", tenon::instances::ManyTasks(tasks, 3 * tasks, 7), false,
-            std::max(1, runs / 5));
+    Measure("ManyTasks(" + std::to_string(tasks) + ", " + std::to_string(7 * tasks) + ", seed 7), chamfered, geometry off",
+            Chamfered(tenon::instances::ManyTasks(tasks, 7 * tasks, 7)), false, std::max(1, runs / 5));
   return 0;
 }

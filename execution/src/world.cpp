@@ -6,7 +6,12 @@
 #include <cmath>
 #include <limits>
 
+#include <optional>
+
 #include <Eigen/Geometry>
+
+#include "tenon/assembly/geometric_model.hpp"
+#include "tenon/core/text.hpp"
 
 namespace tenon::execution {
 
@@ -91,6 +96,11 @@ bool BoxesInterpenetrate(const Workspace& ws, const WorldState& world, int a, in
 }
 
 std::vector<std::string> CheckWorld(const Workspace& ws, const WorldState& w, const WorldState& initial) {
+  return CheckWorld(ws, w, initial, nullptr);
+}
+
+std::vector<std::string> CheckWorld(const Workspace& ws, const WorldState& w, const WorldState& initial,
+                                    const assembly::GeometricModel* model) {
   std::vector<std::string> problems;
   const std::size_t n = ws.objects.size();
   if (w.world_T_object.size() != n || w.group.size() != n || w.place.size() != n) {
@@ -117,22 +127,46 @@ std::vector<std::string> CheckWorld(const Workspace& ws, const WorldState& w, co
     if (w.engaged_with >= 0 && w.mating_with != w.engaged_with) problems.push_back("the held part is engaged with a part it is not being mated to");
     if (!w.world_T_object[o].matrix().allFinite()) problems.push_back(name + "'s pose is not finite");
   }
-  // Interpenetration, beyond a tolerance of 1e-6 of the largest part.
-  double scale = 0;
-  for (const Object& o : ws.objects) scale = std::max(scale, o.size.maxCoeff());
-  const double tolerance = 1e-6 * std::max(scale, 1.0);
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b) {
-      if (w.group[a] == w.group[b]) continue;
-      const int ia = static_cast<int>(a), ib = static_cast<int>(b);
-      if (held_group >= 0 && w.mating_with >= 0 &&
-          ((w.group[a] == held_group && w.group[b] == w.group[static_cast<std::size_t>(w.mating_with)]) ||
-           (w.group[b] == held_group && w.group[a] == w.group[static_cast<std::size_t>(w.mating_with)])))
-        continue;
-      if (BoxesInterpenetrate(ws, initial, ia, ib, tolerance)) continue;  // so on the bench already
-      if (BoxesInterpenetrate(ws, w, ia, ib, tolerance))
-        problems.push_back(ws.objects[a].name + " and " + ws.objects[b].name + " interpenetrate");
-    }
+  if (model) {
+    // On the solid model: the material two parts share.
+    auto state_of = [&](const WorldState& world) {
+      assembly::AssemblyState state;
+      state.world_T_object = world.world_T_object;
+      state.group = world.group;
+      state.placed_by.resize(n);
+      return state;
+    };
+    const assembly::AssemblyState now = state_of(w);
+    std::optional<assembly::AssemblyState> bench;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (w.group[a] == w.group[b]) continue;
+        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+        const auto clash = model->FindInterference(now, {ia}, {ib});
+        if (!clash) continue;
+        if (!bench) bench = state_of(initial);
+        if (model->FindInterference(*bench, {ia}, {ib})) continue;  // so on the bench already
+        problems.push_back(ws.objects[a].name + " and " + ws.objects[b].name + " interpenetrate: " +
+                           FormatNumber(100 * clash->overlap.fraction) + "% of " + clash->overlap.smaller + "'s volume shared");
+      }
+  } else {
+    // Interpenetration, beyond a tolerance of 1e-6 of the largest part.
+    double scale = 0;
+    for (const Object& o : ws.objects) scale = std::max(scale, o.size.maxCoeff());
+    const double tolerance = 1e-6 * std::max(scale, 1.0);
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (w.group[a] == w.group[b]) continue;
+        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+        if (held_group >= 0 && w.mating_with >= 0 &&
+            ((w.group[a] == held_group && w.group[b] == w.group[static_cast<std::size_t>(w.mating_with)]) ||
+             (w.group[b] == held_group && w.group[a] == w.group[static_cast<std::size_t>(w.mating_with)])))
+          continue;
+        if (BoxesInterpenetrate(ws, initial, ia, ib, tolerance)) continue;  // so on the bench already
+        if (BoxesInterpenetrate(ws, w, ia, ib, tolerance))
+          problems.push_back(ws.objects[a].name + " and " + ws.objects[b].name + " interpenetrate");
+      }
+  }
   for (std::size_t i = 0; i < w.consumed.size(); ++i) {
     const FeatureId f = w.consumed[i].first;
     const std::string name = ws.objects[static_cast<std::size_t>(f.object)].name + "." +

@@ -10,11 +10,14 @@
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/execution/executor.hpp"
 #include "tenon/execution/faults.hpp"
+#include "tenon/motion/motion.hpp"
 #include "tenon/planner/questions.hpp"
 #include "tenon/workspace/loader.hpp"
 
 namespace tenon::execution {
 namespace {
+
+using kinematics::Pose;
 
 /// A workspace with its solid model and a prepared executor, as `tenon
 /// execute --answers no` builds them.
@@ -47,7 +50,7 @@ RunResult Checked(const Fixture& f, ExecuteOptions options) {
   options.on_event = [&](const WorldState& w, const std::vector<Event>& log) {
     ++events;
     EXPECT_EQ(log.size(), events) << "an event was not reported";
-    for (const std::string& p : CheckWorld(f.ws, w, initial)) problems.push_back("after event " + std::to_string(log.size()) + " (" + log.back().command + "): " + p);
+    for (const std::string& p : CheckWorld(f.ws, w, initial, &f.model)) problems.push_back("after event " + std::to_string(log.size()) + " (" + log.back().command + "): " + p);
   };
   RunResult run = f.executor->Run(options);
   for (const std::string& p : CheckLog(run.events, run.executed)) problems.push_back("log: " + p);
@@ -237,6 +240,140 @@ TEST(Execution, TheInvariantHoldsAfterEveryEventOfManySeededRuns) {
   EXPECT_EQ(runs, 1350);
   EXPECT_GT(failures, 0) << "no fault was injected";
   EXPECT_GT(assembled, 0);
+}
+
+TEST(World, TheSolidInvariantTellsAPegInItsHoleFromAPartPushedIntoAnother) {
+  Fixture f("examples/huber.yaml");
+  ASSERT_TRUE(f.prepared);
+  const WorldState initial = InitialWorld(f.ws);
+  // The assembled world, each part in a group of its own: every peg sits in
+  // its hole. The boxes overlap there; the solids share nothing.
+  const RunResult run = f.executor->Run({});
+  ASSERT_TRUE(run.assembled);
+  WorldState w = run.world;
+  for (std::size_t o = 0; o < w.group.size(); ++o) {
+    w.group[o] = static_cast<int>(o);
+    w.place[o] = Place::kTable;
+  }
+  EXPECT_FALSE(CheckWorld(f.ws, w, initial).empty()) << "the box bound takes a peg in its hole for a collision";
+  const auto solid = CheckWorld(f.ws, w, initial, &f.model);
+  EXPECT_TRUE(solid.empty()) << solid.front();
+  // The held part pushed into the middle of the part it is being mated to:
+  // the box bound leaves that pair out from the approach on, the solid
+  // model does not.
+  const commands::Step& s1 = run.steps[0];
+  const int mover = f.ws.ObjectIndex(s1.moving), holder = f.ws.ObjectIndex(s1.stationary);
+  w = initial;
+  w.world_T_object[static_cast<std::size_t>(mover)] = w.world_T_object[static_cast<std::size_t>(holder)];
+  w.held = mover;
+  w.mating_with = holder;
+  w.place[static_cast<std::size_t>(mover)] = Place::kHeld;
+  EXPECT_TRUE(CheckWorld(f.ws, w, initial).empty());
+  const auto pushed = CheckWorld(f.ws, w, initial, &f.model);
+  ASSERT_EQ(pushed.size(), 1u);
+  EXPECT_NE(pushed[0].find("interpenetrate"), std::string::npos) << pushed[0];
+}
+
+/// The robot's joint path of a step as the held part's poses, densely (FK
+/// of the linearly interpolated joints, as the motion room moves the arm).
+std::vector<Eigen::Vector3d> DensePath(const Workspace& ws, const motion::StepPath& path) {
+  const std::optional<motion::RobotModel> robot = motion::MakeRobot(ws);
+  const Pose tool_T_part = robot->arm.WorldTTool(path.path.front()).inverse() * path.held.front();
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t j = 0; j + 1 < path.path.size(); ++j)
+    for (int i = 0; i <= 2000; ++i)
+      out.push_back((robot->arm.WorldTTool(path.path[j] + (i / 2000.0) * (path.path[j + 1] - path.path[j])) * tool_T_part).translation());
+  return out;
+}
+double Nearest(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p) {
+  double best = 1e300;
+  for (const auto& q : points) best = std::min(best, (q - p).norm());
+  return best;
+}
+
+TEST(Execution, WithAnArmTheStepsFollowTheRobotsPaths) {
+  Fixture f("tests/data/motion/cell.yaml");
+  ASSERT_TRUE(f.prepared);
+  ASSERT_TRUE(f.executor->has_robot());
+  ASSERT_EQ(f.executor->initial_paths().size(), f.executor->initial_steps().size());
+  for (const motion::StepPath& p : f.executor->initial_paths()) ASSERT_TRUE(p.ok) << p.reason;
+  const RunResult run = Checked(f, {});
+  EXPECT_TRUE(run.assembled) << run.reason;
+  EXPECT_EQ(run.paths.size(), run.steps.size());
+  EXPECT_EQ(run.paths_planned, 0) << "the world matched every step's scene";
+}
+
+TEST(Execution, AnObstacleOnTheRobotsPathStopsTheSweepBeforeItAndTheRealRemainderIsReturned) {
+  Fixture f("tests/data/motion/cell.yaml");
+  ASSERT_TRUE(f.prepared);
+  const motion::StepPath& path = f.executor->initial_paths()[0];
+  ASSERT_GE(path.path.size(), 3u);
+  // An obstacle at the held part's origin halfway along the path's last
+  // joint segment (off the chord between its waypoints: the arm moves in
+  // joint space).
+  const std::optional<motion::RobotModel> robot = motion::MakeRobot(f.ws);
+  const Pose tool_T_part = robot->arm.WorldTTool(path.path.front()).inverse() * path.held.front();
+  const std::size_t last = path.path.size() - 2;
+  const Eigen::Vector3d at =
+      (robot->arm.WorldTTool(0.5 * (path.path[last] + path.path[last + 1])) * tool_T_part).translation();
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 1, command: path, fault: obstacle, object: crate, pose: {position: [" + std::to_string(at.x()) +
+                            ", " + std::to_string(at.y()) + ", " + std::to_string(at.z()) + "]}}\n");
+  const RunResult run = Checked(f, options);
+  const Event* stop = Find(run, "oppose", "pose-not-achieved");
+  ASSERT_NE(stop, nullptr);
+  ASSERT_TRUE(stop->feedback.pose);
+  // Stopped on the path, short of the obstacle, with the part's box clear of it.
+  const std::vector<Eigen::Vector3d> dense = DensePath(f.ws, path);
+  EXPECT_LT(Nearest(dense, stop->feedback.pose->translation()), 1e-3);
+  const Eigen::Vector3d local = stop->feedback.pose->inverse() * at;
+  const Eigen::Vector3d half = f.ws.objects[static_cast<std::size_t>(f.ws.ObjectIndex("peg-a"))].size / 2;
+  EXPECT_FALSE((local.cwiseAbs().array() <= half.array()).all()) << "stopped inside the obstacle";
+  EXPECT_LT((stop->feedback.pose->translation() - at).norm(), half.norm() + 20) << "stopped far before the obstacle";
+  // The unexecuted segment: from where it stopped, along the rest of the
+  // path, to its end; in joint space too.
+  const auto& seg = stop->feedback.unexecuted;
+  ASSERT_GE(seg.size(), 2u);
+  EXPECT_TRUE(seg.front().isApprox(stop->feedback.pose->translation(), 1e-12));
+  EXPECT_TRUE(seg.back().isApprox(path.held.back().translation(), 1e-9));
+  for (std::size_t i = 1; i + 1 < seg.size(); ++i) EXPECT_LT(Nearest(dense, seg[i]), 1e-6);
+  ASSERT_EQ(stop->feedback.unexecuted_joints.size(), seg.size());
+  EXPECT_TRUE(stop->feedback.unexecuted_joints.back().isApprox(path.path.back(), 1e-12));
+  // The motion goes on from there; the run ends assembled.
+  EXPECT_EQ(stop->repair_kind, "another-path");
+  EXPECT_TRUE(run.assembled) << run.reason;
+}
+
+TEST(Execution, AnObstacleOffTheRobotsPathDoesNotStopIt) {
+  Fixture f("tests/data/motion/cell.yaml");
+  ASSERT_TRUE(f.prepared);
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 1, command: path, fault: obstacle, object: crate, pose: {position: [0, 0, -1000]}}\n");
+  const RunResult run = Checked(f, options);
+  EXPECT_TRUE(run.assembled) << run.reason;
+  EXPECT_EQ(run.failures, 0);
+  EXPECT_EQ(Find(run, "oppose", "pose-not-achieved"), nullptr);
+}
+
+TEST(Execution, APartDroppedOnTheRobotsPathFallsFromItsPointOfThePath) {
+  Fixture f("tests/data/motion/cell.yaml");
+  ASSERT_TRUE(f.prepared);
+  ExecuteOptions options;
+  options.faults = f.Faults("- {step: 1, command: move, fault: drop}\n");
+  const RunResult run = Checked(f, options);
+  const Event* drop = Find(run, "oppose", "dropped");
+  ASSERT_NE(drop, nullptr);
+  ASSERT_TRUE(drop->feedback.fell_from && drop->feedback.landed);
+  const motion::StepPath& path = f.executor->initial_paths()[0];
+  EXPECT_LT(Nearest(DensePath(f.ws, path), drop->feedback.fell_from->translation()), 1e-3);
+  // It lands below that point (moved along +x only if something is there).
+  EXPECT_NEAR(drop->feedback.landed->translation().y(), drop->feedback.fell_from->translation().y(), 1e-9);
+  EXPECT_GE(drop->feedback.landed->translation().x(), drop->feedback.fell_from->translation().x() - 1e-9);
+  EXPECT_LT(drop->feedback.landed->translation().z(), drop->feedback.fell_from->translation().z());
+  // Re-grasped where it lies, on a path planned from there.
+  EXPECT_EQ(drop->repair_kind, "regrasp-dropped");
+  EXPECT_GE(run.paths_planned, 1);
+  EXPECT_TRUE(run.assembled) << run.reason;
 }
 
 TEST(World, BoxesInterpenetrateOnlyWhenTheyOverlap) {

@@ -9,6 +9,10 @@
 #include "tenon/kinematics/spatial.hpp"
 #include "tenon/workspace/workspace.hpp"
 
+namespace tenon::assembly {
+class GeometricModel;
+}
+
 namespace tenon::execution {
 
 /// Where a part is. Exactly one of these at any time.
@@ -59,5 +63,15 @@ bool BoxesInterpenetrate(const Workspace& workspace, const WorldState& world, in
 /// once, and only an occupied one. Returns each violation in words; empty
 /// when it holds.
 std::vector<std::string> CheckWorld(const Workspace& workspace, const WorldState& world, const WorldState& initial);
+
+/// The same invariant on the solid model when `model` is given (else the
+/// box bound above): no two parts of different rigid groups share more
+/// material than the assembly room's interference check allows
+/// (`GeometricModel::FindInterference`, its default tolerance: 1% of the
+/// smaller part's volume; a peg in its hole shares nothing with it, so the
+/// held part is compared with the part it is being mated to as well), pairs
+/// that shared as much on the bench excepted.
+std::vector<std::string> CheckWorld(const Workspace& workspace, const WorldState& world, const WorldState& initial,
+                                    const assembly::GeometricModel* model);
 
 }  // namespace tenon::execution
