@@ -1014,7 +1014,12 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
         if (s) e.feedback.fault = s->text;
         if (e.feedback.result == "success") {
           MoveGroup(w, mover, final_pose);
+          // The validator's allowance for a part seated short (the
+          // solid invariant reads it until the release).
+          const double seat_travel = manip->command == "thread" ? std::abs((final_pose * m0c - sc).dot(dir)) : manip->amount;
+          w.seat_backoff = -dir * 0.25 * seat_travel;
           log(e);
+          w.seat_backoff = Eigen::Vector3d::Zero();
           w.engaged_with = -1;
           // Release: the moving side joins the stationary one.
           const int gs = w.group[static_cast<std::size_t>(holder)];

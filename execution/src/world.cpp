@@ -144,6 +144,16 @@ std::vector<std::string> CheckWorld(const Workspace& ws, const WorldState& w, co
         const int ia = static_cast<int>(a), ib = static_cast<int>(b);
         const auto clash = model->FindInterference(now, {ia}, {ib});
         if (!clash) continue;
+        if (held_group >= 0 && w.mating_with >= 0 && !w.seat_backoff.isZero() &&
+            ((w.group[a] == held_group && w.group[b] == w.group[static_cast<std::size_t>(w.mating_with)]) ||
+             (w.group[b] == held_group && w.group[a] == w.group[static_cast<std::size_t>(w.mating_with)]))) {
+          // Seated short against a shoulder: clear once backed off as the
+          // validator allows.
+          assembly::AssemblyState backed = now;
+          for (std::size_t o = 0; o < n; ++o)
+            if (w.group[o] == held_group) backed.world_T_object[o].pretranslate(w.seat_backoff);
+          if (!model->FindInterference(backed, {ia}, {ib})) continue;
+        }
         if (!bench) bench = state_of(initial);
         if (model->FindInterference(*bench, {ia}, {ib})) continue;  // so on the bench already
         problems.push_back(ws.objects[a].name + " and " + ws.objects[b].name + " interpenetrate: " +

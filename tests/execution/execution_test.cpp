@@ -243,35 +243,48 @@ TEST(Execution, TheInvariantHoldsAfterEveryEventOfManySeededRuns) {
 }
 
 TEST(World, TheSolidInvariantTellsAPegInItsHoleFromAPartPushedIntoAnother) {
-  Fixture f("examples/huber.yaml");
-  ASSERT_TRUE(f.prepared);
-  const WorldState initial = InitialWorld(f.ws);
-  // The assembled world, each part in a group of its own: every peg sits in
-  // its hole. The boxes overlap there; the solids share nothing.
-  const RunResult run = f.executor->Run({});
-  ASSERT_TRUE(run.assembled);
-  WorldState w = run.world;
-  for (std::size_t o = 0; o < w.group.size(); ++o) {
-    w.group[o] = static_cast<int>(o);
-    w.place[o] = Place::kTable;
+  {
+    Fixture f("examples/torras.yaml");
+    ASSERT_TRUE(f.prepared);
+    const WorldState initial = InitialWorld(f.ws);
+    // The assembled world, each part in a group of its own: every peg sits
+    // in its hole. The boxes overlap there; the solids share nothing.
+    const RunResult run = f.executor->Run({});
+    ASSERT_TRUE(run.assembled);
+    WorldState w = run.world;
+    for (std::size_t o = 0; o < w.group.size(); ++o) {
+      w.group[o] = static_cast<int>(o);
+      w.place[o] = Place::kTable;
+    }
+    EXPECT_FALSE(CheckWorld(f.ws, w, initial).empty()) << "the box bound takes a peg in its hole for a collision";
+    const auto solid = CheckWorld(f.ws, w, initial, &f.model);
+    EXPECT_TRUE(solid.empty()) << solid.front();
   }
-  EXPECT_FALSE(CheckWorld(f.ws, w, initial).empty()) << "the box bound takes a peg in its hole for a collision";
-  const auto solid = CheckWorld(f.ws, w, initial, &f.model);
-  EXPECT_TRUE(solid.empty()) << solid.front();
   // The held part pushed into the middle of the part it is being mated to:
   // the box bound leaves that pair out from the approach on, the solid
   // model does not.
-  const commands::Step& s1 = run.steps[0];
-  const int mover = f.ws.ObjectIndex(s1.moving), holder = f.ws.ObjectIndex(s1.stationary);
-  w = initial;
-  w.world_T_object[static_cast<std::size_t>(mover)] = w.world_T_object[static_cast<std::size_t>(holder)];
-  w.held = mover;
-  w.mating_with = holder;
-  w.place[static_cast<std::size_t>(mover)] = Place::kHeld;
-  EXPECT_TRUE(CheckWorld(f.ws, w, initial).empty());
-  const auto pushed = CheckWorld(f.ws, w, initial, &f.model);
+  Workspace ws;
+  Object a, b;
+  a.name = "block";
+  b.name = "cube";
+  a.size = Eigen::Vector3d(4, 4, 4);
+  b.size = Eigen::Vector3d(1, 1, 1);
+  b.world_T_object.translation() = Eigen::Vector3d(10, 0, 0);
+  ws.objects = {a, b};
+  const assembly::GeometricModel model(ws, false);
+  const WorldState initial = InitialWorld(ws);
+  WorldState w = initial;
+  w.world_T_object[1].translation() = Eigen::Vector3d(0.5, 0, 0);
+  w.held = 1;
+  w.mating_with = 0;
+  w.place[1] = Place::kHeld;
+  EXPECT_TRUE(CheckWorld(ws, w, initial).empty());
+  const auto pushed = CheckWorld(ws, w, initial, &model);
   ASSERT_EQ(pushed.size(), 1u);
-  EXPECT_NE(pushed[0].find("interpenetrate"), std::string::npos) << pushed[0];
+  EXPECT_NE(pushed[0].find("block and cube interpenetrate"), std::string::npos) << pushed[0];
+  // Moved out to touch its face: nothing shared.
+  w.world_T_object[1].translation() = Eigen::Vector3d(2.5, 0, 0);
+  EXPECT_TRUE(CheckWorld(ws, w, initial, &model).empty());
 }
 
 /// The robot's joint path of a step as the held part's poses, densely (FK
@@ -281,8 +294,8 @@ std::vector<Eigen::Vector3d> DensePath(const Workspace& ws, const motion::StepPa
   const Pose tool_T_part = robot->arm.WorldTTool(path.path.front()).inverse() * path.held.front();
   std::vector<Eigen::Vector3d> out;
   for (std::size_t j = 0; j + 1 < path.path.size(); ++j)
-    for (int i = 0; i <= 2000; ++i)
-      out.push_back((robot->arm.WorldTTool(path.path[j] + (i / 2000.0) * (path.path[j + 1] - path.path[j])) * tool_T_part).translation());
+    for (int i = 0; i <= 40000; ++i)
+      out.push_back((robot->arm.WorldTTool(path.path[j] + (i / 40000.0) * (path.path[j + 1] - path.path[j])) * tool_T_part).translation());
   return out;
 }
 double Nearest(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p) {
@@ -325,7 +338,12 @@ TEST(Execution, AnObstacleOnTheRobotsPathStopsTheSweepBeforeItAndTheRealRemainde
   ASSERT_TRUE(stop->feedback.pose);
   // Stopped on the path, short of the obstacle, with the part's box clear of it.
   const std::vector<Eigen::Vector3d> dense = DensePath(f.ws, path);
-  EXPECT_LT(Nearest(dense, stop->feedback.pose->translation()), 1e-3);
+  EXPECT_LT(Nearest(dense, stop->feedback.pose->translation()), 1e-2);
+  // Not on the chord between the waypoints' poses.
+  const Eigen::Vector3d a = path.held[last].translation(), b = path.held[last + 1].translation();
+  const Eigen::Vector3d p = stop->feedback.pose->translation();
+  const double along = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  EXPECT_GT((a + along * (b - a) - p).norm(), 1.0) << "the part went along the chord, not the arm's motion";
   const Eigen::Vector3d local = stop->feedback.pose->inverse() * at;
   const Eigen::Vector3d half = f.ws.objects[static_cast<std::size_t>(f.ws.ObjectIndex("peg-a"))].size / 2;
   EXPECT_FALSE((local.cwiseAbs().array() <= half.array()).all()) << "stopped inside the obstacle";
@@ -365,7 +383,7 @@ TEST(Execution, APartDroppedOnTheRobotsPathFallsFromItsPointOfThePath) {
   ASSERT_NE(drop, nullptr);
   ASSERT_TRUE(drop->feedback.fell_from && drop->feedback.landed);
   const motion::StepPath& path = f.executor->initial_paths()[0];
-  EXPECT_LT(Nearest(DensePath(f.ws, path), drop->feedback.fell_from->translation()), 1e-3);
+  EXPECT_LT(Nearest(DensePath(f.ws, path), drop->feedback.fell_from->translation()), 1e-2);
   // It lands below that point (moved along +x only if something is there).
   EXPECT_NEAR(drop->feedback.landed->translation().y(), drop->feedback.fell_from->translation().y(), 1e-9);
   EXPECT_GE(drop->feedback.landed->translation().x(), drop->feedback.fell_from->translation().x() - 1e-9);

@@ -39,7 +39,13 @@ struct WorldState {
   /// Features a close fit or a threading made disappear, with the (1-based)
   /// step position that consumed each.
   std::vector<std::pair<FeatureId, int>> consumed;
-  double table_height = 0;  ///< z of the table, workspace frame (the lowest part's bottom at the start)
+  double table_height = 0;
+  /// At a manipulation's end, before the release: how far the held part may
+  /// be backed out along the insertion axis to clear its mate, as the
+  /// assembly room's validator allows a part seated short against a
+  /// shoulder (a quarter of the insertion travel, docs/geometry.md); zero
+  /// otherwise. Read by the solid invariant only.
+  Eigen::Vector3d seat_backoff = Eigen::Vector3d::Zero();  ///< z of the table, workspace frame (the lowest part's bottom at the start)
 };
 
 /// The bench: every part at its workspace pose, nothing held or mated.
