@@ -9,6 +9,10 @@
 #include "tenon/kinematics/spatial.hpp"
 #include "tenon/workspace/workspace.hpp"
 
+namespace tenon::assembly {
+class GeometricModel;
+}
+
 namespace tenon::execution {
 
 /// Where a part is. Exactly one of these at any time.
@@ -35,7 +39,13 @@ struct WorldState {
   /// Features a close fit or a threading made disappear, with the (1-based)
   /// step position that consumed each.
   std::vector<std::pair<FeatureId, int>> consumed;
-  double table_height = 0;  ///< z of the table, workspace frame (the lowest part's bottom at the start)
+  double table_height = 0;
+  /// At a manipulation's end, before the release: how far the held part may
+  /// be backed out along the insertion axis to clear its mate, as the
+  /// assembly room's validator allows a part seated short against a
+  /// shoulder (a quarter of the insertion travel, docs/geometry.md); zero
+  /// otherwise. Read by the solid invariant only.
+  Eigen::Vector3d seat_backoff = Eigen::Vector3d::Zero();  ///< z of the table, workspace frame (the lowest part's bottom at the start)
 };
 
 /// The bench: every part at its workspace pose, nothing held or mated.
@@ -59,5 +69,15 @@ bool BoxesInterpenetrate(const Workspace& workspace, const WorldState& world, in
 /// once, and only an occupied one. Returns each violation in words; empty
 /// when it holds.
 std::vector<std::string> CheckWorld(const Workspace& workspace, const WorldState& world, const WorldState& initial);
+
+/// The same invariant on the solid model when `model` is given (else the
+/// box bound above): no two parts of different rigid groups share more
+/// material than the assembly room's interference check allows
+/// (`GeometricModel::FindInterference`, its default tolerance: 1% of the
+/// smaller part's volume; a peg in its hole shares nothing with it, so the
+/// held part is compared with the part it is being mated to as well), pairs
+/// that shared as much on the bench excepted.
+std::vector<std::string> CheckWorld(const Workspace& workspace, const WorldState& world, const WorldState& initial,
+                                    const assembly::GeometricModel* model);
 
 }  // namespace tenon::execution
