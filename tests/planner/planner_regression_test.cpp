@@ -201,7 +201,7 @@ TEST(PlannerWording, AfterAGeometricRejectionTheTraceShowsTheNewChoice) {
                                     const tp::GoalNetwork&) override {
       if (done) return std::nullopt;
       done = true;
-      return tp::Nogood{{{0, choice[0]}}, "h1 is blocked"};
+      return tp::Nogood{{{0, choice[0]}}, "h1 is blocked", {}};
     }
   } validator;
   tp::PlanOptions options;
