@@ -21,13 +21,8 @@ namespace g = geometry;
 
 // The part's solid as assembly::GeometricModel builds it (its constructor
 // has already checked that it can be built): the geometric model keeps its
-// solids private, so the scene builds its own copy from the same inputs.
-g::PartGeometry PartOf(const Object& o) {
-  std::vector<g::FeatureGeometry> features;
-  for (const Feature& f : o.features) features.emplace_back(f);
-  if (!o.mesh.empty()) return g::PartGeometry::FromMeshFile(o.mesh, std::move(features));
-  return g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features));
-}
+// solids private, so the scene builds its own copy by the same function.
+g::PartGeometry PartOf(const Object& o) { return g::PartGeometry::FromObject(o); }
 
 }  // namespace
 

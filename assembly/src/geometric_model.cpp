@@ -64,15 +64,8 @@ GeometricModel::GeometricModel(const Workspace& workspace, bool solve_placements
     : workspace_(&workspace), solve_placements_(solve_placements), impl_(std::make_unique<Impl>()) {
   std::vector<Diagnostic> problems;
   for (const Object& o : workspace.objects) {
-    std::vector<g::FeatureGeometry> features;
-    for (const Feature& f : o.features) features.emplace_back(f);
     try {
-      if (!o.mesh.empty())
-        impl_->parts.push_back(std::make_shared<const g::PartGeometry>(
-            g::PartGeometry::FromMeshFile(o.mesh, std::move(features))));
-      else
-        impl_->parts.push_back(std::make_shared<const g::PartGeometry>(
-            g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features))));
+      impl_->parts.push_back(std::make_shared<const g::PartGeometry>(g::PartGeometry::FromObject(o)));
     } catch (const g::MeshError& e) {
       problems.push_back({o.location, "object " + o.name + ": mesh " + e.file() + ": " + e.problem()});
     } catch (const tenon::InvalidArgument& e) {

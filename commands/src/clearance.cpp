@@ -61,27 +61,25 @@ bool Inside(const geometry::TriangleMesh& m, const Eigen::Vector3d& p) {
 
 Solids::Solids(const Workspace& workspace) {
   for (const Object& o : workspace.objects) {
-    std::vector<geometry::FeatureGeometry> features;
-    for (const Feature& f : o.features) features.emplace_back(f);
+    // The solid model's part (FromObject); where that cannot be built, the
+    // same without its mesh, then its bare box (extents at least 1e-9).
+    Object primitive = o;
+    primitive.mesh.clear();
+    primitive.box = o.Extents().cwiseMax(1e-9);
+    Object bare = primitive;
+    bare.shape.clear();
+    bare.features.clear();
     std::shared_ptr<const geometry::PartGeometry> part;
-    if (!o.mesh.empty()) {
+    const Object* sources[] = {&o, &primitive};
+    for (const Object* source : sources) {
       try {
-        part = std::make_shared<const geometry::PartGeometry>(geometry::PartGeometry::FromMeshFile(o.mesh, features));
+        part = std::make_shared<const geometry::PartGeometry>(geometry::PartGeometry::FromObject(*source));
+        break;
       } catch (const std::exception&) {
-        part = nullptr;  // the primitive below
+        part = nullptr;  // the next, simpler source
       }
     }
-    if (!part) {
-      Eigen::Vector3d size = o.size;
-      for (int i = 0; i < 3; ++i) size[i] = std::max(size[i], 1e-9);
-      try {
-        part = std::make_shared<const geometry::PartGeometry>(
-            geometry::PartGeometry::FromPrimitive(geometry::BaseShapeFromName(o.shape), size, features));
-      } catch (const std::exception&) {
-        part = std::make_shared<const geometry::PartGeometry>(
-            geometry::PartGeometry::FromPrimitive(geometry::BaseShape::kBox, size, {}));
-      }
-    }
+    if (!part) part = std::make_shared<const geometry::PartGeometry>(geometry::PartGeometry::FromObject(bare));
     parts_.push_back(std::move(part));
   }
 }

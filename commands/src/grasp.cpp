@@ -216,11 +216,10 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
   }
   {
     // The body: across a round part's diameter, or across a box's sides.
-    const Eigen::Vector3d sz = o.size;
+    const Eigen::Vector3d sz = o.Extents();  // along the part's axes, as its solid
     if (geometry::BaseShapeFromName(o.shape) == geometry::BaseShape::kCylinder) {
-      const bool z_axis = sz[0] - sz[1] <= sz[1] - sz[2];
-      const Eigen::Vector3d axis = z_axis ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-      body.push_back(round({}, o.name + ".body", Eigen::Vector3d::Zero(), axis, z_axis ? sz[2] : sz[0], z_axis ? sz[0] : std::max(sz[1], sz[2])));
+      const geometry::InscribedCylinder c = geometry::CylinderInBox(sz);
+      body.push_back(round({}, o.name + ".body", Eigen::Vector3d::Zero(), Eigen::Vector3d::Unit(c.axis), c.length, c.diameter));
     } else {
       for (int k = 2; k >= 0; --k) {
         const Eigen::Vector3d n = Eigen::Vector3d::Unit(k), u = Eigen::Vector3d::Unit((k + 1) % 3);

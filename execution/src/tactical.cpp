@@ -107,7 +107,7 @@ kinematics::Pose Land(const Workspace& ws, WorldState& world, int object, const 
   kinematics::Pose landed = falling_from;
   landed.linear() = Eigen::Quaterniond::FromTwoVectors(falling_from.linear() * best, -Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                     falling_from.linear();
-  const double half = (o.size.cwiseProduct(best.cwiseAbs())).sum() / 2;
+  const double half = (o.Extents().cwiseProduct(best.cwiseAbs())).sum() / 2;
   landed.translation().z() = world.table_height + half;
   const int g = world.group[static_cast<std::size_t>(object)];
   const auto members = Members(world, g);

@@ -27,7 +27,7 @@ namespace {
 /// The corners of an object's box, workspace frame.
 std::vector<Eigen::Vector3d> Corners(const Object& object, const kinematics::Pose& world_T_object) {
   std::vector<Eigen::Vector3d> out;
-  const Eigen::Vector3d h = object.size / 2;
+  const Eigen::Vector3d h = object.Extents() / 2;
   for (int i = 0; i < 8; ++i)
     out.push_back(world_T_object * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
   return out;
@@ -67,7 +67,7 @@ bool BoxesInterpenetrate(const Workspace& ws, const WorldState& world, int a, in
   const Object& ob = ws.objects[static_cast<std::size_t>(b)];
   const kinematics::Pose& ta = world.world_T_object[static_cast<std::size_t>(a)];
   const kinematics::Pose& tb = world.world_T_object[static_cast<std::size_t>(b)];
-  const Eigen::Vector3d ha = (oa.size / 2).array() - tolerance / 2, hb = (ob.size / 2).array() - tolerance / 2;
+  const Eigen::Vector3d ha = (oa.Extents() / 2).array() - tolerance / 2, hb = (ob.Extents() / 2).array() - tolerance / 2;
   if ((ha.array() <= 0).any() || (hb.array() <= 0).any()) return false;
   const Eigen::Matrix3d ra = ta.linear(), rb = tb.linear();
   const Eigen::Vector3d d = tb.translation() - ta.translation();

@@ -2,6 +2,7 @@
 #include "tenon/geometry/part_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -82,6 +83,23 @@ Eigen::Vector3d ProfileLengthDirection(const FeatureGeometry& f, const Eigen::Ve
 
 BaseShape BaseShapeFromName(std::string_view shape) {
   return IsRoundShape(shape) ? BaseShape::kCylinder : BaseShape::kBox;
+}
+
+InscribedCylinder CylinderInBox(const Eigen::Vector3d& extents) {
+  // The axes largest extent first; of equal ones, the earlier axis first.
+  std::array<int, 3> by_size = {0, 1, 2};
+  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return extents[a] > extents[b]; });
+  const double l = extents[by_size[0]], w = extents[by_size[1]], h = extents[by_size[2]];
+  InscribedCylinder c;
+  if (l - w <= w - h) {  // a plate: length and width the closer pair
+    c.axis = by_size[2];
+    c.diameter = l;
+  } else {  // a rod
+    c.axis = by_size[0];
+    c.diameter = w;
+  }
+  c.length = extents[c.axis];
+  return c;
 }
 
 PartGeometry::PartGeometry(std::vector<TriangleMesh> solids, std::vector<FeatureGeometry> features,
@@ -179,13 +197,10 @@ PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d&
   if (shape == BaseShape::kBox) {
     solids.push_back(MakeBox(size));
   } else {
-    // A plate (length ~ width) has its axis along z, a rod along x.
-    const bool plate = size.x() - size.y() <= size.y() - size.z();
-    const int axis = plate ? 2 : 0;
-    const double diameter = plate ? std::max(size.x(), size.y()) : std::max(size.y(), size.z());
+    const InscribedCylinder c = CylinderInBox(size);
     Eigen::Vector3d half = Eigen::Vector3d::Zero();
-    half[axis] = size[axis] / 2.0;
-    solids.push_back(MakeCylinder(-half, half, diameter / 2.0, segments));
+    half[c.axis] = c.length / 2.0;
+    solids.push_back(MakeCylinder(-half, half, c.diameter / 2.0, segments));
   }
   bool buried = false;
   for (const FeatureGeometry& f : features) {
@@ -210,6 +225,14 @@ PartGeometry PartGeometry::FromPrimitive(BaseShape shape, const Eigen::Vector3d&
   PartGeometry part(std::move(solids), std::move(features), true);
   part.box_is_envelope_ = buried;
   return part;
+}
+
+PartGeometry PartGeometry::FromObject(const Object& object, const MeshLimits& limits, int segments) {
+  std::vector<FeatureGeometry> features;
+  features.reserve(object.features.size());
+  for (const Feature& f : object.features) features.emplace_back(f);
+  if (!object.mesh.empty()) return FromMeshFile(object.mesh, std::move(features), limits);
+  return FromPrimitive(BaseShapeFromName(object.shape), object.Extents(), std::move(features), segments);
 }
 
 const FeatureGeometry* PartGeometry::FindFeature(std::string_view name) const {

@@ -31,14 +31,9 @@ using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 namespace {
 
 /// The part's solid model as the geometric model builds it (its mesh, or
-/// its box or cylinder with shafts and threads; holes are cavities there and
-/// solid here).
-g::PartGeometry PartOf(const Object& o) {
-  std::vector<g::FeatureGeometry> features;
-  for (const Feature& f : o.features) features.emplace_back(f);
-  if (!o.mesh.empty()) return g::PartGeometry::FromMeshFile(o.mesh, std::move(features));
-  return g::PartGeometry::FromPrimitive(g::BaseShapeFromName(o.shape), o.size, std::move(features));
-}
+/// its box or cylinder along its own axes with shafts and threads; holes
+/// are cavities there and solid here).
+g::PartGeometry PartOf(const Object& o) { return g::PartGeometry::FromObject(o); }
 
 std::shared_ptr<Bvh> MakeBvh(const g::PartGeometry& part) {
   auto model = std::make_shared<Bvh>();

@@ -61,9 +61,8 @@ std::string Num(double x) {
   return os.str();
 }
 
-/// The part's extents along its own x, y, z: its `box`, or its `size`
-/// (which then lies along x, y, z).
-Eigen::Vector3d Extents(const Object& o) { return o.box.maxCoeff() > 0 ? o.box : o.size; }
+/// The part's extents along its own x, y, z (Object::Extents).
+Eigen::Vector3d Extents(const Object& o) { return o.Extents(); }
 
 /// The distance from `center` along -`normal` to the far side of a box of
 /// `extents` centred at the origin; 0 when the centre lies outside.

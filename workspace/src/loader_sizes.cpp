@@ -106,6 +106,8 @@ void DeriveSize(Object& object, Values& values) {
                                "(they span no volume); give `size` or `mesh`");
     return;
   }
+  // The extents stay along the part's axes (`box`), as the solid is built.
+  object.box = extent;
   std::sort(extent.data(), extent.data() + 3, std::greater<>());
   object.size = extent;
   object.size_derived = true;

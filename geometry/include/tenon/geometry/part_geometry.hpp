@@ -17,6 +17,7 @@
 #include "tenon/core/error.hpp"
 #include "tenon/geometry/feature_geometry.hpp"
 #include "tenon/geometry/triangle_mesh.hpp"
+#include "tenon/workspace/workspace.hpp"
 
 namespace tenon::geometry {
 
@@ -41,6 +42,19 @@ enum class BaseShape { kBox, kCylinder };
 /// `kCylinder` when the workspace's free-text `shape` names a round part
 /// (contains "cylind", "circular", "disc", "disk" or "rod"), else `kBox`.
 BaseShape BaseShapeFromName(std::string_view shape);
+
+/// The cylinder inscribed in a box of `extents` along x, y, z (any order of
+/// size): a plate (its two largest extents the closer pair) has its axis
+/// along the smallest extent and the largest as its diameter, a rod its axis
+/// along the largest and the middle one as its diameter. Of equal extents,
+/// the later axis is the smaller (so [l, w, h] sorted largest first gives z
+/// for a plate, x for a rod).
+struct InscribedCylinder {
+  int axis = 2;  ///< 0, 1, 2: x, y, z of the part frame
+  double length = 0.0;
+  double diameter = 0.0;
+};
+InscribedCylinder CylinderInBox(const Eigen::Vector3d& extents);
 
 /// A hole of a primitive-built part, kept as a negative volume instead of
 /// being cut out of the mesh (no corefinement): the accessibility test treats
@@ -99,10 +113,9 @@ class PartGeometry {
                                    const MeshLimits& limits = {},
                                    bool holes_as_cavities = true);
 
-  /// Builds a part from its `size` = [length, width, height] box centred on
-  /// the origin along x, y, z, or the cylinder inscribed in it (`kCylinder`:
-  /// the axis is z when length and width are the closer pair, as for a plate,
-  /// else x, as for a rod; its diameter is the larger of the other two).
+  /// Builds a part from the box of `size` = its extents along x, y, z (in
+  /// any order of size) centred on the origin, or the cylinder inscribed in
+  /// it (`kCylinder`, `CylinderInBox`).
   /// Shafts and external threads are added as cylinders protruding along
   /// their normal (`height` or `width` back from the centre); holes,
   /// depressions and internal threads become cavities. Round shapes use
@@ -111,6 +124,14 @@ class PartGeometry {
   static PartGeometry FromPrimitive(BaseShape shape, const Eigen::Vector3d& size,
                                     std::vector<FeatureGeometry> features,
                                     int segments = 32);
+
+  /// The one way a workspace object becomes a solid (the geometric model,
+  /// the commands' clearance, the motion room's collision world and the
+  /// viewer all call it): `object.mesh` when it has one (`FromMeshFile`),
+  /// else `FromPrimitive` of `BaseShapeFromName(object.shape)` and
+  /// `object.Extents()`, its extents along its own axes (the file's `box`
+  /// unsorted, or `size`), with its features. Throws as those do.
+  static PartGeometry FromObject(const Object& object, const MeshLimits& limits = {}, int segments = 32);
 
   /// The closed solids whose union is the part, part frame. They may overlap.
   const std::vector<TriangleMesh>& solids() const { return solids_; }

@@ -112,8 +112,9 @@ struct Object {
   std::string shape;
   std::string class_name;  ///< the class it was made from, or empty
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< length >= width >= height
-  /// The file's `box`: extents along the object frame's x, y, z (any order
-  /// of size); zero when the file gave none, and then `size` lies along x, y, z.
+  /// The part's extents along the object frame's x, y, z (any order of
+  /// size): the file's `box`, or the box of its features when `size` is
+  /// derived; zero otherwise, and then `size` lies along x, y, z.
   Eigen::Vector3d box = Eigen::Vector3d::Zero();
   double volume = 0;
   double area = 0;
@@ -129,6 +130,9 @@ struct Object {
   std::vector<Feature> features;  ///< file order
   SourceLocation location;
 
+  /// The extents along the object's own x, y, z that its solid is built
+  /// with: `box` when it has one, else `size`.
+  Eigen::Vector3d Extents() const { return box.maxCoeff() > 0 ? box : size; }
   /// The feature named `name`, or nullptr.
   const Feature* FindFeature(std::string_view name) const;
   /// Index of the feature named `name` in `features`, or -1.
