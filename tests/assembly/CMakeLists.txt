@@ -1,1 +1,2 @@
 tenon_add_test(geometric_model_test SOURCES geometric_model_test.cpp LIBS tenon_assembly)
+tenon_add_test(box_orientation_test SOURCES box_orientation_test.cpp LIBS tenon_assembly)

@@ -109,7 +109,11 @@ TEST(PlannerPins, EitherSideAloneRestrictsTheCandidates) {
 }
 
 TEST(PlannerPins, UnknownFeatureIsALocatedError) {
-  const tenon::Workspace ws = Data("pen-unknown-feature.yaml");
+  // The loader rejects pen-unknown-feature.yaml (tests/data/bad/130); a
+  // workspace built in C++ is checked by Plan itself.
+  EXPECT_THROW(Data("pen-unknown-feature.yaml"), tenon::InvalidInput);
+  tenon::Workspace ws = Data("pen.yaml");
+  ws.tasks[0].first_feature = "nib";
   try {
     tp::Plan(ws, {});
     FAIL() << "no error for refill.nib";
@@ -118,7 +122,7 @@ TEST(PlannerPins, UnknownFeatureIsALocatedError) {
     const tenon::Diagnostic& d = e.diagnostics()[0];
     EXPECT_NE(d.message.find("`nib` is no feature of refill"), std::string::npos) << d.message;
     EXPECT_GT(d.location.line, 0);
-    EXPECT_NE(d.location.file.find("pen-unknown-feature.yaml"), std::string::npos);
+    EXPECT_NE(d.location.file.find("pen.yaml"), std::string::npos);
   }
 }
 

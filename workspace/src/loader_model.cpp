@@ -58,6 +58,9 @@ class ModelBuilder {
   std::map<std::string, Node> class_keys_;
   std::size_t file_tasks_ = 0;      ///< entries of `tasks` in the file
   std::set<int> rejected_tasks_;    ///< their numbers (from 1) that were reported as bad
+  /// Objects whose every feature was read (a task's pin is checked against
+  /// them only, so that a bad feature is not reported again at the task).
+  std::set<std::string> whole_objects_;
 };
 
 void ModelBuilder::ReadTolerances(const Node& n, Tolerances& t) {
@@ -309,6 +312,7 @@ void ModelBuilder::ReadObject(const std::string& name, const Node& key, const No
       rejected.insert(fname);
   }
   CompleteGraph(object, rejected, v_);
+  if (rejected.empty()) whole_objects_.insert(name);
   // Without all its features, a part's box cannot be derived; the bad
   // feature is reported already.
   if (!size_given && rejected.empty()) DeriveSize(object, v_);
@@ -357,6 +361,20 @@ void ModelBuilder::ReadTasks(const Node& n, Workspace& ws) {
       }
       if (ok && task.first == task.second) {
         v_.Error(t, what + " \"" + Echo(t.Scalar()) + "\": an operation needs two different objects");
+        ok = false;
+      }
+      // A pinned feature (`fit refill.body into barrel.bore`) must name one
+      // feature of its object, as the planner resolves it (PinnedFeature).
+      for (const auto& [object_name, feature] : {std::pair{&task.first, &task.first_feature},
+                                                 std::pair{&task.second, &task.second_feature}}) {
+        if (!ok || feature->empty() || !whole_objects_.count(*object_name)) continue;
+        const Object* object = ws.FindObject(*object_name);
+        if (!object || PinnedFeature(*object, *feature) >= 0) continue;
+        std::size_t alike = 0;
+        for (const Feature& f : object->features) alike += Lower(f.name) == Lower(*feature);
+        v_.Error(t, what + " \"" + Echo(t.Scalar()) + "\": `" + Echo(*feature) + "` " +
+                        (alike > 1 ? "matches several features of " + *object_name + " (write it as it is named)"
+                                   : "is no feature of " + *object_name + " (a task names a feature as OBJECT.FEATURE)"));
         ok = false;
       }
       if (!ok) continue;
