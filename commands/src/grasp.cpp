@@ -13,7 +13,6 @@
 
 #include "tenon/core/text.hpp"
 #include "tenon/geometry/part_geometry.hpp"
-#include "tenon/workspace/gripper.hpp"
 
 namespace tenon::commands {
 
@@ -99,7 +98,16 @@ std::array<Box, 2> Fingers(const Placement& p, const Robot::Gripper& g, double l
 
 }  // namespace
 
-Robot::Gripper EffectiveGripper(const Workspace& workspace) { return WorkspaceGripper(workspace); }
+Robot::Gripper EffectiveGripper(const Workspace& workspace) {
+  if (workspace.robot.gripper.given) return workspace.robot.gripper;
+  double largest = 0;
+  for (const Object& o : workspace.objects) largest = std::max(largest, o.size.maxCoeff());
+  if (largest <= 0) largest = 100;
+  Robot::Gripper g;
+  g.opening = {0, 1.25 * largest};
+  g.finger = Eigen::Vector3d(0.15, 0.05, 0.5) * largest;
+  return g;
+}
 
 double GraspQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Robot::Gripper& gripper,
                     const GraspProblem& problem, const Eigen::Vector3d& gravity) {
@@ -125,7 +133,13 @@ double GraspQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Ro
 
 Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const GraspOptions& options) {
   const Object& o = ws.objects[static_cast<std::size_t>(pr.object)];
-  const Robot::Gripper gripper = EffectiveGripper(ws);
+  Robot::Gripper gripper = EffectiveGripper(ws);
+  if (!ws.robot.gripper.given) {
+    // The default fingers are sized to the part they hold: width, thickness
+    // and length 0.25, 0.1 and 1 of its smallest extent.
+    const double small = o.size.minCoeff() > 0 ? o.size.minCoeff() : o.size.maxCoeff();
+    if (small > 0) gripper.finger = Eigen::Vector3d(0.25, 0.1, 1.0) * small;
+  }
   const double width = gripper.finger[0], thick = gripper.finger[1];
   const double scale = std::max(o.size.maxCoeff(), 1e-9);
   Grasp grasp;
