@@ -6,9 +6,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -26,8 +28,14 @@ std::string Slurp(const std::string& path) {
 
 Output Tenon(const std::string& args, const std::string& faults = "") {
   const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "/execute_out.txt", err = dir + "/execute_err.txt", file = dir + "/faults.yaml";
-  if (!faults.empty()) std::ofstream(file) << faults;
+  // ctest runs the tests in parallel processes: each gets its own files.
+  const std::string tag = std::to_string(getpid());
+  const std::string out = dir + "/execute_out." + tag, err = dir + "/execute_err." + tag,
+                    file = dir + "/faults-" + tag + "/faults.yaml";
+  if (!faults.empty()) {
+    std::filesystem::create_directories(dir + "/faults-" + tag);
+    std::ofstream(file) << faults;
+  }
   std::string command = std::string(TENON_BINARY) + " execute " + args;
   if (!faults.empty()) command += " --faults " + file;
   command += " --answers no </dev/null >" + out + " 2>" + err;
