@@ -210,19 +210,8 @@ bool SerialArm::WrapIntoLimits(double* q, const double* reference) const {
 }
 
 Pose SerialArm::LinkTransform(int i, double q_i) const {
-  const std::size_t r = static_cast<std::size_t>(i - 1);
-  const DhRow& row = rows_[r];
-  const double theta = q_i + row.offset;
-  const double ct = std::cos(theta);
-  const double st = std::sin(theta);
-  const double ca = cos_alpha_[r];
-  const double sa = sin_alpha_[r];
-  Pose t;
-  t.matrix() << ct, -st * ca, st * sa, row.a * ct,  //
-      st, ct * ca, -ct * sa, row.a * st,            //
-      0.0, sa, ca, row.d,                           //
-      0.0, 0.0, 0.0, 1.0;
-  return t;
+  const double theta = q_i + rows_[static_cast<std::size_t>(i - 1)].offset;
+  return LinkTransformCosSin(i, std::cos(theta), std::sin(theta));
 }
 
 Pose SerialArm::LinkTransformCosSin(int i, double ct, double st) const {

@@ -29,7 +29,8 @@ struct Options {
   bool commands = false;
   commands::Options commands_options;
   /// With a robot arm in the workspace: every step's grasp reached and its
-  /// path planned, the order changed around blocked paths.
+  /// path planned; a path blocked by a part that a later task moves makes the
+  /// planner put that task earlier.
   bool robot_paths = true;
 };
 
