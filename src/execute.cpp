@@ -16,7 +16,9 @@
 #include "tenon/core/text.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/execution/executor.hpp"
+#include "tenon/pipeline/pipeline.hpp"
 #include "tenon/workspace/operation.hpp"
+#include "warnings.hpp"
 
 namespace tenon::cli {
 
@@ -54,8 +56,7 @@ int Execute(const Options& options, const ExecuteArgs& args) {
   if (options.geometry) model.emplace(ws);
 
   planner::PlanOptions plan_options;
-  plan_options.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
-                                                          : planner::SearchStrategy::kConflictDirected;
+  plan_options.search = pipeline::SearchStrategyNamed(options.search).value_or(planner::SearchStrategy::kConflictDirected);
   if (options.max_steps > 0) plan_options.max_steps = options.max_steps;
   planner::ChainAnswerer chain;
   std::optional<assembly::GeometryAnswerer> by_geometry;
@@ -73,9 +74,16 @@ int Execute(const Options& options, const ExecuteArgs& args) {
   execution::Executor executor(ws, model ? &*model : nullptr, plan_options);
   std::string reason;
   if (!executor.Prepare(reason)) {
-    std::cerr << "infeasible: " << reason << "\n";
-    const planner::PlanStatus status = executor.initial_plan().status;
-    return status == planner::PlanStatus::kUndecided ? 3 : 1;
+    // No plan to run. With --json the document says so (one document on
+    // every outcome, docs/cli.md); the reason goes to stderr as well.
+    const bool undecided = executor.initial_plan().status == planner::PlanStatus::kUndecided;
+    if (options.json) {
+      Json out = {{"status", undecided ? "undecided" : "infeasible"}, {"reason", reason}};
+      AddWarnings(out);
+      std::cout << out.dump(2) << "\n";
+    }
+    std::cerr << (undecided ? "undecided: " : "infeasible: ") << reason << "\n";
+    return undecided ? 3 : 1;
   }
   execution::ExecuteOptions run_options;
   if (!args.faults.empty()) run_options.faults = execution::LoadFaults(args.faults, executor.Scope());
@@ -86,9 +94,11 @@ int Execute(const Options& options, const ExecuteArgs& args) {
 
   if (args.trials == 0) {
     const execution::RunResult run = executor.Run(run_options);
-    if (options.json)
-      std::cout << execution::RunJson(ws, run, PlanJson(run.plan, run.steps));
-    else
+    if (options.json) {
+      Json out = Json::parse(execution::RunJson(ws, run, PlanJson(run.plan, run.steps)));
+      AddWarnings(out);
+      std::cout << out.dump(2) << "\n";
+    } else
       std::cout << execution::RunText(ws, run);
     if (!run.assembled) {
       std::cerr << "failed: " << run.reason << "\n";
@@ -130,6 +140,7 @@ int Execute(const Options& options, const ExecuteArgs& args) {
                 {"failures_by_kind", failures},
                 {"repairs_by_kind", repairs},
                 {"unrecoverable", unrecoverable}};
+    AddWarnings(out);
     std::cout << out.dump(2) << "\n";
   } else {
     std::ostringstream os;

@@ -60,8 +60,7 @@ int ExitStatus(planner::PlanStatus status) {
 pipeline::Outcome RunPipeline(const Workspace& ws, const Options& options, const assembly::GeometricModel* model) {
   pipeline::Options run;
   run.plan.trace = options.trace;
-  run.plan.search = options.search == "chronological" ? planner::SearchStrategy::kChronological
-                                                      : planner::SearchStrategy::kConflictDirected;
+  run.plan.search = pipeline::SearchStrategyNamed(options.search).value_or(planner::SearchStrategy::kConflictDirected);
   if (options.max_steps > 0) run.plan.max_steps = options.max_steps;
   run.model = model;
   // What the solid model does not answer goes to the user or the flag.

@@ -49,4 +49,10 @@ Outcome Run(const Workspace& workspace, const Options& options) {
   return out;
 }
 
+std::optional<planner::SearchStrategy> SearchStrategyNamed(std::string_view name) {
+  if (name == "fast") return planner::SearchStrategy::kConflictDirected;
+  if (name == "chronological") return planner::SearchStrategy::kChronological;
+  return std::nullopt;
+}
+
 }  // namespace tenon::pipeline

@@ -77,15 +77,15 @@ struct PlanArgs {
 /// the outcome holds the refinement; with an arm, the robot's paths check it.
 pipeline::Outcome RunPlan(const Workspace& ws, const PlanArgs& args, const assembly::GeometricModel* model,
                           bool with_commands = false) {
-  if (args.search != "fast" && args.search != "chronological")
+  const std::optional<planner::SearchStrategy> strategy = pipeline::SearchStrategyNamed(args.search);
+  if (!strategy)
     throw InvalidInput(SourceLocation{}, "search: `" + args.search + "` is not fast or chronological");
   if (args.answers && *args.answers != "yes" && *args.answers != "no")
     throw InvalidInput(SourceLocation{}, "answers: `" + *args.answers + "` is not yes, no or None");
   if (args.max_steps < 0) throw InvalidInput(SourceLocation{}, "max_steps: must be >= 0");
   pipeline::Options options;
   options.plan.trace = args.trace;
-  options.plan.search = args.search == "chronological" ? planner::SearchStrategy::kChronological
-                                                       : planner::SearchStrategy::kConflictDirected;
+  options.plan.search = *strategy;
   if (args.max_steps > 0) options.plan.max_steps = args.max_steps;
   options.model = model;
   std::optional<planner::FixedAnswerer> fallback;

@@ -201,6 +201,7 @@ class Checker:
         "plan": {"planned": 0, "infeasible": 1, "undecided": 3},
         "solve": {"solved": 0, "inconsistent": 1, "undecided": 3},
         "access": {"answered": 0, "infeasible": 1, "undecided": 3},
+        "execute": {"assembled": 0, "failed": 1, "infeasible": 1, "undecided": 3},
     }
 
     def check_document(self, args, kind, what=None):
@@ -218,6 +219,10 @@ class Checker:
             return document
         self.expect_valid(kind, document, what)
         table = self.STATUS_EXIT.get(kind.replace("commands", "plan"))
+        if kind == "execute" and isinstance(document, dict) and "trials" in document:
+            table = None  # --trials: the rates, exit 0 whatever they are
+            if status != 0:
+                self.fail(what, "--trials exits %d" % status)
         if table and isinstance(document, dict) and table.get(document.get("status")) != status:
             if not (kind == "plan" and "commands_failure" in document and status == 1):
                 self.fail(what, "status %r with exit %d" % (document.get("status"), status))
@@ -265,6 +270,20 @@ class Checker:
         runs.append((["access", "examples/huber.yaml", "--json", "--after", "9", "--feature", "part-a.a4"], "error"))
         runs.append((["access", "examples/huber.yaml", "--json", "--after", "1", "--feature", "part-a.zz"], "error"))
         runs.append((["validate", "no-such-file.yaml", "--json"], "error"))
+        # The simulated execution: runs with random and filed faults (assembled
+        # after repairs, failed), the trials' rates, no plan to run, bad faults.
+        for f in examples + extra:
+            runs.append((["execute", f, "--json", "--answers", "no"], "execute"))
+        for f in examples + ["tests/data/motion/cell.yaml"]:
+            for seed in ("1", "2", "3"):
+                runs.append((["execute", f, "--json", "--answers", "no", "--fault-rate", "0.3", "--seed", seed], "execute"))
+            runs.append((["execute", f, "--json", "--answers", "no", "--fault-rate", "0.2", "--trials", "4"], "execute"))
+        for f in self.files("tests/docs/faults", (".yaml",)):
+            name = os.path.basename(f)
+            target = "examples/torras.yaml" if name.startswith("torras") else "examples/huber.yaml"
+            runs.append((["execute", target, "--json", "--answers", "no", "--faults", f],
+                         "error" if name.startswith("no-such") else "execute"))
+        runs.append((["execute", "examples/huber.yaml", "--json", "--fault-rate", "1.5"], "error"))
         return runs
 
     def first_feature(self, f):

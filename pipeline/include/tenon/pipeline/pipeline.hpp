@@ -5,6 +5,7 @@
 // Python module both plan through `Run`, so they give the same answers.
 
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "tenon/assembly/geometric_model.hpp"
@@ -43,5 +44,11 @@ struct Outcome {
 };
 
 Outcome Run(const Workspace& workspace, const Options& options);
+
+/// The search strategy a user names: "fast" (conflict-directed, the default)
+/// or "chronological" (the paper's backtracking); none for another name. The
+/// command line and the Python module read `--search` / `search=` with it.
+std::optional<planner::SearchStrategy> SearchStrategyNamed(std::string_view name);
+
 
 }  // namespace tenon::pipeline
