@@ -11,6 +11,7 @@
 #include "warnings.hpp"
 #include "tenon/core/text.hpp"
 #include "tenon/workspace/loader.hpp"
+#include "tenon/workspace/task_language.hpp"
 
 namespace tenon::cli {
 
@@ -18,39 +19,13 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-/// The one name among `names` that is `wanted`, else the one that is
-/// `wanted` case-insensitively (as tasks name objects); nullopt when none,
-/// or several, match.
-std::optional<std::string> Match(const std::vector<std::string>& names, const std::string& wanted, bool* several) {
-  for (const std::string& n : names)
-    if (n == wanted) return n;
-  std::vector<std::string> matches;
-  for (const std::string& n : names)
-    if (Lower(n) == Lower(wanted)) matches.push_back(n);
-  *several = matches.size() > 1;
-  if (matches.size() == 1) return matches.front();
-  return std::nullopt;
-}
-
 /// The feature named by --feature OBJECT.FEATURE, names matched as tasks
 /// match them. Throws InvalidInput naming what is wrong.
 FeatureId ResolveFeature(const Workspace& ws, const std::string& text) {
-  const auto fail = [&](const std::string& why) {
-    throw InvalidInput(SourceLocation{}, "--feature " + text + ": " + why);
-  };
-  const auto dot = text.find('.');
-  if (dot == std::string::npos) fail("no such feature (expected OBJECT.FEATURE)");
-  std::vector<std::string> objects;
-  for (const Object& o : ws.objects) objects.push_back(o.name);
-  bool several = false;
-  const auto object = Match(objects, text.substr(0, dot), &several);
-  if (!object) fail(several ? "`" + text.substr(0, dot) + "` matches several objects" : "no such feature (no object named `" + text.substr(0, dot) + "`)");
-  const Object& o = *ws.FindObject(*object);
-  std::vector<std::string> features;
-  for (const Feature& f : o.features) features.push_back(f.name);
-  const auto feature = Match(features, text.substr(dot + 1), &several);
-  if (!feature) fail(several ? "`" + text.substr(dot + 1) + "` matches several features of " + o.name : "no such feature (expected OBJECT.FEATURE)");
-  return FeatureId{ws.ObjectIndex(o.name), o.FeatureIndex(*feature)};
+  std::string why;
+  const std::optional<FeatureId> id = FeatureNamed(ws, text, &why);
+  if (!id) throw InvalidInput(SourceLocation{}, "--feature " + text + ": " + why);
+  return *id;
 }
 
 /// The answer when there is no verdict: the plan failed, or the check could

@@ -31,6 +31,7 @@
 #include "tenon/solver/problem.hpp"
 #include "tenon/solver/solve.hpp"
 #include "tenon/workspace/loader.hpp"
+#include "tenon/workspace/task_language.hpp"
 #include "tenon/workspace/operation.hpp"
 
 namespace py = pybind11;
@@ -159,40 +160,20 @@ py::dict Plan(const WorkspaceHandle& h, const PlanArgs& args, bool with_commands
   return PlanDict(RunPlan(*h.ws, args, model ? &*model : nullptr, with_commands), args, with_commands);
 }
 
-/// The name among `names` that is `wanted`, else the unique case-insensitive
-/// match (as `tenon access --feature` matches).
-std::optional<std::string> Match(const std::vector<std::string>& names, const std::string& wanted) {
-  for (const std::string& n : names)
-    if (n == wanted) return n;
-  std::vector<std::string> matches;
-  for (const std::string& n : names)
-    if (Lower(n) == Lower(wanted)) matches.push_back(n);
-  if (matches.size() == 1) return matches.front();
-  return std::nullopt;
-}
-
 py::dict Access(const WorkspaceHandle& h, int after, const std::string& feature, const PlanArgs& args) {
   const Workspace& ws = *h.ws;
-  const auto fail = [&](const std::string& why) { throw InvalidInput(SourceLocation{}, "feature " + feature + ": " + why); };
-  const auto dot = feature.find('.');
-  if (dot == std::string::npos) fail("no such feature (expected OBJECT.FEATURE)");
-  std::vector<std::string> objects;
-  for (const Object& o : ws.objects) objects.push_back(o.name);
-  const auto object = Match(objects, feature.substr(0, dot));
-  if (!object) fail("no object named `" + feature.substr(0, dot) + "`");
-  const Object& o = *ws.FindObject(*object);
-  std::vector<std::string> features;
-  for (const Feature& f : o.features) features.push_back(f.name);
-  const auto fname = Match(features, feature.substr(dot + 1));
-  if (!fname) fail("no feature named `" + feature.substr(dot + 1) + "` on " + o.name);
+  std::string why;
+  const std::optional<FeatureId> id = FeatureNamed(ws, feature, &why);
+  if (!id) throw InvalidInput(SourceLocation{}, "feature " + feature + ": " + why);
+  const Object& o = ws.objects[static_cast<std::size_t>(id->object)];
+  const std::string& fname = o.features[static_cast<std::size_t>(id->feature)].name;
   if (after < 0 || after > static_cast<int>(ws.tasks.size()))
     throw InvalidInput(SourceLocation{}, "after " + std::to_string(after) + ": must be 0 to " +
                                              std::to_string(ws.tasks.size()) + ", the number of tasks");
-  const FeatureId id{ws.ObjectIndex(o.name), o.FeatureIndex(*fname)};
   const assembly::GeometricModel model(ws);
   const planner::PlanResult plan = RunPlan(ws, args, args.geometry ? &model : nullptr).plan;
   py::dict out;
-  out["feature"] = o.name + "." + *fname;
+  out["feature"] = o.name + "." + fname;
   out["after"] = after;
   out["blocked_by"] = py::list();
   out["accessible"] = py::none();
@@ -207,7 +188,7 @@ py::dict Access(const WorkspaceHandle& h, int after, const std::string& feature,
     const int node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
     model.Execute(state, t, node, plan.goals[static_cast<std::size_t>(t)].mating);
   }
-  const geometry::AccessResult a = model.Check(state, id);
+  const geometry::AccessResult a = model.Check(state, *id);
   if (a.status == geometry::AccessStatus::kUndecided) {
     out["status"] = "undecided";
     out["explanation"] = a.reason;

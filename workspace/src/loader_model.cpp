@@ -347,15 +347,13 @@ void ModelBuilder::ReadTasks(const Node& n, Workspace& ws) {
       for (std::string* operand : {&task.first, &task.second}) {
         if (ws.FindObject(*operand)) continue;
         // Instructions are case-insensitive: a unique case-insensitive match is the object.
-        std::vector<std::string> matches;
-        for (const Object& o : ws.objects)
-          if (Lower(o.name) == Lower(*operand)) matches.push_back(o.name);
-        if (matches.size() == 1) {
-          *operand = matches[0];
+        const int match = MatchName(ws.objects.size(), [&](std::size_t i) -> const std::string& { return ws.objects[i].name; }, *operand);
+        if (match >= 0) {
+          *operand = ws.objects[static_cast<std::size_t>(match)].name;
         } else {
           v_.Error(t, what + " \"" + Echo(t.Scalar()) + "\": " +
-                       (matches.empty() ? "no object named `" + Echo(*operand) + "`"
-                                        : "`" + Echo(*operand) + "` matches several objects"));
+                       (match == -1 ? "no object named `" + Echo(*operand) + "`"
+                                    : "`" + Echo(*operand) + "` matches several objects"));
           ok = false;
         }
       }
@@ -370,10 +368,9 @@ void ModelBuilder::ReadTasks(const Node& n, Workspace& ws) {
         if (!ok || feature->empty() || !whole_objects_.count(*object_name)) continue;
         const Object* object = ws.FindObject(*object_name);
         if (!object || PinnedFeature(*object, *feature) >= 0) continue;
-        std::size_t alike = 0;
-        for (const Feature& f : object->features) alike += Lower(f.name) == Lower(*feature);
+        const bool several = MatchName(object->features.size(), [&](std::size_t i) -> const std::string& { return object->features[i].name; }, *feature) == -2;
         v_.Error(t, what + " \"" + Echo(t.Scalar()) + "\": `" + Echo(*feature) + "` " +
-                        (alike > 1 ? "matches several features of " + *object_name + " (write it as it is named)"
+                        (several ? "matches several features of " + *object_name + " (write it as it is named)"
                                    : "is no feature of " + *object_name + " (a task names a feature as OBJECT.FEATURE)"));
         ok = false;
       }

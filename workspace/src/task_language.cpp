@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,14 +90,31 @@ std::string InstructionText(const Task& task) {
 
 int PinnedFeature(const Object& object, std::string_view name) {
   if (name.empty()) return -1;
-  if (const int exact = object.FeatureIndex(name); exact >= 0) return exact;
-  int found = -2;
-  for (std::size_t i = 0; i < object.features.size(); ++i) {
-    if (Lower(object.features[i].name) != Lower(std::string(name))) continue;
-    if (found != -2) return -2;
-    found = static_cast<int>(i);
+  const int found = MatchName(object.features.size(), [&](std::size_t i) -> const std::string& { return object.features[i].name; }, name);
+  return found >= 0 ? found : -2;
+}
+
+std::optional<FeatureId> FeatureNamed(const Workspace& ws, std::string_view text, std::string* why) {
+  const auto dot = text.find('.');
+  if (dot == std::string_view::npos) {
+    *why = "no such feature (expected OBJECT.FEATURE)";
+    return std::nullopt;
   }
-  return found;
+  const std::string_view object_name = text.substr(0, dot), feature_name = text.substr(dot + 1);
+  const int o = MatchName(ws.objects.size(), [&](std::size_t i) -> const std::string& { return ws.objects[i].name; }, object_name);
+  if (o < 0) {
+    *why = o == -2 ? "`" + std::string(object_name) + "` matches several objects"
+                   : "no such feature (no object named `" + std::string(object_name) + "`)";
+    return std::nullopt;
+  }
+  const Object& object = ws.objects[static_cast<std::size_t>(o)];
+  const int f = MatchName(object.features.size(), [&](std::size_t i) -> const std::string& { return object.features[i].name; }, feature_name);
+  if (f < 0) {
+    *why = f == -2 ? "`" + std::string(feature_name) + "` matches several features of " + object.name
+                   : "no such feature (no feature named `" + std::string(feature_name) + "` on " + object.name + ")";
+    return std::nullopt;
+  }
+  return FeatureId{o, f};
 }
 
 std::vector<Diagnostic> CheckPinnedFeatures(const Workspace& ws) {

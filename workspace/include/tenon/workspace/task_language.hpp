@@ -2,6 +2,7 @@
 // The task language of the workspace format: instructions and order
 // constraints, parsed word by word, case-insensitively.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,11 @@ std::string InstructionText(const Task& task);
 /// case-insensitively. -1 when `name` is empty; -2 when no feature (or more
 /// than one) matches.
 int PinnedFeature(const Object& object, std::string_view name);
+
+/// The feature `OBJECT.FEATURE` of the workspace, both names matched as task
+/// words are; none, with `why` saying what is wrong (no dot, no such object
+/// or feature, a name that matches several), when it names no feature.
+std::optional<FeatureId> FeatureNamed(const Workspace& workspace, std::string_view text, std::string* why);
 
 /// Located errors for the pinned features of the workspace's tasks that name
 /// no feature of their object (empty when every pin resolves).
