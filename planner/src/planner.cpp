@@ -301,7 +301,7 @@ void ReportPlan(const Workspace& ws, const Database& db, const SearchOutcome& be
     choice.operation = ws.tasks[t].operation;
     choice.mating = chosen.mating;
     for (const MatingPair& p : chosen.mating) choice.mating_names.emplace_back(db.Name(p.first), db.Name(p.second));
-    choice.description = chosen.description;
+    choice.description = Describe(chosen, db);
     choice.confidence = chosen.confidence;
     choice.alternatives = static_cast<int>(goal.choice_points.size());
     choice.op = chosen.op;

@@ -39,7 +39,7 @@ void Presenter::Emit(const SearchEvent& e) {
       for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.second) + ")";
       for (const MatingPair& p : current.mating) pre += " (ACCESSIBLE " + db_.Name(p.first) + ")";
       trace_.Line("Object Level Goal: " + GoalText(current.task) + ".");
-      trace_.Line("  Feature Level Subgoal: " + current.description + ".");
+      trace_.Line("  Feature Level Subgoal: " + Describe(current, db_) + ".");
       trace_.Line("  Accessibility preconditions:" + pre);
       return;
     }

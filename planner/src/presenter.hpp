@@ -52,7 +52,8 @@ class Presenter : public EventSink {
   void NoPlan(bool infeasible, const std::string& explanation);
 
  private:
-  const std::string& Description(int node) const { return net_.nodes[static_cast<std::size_t>(node)].description; }
+  /// A feature-level node's text (made here: the network does not hold it).
+  std::string Description(int node) const { return Describe(net_.nodes[static_cast<std::size_t>(node)], db_); }
   const std::string& GoalText(int task) const { return net_.Goal(task).description; }
 
   const Workspace& ws_;

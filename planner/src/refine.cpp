@@ -129,7 +129,6 @@ void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
         node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
     node.rules_applied.emplace_back("operation-constraints");
     node.confidence = 1.0 / static_cast<double>(count);
-    node.description = Describe(node, db_);
     accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
   }
   net_.nodes[static_cast<std::size_t>(goal)].subgoals = std::move(accepted);

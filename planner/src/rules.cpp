@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <span>
 #include <tuple>
 
 #include "tenon/planner/rulebase.hpp"
@@ -23,14 +24,14 @@ GoalNode& Node(GoalNetwork& net, int i) { return net.nodes[static_cast<std::size
 
 // ---- Heuristics --------------------------------------------------------------
 
-void TraceConfidences(RuleContext& ctx, const std::vector<int>& subgoals) {
+void TraceConfidences(RuleContext& ctx, std::span<const int> subgoals) {
   if (!ctx.trace.enabled()) return;
   for (int s : subgoals)
     ctx.trace.Line("  " + Describe(Node(ctx.network, s), ctx.database) + "  " + Num(Node(ctx.network, s).confidence));
 }
 
 /// The subgoal with the highest confidence, ties going to the last enumerated.
-int Best(const GoalNetwork& net, const std::vector<int>& subgoals) {
+int Best(const GoalNetwork& net, std::span<const int> subgoals) {
   int best = -1;
   for (int s : subgoals) {
     const GoalNode& n = net.nodes[static_cast<std::size_t>(s)];
@@ -188,7 +189,7 @@ class ProfileContainment : public ConstraintRule {
 
 }  // namespace
 
-bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std::vector<int>& promoted) {
+bool Reweight(GoalNetwork& network, std::span<const int> subgoals, const std::vector<int>& promoted) {
   if (promoted.empty() || promoted.size() == subgoals.size()) return false;
   double taken = 0;
   for (int s : subgoals) {

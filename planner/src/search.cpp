@@ -461,7 +461,7 @@ PairCheck Search::Check(int a, int b) {
         q.task = te;
         q.mating = Node(earlier).mating;
         q.feature = f;
-        q.text = "The goal is to execute the operation " + Node(earlier).description + ". Will the feature " +
+        q.text = "The goal is to execute the operation " + Describe(Node(earlier), db_) + ". Will the feature " +
                  db_.Name(f) + " be accessible after execution of this operation?";
         std::optional<Answer> answer = options_.answerer ? options_.answerer->Ask(q) : std::nullopt;
         cache_.answers[qkey] = answer;
@@ -711,7 +711,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
     events_.Emit(e);
   };
   for (int node : domain_[static_cast<std::size_t>(t)]) {
-    Attempt attempt{t, Node(node).description, false, {}};
+    Attempt attempt{t, Describe(Node(node), db_), false, {}};
     if (fast_ && pruned_[static_cast<std::size_t>(node)] >= 0) {
       // Already ruled out by a later goal's choice; the record says why.
       const int by = pruned_[static_cast<std::size_t>(node)];

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <span>
+#include <string_view>
 
 #include "tenon/workspace/loader.hpp"
+#include "tenon/planner/compact_list.hpp"
 #include "tenon/planner/planner.hpp"
+#include "tenon/planner/rulebase.hpp"
 
 namespace tp = tenon::planner;
 
@@ -16,7 +20,7 @@ tenon::Workspace Example(const std::string& name) {
   return tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/examples/" + name);
 }
 
-bool Has(const std::vector<tp::Condition>& conditions, tp::Condition::Kind kind, const tenon::Workspace& ws,
+bool Has(std::span<const tp::Condition> conditions, tp::Condition::Kind kind, const tenon::Workspace& ws,
          const std::string& feature) {
   return std::any_of(conditions.begin(), conditions.end(), [&](const tp::Condition& c) {
     const auto& o = ws.objects[static_cast<std::size_t>(c.feature.object)];
@@ -36,8 +40,8 @@ TEST(GoalNetwork, HuberSlotsHoldPreconditionsPostconditionsAndEffects) {
   const tp::GoalNode& g1 = r.network.nodes[0];
   EXPECT_EQ(g1.level, tp::GoalNode::Level::kObject);
   EXPECT_EQ(g1.node_type, tp::GoalNode::NodeType::kOr);
-  EXPECT_EQ(g1.successors, std::vector<int>{1});
-  EXPECT_EQ(r.network.nodes[1].preceding, std::vector<int>{0});
+  EXPECT_EQ(g1.successors.ToVector(), std::vector<int>{1});
+  EXPECT_EQ(r.network.nodes[1].preceding.ToVector(), std::vector<int>{0});
   ASSERT_EQ(g1.subgoals.size(), 1u);
   EXPECT_EQ(r.network.nodes[static_cast<std::size_t>(g1.subgoals[0])].parent, 0);
   EXPECT_EQ(g1.choice_points.size(), 2u);
@@ -62,6 +66,66 @@ TEST(GoalNetwork, ArbibCloseFitConsumesTheHole) {
   ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
   EXPECT_TRUE(Has(r.network.nodes[0].effects, tp::Condition::Kind::kConsumed, ws, "part-e.e2"));
   EXPECT_EQ(r.network.nodes[0].choice_points.size(), 3u);
+}
+
+TEST(GoalNetwork, FeatureLevelNodesAreSmallAndDescribedOnDemand) {
+  // One node per admitted pairing: 110,040 on the 892-task benchmark
+  // (benchmarks/README.md). With a std::vector per list a node was 360 bytes.
+  EXPECT_LE(sizeof(tp::GoalNode), 200u);
+  const auto ws = Example("huber.yaml");
+  tp::FixedAnswerer yes(true);
+  tp::PlanOptions options;
+  options.answerer = &yes;
+  const auto r = tp::Plan(ws, options);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
+  const tp::GoalNode& goal = r.network.Goal(0);
+  EXPECT_EQ(goal.description, "(fit part-b in part-a)");
+  const tp::GoalNode& chosen = r.network.nodes[static_cast<std::size_t>(goal.subgoals.front())];
+  EXPECT_EQ(chosen.level, tp::GoalNode::Level::kFeature);
+  EXPECT_TRUE(chosen.description.empty()) << "a feature-level node's text is made when asked for";
+  EXPECT_EQ(r.goals[0].description, "(fit feature b1 of part-b in feature a3 of part-a)");
+  ASSERT_EQ(chosen.rules_applied.size(), 1u);
+  EXPECT_EQ(chosen.rules_applied[0], "operation-constraints");
+}
+
+TEST(CompactList, BehavesAsAVectorInOnePointer) {
+  EXPECT_EQ(sizeof(tp::CompactList<tp::Condition>), sizeof(void*));
+  tp::CompactList<int> a;
+  EXPECT_TRUE(a.empty());
+  EXPECT_EQ(a.begin(), a.end());
+  for (int i = 0; i < 100; ++i) a.push_back(i);
+  ASSERT_EQ(a.size(), 100u);
+  EXPECT_EQ(a.front(), 0);
+  EXPECT_EQ(a.back(), 99);
+  a.push_back(a[3]);  // an element of its own, while it grows
+  EXPECT_EQ(a.back(), 3);
+  a.erase(a.begin() + 1);
+  EXPECT_EQ(a[1], 2);
+  EXPECT_EQ(a.size(), 100u);
+  tp::CompactList<int> b = a;  // a copy owns its own block
+  b[0] = 42;
+  EXPECT_EQ(a[0], 0);
+  EXPECT_FALSE(a == b);
+  b[0] = 0;
+  EXPECT_TRUE(a == b);
+  tp::CompactList<int> c = std::move(b);
+  EXPECT_TRUE(b.empty());  // NOLINT: moved-from lists are empty
+  EXPECT_EQ(c.size(), 100u);
+  c = {7};
+  EXPECT_EQ(c.ToVector(), std::vector<int>{7});
+  c = std::vector<int>{1, 2, 3};
+  EXPECT_EQ(c.ToVector(), (std::vector<int>{1, 2, 3}));
+  c.assign(a.begin(), a.begin() + 2);
+  EXPECT_EQ(c.ToVector(), (std::vector<int>{0, 2}));
+  c.clear();
+  EXPECT_TRUE(c.empty());
+  tp::CompactList<std::string_view> names;
+  names.emplace_back("make-guess");
+  EXPECT_EQ(names.front(), "make-guess");
+  tp::CompactList<tp::Condition> conditions;
+  conditions.push_back({tp::Condition::Kind::kConsumed, {1, 2}, 3});
+  EXPECT_EQ(conditions[0].feature.feature, 2);
+  EXPECT_EQ(conditions[0].from_goal, 3);
 }
 
 TEST(GoalNetwork, TorrasOperatorStructureHoldsDistances) {

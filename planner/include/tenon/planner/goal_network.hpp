@@ -2,11 +2,13 @@
 // The goal network of section 4.2 of the paper and the operator structures of
 // its figure 5.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "tenon/planner/compact_list.hpp"
 #include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/workspace.hpp"
 
@@ -23,31 +25,38 @@ struct Condition {
 };
 
 /// A node of the goal network (section 4.2), at the object or feature level.
+/// The network holds one feature-level node per admitted pairing (110,040
+/// on the 892-task benchmark of benchmarks/README.md), so a node is kept
+/// small: its lists are `CompactList`s (one pointer when empty), and a
+/// feature-level node's text is made when asked for (`Describe`,
+/// tenon/planner/rulebase.hpp) instead of being held.
 struct GoalNode {
-  enum class Level { kObject, kFeature, kSpatialRelation, kPrimitiveAction };
-  enum class NodeType { kAnd, kOr };
+  enum class Level : std::uint8_t { kObject, kFeature, kSpatialRelation, kPrimitiveAction };
+  enum class NodeType : std::uint8_t { kAnd, kOr };
 
+  /// Object-level goals: `(fit part-b in part-a)`. Empty for a feature-level
+  /// node: its text is `Describe(node, database)`.
   std::string description;
   Level level = Level::kObject;
   NodeType node_type = NodeType::kOr;
-  int parent = -1;                    ///< index in GoalNetwork::nodes
-  std::vector<int> preceding;         ///< object-level goals that must come first
-  std::vector<int> successors;        ///< object-level goals that must come after
-  std::vector<int> subgoals;          ///< feature-level nodes still under consideration
-  std::vector<Condition> preconditions;
-  std::vector<Condition> postconditions;
-  std::vector<Condition> effects;
-  std::vector<int> choice_points;     ///< deferred feature-level nodes, best first
-  std::vector<std::string_view> heuristics_applied;  ///< rule names (static strings)
-  std::vector<std::string_view> rules_applied;
+  int parent = -1;                      ///< index in GoalNetwork::nodes
+  CompactList<int> preceding;           ///< object-level goals that must come first
+  CompactList<int> successors;          ///< object-level goals that must come after
+  CompactList<int> subgoals;            ///< feature-level nodes still under consideration
+  CompactList<Condition> preconditions;
+  CompactList<Condition> postconditions;
+  CompactList<Condition> effects;
+  CompactList<int> choice_points;       ///< deferred feature-level nodes, best first
+  CompactList<std::string_view> heuristics_applied;  ///< rule names (static strings)
+  CompactList<std::string_view> rules_applied;
 
   // Feature-level nodes: the candidate mating features.
   std::vector<MatingPair> mating;
   double confidence = 0;
   int enumeration_index = -1;  ///< order of enumeration within the goal (ties go to the last)
+  int task = -1;               ///< 0-based task of the object-level goal
   OperatorStructure op;
   double size_difference = 0;  ///< sum over pairs of receiver size minus insertion size
-  int task = -1;               ///< 0-based task of the object-level goal
 };
 
 /// The network: object-level goals and their feature-level subgoals. A

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,7 +91,7 @@ class Rulebase {
 /// Section 4.4: demoted subgoals are halved, the total taken from them is
 /// shared equally by the promoted ones. A promotion of none or of all changes
 /// nothing; returns whether anything changed.
-bool Reweight(GoalNetwork& network, const std::vector<int>& subgoals, const std::vector<int>& promoted);
+bool Reweight(GoalNetwork& network, std::span<const int> subgoals, const std::vector<int>& promoted);
 
 /// Paper-style text of a feature-level subgoal, e.g.
 /// `(fit feature b1 of part-b in feature a3 of part-a)`.
