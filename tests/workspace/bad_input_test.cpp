@@ -274,7 +274,17 @@ TEST(BadInput, SyntaxErrorsSayWhatIsWrong) {
   EXPECT_EQ(quote[0].location.column, 12);  // the opening quote
   const auto tab = Diagnose("109-tab-indentation.yaml");
   ASSERT_EQ(tab.size(), 1u);
-  EXPECT_NE(tab[0].message.find("tab character"), std::string::npos) << tab[0].Format();
+  EXPECT_NE(tab[0].message.find("a tab indents this line"), std::string::npos) << tab[0].Format();
+  // libfyaml's "missing comma in flow sequence", in our words: what is
+  // missing, and where the unclosed bracket was opened.
+  const auto bracket = Diagnose("008-unclosed-bracket.yaml");
+  ASSERT_EQ(bracket.size(), 1u);
+  EXPECT_EQ(bracket[0].message,
+            "not valid YAML: a `,` between two items, or the `]` that ends the sequence opened by `[` at 5:11, is "
+            "missing before this")
+      << bracket[0].Format();
+  EXPECT_EQ(bracket[0].location.line, 7);
+  EXPECT_EQ(bracket[0].location.column, 10);
   const auto name = Diagnose("110-ten-thousand-character-name.yaml");
   ASSERT_EQ(name.size(), 1u);
   EXPECT_NE(name[0].message.find("a name of 10001 characters"), std::string::npos) << name[0].Format();

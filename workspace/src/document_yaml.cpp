@@ -247,6 +247,26 @@ bool ReadYaml(std::string_view text, const LoadLimits& limits, Diagnostics& diag
         message = std::string("the file ends before the `") + text[at] + "` opened here is closed (" + message + ")";
       }
     }
+    // Two more of libfyaml's messages in our words, at its location.
+    const bool in_sequence = message.rfind("missing comma in flow sequence", 0) == 0;
+    const bool in_mapping = message.rfind("missing comma in flow mapping", 0) == 0;
+    if (in_sequence || in_mapping) {
+      const char open_bracket = in_sequence ? '[' : '{', close_bracket = in_sequence ? ']' : '}';
+      message = std::string("a `,` between two items, or the `") + close_bracket + "` that ends the " +
+                (in_sequence ? "sequence" : "mapping");
+      for (std::size_t i = depth; i-- > 0;) {
+        const std::size_t at = stack[i].pos;
+        if (at < text.size() && text[at] == open_bracket) {
+          const auto [open_line, open_column] = doc.LineColumn(at);
+          message += std::string(" opened by `") + open_bracket + "` at " + std::to_string(open_line) + ":" +
+                     std::to_string(open_column);
+          break;
+        }
+      }
+      message += ", is missing before this";
+    } else if (message.find("tab character") != std::string::npos && message.find("indentation") != std::string::npos) {
+      message = "a tab indents this line: YAML indents with spaces only";
+    }
     diag.Error(diag.Loc(line, column), "not valid YAML: " + message);
     return false;
   }

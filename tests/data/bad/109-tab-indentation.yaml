@@ -1,4 +1,4 @@
-# expect: tab character may not be used as indentation
+# expect: a tab indents this line: YAML indents with spaces only
 tenon: 1
 objects:
   block:
