@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "tenon/workspace/loader.hpp"
+#include "tenon/planner/database.hpp"
 #include "tenon/planner/planner.hpp"
+#include "tenon/planner/rulebase.hpp"
 
 namespace tp = tenon::planner;
 
@@ -20,10 +22,15 @@ tenon::Workspace Load(const std::string& name) {
   return tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/examples/" + name);
 }
 
+/// The paper-style text of a feature-level node (the network does not hold it).
+std::string Text(const tp::PlanResult& r, int c, const tenon::Workspace& ws) {
+  return tp::Describe(r.network.nodes[static_cast<std::size_t>(c)], tp::Database(ws));
+}
+
 /// Confidence of the feature-level subgoal described as `text` of task `t`.
-double Confidence(const tp::PlanResult& r, int t, const std::string& text) {
+double Confidence(const tp::PlanResult& r, int t, const std::string& text, const tenon::Workspace& ws) {
   for (int c : r.network.Candidates(t))
-    if (r.network.nodes[static_cast<std::size_t>(c)].description == text)
+    if (Text(r, c, ws) == text)
       return r.network.nodes[static_cast<std::size_t>(c)].confidence;
   ADD_FAILURE() << "no candidate " << text << " for task " << t + 1;
   return -1;
@@ -58,15 +65,15 @@ TEST(PlannerGolden, HuberCandidatesConfidencesAndPlan) {
   const std::string b1 = "(fit feature b1 of part-b in feature a3 of part-a)";
   const std::string b2 = "(fit feature b2 of part-b in feature a3 of part-a)";
   const std::string b4 = "(fit feature b4 of part-b in feature a3 of part-a)";
-  EXPECT_NEAR(Confidence(r, 0, b1), 0.833333, 1e-4);
-  EXPECT_NEAR(Confidence(r, 0, b2), 0.083333, 1e-4);
-  EXPECT_NEAR(Confidence(r, 0, b4), 0.083333, 1e-4);
+  EXPECT_NEAR(Confidence(r, 0, b1, ws), 0.833333, 1e-4);
+  EXPECT_NEAR(Confidence(r, 0, b2, ws), 0.083333, 1e-4);
+  EXPECT_NEAR(Confidence(r, 0, b4, ws), 0.083333, 1e-4);
   // Closeness of fit alone: 0.6667 / 0.1667 / 0.1667, then the distinguishing feature.
   EXPECT_TRUE(TraceHas(r, b1 + "  0.666667"));
   EXPECT_TRUE(TraceHas(r, b2 + "  0.166667"));
-  EXPECT_NEAR(Confidence(r, 1, "(thread feature c2 of part-c with feature a4 of part-a)"), 1.0, 1e-4);
-  EXPECT_NEAR(Confidence(r, 2, "(thread feature d2 of part-d with feature b3 of part-b)"), 0.5, 1e-4);
-  EXPECT_NEAR(Confidence(r, 2, "(thread feature d4 of part-d with feature b3 of part-b)"), 0.5, 1e-4);
+  EXPECT_NEAR(Confidence(r, 1, "(thread feature c2 of part-c with feature a4 of part-a)", ws), 1.0, 1e-4);
+  EXPECT_NEAR(Confidence(r, 2, "(thread feature d2 of part-d with feature b3 of part-b)", ws), 0.5, 1e-4);
+  EXPECT_NEAR(Confidence(r, 2, "(thread feature d4 of part-d with feature b3 of part-b)", ws), 0.5, 1e-4);
   // The sensor finds the flanges and grooves, and the lip of D1.
   EXPECT_TRUE(TraceHas(r, "reveals part-a.a5 (rectangular-face, flange)"));
   EXPECT_TRUE(TraceHas(r, "reveals part-b.b5 (semi-cylindrical-depression, groove)"));
@@ -150,8 +157,9 @@ TEST(PlannerGolden, TorrasConfidencesSymmetryClassesAndAlternatives) {
       int with_h2 = 0, without = 0;
       for (int c : r.network.Candidates(t)) {
         const auto& node = r.network.nodes[static_cast<std::size_t>(c)];
-        const bool h2 = node.description.find("feature h2 ") != std::string::npos;
-        EXPECT_NEAR(node.confidence, h2 ? 0.03125 : 0.114583, 1e-4) << node.description;
+        const std::string text = Text(r, c, ws);
+        const bool h2 = text.find("feature h2 ") != std::string::npos;
+        EXPECT_NEAR(node.confidence, h2 ? 0.03125 : 0.114583, 1e-4) << text;
         (h2 ? with_h2 : without)++;
       }
       EXPECT_EQ(with_h2, 10);
