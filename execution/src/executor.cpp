@@ -103,6 +103,53 @@ class RuntimeValidator : public planner::PlanValidator {
   const Workspace& ws_;
 };
 
+/// The workspace a replan searches after the steps `executed` (in the order
+/// executed: task, mating pairs): each executed task names the features it
+/// mated on both sides (the task language's pins, `fit peg.s into
+/// plate.h3`), so that it keeps the candidates that use them (one for a
+/// single pair); and the `order` puts the executed tasks first, in their
+/// order, before every other task. The other tasks keep the constraints
+/// among them: the file's `order` (a constraint with an executed task is
+/// met, or was overturned by a path the planner found blocked), or without
+/// one, when `list_order`, the list order (the one order the planner tries
+/// without `order`). Every task stays in the search, so the accessibility
+/// propagation sees what the executed ones occupy and consume.
+Workspace PinnedWorkspace(const Workspace& ws, const std::vector<std::pair<int, std::vector<MatingPair>>>& executed, bool list_order) {
+  Workspace pinned = ws;
+  std::vector<bool> done(ws.tasks.size(), false);
+  for (const auto& [t, mating] : executed) {
+    done[static_cast<std::size_t>(t)] = true;
+    if (mating.empty()) continue;
+    Task& task = pinned.tasks[static_cast<std::size_t>(t)];
+    const int a = ws.ObjectIndex(task.first), b = ws.ObjectIndex(task.second);
+    const MatingPair& p = mating.front();
+    auto name = [&](FeatureId f) { return ws.objects[static_cast<std::size_t>(f.object)].features[static_cast<std::size_t>(f.feature)].name; };
+    if (p.first.object == a && p.second.object == b) {
+      task.first_feature = name(p.first);
+      task.second_feature = name(p.second);
+    } else if (p.first.object == b && p.second.object == a) {
+      task.first_feature = name(p.second);
+      task.second_feature = name(p.first);
+    }
+  }
+  std::vector<std::pair<int, int>> order;
+  for (std::size_t i = 1; i < executed.size(); ++i) order.emplace_back(executed[i - 1].first, executed[i].first);
+  std::vector<int> rest;
+  for (std::size_t t = 0; t < ws.tasks.size(); ++t)
+    if (!done[t]) rest.push_back(static_cast<int>(t));
+  if (!executed.empty())
+    for (int t : rest) order.emplace_back(executed.back().first, t);
+  if (ws.has_order) {
+    for (auto [a, b] : ws.order)
+      if (!done[static_cast<std::size_t>(a)] && !done[static_cast<std::size_t>(b)]) order.emplace_back(a, b);
+  } else if (list_order) {
+    for (std::size_t i = 1; i < rest.size(); ++i) order.emplace_back(rest[i - 1], rest[i]);
+  }
+  pinned.order = std::move(order);
+  pinned.has_order = true;
+  return pinned;
+}
+
 Pose Translated(const Pose& p, const Eigen::Vector3d& by) {
   Pose q = p;
   q.translation() += by;
@@ -290,7 +337,8 @@ Executor::Executor(const Workspace& workspace, const assembly::GeometricModel* m
   if (robot_) path_validator_ = std::make_unique<motion::PathValidator>(workspace, *robot_);
 }
 
-planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths) const {
+planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
+                                       const std::vector<std::pair<int, std::vector<MatingPair>>>& executed) const {
   planner::PlanOptions options = plan_options_;
   planner::ChainValidator chain;
   chain.Add(&runtime);
@@ -299,18 +347,27 @@ planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vec
     geometry.emplace(*model_);
     chain.Add(&*geometry);
   }
-  paths.clear();
-  if (!path_validator_) {
-    options.validator = &chain;
-    return planner::Plan(ws_, options);
-  }
   // With an arm, every step's grasp reached and its path planned; a path
   // blocked by a part a later task moves makes the planner's search move
   // that task earlier (docs/motion.md), as `tenon plan` does.
-  chain.Add(path_validator_.get());
+  if (path_validator_) chain.Add(path_validator_.get());
   options.validator = &chain;
-  planner::PlanResult plan = planner::Plan(ws_, options);
-  if (plan.status == planner::PlanStatus::kPlanned) paths = path_validator_->PathsOf(plan);
+  paths.clear();
+  // A replan searches only what is left: the executed steps pinned in a
+  // copy of the workspace (the validators still see the original; the task
+  // indices and features are the same).
+  auto plan_in = [&](bool list_order) {
+    if (executed.empty()) return planner::Plan(ws_, options);
+    return planner::Plan(PinnedWorkspace(ws_, executed, list_order), options);
+  };
+  planner::PlanResult plan = plan_in(true);
+  // Without `order` the list order of the tasks left is kept; a path
+  // blocked by a part a later task moves needs that order overturned, as
+  // the planner does without `order` (docs/motion.md): then the tasks left
+  // are searched in any order.
+  const bool precede = std::any_of(plan.nogoods.begin(), plan.nogoods.end(), [](const planner::Nogood& g) { return !g.precede.empty(); });
+  if (plan.status != planner::PlanStatus::kPlanned && !executed.empty() && !ws_.has_order && precede) plan = plan_in(false);
+  if (plan.status == planner::PlanStatus::kPlanned && path_validator_) paths = path_validator_->PathsOf(plan);
   return plan;
 }
 
@@ -463,7 +520,15 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
       for (std::size_t i = 0; i < k; ++i) runtime.executed.emplace_back(r.steps[i].task, r.plan.goals[static_cast<std::size_t>(r.steps[i].task)].mating);
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<motion::StepPath> paths;
-      planner::PlanResult plan = PlanWith(runtime, paths);
+      planner::PlanResult plan = PlanWith(runtime, paths, runtime.executed);
+      if (plan.status == planner::PlanStatus::kPlanned)
+        for (const auto& done : runtime.executed) {
+          // The executed goals as they were chosen, with the alternatives
+          // they had then and the file's instruction (the pins left them
+          // none in this search; `tied_nodes` are the nodes of the network
+          // they were chosen in).
+          plan.goals[static_cast<std::size_t>(done.first)] = r.plan.goals[static_cast<std::size_t>(done.first)];
+        }
       std::optional<commands::Refinement> refined;
       if (plan.status == planner::PlanStatus::kPlanned) refined = commands::Refine(ws, plan);
       r.repair_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -139,7 +139,12 @@ class Executor {
   /// Plans with the run-time validator `runtime` first in the chain, then
   /// the solid model's and, with an arm, the robot's (reordering around
   /// blocked paths); `paths` receives the steps' paths of a plan.
-  planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths) const;
+  /// `executed`: the steps done, in order (task, its mating pairs); the plan
+  /// is searched in a copy of the workspace where they are pinned (their
+  /// features named in the task, their order first), so that a replan is one
+  /// search over what is left (docs/execution.md).
+  planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
+                               const std::vector<std::pair<int, std::vector<MatingPair>>>& executed = {}) const;
 };
 
 /// The invariant of the log (docs/execution.md): every event names a step
