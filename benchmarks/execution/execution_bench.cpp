@@ -12,7 +12,9 @@
 // of 0.2 (ManyTasks' pegs are their holes' size: with no chamfer the
 // robot's lateral error of 0.1 lands every peg on the rim, and the
 // refinement finds no feasible insertion). The last column is the
-// process's peak resident memory after the row (getrusage).
+// process's peak resident memory after the row (getrusage). A replan is the
+// planner's search (with its validators) and the refinement of the new plan
+// into commands; the search's median is given on its own.
 
 #include <algorithm>
 #include <chrono>
@@ -61,7 +63,7 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
   }
   for (double rate : {0.01, 0.05, 0.2}) {
     int assembled = 0, without = 0;
-    std::vector<double> repair_ms;
+    std::vector<double> repair_ms, search_ms;
     std::vector<std::string> unrecoverable;
     for (int s = 1; s <= runs; ++s) {
       tenon::execution::ExecuteOptions run_options;
@@ -71,14 +73,18 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
       assembled += run.assembled;
       without += run.assembled && run.failures == 0;
       repair_ms.insert(repair_ms.end(), run.repair_ms.begin(), run.repair_ms.end());
+      search_ms.insert(search_ms.end(), run.search_ms.begin(), run.search_ms.end());
       if (!run.assembled) unrecoverable.push_back("seed " + std::to_string(s) + ": " + run.reason);
     }
-    std::sort(repair_ms.begin(), repair_ms.end());
-    const double median = repair_ms.empty() ? 0 : repair_ms[repair_ms.size() / 2];
+    auto median_of = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0 : v[v.size() / 2];
+    };
+    const double median = median_of(repair_ms), search = median_of(search_ms);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("| %s | %zu | %.2f | %d/%d | %d/%d | %zu | %.3f | %.0f MB |\n", name.c_str(), executor.initial_steps().size(), rate, assembled,
-                runs, without, runs, repair_ms.size(), median, static_cast<double>(usage.ru_maxrss) / 1024);
+    std::printf("| %s | %zu | %.2f | %d/%d | %d/%d | %zu | %.3f | %.3f | %.0f MB |\n", name.c_str(), executor.initial_steps().size(), rate,
+                assembled, runs, without, runs, repair_ms.size(), median, search, static_cast<double>(usage.ru_maxrss) / 1024);
     for (std::size_t i = 0; i < unrecoverable.size() && i < 3; ++i) std::fprintf(stderr, "  %s @%.2f %s\n", name.c_str(), rate, unrecoverable[i].c_str());
   }
 }
@@ -97,8 +103,8 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each row as soon as it is measured
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
   const bool many_only = argc > 2 && std::string(argv[2]) == "--many-only";
-  std::printf("| workspace | steps | fault rate | assembled, replanning | assembled, abort on first failure | replans | median replan ms | peak RSS |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| workspace | steps | fault rate | assembled, replanning | assembled, abort on first failure | replans | median replan ms | median search ms (planner) | peak RSS |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   if (!many_only)
     for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml"})
       Measure(file, tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file), true, runs);

@@ -521,6 +521,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<motion::StepPath> paths;
       planner::PlanResult plan = PlanWith(runtime, paths, runtime.executed);
+      r.search_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       if (plan.status == planner::PlanStatus::kPlanned)
         for (const auto& done : runtime.executed) {
           // The executed goals as they were chosen, with the alternatives
@@ -539,6 +540,14 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
         e.feedback.result = "failure";
         e.feedback.reason = plan.status != planner::PlanStatus::kPlanned ? "no plan left (" + planner::ToString(plan.status) + "): " + plan.explanation
                                                                           : refined->reason;
+        if (plan.status != planner::PlanStatus::kPlanned && k > 0) {
+          // The search kept the executed steps' choices (pinned): what they
+          // hold is part of why nothing is left.
+          std::string kept;
+          for (const auto& done : runtime.executed)
+            kept += (kept.empty() ? "" : "; ") + std::string("task ") + std::to_string(done.first + 1) + " with " + MatingText(ws, done.second);
+          e.feedback.reason += "; the executed steps keep their choices: " + kept;
+        }
         r.reason = where + ": " + what + "; no alternative is left: " + e.feedback.reason;
         log(e);
         return false;

@@ -89,6 +89,9 @@ struct RunResult {
   std::map<std::string, int> failures_by_kind;
   std::map<std::string, int> repairs_by_kind;
   std::vector<double> repair_ms;  ///< wall time of each strategic repair that replanned
+  /// The planner's part of each (the search, with the validators and, with
+  /// an arm, the paths); the rest is the refinement of the plan's commands.
+  std::vector<double> search_ms;
   planner::PlanResult plan;       ///< the plan finally executed
   std::vector<commands::Step> steps;
   /// With an arm: the robot's path of each step of `plan` (execution
