@@ -1,4 +1,4 @@
-tenon_add_test(execution_test SOURCES execution_test.cpp LIBS tenon_execution tenon_motion tenon_assembly tenon_planner tenon_workspace)
+tenon_add_test(execution_test SOURCES execution_test.cpp LIBS tenon_execution tenon_motion tenon_assembly tenon_planner tenon_workspace tenon_instances)
 tenon_add_test(faults_test SOURCES faults_test.cpp LIBS tenon_execution)
 tenon_add_test(execute_cli_test SOURCES execute_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(execute_cli_test PRIVATE TENON_BINARY="$<TARGET_FILE:tenon>")

@@ -12,6 +12,7 @@
 #include "tenon/execution/faults.hpp"
 #include "tenon/motion/motion.hpp"
 #include "tenon/planner/questions.hpp"
+#include "instances.hpp"
 #include "tenon/workspace/loader.hpp"
 
 namespace tenon::execution {
@@ -392,6 +393,49 @@ TEST(Execution, APartDroppedOnTheRobotsPathFallsFromItsPointOfThePath) {
   EXPECT_EQ(drop->repair_kind, "regrasp-dropped");
   EXPECT_GE(run.paths_planned, 1);
   EXPECT_TRUE(run.assembled) << run.reason;
+}
+
+// A replan searches what is left: the executed steps are pinned, so the
+// validator never turns down a plan for another choice of an executed task
+// (before, a replan after step k could take one validation round for each
+// other candidate of each executed task: benchmarks/README.md). Randomised
+// pegs and plates (the execution benchmark's instance), solid model off.
+TEST(Execution, AReplanKeepsTheExecutedStepsWithoutRejectedPlans) {
+  Workspace ws = instances::ManyTasks(10, 70, 7);
+  for (Object& o : ws.objects)
+    for (Feature& feature : o.features)
+      if (IsHollow(feature.type)) feature.chamfer = 0.2;
+  planner::FixedAnswerer no(false);
+  planner::PlanOptions plan_options;
+  plan_options.answerer = &no;
+  Executor executor(ws, nullptr, plan_options);
+  std::string reason;
+  ASSERT_TRUE(executor.Prepare(reason)) << reason;
+  const WorldState initial = InitialWorld(ws);
+  int replans = 0, later = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    ExecuteOptions options;
+    options.fault_rate = 0.2;
+    options.seed = seed;
+    std::vector<std::string> problems;
+    options.on_event = [&](const WorldState& w, const std::vector<Event>&) {
+      for (const std::string& p : CheckWorld(ws, w, initial)) problems.push_back(p);
+    };
+    const RunResult run = executor.Run(options);
+    EXPECT_TRUE(problems.empty()) << "seed " << seed << ": " << problems.front();
+    EXPECT_TRUE(CheckLog(run.events, run.executed).empty()) << "seed " << seed;
+    replans += run.replans;
+    for (const Event& e : run.events)
+      if (e.command == "replan" && e.step > 1) ++later;
+    if (run.replans == 0) continue;
+    // The last replan's search: no nogood of an executed step's choice or order.
+    for (const planner::Nogood& g : run.plan.nogoods) {
+      EXPECT_EQ(g.reason.find("was executed with"), std::string::npos) << "seed " << seed << ": " << g.reason;
+      EXPECT_EQ(g.reason.find("executed steps must come first"), std::string::npos) << "seed " << seed << ": " << g.reason;
+    }
+  }
+  EXPECT_GT(later, 0) << "no replan after an executed step: the test checks nothing";
+  EXPECT_GE(replans, later);
 }
 
 TEST(World, BoxesInterpenetrateOnlyWhenTheyOverlap) {
