@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "tactical.hpp"
+#include "tenon/commands/clearance.hpp"
 #include "tenon/commands/grasp.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/core/text.hpp"
@@ -337,6 +338,14 @@ Executor::Executor(const Workspace& workspace, const assembly::GeometricModel* m
   if (robot_) path_validator_ = std::make_unique<motion::PathValidator>(workspace, *robot_);
 }
 
+Executor::~Executor() = default;
+
+commands::Refinement Executor::RefinePlan(const planner::PlanResult& plan) const {
+  commands::Options options;
+  options.solids = solids_.get();  // nullptr before Prepare: Refine builds its own
+  return commands::Refine(ws_, plan, options);
+}
+
 planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
                                        const std::vector<std::pair<int, std::vector<MatingPair>>>& executed) const {
   planner::PlanOptions options = plan_options_;
@@ -372,13 +381,14 @@ planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vec
 }
 
 bool Executor::Prepare(std::string& reason) {
+  if (!solids_) solids_ = std::make_unique<commands::Solids>(ws_);
   RuntimeValidator none(ws_);
   plan_ = PlanWith(none, paths_);
   if (plan_.status != planner::PlanStatus::kPlanned) {
     reason = "no plan (" + planner::ToString(plan_.status) + "): " + plan_.explanation;
     return false;
   }
-  commands::Refinement refined = commands::Refine(ws_, plan_);
+  commands::Refinement refined = RefinePlan(plan_);
   if (!refined.ok) {
     reason = refined.reason;
     return false;
@@ -531,7 +541,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
           plan.goals[static_cast<std::size_t>(done.first)] = r.plan.goals[static_cast<std::size_t>(done.first)];
         }
       std::optional<commands::Refinement> refined;
-      if (plan.status == planner::PlanStatus::kPlanned) refined = commands::Refine(ws, plan);
+      if (plan.status == planner::PlanStatus::kPlanned) refined = RefinePlan(plan);
       r.repair_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++r.replans;
       Event e = event("replan");

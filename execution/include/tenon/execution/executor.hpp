@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/refine.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/execution/faults.hpp"
 #include "tenon/execution/world.hpp"
@@ -110,6 +111,7 @@ struct RunResult {
 class Executor {
  public:
   Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options);
+  ~Executor();
 
   /// Plans and refines the first plan (no run-time knowledge). Returns false
   /// with the reason when there is no plan or no commands.
@@ -138,6 +140,9 @@ class Executor {
   /// across runs: a step's path depends on the step alone, not on what was
   /// planned before, docs/motion.md).
   std::unique_ptr<motion::PathValidator> path_validator_;
+  /// The parts' solids the refinement of every plan uses (built once, not
+  /// at each replan's refinement).
+  std::unique_ptr<commands::Solids> solids_;
 
   /// Plans with the run-time validator `runtime` first in the chain, then
   /// the solid model's and, with an arm, the robot's (reordering around
@@ -148,6 +153,8 @@ class Executor {
   /// search over what is left (docs/execution.md).
   planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
                                const std::vector<std::pair<int, std::vector<MatingPair>>>& executed = {}) const;
+  /// The commands of a plan (commands::Refine with the solids kept here).
+  commands::Refinement RefinePlan(const planner::PlanResult& plan) const;
 };
 
 /// The invariant of the log (docs/execution.md): every event names a step
