@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/refine.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/execution/faults.hpp"
 #include "tenon/execution/world.hpp"
@@ -89,6 +90,9 @@ struct RunResult {
   std::map<std::string, int> failures_by_kind;
   std::map<std::string, int> repairs_by_kind;
   std::vector<double> repair_ms;  ///< wall time of each strategic repair that replanned
+  /// The planner's part of each (the search, with the validators and, with
+  /// an arm, the paths); the rest is the refinement of the plan's commands.
+  std::vector<double> search_ms;
   planner::PlanResult plan;       ///< the plan finally executed
   std::vector<commands::Step> steps;
   /// With an arm: the robot's path of each step of `plan` (execution
@@ -107,6 +111,7 @@ struct RunResult {
 class Executor {
  public:
   Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options);
+  ~Executor();
 
   /// Plans and refines the first plan (no run-time knowledge). Returns false
   /// with the reason when there is no plan or no commands.
@@ -135,11 +140,21 @@ class Executor {
   /// across runs: a step's path depends on the step alone, not on what was
   /// planned before, docs/motion.md).
   std::unique_ptr<motion::PathValidator> path_validator_;
+  /// The parts' solids the refinement of every plan uses (built once, not
+  /// at each replan's refinement).
+  std::unique_ptr<commands::Solids> solids_;
 
   /// Plans with the run-time validator `runtime` first in the chain, then
   /// the solid model's and, with an arm, the robot's (reordering around
   /// blocked paths); `paths` receives the steps' paths of a plan.
-  planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths) const;
+  /// `executed`: the steps done, in order (task, its mating pairs); the plan
+  /// is searched in a copy of the workspace where they are pinned (their
+  /// features named in the task, their order first), so that a replan is one
+  /// search over what is left (docs/execution.md).
+  planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
+                               const std::vector<std::pair<int, std::vector<MatingPair>>>& executed = {}) const;
+  /// The commands of a plan (commands::Refine with the solids kept here).
+  commands::Refinement RefinePlan(const planner::PlanResult& plan) const;
 };
 
 /// The invariant of the log (docs/execution.md): every event names a step
