@@ -1,7 +1,7 @@
 // Tenon's spatial-relation solver against SolveSpace's libslvs, side by side
 // in one process, on the same randomized chains of rigid bodies.
 //
-//   tenon_solver_slvs_compare [--quick] [--seeds K] [--max-n N] [--markdown FILE]
+//   tenon_solver_slvs_compare [--quick] [--seeds K] [--first-seed S] [--max-n N] [--markdown FILE]
 //
 // Problems. A chain of N bodies, body 0 fixed at the identity. Every body-fixed
 // entity lies in its body's z = 0 plane (so SolveSpace can hold it as a 2D
@@ -667,6 +667,7 @@ std::string Pct(int a, int b) {
 int main(int argc, char** argv) {
   std::vector<int> sizes = {10, 30, 100, 300, 1000};
   int seeds_override = -1;
+  int first_seed = 1;
   int max_n = 1000000;
   std::string markdown;
   bool verbose = false;
@@ -703,6 +704,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (a == "--seeds" && i + 1 < argc) seeds_override = std::stoi(argv[++i]);
+    else if (a == "--first-seed" && i + 1 < argc) first_seed = std::stoi(argv[++i]);
     else if (a == "--max-n" && i + 1 < argc) max_n = std::stoi(argv[++i]);
     else if (a == "--n" && i + 1 < argc) sizes = {std::stoi(argv[++i])};
     else if (a == "--variant" && i + 1 < argc) only_variant = argv[++i];
@@ -756,7 +758,7 @@ int main(int argc, char** argv) {
         if (skip_variant(vi) || skip_noise(ni)) continue;
         if (!only_variant.empty() && only_variant != VariantName(variants[vi])) continue;
         if (!only_noise.empty() && only_noise != kNoises[ni].name) continue;
-        for (int seed = 1; seed <= seeds_for(n); ++seed) {
+        for (int seed = first_seed; seed < first_seed + seeds_for(n); ++seed) {
           if (verbose) std::fprintf(stderr, "N=%d %s %s seed=%d ...\n", n, VariantName(variants[vi]), kNoises[ni].name, seed);
           const Chain c = family == Family::kChain
                               ? MakeChain(n, variants[vi], kNoises[ni], static_cast<std::uint64_t>(seed))

@@ -42,7 +42,7 @@ ceres::Solver::Options LevenbergMarquardtOptions(int max_iterations) {
 }  // namespace
 
 CompiledProblem::CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length,
-                                 PoseState* state)
+                                 PoseState* state, const std::vector<int>& direction_signs)
     : problem_(problem), relations_(std::move(relations)), inv_length_(inv_length), state_(state) {
   manifold_.reset(NewPoseManifold());
   ceres::Problem::Options po;
@@ -67,7 +67,8 @@ CompiledProblem::CompiledProblem(const Problem& problem, std::vector<int> relati
   };
   for (std::size_t k = 0; k < relations_.size(); ++k) {
     const int r = relations_[k];
-    for (const Piece& piece : CompilePieces(problem_.relations()[static_cast<std::size_t>(r)], r, inv_length_)) {
+    for (Piece piece : CompilePieces(problem_.relations()[static_cast<std::size_t>(r)], r, inv_length_)) {
+      if (!direction_signs.empty() && piece.kind == Predicate::kParallel) piece.direction_sign = direction_signs[k];
       pieces_.push_back(piece);
       piece_relation_.push_back(static_cast<int>(k));
       costs_.emplace_back(NewPieceCost(piece));

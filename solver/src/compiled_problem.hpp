@@ -23,7 +23,11 @@ using PoseState = std::vector<PoseParameters>;
 class CompiledProblem {
  public:
   /// Compiles `relations` (indices into `problem.relations()`).
-  CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length, PoseState* state);
+  /// `direction_signs`, when not empty, is parallel to `relations`: a
+  /// parallel relation given +1 or -1 is compiled as that one branch of it
+  /// (directions equal or opposite; see `Piece::direction_sign`).
+  CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length, PoseState* state,
+                  const std::vector<int>& direction_signs = {});
 
   /// The relations, as given.
   const std::vector<int>& relations() const { return relations_; }

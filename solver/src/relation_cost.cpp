@@ -64,7 +64,11 @@ bool PieceResiduals(const Piece& piece, const T* xa, const T* xb, T* r) {
       put3(3, (pa - pb).cross(db) * s);
       return true;
     case Predicate::kParallel:
-      put3(0, da.cross(db));
+      if (piece.direction_sign == 0) {
+        put3(0, da.cross(db));
+      } else {
+        put3(0, da - db * T(piece.direction_sign));
+      }
       return true;
     case Predicate::kPerpendicular:
       r[0] = da.dot(db);

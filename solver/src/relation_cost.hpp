@@ -43,6 +43,10 @@ struct Piece {
   double inv_length = 1.0;
   /// Index of the relation in the problem.
   int relation = -1;
+  /// For parallel only: 0 admits both directions (the predicate), +1 only
+  /// equal and -1 only opposite directions (one discrete branch of it, as
+  /// the conflict evidence searches them one at a time).
+  int direction_sign = 0;
 };
 
 /// Residual count of a piece.

@@ -426,26 +426,63 @@ constexpr int kProbeSeeds = 4;  // open relations the probe starts from
 // (a welded ring of 1,000 that did not close ran past 200 s in that search).
 constexpr std::size_t kFinalPrefixRelations = 64;
 
-// Whether `conflict` is shown inconsistent: it lies on at most
-// kEvidenceBodies moving bodies, and no start of a thorough search (at least
-// eight starts, each placed body by body through every branch the placement
-// finds, then the joint descent) satisfies it. That is evidence, not a
-// proof; a larger set, or one that this search solves, is undecided.
+// Parallel relations a conflict set may hold and still be shown
+// inconsistent: each has two discrete branches (directions equal or
+// opposite) that no descent crosses, and every combination of them is
+// searched, so at most 2^kEvidenceParallels searches.
+constexpr int kEvidenceParallels = 4;
+
+// Whether `conflict` is shown inconsistent. A relation between fixed bodies
+// that does not hold is certain. Otherwise the set lies on at most
+// kEvidenceBodies moving bodies and at most kEvidenceParallels parallel
+// relations, and a thorough search fails in every discrete branch of its
+// parallel relations: each combination of their directions (equal or
+// opposite) is compiled as such and searched from at least eight starts,
+// each placed body by body through the branches of its cycles, then the
+// joint descent. A search over both directions at once may put a hinge on
+// the wrong side in every start (a hinged 10 x 10 grid, seed 11 of the
+// benchmark, was called inconsistent so: 7 relations on four bodies that
+// 8 and 16 starts failed and 32 solved). That is evidence, not a proof; a
+// larger set, or one that a search solves, is undecided.
 bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, const PoseState& start) {
   if (conflict.empty()) return false;
-  std::vector<int> bodies;
-  for (int r : conflict) {
-    for (int b : MovingBodiesOf(ctx.problem, r)) {
-      if (std::find(bodies.begin(), bodies.end(), b) == bodies.end()) bodies.push_back(b);
-    }
+  std::vector<int> constant;
+  const std::vector<Component> comps = Components(ctx.problem, conflict, &constant);
+  for (int r : constant) {
+    PoseState s = start;
+    CompiledProblem compiled(ctx.problem, {r}, 1.0 / ctx.length, &s);
+    if (!AllSatisfied(compiled, ctx)) return true;
   }
-  if (static_cast<int>(bodies.size()) > kEvidenceBodies) return false;
+  std::size_t moving = 0;
+  for (const Component& comp : comps) moving += comp.bodies.size();
+  if (moving > static_cast<std::size_t>(kEvidenceBodies)) return false;
   SolverOptions thorough = ctx.options;
   thorough.num_starts = std::max(ctx.options.num_starts, 8);
   thorough.place_sequentially = true;
   thorough.branch_width = std::max(ctx.options.branch_width, 16);
   const Context strict{ctx.problem, thorough, ctx.length, ctx.scales};
-  return FirstInconsistent(strict, conflict, start).has_value();
+  for (const Component& comp : comps) {
+    std::vector<std::size_t> parallels;
+    for (std::size_t k = 0; k < comp.relations.size(); ++k) {
+      if (ctx.problem.relations()[static_cast<std::size_t>(comp.relations[k])].kind == Predicate::kParallel) {
+        parallels.push_back(k);
+      }
+    }
+    if (parallels.size() > static_cast<std::size_t>(kEvidenceParallels)) return false;
+    bool solves = false;
+    for (unsigned mask = 0; !solves && mask < (1u << parallels.size()); ++mask) {
+      std::vector<int> signs;
+      if (!parallels.empty()) {
+        signs.assign(comp.relations.size(), 0);
+        for (std::size_t i = 0; i < parallels.size(); ++i) signs[parallels[i]] = (mask >> i) & 1u ? -1 : 1;
+      }
+      PoseState s = start;
+      CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s, signs);
+      solves = RunStarts(compiled, &s, strict, [] { return false; }).solved;
+    }
+    if (!solves) return true;  // this part of the set holds in no branch searched
+  }
+  return false;
 }
 
 std::string Labels(const Problem& problem, const std::vector<int>& relations, std::size_t at_most = SIZE_MAX) {

@@ -179,6 +179,90 @@ void Check(const Family& f, const SolverOptions& options, const std::string& wha
   }
 }
 
+// The encoding of benchmarks/solver/slvs_compare.cpp (`--family grid --joint
+// hinged --noise xlarge`), seed for seed: body-frame points and lines in the
+// bodies' z = 0 planes, the joint point on the line where the child's and
+// the parent's planes meet. Kept in step with that harness so that its
+// instances can be rerun here.
+Family HarnessHingedGrid(int side, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(side) * 7919ULL + 3ULL);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
+  std::vector<Pose> truth;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      Pose p = Pose::Identity();
+      if (i + j > 0) {
+        p = RandomTurn(rng, 0.3 + 0.4 * u01(rng));
+        p.translation() = 0.2 * Vector3d(u(rng), u(rng), u(rng));
+      }
+      p.translation() += Vector3d(j, i, 0.0);
+      truth.push_back(p);
+    }
+  }
+  Family f;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      for (int e = 0; e < 2; ++e) {
+        if ((e == 0 && j == 0) || (e == 1 && i == 0)) continue;
+        Joint jt;
+        jt.child = i * side + j;
+        jt.parent = e == 0 ? i * side + j - 1 : (i - 1) * side + j;
+        jt.welded = false;
+        const Pose parent_T_child =
+            truth[static_cast<std::size_t>(jt.parent)].inverse() * truth[static_cast<std::size_t>(jt.child)];
+        const Vector3d n_parent = parent_T_child.linear().transpose() * Vector3d::UnitZ();
+        const Vector3d dir = Vector3d::UnitZ().cross(n_parent).normalized();
+        const Vector3d x0 = parent_T_child.inverse().translation();
+        const Vector3d in_plane = Vector3d::UnitZ().cross(dir);
+        const double t = n_parent.dot(x0) / n_parent.dot(in_plane);
+        Vector3d a = t * in_plane + 0.3 * u(rng) * dir;
+        a.z() = 0.0;
+        const Vector3d b = parent_T_child * a;
+        const Vector3d m = parent_T_child.linear() * dir;
+        jt.a = a;
+        jt.b = Vector3d(b.x(), b.y(), 0.0);
+        jt.l = Vector3d(dir.x(), dir.y(), 0.0);
+        jt.m = Vector3d(m.x(), m.y(), 0.0);
+        f.joints.push_back(jt);
+      }
+    }
+  }
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Pose> start = truth;
+  for (std::size_t k = 1; k < start.size(); ++k) {
+    Pose& s = start[k];
+    Vector3d w(g(rng), g(rng), g(rng));
+    s.linear() = Eigen::AngleAxisd(u01(rng), w.normalized()).toRotationMatrix() * s.linear();
+    Vector3d tr(g(rng), g(rng), g(rng));
+    s.translation() += std::cbrt(u01(rng)) * tr.normalized();
+  }
+  for (std::size_t k = 0; k < start.size(); ++k) f.problem.AddBody("b" + std::to_string(k), start[k], k == 0);
+  for (const Joint& j : f.joints) {
+    Relation c;
+    c.kind = Predicate::kCoincident;
+    c.arguments = {Entity::MakePoint(j.child, j.a), Entity::MakePoint(j.parent, j.b)};
+    f.problem.AddRelation(c);
+    Relation par;
+    par.kind = Predicate::kParallel;
+    par.arguments = {Entity::MakeAxis(j.child, {j.a, j.l}), Entity::MakeAxis(j.parent, {j.b, j.m})};
+    f.problem.AddRelation(par);
+  }
+  return f;
+}
+
+// The hinged 10 x 10 grid of the benchmark's seed 11 (one start) was called
+// inconsistent: a "conflict" of 7 relations on the four bodies of one square
+// (three hinges and a coincident point) that the evidence search, 8 starts
+// over both directions of every parallel, failed to satisfy, although a
+// solution of the whole grid exists. Each branch of the parallels is now
+// searched on its own.
+TEST(Loops, HingedGridOfTheBenchmarkSeed11IsNotCalledInconsistent) {
+  SolverOptions one;
+  one.num_starts = 1;
+  Tally tally;
+  Check(HarnessHingedGrid(10, 11), one, "hinged grid 10 seed 11", &tally);
+}
+
 // Default options (the convergence target is for them).
 TEST(Loops, WeldedRingsFromARadianOffAreNeverCalledInconsistentAndClose) {
   Tally tally;

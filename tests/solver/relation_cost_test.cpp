@@ -149,6 +149,36 @@ TEST(RelationCost, GradientMatchesFiniteDifferencesAtSatisfiedConfigurations) {
   }
 }
 
+// A parallel piece given one direction (the conflict evidence searches the
+// branches of parallel relations one at a time) holds on that branch only,
+// and its Jacobian is right on both.
+TEST(RelationCost, ParallelWithADirectionSignHoldsOnItsBranchOnly) {
+  std::mt19937_64 rng(13);
+  const PoseParameters identity = {0, 0, 0, 1, 0, 0, 0};
+  for (int trial = 0; trial < 10; ++trial) {
+    Piece piece;
+    piece.kind = Predicate::kParallel;
+    piece.a = RandomEntity(EntityKind::kAxis, 0, rng);
+    piece.b = RandomEntity(EntityKind::kAxis, 1, rng);
+    for (int sign : {1, -1}) {
+      for (int same : {1, -1}) {
+        piece.direction_sign = sign;
+        piece.b.direction = same * piece.a.direction;
+        std::unique_ptr<ceres::CostFunction> cost(NewPieceCost(piece));
+        Eigen::Vector3d r;
+        const double* params[2] = {identity.data(), identity.data()};
+        ASSERT_TRUE(cost->Evaluate(params, r.data(), nullptr));
+        if (sign == same) {
+          EXPECT_NEAR(r.norm(), 0.0, 1e-12);
+        } else {
+          EXPECT_NEAR(r.norm(), 2.0, 1e-12);  // |a - (-a)|
+        }
+        ExpectGradientMatches(piece, RandomPose(rng), RandomPose(rng), "parallel with sign " + std::to_string(sign));
+      }
+    }
+  }
+}
+
 TEST(RelationCost, EngagedIsZeroWhileBandsOverlapAndGrowsWithTheGap) {
   const PoseParameters identity = {0, 0, 0, 1, 0, 0, 0};
   Piece piece;
