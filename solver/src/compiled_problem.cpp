@@ -217,7 +217,10 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     }
     return best_distance < HUGE_VAL;
   };
+  std::vector<bool> placed(problem_.bodies().size(), true);
+  for (int body : moving_) placed[static_cast<std::size_t>(body)] = false;
   for (const Step& step : steps) {
+    placed[static_cast<std::size_t>(step.body)] = true;
     if (step.pieces.empty()) continue;
     local.clear();
     for (int piece : step.pieces) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
@@ -249,6 +252,9 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
         }
       }
       if (best_cost > enough) {
+        pose = best;
+        if (CloseLocally(step.body, placed, options)) continue;
+        pose = given;
         std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
         for (const Piece* p : local) {
           const int o = p->a.body == step.body ? p->b.body : p->a.body;
@@ -276,6 +282,85 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     }
     pose = best;
   }
+}
+
+bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, const SolverOptions& options) {
+  // The window: placed moving bodies within kDepth joints of `body`.
+  constexpr int kDepth = 3;
+  constexpr std::size_t kMaxBodies = 32;
+  const std::size_t nb = problem_.bodies().size();
+  std::vector<int> depth(nb, -1);
+  std::vector<int> window = {body};
+  depth[static_cast<std::size_t>(body)] = 0;
+  std::vector<std::vector<int>> pieces_of(nb);
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const Piece& p = pieces_[i];
+    if (!placed[static_cast<std::size_t>(p.a.body)] || !placed[static_cast<std::size_t>(p.b.body)]) continue;
+    pieces_of[static_cast<std::size_t>(p.a.body)].push_back(static_cast<int>(i));
+    pieces_of[static_cast<std::size_t>(p.b.body)].push_back(static_cast<int>(i));
+  }
+  for (std::size_t head = 0; head < window.size() && window.size() < kMaxBodies; ++head) {
+    const int b = window[head];
+    if (depth[static_cast<std::size_t>(b)] >= kDepth) continue;
+    for (int i : pieces_of[static_cast<std::size_t>(b)]) {
+      const Piece& p = pieces_[static_cast<std::size_t>(i)];
+      const int o = p.a.body == b ? p.b.body : p.a.body;
+      if (column_of_body_[static_cast<std::size_t>(o)] < 0 || depth[static_cast<std::size_t>(o)] >= 0) continue;
+      depth[static_cast<std::size_t>(o)] = depth[static_cast<std::size_t>(b)] + 1;
+      window.push_back(o);
+      if (window.size() >= kMaxBodies) break;
+    }
+  }
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem sub(po);
+  std::vector<int> used;
+  std::vector<bool> added(nb, false);
+  for (int b : window) {
+    for (int i : pieces_of[static_cast<std::size_t>(b)]) {
+      if (std::find(used.begin(), used.end(), i) != used.end()) continue;
+      used.push_back(i);
+      const Piece& p = pieces_[static_cast<std::size_t>(i)];
+      for (int e : {p.a.body, p.b.body}) {
+        if (added[static_cast<std::size_t>(e)]) continue;
+        added[static_cast<std::size_t>(e)] = true;
+        double* x = (*state_)[static_cast<std::size_t>(e)].data();
+        sub.AddParameterBlock(x, kPoseSize, manifold_.get());
+        if (depth[static_cast<std::size_t>(e)] < 0) sub.SetParameterBlockConstant(x);
+      }
+      sub.AddResidualBlock(costs_[static_cast<std::size_t>(i)].get(), nullptr,
+                           (*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                           (*state_)[static_cast<std::size_t>(p.b.body)].data());
+    }
+  }
+  PoseState saved;
+  for (int b : window) saved.push_back((*state_)[static_cast<std::size_t>(b)]);
+  ceres::Solver::Summary summary;
+  ceres::Solve(LevenbergMarquardtOptions(std::min(options.max_iterations, 50)), &sub, &summary);
+  const double enough = options.residual_tolerance * options.residual_tolerance;
+  bool closed = true;
+  std::vector<double> r;
+  for (int i : used) {
+    const Piece& p = pieces_[static_cast<std::size_t>(i)];
+    const double* params[2] = {(*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                               (*state_)[static_cast<std::size_t>(p.b.body)].data()};
+    r.assign(static_cast<std::size_t>(NumResiduals(p)), 0.0);
+    double sq = 0.0;
+    if (costs_[static_cast<std::size_t>(i)]->Evaluate(params, r.data(), nullptr)) {
+      for (double v : r) sq += v * v;
+    } else {
+      sq = HUGE_VAL;
+    }
+    if (!(sq <= enough)) {
+      closed = false;
+      break;
+    }
+  }
+  if (!closed) {
+    for (std::size_t k = 0; k < window.size(); ++k) (*state_)[static_cast<std::size_t>(window[k])] = saved[k];
+  }
+  return closed;
 }
 
 namespace {

@@ -103,6 +103,12 @@ class CompiledProblem {
     int neighbours = 0;  // distinct bodies those pieces reach
   };
   std::vector<Step> Order() const;
+  // The placement's local closure: `body` closes a cycle that none of its
+  // own fits closes; the joint descent over the placed bodies near it (the
+  // relations among placed bodies, the rest held) from the current poses.
+  // Keeps the result and returns true when every such relation then holds;
+  // otherwise puts the poses back.
+  bool CloseLocally(int body, const std::vector<bool>& placed, const SolverOptions& options);
 };
 
 }  // namespace tenon::solver::internal

@@ -410,9 +410,15 @@ std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relati
   return conflict;
 }
 
-// Conflict sets on at most this many moving bodies are searched thoroughly
-// enough to be called inconsistent; larger ones are left undecided.
-constexpr int kEvidenceBodies = 4;
+// Conflict sets are searched thoroughly enough to be called inconsistent
+// only where the search is over one rigid relative pose, six numbers: at
+// most this many bodies in all (fixed ones counted), or one moving body
+// against any number of fixed ones. Larger sets are left undecided: on four
+// bodies (a hinged square of a grid, 18 equations on 18 unknowns whose
+// solutions are isolated points) 8 and then 64 starts over every branch
+// missed solutions that exist (benchmark seeds 11 and 3 of the hinged
+// 10 x 10 grid were called inconsistent so).
+constexpr int kEvidenceBodies = 2;
 // The early conflict probe (see SolveValidated): components of more than
 // kProbeMinRelations relations, prefixes of at most kProbeRelations.
 constexpr std::size_t kProbeMinRelations = 16;
@@ -433,17 +439,15 @@ constexpr std::size_t kFinalPrefixRelations = 64;
 constexpr int kEvidenceParallels = 4;
 
 // Whether `conflict` is shown inconsistent. A relation between fixed bodies
-// that does not hold is certain. Otherwise the set lies on at most
-// kEvidenceBodies moving bodies and at most kEvidenceParallels parallel
-// relations, and a thorough search fails in every discrete branch of its
-// parallel relations: each combination of their directions (equal or
-// opposite) is compiled as such and searched from at least eight starts,
-// each placed body by body through the branches of its cycles, then the
-// joint descent. A search over both directions at once may put a hinge on
-// the wrong side in every start (a hinged 10 x 10 grid, seed 11 of the
-// benchmark, was called inconsistent so: 7 relations on four bodies that
-// 8 and 16 starts failed and 32 solved). That is evidence, not a proof; a
-// larger set, or one that a search solves, is undecided.
+// that does not hold is certain. Otherwise the set lies on one moving body
+// or on two bodies in all (kEvidenceBodies), holds at most
+// kEvidenceParallels parallel relations, and a thorough search fails in
+// every discrete branch of its parallel relations: each combination of
+// their directions (equal or opposite) is compiled as such and searched
+// from at least eight starts, each placed body by body, then the joint
+// descent. A search over both directions at once can miss the one branch
+// that holds in every start. That is evidence, not a proof; any other set,
+// or one that a search solves, is undecided.
 bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, const PoseState& start) {
   if (conflict.empty()) return false;
   std::vector<int> constant;
@@ -455,7 +459,13 @@ bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, con
   }
   std::size_t moving = 0;
   for (const Component& comp : comps) moving += comp.bodies.size();
-  if (moving > static_cast<std::size_t>(kEvidenceBodies)) return false;
+  std::vector<int> touched;
+  for (int r : conflict) {
+    for (const Entity& e : ctx.problem.relations()[static_cast<std::size_t>(r)].arguments) {
+      if (std::find(touched.begin(), touched.end(), e.body) == touched.end()) touched.push_back(e.body);
+    }
+  }
+  if (moving > 1 && touched.size() > static_cast<std::size_t>(kEvidenceBodies)) return false;
   SolverOptions thorough = ctx.options;
   thorough.num_starts = std::max(ctx.options.num_starts, 8);
   thorough.place_sequentially = true;
@@ -580,7 +590,7 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     };
     // On a large component whose first placement fails, a conflict among
     // the few relations around the worst misfit (at most kProbeRelations,
-    // on at most kEvidenceBodies bodies) is looked for at once.
+    // on one relative pose, see kEvidenceBodies) is looked for at once.
     std::optional<std::vector<int>> early_conflict;
     const std::function<bool()> probe = [&] {
       const std::vector<double> residuals = compiled.RelationResiduals();
