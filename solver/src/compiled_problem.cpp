@@ -236,8 +236,9 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     // chain takes any branch, a cycle closes only through the right ones).
     // A body closing a cycle takes the first fit to all its placed
     // neighbours; when none of four starts fits (a branch upstream is
-    // wrong, or the loop needs the joint descent), it is placed on its
-    // tree edge alone, the neighbour with the most rows, so that the misfit
+    // wrong, or the loop needs the joint descent), the placed bodies near
+    // it are moved with it to close the cycle (CloseLocally); when that
+    // fails too, it is placed on its tree edge alone, the neighbour with the most rows, so that the misfit
     // stays on the relations that close the cycle instead of spreading to
     // every body placed after it.
     if (cycles && step.neighbours == 1) {
@@ -253,7 +254,7 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
       }
       if (best_cost > enough) {
         pose = best;
-        if (CloseLocally(step.body, placed, options)) continue;
+        if (CloseLocally(step.body, placed, options.residual_tolerance)) continue;
         pose = given;
         std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
         for (const Piece* p : local) {
@@ -284,10 +285,14 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
   }
 }
 
-bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, const SolverOptions& options) {
-  // The window: placed moving bodies within kDepth joints of `body`.
-  constexpr int kDepth = 3;
-  constexpr std::size_t kMaxBodies = 32;
+bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, double tolerance) {
+  // The window: placed moving bodies within kDepth joints of `body`, at most
+  // kMaxBodies of them, nearest first. A window of three joints closed no
+  // square of a hinged 10 x 10 grid after the first had failed; eight
+  // closed most (measured in benchmarks/README.md).
+  constexpr int kDepth = 8;
+  constexpr std::size_t kMaxBodies = 64;
+  constexpr int kCloseIterations = 50;
   const std::size_t nb = problem_.bodies().size();
   std::vector<int> depth(nb, -1);
   std::vector<int> window = {body};
@@ -337,8 +342,8 @@ bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, co
   PoseState saved;
   for (int b : window) saved.push_back((*state_)[static_cast<std::size_t>(b)]);
   ceres::Solver::Summary summary;
-  ceres::Solve(LevenbergMarquardtOptions(std::min(options.max_iterations, 50)), &sub, &summary);
-  const double enough = options.residual_tolerance * options.residual_tolerance;
+  ceres::Solve(LevenbergMarquardtOptions(kCloseIterations), &sub, &summary);
+  const double enough = tolerance * tolerance;
   bool closed = true;
   std::vector<double> r;
   for (int i : used) {

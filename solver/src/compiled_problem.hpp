@@ -103,12 +103,16 @@ class CompiledProblem {
     int neighbours = 0;  // distinct bodies those pieces reach
   };
   std::vector<Step> Order() const;
-  // The placement's local closure: `body` closes a cycle that none of its
-  // own fits closes; the joint descent over the placed bodies near it (the
-  // relations among placed bodies, the rest held) from the current poses.
-  // Keeps the result and returns true when every such relation then holds;
-  // otherwise puts the poses back.
-  bool CloseLocally(int body, const std::vector<bool>& placed, const SolverOptions& options);
+  // The placement's local closure, as incremental bundle adjustment does
+  // (Snavely et al., "Modeling the world from Internet photo collections",
+  // IJCV 2008, re-optimise as views are added): `body` closes a cycle that
+  // none of its own fits closes, so the bodies placed near it (a hinge on
+  // the cycle has turned the wrong way in the placement) move with it, by
+  // the joint descent over the relations among placed bodies, the rest
+  // held. Keeps the result and returns true when each of those relations
+  // then has a squared scaled residual <= tolerance^2; otherwise puts the
+  // poses back.
+  bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance);
 };
 
 }  // namespace tenon::solver::internal

@@ -254,13 +254,15 @@ Family HarnessHingedGrid(int side, std::uint64_t seed) {
 // inconsistent: a "conflict" of 7 relations on the four bodies of one square
 // (three hinges and a coincident point) that the evidence search, 8 starts
 // over both directions of every parallel, failed to satisfy, although a
-// solution of the whole grid exists. Each branch of the parallels is now
-// searched on its own.
-TEST(Loops, HingedGridOfTheBenchmarkSeed11IsNotCalledInconsistent) {
+// solution of the whole grid exists. Seed 3 was called so once each branch
+// of the parallels was searched on its own (its four bodies' square again):
+// now only a conflict on one relative pose is called inconsistent.
+TEST(Loops, HingedGridsOfTheBenchmarkSeeds11And3AreNotCalledInconsistent) {
   SolverOptions one;
   one.num_starts = 1;
   Tally tally;
   Check(HarnessHingedGrid(10, 11), one, "hinged grid 10 seed 11", &tally);
+  Check(HarnessHingedGrid(10, 3), one, "hinged grid 10 seed 3", &tally);
 }
 
 // Default options (the convergence target is for them).
