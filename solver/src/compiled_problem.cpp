@@ -42,7 +42,7 @@ ceres::Solver::Options LevenbergMarquardtOptions(int max_iterations) {
 }  // namespace
 
 CompiledProblem::CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length,
-                                 PoseState* state)
+                                 PoseState* state, const std::vector<int>& direction_signs)
     : problem_(problem), relations_(std::move(relations)), inv_length_(inv_length), state_(state) {
   manifold_.reset(NewPoseManifold());
   ceres::Problem::Options po;
@@ -67,7 +67,8 @@ CompiledProblem::CompiledProblem(const Problem& problem, std::vector<int> relati
   };
   for (std::size_t k = 0; k < relations_.size(); ++k) {
     const int r = relations_[k];
-    for (const Piece& piece : CompilePieces(problem_.relations()[static_cast<std::size_t>(r)], r, inv_length_)) {
+    for (Piece piece : CompilePieces(problem_.relations()[static_cast<std::size_t>(r)], r, inv_length_)) {
+      if (!direction_signs.empty() && piece.kind == Predicate::kParallel) piece.direction_sign = direction_signs[k];
       pieces_.push_back(piece);
       piece_relation_.push_back(static_cast<int>(k));
       costs_.emplace_back(NewPieceCost(piece));
@@ -216,7 +217,10 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     }
     return best_distance < HUGE_VAL;
   };
+  std::vector<bool> placed(problem_.bodies().size(), true);
+  for (int body : moving_) placed[static_cast<std::size_t>(body)] = false;
   for (const Step& step : steps) {
+    placed[static_cast<std::size_t>(step.body)] = true;
     if (step.pieces.empty()) continue;
     local.clear();
     for (int piece : step.pieces) local.push_back(&pieces_[static_cast<std::size_t>(piece)]);
@@ -232,8 +236,9 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     // chain takes any branch, a cycle closes only through the right ones).
     // A body closing a cycle takes the first fit to all its placed
     // neighbours; when none of four starts fits (a branch upstream is
-    // wrong, or the loop needs the joint descent), it is placed on its
-    // tree edge alone, the neighbour with the most rows, so that the misfit
+    // wrong, or the loop needs the joint descent), the placed bodies near
+    // it are moved with it to close the cycle (CloseLocally); when that
+    // fails too, it is placed on its tree edge alone, the neighbour with the most rows, so that the misfit
     // stays on the relations that close the cycle instead of spreading to
     // every body placed after it.
     if (cycles && step.neighbours == 1) {
@@ -248,6 +253,9 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
         }
       }
       if (best_cost > enough) {
+        pose = best;
+        if (CloseLocally(step.body, placed, options.residual_tolerance)) continue;
+        pose = given;
         std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
         for (const Piece* p : local) {
           const int o = p->a.body == step.body ? p->b.body : p->a.body;
@@ -275,6 +283,89 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     }
     pose = best;
   }
+}
+
+bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, double tolerance) {
+  // The window: placed moving bodies within kDepth joints of `body`, at most
+  // kMaxBodies of them, nearest first. A window of three joints closed no
+  // square of a hinged 10 x 10 grid after the first had failed; eight
+  // closed most (measured in benchmarks/README.md).
+  constexpr int kDepth = 8;
+  constexpr std::size_t kMaxBodies = 64;
+  constexpr int kCloseIterations = 50;
+  const std::size_t nb = problem_.bodies().size();
+  std::vector<int> depth(nb, -1);
+  std::vector<int> window = {body};
+  depth[static_cast<std::size_t>(body)] = 0;
+  std::vector<std::vector<int>> pieces_of(nb);
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const Piece& p = pieces_[i];
+    if (!placed[static_cast<std::size_t>(p.a.body)] || !placed[static_cast<std::size_t>(p.b.body)]) continue;
+    pieces_of[static_cast<std::size_t>(p.a.body)].push_back(static_cast<int>(i));
+    pieces_of[static_cast<std::size_t>(p.b.body)].push_back(static_cast<int>(i));
+  }
+  for (std::size_t head = 0; head < window.size() && window.size() < kMaxBodies; ++head) {
+    const int b = window[head];
+    if (depth[static_cast<std::size_t>(b)] >= kDepth) continue;
+    for (int i : pieces_of[static_cast<std::size_t>(b)]) {
+      const Piece& p = pieces_[static_cast<std::size_t>(i)];
+      const int o = p.a.body == b ? p.b.body : p.a.body;
+      if (column_of_body_[static_cast<std::size_t>(o)] < 0 || depth[static_cast<std::size_t>(o)] >= 0) continue;
+      depth[static_cast<std::size_t>(o)] = depth[static_cast<std::size_t>(b)] + 1;
+      window.push_back(o);
+      if (window.size() >= kMaxBodies) break;
+    }
+  }
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem sub(po);
+  std::vector<int> used;
+  std::vector<bool> added(nb, false);
+  for (int b : window) {
+    for (int i : pieces_of[static_cast<std::size_t>(b)]) {
+      if (std::find(used.begin(), used.end(), i) != used.end()) continue;
+      used.push_back(i);
+      const Piece& p = pieces_[static_cast<std::size_t>(i)];
+      for (int e : {p.a.body, p.b.body}) {
+        if (added[static_cast<std::size_t>(e)]) continue;
+        added[static_cast<std::size_t>(e)] = true;
+        double* x = (*state_)[static_cast<std::size_t>(e)].data();
+        sub.AddParameterBlock(x, kPoseSize, manifold_.get());
+        if (depth[static_cast<std::size_t>(e)] < 0) sub.SetParameterBlockConstant(x);
+      }
+      sub.AddResidualBlock(costs_[static_cast<std::size_t>(i)].get(), nullptr,
+                           (*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                           (*state_)[static_cast<std::size_t>(p.b.body)].data());
+    }
+  }
+  PoseState saved;
+  for (int b : window) saved.push_back((*state_)[static_cast<std::size_t>(b)]);
+  ceres::Solver::Summary summary;
+  ceres::Solve(LevenbergMarquardtOptions(kCloseIterations), &sub, &summary);
+  const double enough = tolerance * tolerance;
+  bool closed = true;
+  std::vector<double> r;
+  for (int i : used) {
+    const Piece& p = pieces_[static_cast<std::size_t>(i)];
+    const double* params[2] = {(*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                               (*state_)[static_cast<std::size_t>(p.b.body)].data()};
+    r.assign(static_cast<std::size_t>(NumResiduals(p)), 0.0);
+    double sq = 0.0;
+    if (costs_[static_cast<std::size_t>(i)]->Evaluate(params, r.data(), nullptr)) {
+      for (double v : r) sq += v * v;
+    } else {
+      sq = HUGE_VAL;
+    }
+    if (!(sq <= enough)) {
+      closed = false;
+      break;
+    }
+  }
+  if (!closed) {
+    for (std::size_t k = 0; k < window.size(); ++k) (*state_)[static_cast<std::size_t>(window[k])] = saved[k];
+  }
+  return closed;
 }
 
 namespace {

@@ -23,7 +23,11 @@ using PoseState = std::vector<PoseParameters>;
 class CompiledProblem {
  public:
   /// Compiles `relations` (indices into `problem.relations()`).
-  CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length, PoseState* state);
+  /// `direction_signs`, when not empty, is parallel to `relations`: a
+  /// parallel relation given +1 or -1 is compiled as that one branch of it
+  /// (directions equal or opposite; see `Piece::direction_sign`).
+  CompiledProblem(const Problem& problem, std::vector<int> relations, double inv_length, PoseState* state,
+                  const std::vector<int>& direction_signs = {});
 
   /// The relations, as given.
   const std::vector<int>& relations() const { return relations_; }
@@ -99,6 +103,16 @@ class CompiledProblem {
     int neighbours = 0;  // distinct bodies those pieces reach
   };
   std::vector<Step> Order() const;
+  // The placement's local closure, as incremental bundle adjustment does
+  // (Snavely et al., "Modeling the world from Internet photo collections",
+  // IJCV 2008, re-optimise as views are added): `body` closes a cycle that
+  // none of its own fits closes, so the bodies placed near it (a hinge on
+  // the cycle has turned the wrong way in the placement) move with it, by
+  // the joint descent over the relations among placed bodies, the rest
+  // held. Keeps the result and returns true when each of those relations
+  // then has a squared scaled residual <= tolerance^2; otherwise puts the
+  // poses back.
+  bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance);
 };
 
 }  // namespace tenon::solver::internal

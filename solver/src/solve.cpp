@@ -410,9 +410,15 @@ std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relati
   return conflict;
 }
 
-// Conflict sets on at most this many moving bodies are searched thoroughly
-// enough to be called inconsistent; larger ones are left undecided.
-constexpr int kEvidenceBodies = 4;
+// Conflict sets are searched thoroughly enough to be called inconsistent
+// only where the search is over one rigid relative pose, six numbers: at
+// most this many bodies in all (fixed ones counted), or one moving body
+// against any number of fixed ones. Larger sets are left undecided: on four
+// bodies (a hinged square of a grid, 18 equations on 18 unknowns whose
+// solutions are isolated points) 8 and then 64 starts over every branch
+// missed solutions that exist (benchmark seeds 11 and 3 of the hinged
+// 10 x 10 grid were called inconsistent so).
+constexpr int kEvidenceBodies = 2;
 // The early conflict probe (see SolveValidated): components of more than
 // kProbeMinRelations relations, prefixes of at most kProbeRelations.
 constexpr std::size_t kProbeMinRelations = 16;
@@ -426,26 +432,67 @@ constexpr int kProbeSeeds = 4;  // open relations the probe starts from
 // (a welded ring of 1,000 that did not close ran past 200 s in that search).
 constexpr std::size_t kFinalPrefixRelations = 64;
 
-// Whether `conflict` is shown inconsistent: it lies on at most
-// kEvidenceBodies moving bodies, and no start of a thorough search (at least
-// eight starts, each placed body by body through every branch the placement
-// finds, then the joint descent) satisfies it. That is evidence, not a
-// proof; a larger set, or one that this search solves, is undecided.
+// Parallel relations a conflict set may hold and still be shown
+// inconsistent: each has two discrete branches (directions equal or
+// opposite) that no descent crosses, and every combination of them is
+// searched, so at most 2^kEvidenceParallels searches.
+constexpr int kEvidenceParallels = 4;
+
+// Whether `conflict` is shown inconsistent. A relation between fixed bodies
+// that does not hold is certain. Otherwise the set lies on one moving body
+// or on two bodies in all (kEvidenceBodies), holds at most
+// kEvidenceParallels parallel relations, and a thorough search fails in
+// every discrete branch of its parallel relations: each combination of
+// their directions (equal or opposite) is compiled as such and searched
+// from at least eight starts, each placed body by body, then the joint
+// descent. A search over both directions at once can miss the one branch
+// that holds in every start. That is evidence, not a proof; any other set,
+// or one that a search solves, is undecided.
 bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, const PoseState& start) {
   if (conflict.empty()) return false;
-  std::vector<int> bodies;
+  std::vector<int> constant;
+  const std::vector<Component> comps = Components(ctx.problem, conflict, &constant);
+  for (int r : constant) {
+    PoseState s = start;
+    CompiledProblem compiled(ctx.problem, {r}, 1.0 / ctx.length, &s);
+    if (!AllSatisfied(compiled, ctx)) return true;
+  }
+  std::size_t moving = 0;
+  for (const Component& comp : comps) moving += comp.bodies.size();
+  std::vector<int> touched;
   for (int r : conflict) {
-    for (int b : MovingBodiesOf(ctx.problem, r)) {
-      if (std::find(bodies.begin(), bodies.end(), b) == bodies.end()) bodies.push_back(b);
+    for (const Entity& e : ctx.problem.relations()[static_cast<std::size_t>(r)].arguments) {
+      if (std::find(touched.begin(), touched.end(), e.body) == touched.end()) touched.push_back(e.body);
     }
   }
-  if (static_cast<int>(bodies.size()) > kEvidenceBodies) return false;
+  if (moving > 1 && touched.size() > static_cast<std::size_t>(kEvidenceBodies)) return false;
   SolverOptions thorough = ctx.options;
   thorough.num_starts = std::max(ctx.options.num_starts, 8);
   thorough.place_sequentially = true;
   thorough.branch_width = std::max(ctx.options.branch_width, 16);
   const Context strict{ctx.problem, thorough, ctx.length, ctx.scales};
-  return FirstInconsistent(strict, conflict, start).has_value();
+  for (const Component& comp : comps) {
+    std::vector<std::size_t> parallels;
+    for (std::size_t k = 0; k < comp.relations.size(); ++k) {
+      if (ctx.problem.relations()[static_cast<std::size_t>(comp.relations[k])].kind == Predicate::kParallel) {
+        parallels.push_back(k);
+      }
+    }
+    if (parallels.size() > static_cast<std::size_t>(kEvidenceParallels)) return false;
+    bool solves = false;
+    for (unsigned mask = 0; !solves && mask < (1u << parallels.size()); ++mask) {
+      std::vector<int> signs;
+      if (!parallels.empty()) {
+        signs.assign(comp.relations.size(), 0);
+        for (std::size_t i = 0; i < parallels.size(); ++i) signs[parallels[i]] = (mask >> i) & 1u ? -1 : 1;
+      }
+      PoseState s = start;
+      CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s, signs);
+      solves = RunStarts(compiled, &s, strict, [] { return false; }).solved;
+    }
+    if (!solves) return true;  // this part of the set holds in no branch searched
+  }
+  return false;
 }
 
 std::string Labels(const Problem& problem, const std::vector<int>& relations, std::size_t at_most = SIZE_MAX) {
@@ -543,7 +590,7 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     };
     // On a large component whose first placement fails, a conflict among
     // the few relations around the worst misfit (at most kProbeRelations,
-    // on at most kEvidenceBodies bodies) is looked for at once.
+    // on one relative pose, see kEvidenceBodies) is looked for at once.
     std::optional<std::vector<int>> early_conflict;
     const std::function<bool()> probe = [&] {
       const std::vector<double> residuals = compiled.RelationResiduals();
