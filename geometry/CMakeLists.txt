@@ -3,7 +3,7 @@
 # mesh_io.cpp and appears in no header.
 tenon_add_library(tenon_geometry SOURCES
   src/feature_geometry.cpp src/part_geometry.cpp src/sweep.cpp src/subassembly.cpp
-  src/collision_model.cpp src/mesh_io.cpp src/interference.cpp)
+  src/collision_model.cpp src/mesh_io.cpp src/interference.cpp src/box_material.cpp)
 target_include_directories(tenon_geometry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tenon_geometry PUBLIC tenon_workspace tenon_kinematics PRIVATE CGAL::CGAL)
 

@@ -8,6 +8,7 @@
 #include "tenon/assembly/geometric_model.hpp"
 
 #include "tenon/assembly/relation_compiler.hpp"
+#include "tenon/workspace/gripper.hpp"
 #include "tenon/workspace/operation.hpp"
 
 #include <algorithm>
@@ -237,11 +238,8 @@ SubassemblyGraph GeometricModel::FeatureGraph(const AssemblyState& state, int ob
 double GeometricModel::ApproachLength(const AssemblyState& state, FeatureId feature,
                                       std::optional<FeatureId> partner) const {
   const auto& objects = workspace_->objects;
-  double largest = 0.0, diagonal = 0.0;
-  for (const Object& o : objects) {
-    largest = std::max(largest, o.size.maxCoeff());
-    diagonal = std::max(diagonal, o.size.norm());
-  }
+  double diagonal = 0.0;
+  for (const Object& o : objects) diagonal = std::max(diagonal, o.size.norm());
   // What comes: the partner's side, measured along the partner's own axis
   // (the side is rigid, so its extent along that axis does not change when
   // the step turns it): the union of its parts' boxes projected on the axis.
@@ -265,9 +263,8 @@ double GeometricModel::ApproachLength(const AssemblyState& state, FeatureId feat
     if (hi >= lo && std::isfinite(hi - lo)) length = hi - lo;
   }
   // The fingers holding it reach at most their length beyond it (the
-  // default gripper is the commands' one, commands/src/grasp.cpp).
-  const Robot::Gripper& gripper = workspace_->robot.gripper;
-  const double finger = gripper.given ? gripper.finger.z() : 0.5 * largest;
+  // workspace's gripper, or the default one: tenon/workspace/gripper.hpp).
+  const double finger = WorkspaceGripper(*workspace_).finger.z();
   const Feature& f = objects[static_cast<std::size_t>(feature.object)].features[static_cast<std::size_t>(feature.feature)];
   const double margin = std::isfinite(f.ProfileSize()) ? f.ProfileSize() : 0.0;
   const double approach = length + finger + margin;

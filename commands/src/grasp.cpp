@@ -13,6 +13,7 @@
 
 #include "tenon/core/text.hpp"
 #include "tenon/geometry/part_geometry.hpp"
+#include "tenon/workspace/gripper.hpp"
 
 namespace tenon::commands {
 
@@ -98,16 +99,7 @@ std::array<Box, 2> Fingers(const Placement& p, const Robot::Gripper& g, double l
 
 }  // namespace
 
-Robot::Gripper EffectiveGripper(const Workspace& workspace) {
-  if (workspace.robot.gripper.given) return workspace.robot.gripper;
-  double largest = 0;
-  for (const Object& o : workspace.objects) largest = std::max(largest, o.size.maxCoeff());
-  if (largest <= 0) largest = 100;
-  Robot::Gripper g;
-  g.opening = {0, 1.25 * largest};
-  g.finger = Eigen::Vector3d(0.15, 0.05, 0.5) * largest;
-  return g;
-}
+Robot::Gripper EffectiveGripper(const Workspace& workspace) { return WorkspaceGripper(workspace); }
 
 double GraspQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Robot::Gripper& gripper,
                     const GraspProblem& problem, const Eigen::Vector3d& gravity) {

@@ -3,7 +3,9 @@
 #include "tenon/commands/json.hpp"
 
 #include <cmath>
+#include <set>
 #include <sstream>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
@@ -74,9 +76,17 @@ Json CommandJson(const Command& c) {
   }
   if (c.command == "retreat") j["direction"] = Vec(c.axes.at(0).direction);
   if (c.command == "insert" || c.command == "thread" || c.command == "double-insert") j["compliance"] = Vec(c.compliance);
-  if (c.command == "thread") j["rotation"] = Clean(c.amount);
-  else if (c.command != "release" && c.command != "oppose" && c.command != "align-point" && c.command != "place")
+  static const std::set<std::string> kReorientation = {"oppose",   "align",   "place-parallel", "place-perpendicular", "place",
+                                                        "align-point", "coplanar", "merge", "against"};
+  if (c.command == "thread") {
+    j["rotation"] = Clean(c.amount);
+  } else if (kReorientation.count(c.command)) {
+    // The keying turn of a place-parallel; the offset of a plane relation.
+    if (c.amount != 0 && c.command == "place-parallel") j["rotation"] = Clean(c.amount);
+    if (c.amount != 0 && (c.command == "against" || c.command == "merge" || c.command == "coplanar")) j["offset"] = Clean(c.amount);
+  } else if (c.command != "release") {
     j[c.command == "approach" || c.command == "retreat" ? "distance" : "amount"] = Clean(c.amount);
+  }
   if (!c.why.empty()) j["why"] = c.why;
   return j;
 }
@@ -100,7 +110,7 @@ Json StepJson(const Step& s) {
   Json commands = Json::array();
   for (const Command& c : s.commands) commands.push_back(CommandJson(c));
   const ComplianceChoice& cc = s.compliance;
-  return {{"task", s.task + 1},
+  Json j = {{"task", s.task + 1},
           {"moving", s.moving},
           {"stationary", s.stationary},
           {"carried", s.carried},
@@ -136,6 +146,16 @@ Json StepJson(const Step& s) {
             {"evaluations", cc.evaluations},
             {"why", cc.why}}},
           {"commands", commands}};
+  if (s.keying_rotation) {
+    // After free_motions: the turn that lines the keying details up.
+    Json k;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      k[it.key()] = it.value();
+      if (it.key() == "free_motions") k["keying_rotation"] = Clean(*s.keying_rotation);
+    }
+    j = std::move(k);
+  }
+  return j;
 }
 
 std::string Text(const Entity& e) {

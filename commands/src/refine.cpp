@@ -15,6 +15,7 @@
 #include "tenon/commands/whitney.hpp"
 #include "tenon/core/text.hpp"
 #include "tenon/solver/solve.hpp"
+#include "tenon/workspace/keying.hpp"
 #include "tenon/workspace/operation.hpp"
 
 namespace tenon::commands {
@@ -34,6 +35,93 @@ struct Bench {
   std::vector<int> group;
   std::vector<FeatureId> used;
 };
+
+/// The reorientation command of section 3.3 for `r` (its first argument on
+/// `moving`, the second on the stationary part at `world_T_s`), or nothing
+/// for a predicate without one (on-plane of a point, colinear, engaged,
+/// distance): opposed -> oppose, aligned -> align, parallel ->
+/// place-parallel, perpendicular -> place-perpendicular, coincident ->
+/// place, on-line -> align-point, on-plane of an axis -> coplanar, coplanar
+/// planes -> merge, against -> against.
+std::optional<Command> RelationCommand(const Workspace& ws, const Relation& r, const std::string& moving,
+                                       const kinematics::Pose& world_T_s) {
+  static const std::pair<Predicate, const char*> kCommands[] = {
+      {Predicate::kOpposed, "oppose"},         {Predicate::kAligned, "align"},
+      {Predicate::kParallel, "place-parallel"}, {Predicate::kPerpendicular, "place-perpendicular"},
+      {Predicate::kCoincident, "place"},       {Predicate::kOnLine, "align-point"},
+      {Predicate::kOnPlane, "coplanar"},       {Predicate::kCoplanar, "merge"},
+      {Predicate::kAgainst, "against"}};
+  const char* name = nullptr;
+  for (const auto& [p, n] : kCommands)
+    if (p == r.predicate) name = n;
+  if (!name || r.args.size() != 2) return std::nullopt;
+  if (r.predicate == Predicate::kOnPlane && r.args[0].entity != EntityKind::kAxis && r.args[0].entity != EntityKind::kThread)
+    return std::nullopt;
+  auto entity = [&](const EntityRef& ref, bool object_frame) -> std::optional<Entity> {
+    const int o = ws.ObjectIndex(ref.object);
+    if (o < 0) return std::nullopt;
+    const Feature* f = ws.objects[static_cast<std::size_t>(o)].FindFeature(ref.feature);
+    if (!f) return std::nullopt;
+    Entity e;
+    e.kind = ref.entity == EntityKind::kPlane ? Entity::Kind::kPlane
+             : ref.entity == EntityKind::kPoint ? Entity::Kind::kPoint
+                                                : Entity::Kind::kAxis;
+    e.point = object_frame ? f->center : Eigen::Vector3d(world_T_s * f->center);
+    e.direction = (object_frame ? f->normal : Eigen::Vector3d(world_T_s.linear() * f->normal)).normalized();
+    e.frame = object_frame ? moving : "workspace";
+    e.name = ref.object + "." + ref.feature + "." + std::string(FileWord(ref.entity));
+    return e;
+  };
+  const auto a = entity(r.args[0], true), b = entity(r.args[1], false);
+  if (!a || !b) return std::nullopt;
+  Command c;
+  c.command = name;
+  c.object = moving;
+  c.args = {*a, *b};
+  c.amount = (r.predicate == Predicate::kAgainst || r.predicate == Predicate::kCoplanar || r.predicate == Predicate::kOnPlane) ? r.offset : 0;
+  return c;
+}
+
+bool Planar(FeatureType t) { return t == FeatureType::kRectangularFace || t == FeatureType::kCircularFace; }
+
+/// The moving part's faces that lie, at its final pose `world_T_m`, in the
+/// plane of a face of a stationary part (`stationary`, at `world_T`) with
+/// their outlines meeting: normals opposed -> against (the face mates, as a
+/// collar seated on a block's top), normals equal -> merge (the faces flush,
+/// as a pin's end level with the plate around it). Within 1e-6 of the
+/// larger part's size.
+std::vector<Command> FaceContacts(const Workspace& ws, int mover, const kinematics::Pose& world_T_m,
+                                  const std::vector<int>& stationary, const std::vector<kinematics::Pose>& world_T) {
+  std::vector<Command> out;
+  const Object& m = ws.objects[static_cast<std::size_t>(mover)];
+  for (const Feature& fm : m.features) {
+    if (!Planar(fm.type)) continue;
+    const Eigen::Vector3d cm = world_T_m * fm.center, nm = (world_T_m.linear() * fm.normal).normalized();
+    for (int o : stationary) {
+      const Object& so = ws.objects[static_cast<std::size_t>(o)];
+      const kinematics::Pose& w = world_T[static_cast<std::size_t>(o)];
+      const double tol = 1e-6 * std::max({1.0, m.size.maxCoeff(), so.size.maxCoeff()});
+      for (const Feature& fs : so.features) {
+        if (!Planar(fs.type)) continue;
+        const Eigen::Vector3d cs = w * fs.center, ns = (w.linear() * fs.normal).normalized();
+        const double d = ns.dot(nm);
+        if (std::abs(std::abs(d) - 1) > 1e-9) continue;
+        if (std::abs((cm - cs).dot(ns)) > tol) continue;  // not in one plane
+        const Eigen::Vector3d across = (cm - cs) - ns * ns.dot(cm - cs);
+        if (across.norm() > (fm.ProfileSize() + fs.ProfileSize()) / 2 + tol) continue;  // outlines apart
+        Command c;
+        c.command = d < 0 ? "against" : "merge";
+        c.object = m.name;
+        c.args = {Entity{Entity::Kind::kPlane, fm.center, fm.normal.normalized(), m.name, m.name + "." + fm.name + ".plane"},
+                  Entity{Entity::Kind::kPlane, cs, ns, "workspace", so.name + "." + fs.name + ".plane"}};
+        c.why = d < 0 ? m.name + "." + fm.name + " lies against " + so.name + "." + fs.name + " at the final pose"
+                      : m.name + "." + fm.name + " is flush with " + so.name + "." + fs.name + " at the final pose";
+        out.push_back(c);
+      }
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -223,13 +311,126 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
       if (p.norm() > 1e-12 && q.norm() > 1e-12)
         rotation = Eigen::AngleAxisd(std::atan2(s_normal.dot(q.cross(p)), q.dot(p)), s_normal).toRotationMatrix() * rotation;
     }
+    // Section 4.7: for a FIT with an angle of rotation, the turn about the
+    // axis that lines the keying details up (Huber's grooves of B with the
+    // flanges of A), between the opposing (3) and the move along the axis (4).
+    std::optional<Command> keying;
+    if (goal.op.angle_of_rotation > 0) {
+      auto keys = [&](FeatureId f) {
+        std::vector<int> out;
+        const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
+        for (const std::string& r : feature(f).Related()) {
+          const int i = o.FeatureIndex(r);
+          if (i >= 0 && IsKeyingDetail(o.features[static_cast<std::size_t>(i)].DetailKind())) out.push_back(i);
+        }
+        return out;
+      };
+      const std::vector<int> mk = keys(pairs[0].first), sk = keys(pairs[0].second);
+      const Eigen::Vector3d e1 = s_normal.unitOrthogonal(), e2 = s_normal.cross(e1);
+      // A key's angle about the axis (world), or nothing when it sits on it.
+      auto angle = [&](const Eigen::Vector3d& d) -> std::optional<double> {
+        const Eigen::Vector3d p = d - s_normal * s_normal.dot(d);
+        if (p.norm() <= 1e-9 * std::max(1.0, d.norm())) return std::nullopt;
+        return std::atan2(p.dot(e2), p.dot(e1));
+      };
+      std::vector<std::pair<int, double>> ma, sa;
+      for (int i : mk)
+        if (auto t = angle(rotation * (ws.objects[static_cast<std::size_t>(mover)].features[static_cast<std::size_t>(i)].center - m0.center)))
+          ma.emplace_back(i, *t);
+      for (int i : sk)
+        if (auto t = angle(world_T_s.linear() * (ws.objects[static_cast<std::size_t>(holder)].features[static_cast<std::size_t>(i)].center - s0.center)))
+          sa.emplace_back(i, *t);
+      auto wrap = [](double x) { return std::remainder(x, 2 * kPi); };
+      if (!ma.empty() && !sa.empty()) {
+        // Each candidate turn brings the first moving key onto a stationary
+        // one; the best lines every moving key up with its nearest (the
+        // least sum of misfits), then the smallest turn.
+        double best = 0, best_cost = INFINITY;
+        for (const auto& [j, ts] : sa) {
+          const double delta = wrap(ts - ma[0].second);
+          double cost = 0;
+          for (const auto& [i, tm] : ma) {
+            double least = INFINITY;
+            for (const auto& [jj, t2] : sa) least = std::min(least, std::abs(wrap(tm + delta - t2)));
+            cost += least;
+          }
+          if (cost < best_cost - 1e-9 || (cost <= best_cost + 1e-9 && std::abs(delta) < std::abs(best) - 1e-12)) best = delta, best_cost = cost;
+        }
+        rotation = Eigen::AngleAxisd(best, s_normal).toRotationMatrix() * rotation;
+        const Object& mo = ws.objects[static_cast<std::size_t>(mover)];
+        const Object& so = ws.objects[static_cast<std::size_t>(holder)];
+        std::string pairing;
+        int first_s = sa[0].first;
+        for (std::size_t q = 0; q < ma.size(); ++q) {
+          int nearest = sa[0].first;
+          double least = INFINITY;
+          for (const auto& [jj, t2] : sa)
+            if (const double d = std::abs(wrap(ma[q].second + best - t2)); d < least - 1e-12) least = d, nearest = jj;
+          if (q == 0) first_s = nearest;
+          pairing += (q ? ", " : "") + mo.name + "." + mo.features[static_cast<std::size_t>(ma[q].first)].name + " to " + so.name + "." +
+                     so.features[static_cast<std::size_t>(nearest)].name;
+        }
+        const double degrees = best * 180 / kPi;
+        step.keying_rotation = degrees;
+        step.subgoals.insert(step.subgoals.end() - 1,
+                             {"rotate " + step.moving + " about " + name(pairs[0].first) + "'s normal axis by " + FormatNumber(degrees) +
+                                  " deg to line up the keying details (" + pairing + ")",
+                              true, "solved", "angle of rotation up to " + FormatNumber(goal.op.angle_of_rotation) + " deg"});
+        // The command: the first key's radial line (object frame) parallel to
+        // its partner's (workspace), in the plane across the axis.
+        const Feature& kf = mo.features[static_cast<std::size_t>(ma[0].first)];
+        const Feature& ks = so.features[static_cast<std::size_t>(first_s)];
+        const Eigen::Vector3d mn = m0.normal.normalized();
+        Eigen::Vector3d radial_m = kf.center - m0.center;
+        radial_m = (radial_m - mn * mn.dot(radial_m)).normalized();
+        Eigen::Vector3d radial_s = world_T_s.linear() * (ks.center - s0.center);
+        radial_s = (radial_s - s_normal * s_normal.dot(radial_s)).normalized();
+        Command c;
+        c.command = "place-parallel";
+        c.object = step.moving;
+        c.args = {Entity{Entity::Kind::kAxis, kf.center, radial_m, step.moving, mo.name + "." + kf.name + ".radial"},
+                  Entity{Entity::Kind::kAxis, world_T_s * ks.center, radial_s, "workspace", so.name + "." + ks.name + ".radial"},
+                  Entity{Entity::Kind::kPlane, world_T_s * ks.center, s_normal, "workspace", ""}};
+        c.amount = degrees;
+        c.why = "turn " + FormatNumber(degrees) + " deg about the mating axis so that the keys line up (" + pairing + ")";
+        keying = c;
+      }
+    }
     kinematics::Pose guess = kinematics::Pose::Identity();
     guess.linear() = rotation;
     guess.translation() = s_center - s_normal * depth - rotation * m0.center;
+    // The workspace's own `relations` between the two parts of the task join
+    // the step's (first argument on the moving part where the predicate
+    // allows the swap): their commands follow the operation's.
+    const std::size_t operation_relations = step.relations.size();
+    for (const Relation& wr : ws.relations) {
+      if (wr.args.size() != 2) continue;
+      const int o0 = ws.ObjectIndex(wr.args[0].object), o1 = ws.ObjectIndex(wr.args[1].object);
+      Relation r = wr;
+      if (o0 == mover && o1 == holder) {
+      } else if (o0 == holder && o1 == mover) {
+        const Predicate p = r.predicate;
+        if (p == Predicate::kOnPlane || p == Predicate::kOnLine) continue;  // not expressible with the moving side first
+        std::swap(r.args[0], r.args[1]);
+        if (p == Predicate::kCoplanar) r.offset = -r.offset;  // along the other plane's normal, which is the same one
+      } else {
+        continue;
+      }
+      step.relations.push_back(r);
+    }
     assembly::RelationCompiler compiler(ws);
     compiler.Body(holder, world_T_s, true);
     const int body = compiler.Body(mover, guess, false);
-    for (std::size_t i = 0; i < step.relations.size(); ++i) compiler.Add(step.relations[i], "step relation " + std::to_string(i));
+    for (std::size_t i = 0; i < step.relations.size(); ++i) {
+      try {
+        compiler.Add(step.relations[i], i < operation_relations ? "step relation " + std::to_string(i) : "workspace relation");
+      } catch (const std::exception& e) {
+        out.reason = where + ": the relation cannot be solved: " + e.what();
+        out.failed_step = static_cast<int>(k);
+        out.failed_what = "relations";
+        return out;
+      }
+    }
     solver::SolverOptions so;
     so.num_starts = 1;
     so.find_conflicts = false;
@@ -422,6 +623,7 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
                 entity(Entity::Kind::kAxis, world_T_s * sf.center, world_T_s.linear() * sf.normal, "workspace", name(pr.second) + ".axis")};
       step.commands.push_back(c);
     }
+    if (keying) step.commands.push_back(*keying);
     for (const auto& pr : pairs) {
       const Feature& mf = feature(pr.first);
       const Feature& sf = feature(pr.second);
@@ -432,6 +634,16 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
                 entity(Entity::Kind::kAxis, world_T_s * sf.center, world_T_s.linear() * sf.normal, "workspace", name(pr.second) + ".axis")};
       step.commands.push_back(c);
     }
+    // The reorientation commands of the other relations (section 3.3): the
+    // workspace's between the two parts, and the faces that end up against
+    // or flush with a face of the stationary side at the final pose.
+    for (std::size_t i = operation_relations; i < step.relations.size(); ++i) {
+      if (auto c = RelationCommand(ws, step.relations[i], step.moving, world_T_s)) {
+        c->why = "the workspace's relation " + std::string(kinematics::ToString(step.relations[i].predicate));
+        step.commands.push_back(*c);
+      }
+    }
+    for (Command& c : FaceContacts(ws, mover, step.world_T_moving, members(gs), bench.world_T_object)) step.commands.push_back(c);
     {
       Command c;
       c.command = "approach";

@@ -6,6 +6,8 @@
 #include <set>
 #include <string>
 
+#include "tenon/workspace/keying.hpp"
+
 namespace tenon::planner {
 
 PairView View(const MatingPair& pair, const Database& db) {
@@ -38,11 +40,9 @@ int SymmetryAngle(FeatureId id, const Database& db) {
     case FeatureType::kSemiCylindricalDepression: angle = 360; break;
     default: angle = 0;
   }
-  static const std::set<std::string> kKeying = {"flange", "groove", "key", "keyway", "slot",
-                                                "tab", "notch", "rib", "tongue"};
   int keys = 0;
   for (FeatureId r : db.Related(id))
-    if (kKeying.count(db.feature(r).DetailKind())) ++keys;
+    if (IsKeyingDetail(db.feature(r).DetailKind())) ++keys;
   if (keys > 0) {
     const int by_keys = 360 / keys;
     angle = angle == 0 ? by_keys : std::lcm(angle, by_keys);

@@ -2,3 +2,10 @@ tenon_add_test(commands_test SOURCES refine_test.cpp whitney_test.cpp LIBS tenon
 # The fingers' clearance checked with FCL, independently of commands' own test.
 find_package(fcl 0.7 REQUIRED)
 tenon_add_test(commands_clearance_test SOURCES clearance_test.cpp LIBS tenon_commands tenon_planner tenon_workspace fcl)
+# What was left of issue 10: the fingers against the parts' material, the
+# keying turn, the reorientation commands of the other relations.
+tenon_add_test(commands_more_test SOURCES fingers_keys_test.cpp LIBS tenon_commands tenon_planner tenon_workspace)
+# The command's flags (--finger-clearance, --no-finger-clearance).
+tenon_add_test(commands_cli_test SOURCES commands_cli_test.cpp)
+target_compile_definitions(commands_cli_test PRIVATE TENON_BINARY="$<TARGET_FILE:tenon>")
+add_dependencies(commands_cli_test tenon)

@@ -1,7 +1,7 @@
 #pragma once
 // Whether the gripper's fingers are clear of the parts: oriented boxes
-// against each part's solid model (tenon_geometry's closed triangle meshes,
-// built as the geometric model builds them).
+// against each part's material on the solid model (tenon_geometry's solids
+// less their cavities, built as the geometric model builds them).
 
 #include <memory>
 #include <vector>
@@ -25,13 +25,12 @@ class Solids {
   const geometry::PartGeometry& part(int object) const { return *parts_[static_cast<std::size_t>(object)]; }
 
   /// The separation of `box` from `object` placed at `world_T_object`: > 0
-  /// when they are apart (the gap along a separating axis, a lower bound on
-  /// their distance), <= 0 when they touch or overlap (minus the smallest
-  /// overlap along the tested axes), or -(half the box's smallest extent)
-  /// when the box lies wholly inside the solid. Separating axes of the box
-  /// and each triangle (Akenine-Moeller, "Fast 3D triangle-box overlap
-  /// testing", J. Graphics Tools 6(1), 2001); inside by ray parity. The
-  /// cavities of primitive parts count as material (conservative).
+  /// when they are apart (a lower bound on their distance), 0 when the box
+  /// meets the solid only in its cavities (a finger inside a hole), on a
+  /// surface or not at all, < 0 when the part's material lies inside the box
+  /// (minus how deep it reaches in). geometry::BoxMaterial: the exact test
+  /// against the solids (CGAL AABB trees), then the material
+  /// (PartGeometry::IsMaterial, which knows the cavities) sampled in the box.
   double Clearance(const Box& box, int object, const kinematics::Pose& world_T_object) const;
 
  private:

@@ -11,9 +11,11 @@
 
 namespace tenon::commands {
 
-/// The gripper `robot` describes, or, without `gripper`, a default sized to
-/// the parts: opening [0, 1.25 x the largest extent of any object], fingers
-/// 0.15, 0.05 and 0.5 of it, force [5, 140] N, pad friction 0.8.
+/// The gripper `robot` describes, or, without `gripper`, the default sized
+/// to the parts: tenon::WorkspaceGripper (tenon/workspace/gripper.hpp), the
+/// one definition the solid model's approach corridor also reads. A grasp
+/// (ChooseGrasp) with the default gripper sizes its fingers to the part it
+/// holds: 0.25, 0.1 and 1 of the part's smallest extent.
 Robot::Gripper EffectiveGripper(const Workspace& workspace);
 
 /// What the grasp must do and where it must stay clear.

@@ -23,11 +23,10 @@ struct Options {
   /// them (once per call; the validator keeps one).
   const Solids* solids = nullptr;
   /// Check the fingers' clearance on the solid model (`tenon plan
-  /// --commands --finger-clearance`). Off by default: the check counts a
-  /// part's cavities as material and has no envelope rule for a part built
-  /// from its size around a buried shaft (docs/geometry.md), so it rejects
-  /// fingers that are in fact clear, e.g. every grasp of the paper's Huber
-  /// and Torras examples and of a peg entering a block's hole.
+  /// --commands --finger-clearance`; `--no-finger-clearance` leaves it out):
+  /// the fingers against the other parts' material, their cavities (holes,
+  /// bores) not counted, so a finger may enter a hole but not cut into a
+  /// wall. Off by default for now (docs/commands.md).
   bool finger_clearance = false;
   /// How the grasp's parameters are searched (NLopt, or a grid for the benchmark).
   GraspOptions grasp;

@@ -126,6 +126,11 @@ struct Step {
   std::string solve_status; ///< "solved", "inconsistent" or "undecided"
   int dof = 0;              ///< freedom the relations leave the moving part
   std::vector<std::string> free_motions;  ///< described
+  /// FIT with an angle of rotation and keying details on both sides: the
+  /// turn about the stationary axis (degrees, right-handed, in (-180, 180])
+  /// that lines the moving part's keys up with the stationary ones, applied
+  /// before the move along the axis; nothing otherwise.
+  std::optional<double> keying_rotation;
   ComplianceChoice compliance;
   std::vector<Command> commands;
 };
