@@ -9,3 +9,7 @@ tenon_add_test(commands_more_test SOURCES fingers_keys_test.cpp LIBS tenon_comma
 tenon_add_test(commands_cli_test SOURCES commands_cli_test.cpp)
 target_compile_definitions(commands_cli_test PRIVATE TENON_BINARY="$<TARGET_FILE:tenon>")
 add_dependencies(commands_cli_test tenon)
+# The examples' grasps: fingers against the other parts' material, sampled on
+# the solid model independently of the optimiser's clearance test.
+tenon_add_test(commands_fingers_examples_test SOURCES fingers_examples_test.cpp
+               LIBS tenon_commands tenon_planner tenon_assembly tenon_geometry tenon_workspace)
