@@ -16,9 +16,7 @@
 
 #include "commands.hpp"
 #include "scene.hpp"
-#include "tenon/assembly/relation_compiler.hpp"
 #include "tenon/commands/refine.hpp"
-#include "tenon/solver/solve.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "viewer_assets.hpp"
 
@@ -97,25 +95,19 @@ Json PartsJson(const Workspace& ws, const PlanScene& scene) {
 /// The freedom the step's relations leave its moving part (the commands'
 /// `dof` and `free_motions`, section 4.7), each motion with its axis, for
 /// the page to draw: the refined step's relations solved again from the
-/// scene's poses of the step (moving part free, stationary part held), as
-/// commands::Refine solves them, so that the axes are those of the scene
-/// drawn; directions and points in the moving part's frame, so that they
-/// move with it along its approach. `dof` is the commands' count, which the
+/// scene's poses of the step (moving part free, stationary part held) by
+/// commands::SolveStepRelations, the solve of commands::Refine, so that the
+/// axes are those of the scene drawn; directions and points in the moving
+/// part's frame, so that they move with it along its approach. `dof` is the commands' count, which the
 /// motions' count matches (the test checks it).
 Json FreedomJson(const Workspace& ws, const commands::Step& step, const assembly::AssemblyState& state) {
   const int mover = ws.ObjectIndex(step.moving), holder = ws.ObjectIndex(step.stationary);
   Json freedom = {{"part", step.moving}, {"dof", step.dof}, {"motions", Json::array()}};
   if (mover < 0 || holder < 0 || step.relations.empty()) return freedom;
   const kinematics::Pose& world_T_m = state.world_T_object[static_cast<std::size_t>(mover)];
-  assembly::RelationCompiler compiler(ws);
-  compiler.Body(holder, state.world_T_object[static_cast<std::size_t>(holder)], true);
-  const int body = compiler.Body(mover, world_T_m, false);
-  for (std::size_t i = 0; i < step.relations.size(); ++i) compiler.Add(step.relations[i], "step relation " + std::to_string(i));
-  solver::SolverOptions so;
-  so.num_starts = 1;
-  so.find_conflicts = false;
-  const solver::Summary summary = solver::Solve(compiler.problem(), so);
-  const solver::BodySolution& solved = summary.bodies[static_cast<std::size_t>(body)];
+  const commands::RelationSolution solved = commands::SolveStepRelations(
+      ws, mover, world_T_m, holder, state.world_T_object[static_cast<std::size_t>(holder)], step.relations);
+  if (!solved.ok) return freedom;
   const kinematics::Pose m_T_world = world_T_m.inverse();
   for (const solver::FreeMotion& f : solved.free_motions) {
     const char* kind = f.kind == solver::MotionKind::kRotation ? "rotation"

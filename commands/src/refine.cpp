@@ -125,6 +125,34 @@ std::vector<Command> FaceContacts(const Workspace& ws, int mover, const kinemati
 
 }  // namespace
 
+RelationSolution SolveStepRelations(const Workspace& ws, int moving, const kinematics::Pose& world_T_start, int stationary,
+                                    const kinematics::Pose& world_T_stationary, const std::vector<Relation>& relations,
+                                    std::size_t operation_relations) {
+  RelationSolution out;
+  assembly::RelationCompiler compiler(ws);
+  compiler.Body(stationary, world_T_stationary, true);
+  const int body = compiler.Body(moving, world_T_start, false);
+  for (std::size_t i = 0; i < relations.size(); ++i) {
+    try {
+      compiler.Add(relations[i], i < operation_relations ? "step relation " + std::to_string(i) : "workspace relation");
+    } catch (const std::exception& e) {
+      out.error = e.what();
+      return out;
+    }
+  }
+  solver::SolverOptions so;
+  so.num_starts = 1;
+  so.find_conflicts = false;
+  const solver::Summary summary = solver::Solve(compiler.problem(), so);
+  const solver::BodySolution& solved = summary.bodies[static_cast<std::size_t>(body)];
+  out.ok = true;
+  out.status = solver::SolveStatusName(summary.status);
+  out.world_T_moving = solved.world_T_body;
+  out.dof = solved.dof;
+  out.free_motions = solved.free_motions;
+  return out;
+}
+
 double Mass(const Object& object, const std::string& units) {
   if (object.mass) return *object.mass;
   // The file's length unit in metres; the spec's default unit is mm, and an
@@ -418,26 +446,15 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
       }
       step.relations.push_back(r);
     }
-    assembly::RelationCompiler compiler(ws);
-    compiler.Body(holder, world_T_s, true);
-    const int body = compiler.Body(mover, guess, false);
-    for (std::size_t i = 0; i < step.relations.size(); ++i) {
-      try {
-        compiler.Add(step.relations[i], i < operation_relations ? "step relation " + std::to_string(i) : "workspace relation");
-      } catch (const std::exception& e) {
-        out.reason = where + ": the relation cannot be solved: " + e.what();
-        out.failed_step = static_cast<int>(k);
-        out.failed_what = "relations";
-        return out;
-      }
+    const RelationSolution solved = SolveStepRelations(ws, mover, guess, holder, world_T_s, step.relations, operation_relations);
+    if (!solved.ok) {
+      out.reason = where + ": the relation cannot be solved: " + solved.error;
+      out.failed_step = static_cast<int>(k);
+      out.failed_what = "relations";
+      return out;
     }
-    solver::SolverOptions so;
-    so.num_starts = 1;
-    so.find_conflicts = false;
-    const solver::Summary summary = solver::Solve(compiler.problem(), so);
-    const solver::BodySolution& solved = summary.bodies[static_cast<std::size_t>(body)];
-    step.world_T_moving = solved.world_T_body;
-    step.solve_status = solver::SolveStatusName(summary.status);
+    step.world_T_moving = solved.world_T_moving;
+    step.solve_status = solved.status;
     step.dof = solved.dof;
     for (const solver::FreeMotion& f : solved.free_motions) step.free_motions.push_back(f.description);
 

@@ -120,6 +120,40 @@ TEST(Refine, DoubleInsertAmountIsTheSmallerDepth) {
   EXPECT_GT(doubles, 0);
 }
 
+// The solve of a step's relations is one function, which Refine and the
+// viewer's freedom arrows (src/view.cpp) both call: solved again from the
+// step's own final pose with the fixed plate held where it stands, each of
+// Torras's steps gives back its pose, its freedom and its motions.
+TEST(Refine, SolvingAStepsRelationsAgainGivesItsPoseAndFreedom) {
+  const Workspace ws = LoadWorkspace("examples/torras.yaml");
+  planner::PlanResult plan;
+  const Refinement r = RefineExample(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  const int plate = ws.ObjectIndex("part-h");
+  ASSERT_EQ(r.steps.size(), 3u);
+  for (const Step& s : r.steps) {
+    ASSERT_EQ(s.stationary, "part-h");
+    const RelationSolution again = SolveStepRelations(ws, ws.ObjectIndex(s.moving), s.world_T_moving, plate,
+                                                      ws.objects[static_cast<std::size_t>(plate)].world_T_object, s.relations);
+    ASSERT_TRUE(again.ok) << again.error;
+    EXPECT_EQ(again.status, s.solve_status);
+    EXPECT_EQ(again.dof, s.dof);
+    EXPECT_LT((again.world_T_moving.matrix() - s.world_T_moving.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+    std::vector<std::string> motions;
+    for (const solver::FreeMotion& f : again.free_motions) motions.push_back(f.description);
+    EXPECT_EQ(motions, s.free_motions);
+  }
+  // From elsewhere (the part a little off its place) the relations bring it back.
+  const Step& s = r.steps.front();
+  kinematics::Pose off = s.world_T_moving;
+  off.translation() += Eigen::Vector3d(0.01, -0.02, 0.03);
+  const RelationSolution back = SolveStepRelations(ws, ws.ObjectIndex(s.moving), off, plate,
+                                                   ws.objects[static_cast<std::size_t>(plate)].world_T_object, s.relations);
+  ASSERT_TRUE(back.ok) << back.error;
+  EXPECT_EQ(back.status, "solved");
+  EXPECT_LT((back.world_T_moving.translation() - s.world_T_moving.translation()).norm(), 1e-6);
+}
+
 TEST(Refine, NoCommandCarriesAFixedPart) {
   for (const char* file : {"examples/huber.yaml", "examples/torras.yaml"}) {
     const Workspace ws = LoadWorkspace(file);

@@ -8,6 +8,7 @@
 #include "tenon/commands/grasp.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/planner/planner.hpp"
+#include "tenon/solver/summary.hpp"
 #include "tenon/workspace/workspace.hpp"
 
 namespace tenon::commands {
@@ -57,6 +58,28 @@ struct Refinement {
 /// fixed part, gives ok = false with the reason. Never throws on user data
 /// that loaded.
 Refinement Refine(const Workspace& workspace, const planner::PlanResult& plan, const Options& options = {});
+
+/// A step's relations solved for its moving part.
+struct RelationSolution {
+  bool ok = false;     ///< false: a relation cannot be put to the solver (`error` says why)
+  std::string error;   ///< when !ok: the relation's location and the problem
+  std::string status;  ///< the solver's: "solved", "inconsistent" or "undecided"
+  kinematics::Pose world_T_moving = kinematics::Pose::Identity();  ///< the moving part's solved pose
+  int dof = 0;         ///< freedom the relations leave the moving part
+  std::vector<solver::FreeMotion> free_motions;  ///< each with its axis (world frame)
+};
+
+/// Solves `relations` (section 4.7) for `moving` (an object index), free
+/// from `world_T_start`, with `stationary` held at `world_T_stationary`: one
+/// start, no conflict search. Refine's solve of each step, and the one the
+/// viewer's freedom arrows read (src/view.cpp), so that both see the same
+/// pose and motions. The first `operation_relations` relations are labelled
+/// as the step's, the others as the workspace's. Never throws on user data
+/// that loaded.
+RelationSolution SolveStepRelations(const Workspace& workspace, int moving, const kinematics::Pose& world_T_start,
+                                    int stationary, const kinematics::Pose& world_T_stationary,
+                                    const std::vector<Relation>& relations,
+                                    std::size_t operation_relations = static_cast<std::size_t>(-1));
 
 /// The mass of `object` in kg: its `mass`, or its volume x 7850 kg/m^3
 /// (steel) with the volume in the cube of `units` (mm when empty or unknown).
