@@ -8,6 +8,7 @@
 #include "tenon/commands/grasp.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/planner/planner.hpp"
+#include "tenon/solver/summary.hpp"
 #include "tenon/workspace/workspace.hpp"
 
 namespace tenon::commands {
@@ -23,11 +24,10 @@ struct Options {
   /// them (once per call; the validator keeps one).
   const Solids* solids = nullptr;
   /// Check the fingers' clearance on the solid model (`tenon plan
-  /// --commands --finger-clearance`). Off by default: the check counts a
-  /// part's cavities as material and has no envelope rule for a part built
-  /// from its size around a buried shaft (docs/geometry.md), so it rejects
-  /// fingers that are in fact clear, e.g. every grasp of the paper's Huber
-  /// and Torras examples and of a peg entering a block's hole.
+  /// --commands --finger-clearance`; `--no-finger-clearance` leaves it out):
+  /// the fingers against the other parts' material, their cavities (holes,
+  /// bores) not counted, so a finger may enter a hole but not cut into a
+  /// wall. Off by default for now (docs/commands.md).
   bool finger_clearance = false;
   /// How the grasp's parameters are searched (NLopt, or a grid for the benchmark).
   GraspOptions grasp;
@@ -58,6 +58,28 @@ struct Refinement {
 /// fixed part, gives ok = false with the reason. Never throws on user data
 /// that loaded.
 Refinement Refine(const Workspace& workspace, const planner::PlanResult& plan, const Options& options = {});
+
+/// A step's relations solved for its moving part.
+struct RelationSolution {
+  bool ok = false;     ///< false: a relation cannot be put to the solver (`error` says why)
+  std::string error;   ///< when !ok: the relation's location and the problem
+  std::string status;  ///< the solver's: "solved", "inconsistent" or "undecided"
+  kinematics::Pose world_T_moving = kinematics::Pose::Identity();  ///< the moving part's solved pose
+  int dof = 0;         ///< freedom the relations leave the moving part
+  std::vector<solver::FreeMotion> free_motions;  ///< each with its axis (world frame)
+};
+
+/// Solves `relations` (section 4.7) for `moving` (an object index), free
+/// from `world_T_start`, with `stationary` held at `world_T_stationary`: one
+/// start, no conflict search. Refine's solve of each step, and the one the
+/// viewer's freedom arrows read (src/view.cpp), so that both see the same
+/// pose and motions. The first `operation_relations` relations are labelled
+/// as the step's, the others as the workspace's. Never throws on user data
+/// that loaded.
+RelationSolution SolveStepRelations(const Workspace& workspace, int moving, const kinematics::Pose& world_T_start,
+                                    int stationary, const kinematics::Pose& world_T_stationary,
+                                    const std::vector<Relation>& relations,
+                                    std::size_t operation_relations = static_cast<std::size_t>(-1));
 
 /// The mass of `object` in kg: its `mass`, or its volume x 7850 kg/m^3
 /// (steel) with the volume in the cube of `units` (mm when empty or unknown).
