@@ -12,8 +12,15 @@
 // solver succeeds on a pose when it returns a joint vector that, brought into
 // the limits by 2 pi turns, reproduces the target within 0.01 mm and 1e-3 rad
 // (KDL LMA's default accuracy, eps = 1e-5 on m and 0.01 x rad); KDL's own
-// return code is reported too. CPU time of the thread and wall time per pose;
-// the closed form's is the mean of 5 passes.
+// return code is reported too. CPU time of the thread and wall time per pose.
+//
+//   tenon_kinematics_kdl_compare [POSES [PASSES [RANDOM_PASSES]]]   (10000 5 1)
+//
+// Every solver runs PASSES times over the poses, the passes interleaved (one
+// pass of each solver in turn, then again), and each figure is the fastest
+// pass: on a shared machine the minimum is the least disturbed one, and
+// interleaving spreads a burst of load over all solvers alike. The rows with
+// random seeds (KDL's NR_JL takes ~9 s a pass there) run RANDOM_PASSES times.
 
 #include <algorithm>
 #include <chrono>
@@ -97,17 +104,55 @@ struct Row {
   std::string seeds;
   int success = 0;
   int reported = 0;  // the solver's own success code
-  double us_per_pose = 0.0;       // CPU
-  double wall_us_per_pose = 0.0;
+  double us_per_pose = 0.0;       // CPU, the fastest pass
+  double wall_us_per_pose = 0.0;  // wall, the fastest pass
+  int passes = 0;
 };
 
-void SetTimes(Row& row, const Stamp& start, std::size_t poses) {
+// One timed pass of `solve` over poses 0 to n - 1: solve(i) returns the
+// solver's own success code for pose i. The fastest pass is kept; after the
+// first (untimed) check(i) says whether pose i succeeded (every solver here
+// is deterministic, so one check serves every pass).
+template <class Solve, class Check>
+void TimePass(Row& row, std::size_t n, Solve&& solve, Check&& check) {
+  int reported = 0;
+  const Stamp start = Now();
+  for (std::size_t i = 0; i < n; ++i) reported += solve(i) ? 1 : 0;
   const Stamp stop = Now();
-  row.us_per_pose = (stop.cpu_us - start.cpu_us) / static_cast<double>(poses);
-  row.wall_us_per_pose = (stop.wall_us - start.wall_us) / static_cast<double>(poses);
+  const double cpu = (stop.cpu_us - start.cpu_us) / static_cast<double>(n);
+  const double wall = (stop.wall_us - start.wall_us) / static_cast<double>(n);
+  if (row.passes == 0 || cpu < row.us_per_pose) row.us_per_pose = cpu;
+  if (row.passes == 0 || wall < row.wall_us_per_pose) row.wall_us_per_pose = wall;
+  if (row.passes++ == 0) {
+    row.reported = reported;
+    for (std::size_t i = 0; i < n; ++i) row.success += check(i) ? 1 : 0;
+  }
 }
 
-void Compare(const SerialArm& arm, int count) {
+// A numerical solver from the given seeds, one pass: solve(i, q) answers
+// pose i into q and returns its own success code; q is kept (inside the
+// timing, as a caller keeps the answer) and checked after.
+template <class Solve>
+void SeededPass(Row& row, const SerialArm& arm, const std::vector<Pose>& targets, Solve&& solve) {
+  std::vector<JointVector> out(targets.size());
+  TimePass(
+      row, targets.size(), [&](std::size_t i) { return solve(i, out[i]); },
+      [&](std::size_t i) { return Reproduces(arm, out[i], targets[i]); });
+}
+
+// A KDL position solver (ChainIkSolverPos_LMA, ChainIkSolverPos_NR_JL: the
+// same CartToJnt) over every pose from the given seeds: one pass.
+void KdlPass(Row& row, const SerialArm& arm, const std::vector<Pose>& targets, const std::vector<JointVector>& seeds,
+             KDL::ChainIkSolverPos& solver, unsigned joints) {
+  KDL::JntArray q_out(joints);
+  SeededPass(row, arm, targets, [&](std::size_t i, JointVector& q) {
+    const int rc = solver.CartToJnt(ToKdl(seeds[i]), ToKdl(targets[i]), q_out);
+    q = q_out.data;
+    return rc >= 0;
+  });
+}
+
+void Compare(const SerialArm& arm, int count, int passes, int random_passes) {
   const std::vector<JointVector> samples = tenon::bench::RandomJointSamples(arm, count, 2024);
   std::vector<Pose> targets;
   for (const JointVector& q : samples) targets.push_back(arm.WorldTTool(q));
@@ -121,141 +166,102 @@ void Compare(const SerialArm& arm, int count) {
   }
   const std::vector<JointVector> far = tenon::bench::RandomJointSamples(arm, count, 8);
   const std::size_t n = targets.size();
-  std::vector<Row> rows;
-
-  // Closed form, every solution, in fixed storage (SolveIkClosedForm, no
-  // heap allocation); the mean of 5 passes.
-  {
-    Row row{"tenon closed form (all solutions)", "-", 0, 0, 0.0, 0.0};
-    std::size_t solutions = 0;
-    double cpu_sum = 0.0;
-    double wall_sum = 0.0;
-    constexpr int kPasses = 5;
-    const tenon::kinematics::IkOptions options;
-    tenon::kinematics::ClosedFormSolutions found;
-    for (int pass = 0; pass < kPasses; ++pass) {
-      int success = 0;
-      solutions = 0;
-      const Stamp start = Now();
-      for (std::size_t i = 0; i < n; ++i) {
-        tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
-        solutions += static_cast<std::size_t>(found.count);
-        if (found.count > 0) ++success;
-      }
-      Row pass_row;
-      SetTimes(pass_row, start, n);
-      cpu_sum += pass_row.us_per_pose;
-      wall_sum += pass_row.wall_us_per_pose;
-      row.reported = success;
-    }
-    row.us_per_pose = cpu_sum / kPasses;
-    row.wall_us_per_pose = wall_sum / kPasses;
-    for (std::size_t i = 0; i < n; ++i) {
-      tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
-      bool all = found.count > 0;
-      for (int k = 0; k < found.count; ++k) {
-        const JointVector q = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(found.q[static_cast<std::size_t>(k)].data());
-        all = all && Reproduces(arm, q, targets[i]);
-      }
-      row.success += all ? 1 : 0;
-    }
-    rows.push_back(row);
-    std::printf("%s: %zu poses, %.2f closed-form solutions a pose within the limits\n", arm.Name().c_str(), n,
-                static_cast<double>(solutions) / static_cast<double>(n));
-  }  // The same through SolveIk (its vectors allocated a solution); the mean of 5 passes.
-  {
-    Row row{"tenon SolveIk (all solutions, vectors)", "-", 0, 0, 0.0, 0.0};
-    double cpu_sum = 0.0;
-    double wall_sum = 0.0;
-    constexpr int kPasses = 5;
-    for (int pass = 0; pass < kPasses; ++pass) {
-      int success = 0;
-      const Stamp start = Now();
-      for (std::size_t i = 0; i < n; ++i) {
-        const tenon::kinematics::IkResult result = tenon::kinematics::SolveIk(arm, targets[i]);
-        if (!result.solutions.empty()) ++success;
-      }
-      Row pass_row;
-      SetTimes(pass_row, start, n);
-      cpu_sum += pass_row.us_per_pose;
-      wall_sum += pass_row.wall_us_per_pose;
-      row.reported = success;
-    }
-    row.us_per_pose = cpu_sum / kPasses;
-    row.wall_us_per_pose = wall_sum / kPasses;
-    for (std::size_t i = 0; i < n; ++i) {
-      const tenon::kinematics::IkResult result = tenon::kinematics::SolveIk(arm, targets[i]);
-      bool all = !result.solutions.empty();
-      for (const JointVector& q : result.solutions) all = all && Reproduces(arm, q, targets[i]);
-      row.success += all ? 1 : 0;
-    }
-    rows.push_back(row);
-  }
-
 
   const KDL::Chain chain = ToKdl(arm);
+  const unsigned joints = chain.getNrOfJoints();
   const KDL::JntArray q_min = ToKdl(arm.LowerLimits());
   const KDL::JntArray q_max = ToKdl(arm.UpperLimits());
-  for (const auto& [name, seeds] : {std::pair<const char*, const std::vector<JointVector>*>{"near", &near},
-                                    std::pair<const char*, const std::vector<JointVector>*>{"random", &far}}) {
-    {
-      KDL::ChainIkSolverPos_LMA lma(chain);  // its defaults: eps 1e-5, 500 iterations
-      Row row{"KDL ChainIkSolverPos_LMA", name};
-      std::vector<JointVector> out(n);
-      KDL::JntArray q_out(chain.getNrOfJoints());
-      const Stamp start = Now();
-      for (std::size_t i = 0; i < n; ++i) {
-        const int rc = lma.CartToJnt(ToKdl((*seeds)[i]), ToKdl(targets[i]), q_out);
-        row.reported += rc >= 0 ? 1 : 0;
-        out[i] = q_out.data;
-      }
-      SetTimes(row, start, n);
-      for (std::size_t i = 0; i < n; ++i) row.success += Reproduces(arm, out[i], targets[i]) ? 1 : 0;
-      rows.push_back(row);
+  KDL::ChainIkSolverPos_LMA lma(chain);  // its defaults: eps 1e-5, 500 iterations
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KDL::ChainIkSolverVel_pinv velocity(chain);
+  KDL::ChainIkSolverPos_NR_JL nr(chain, q_min, q_max, fk, velocity, 100, 1e-6);
+  tenon::kinematics::DlsOptions dls;
+  dls.restarts = 0;  // the seed alone, as KDL
+
+  // Closed form, every solution, in fixed storage (SolveIkClosedForm, no
+  // heap allocation); a pose succeeds when every solution reproduces it.
+  Row closed{"tenon closed form (all solutions)", "-"};
+  const tenon::kinematics::IkOptions options;
+  tenon::kinematics::ClosedFormSolutions found;
+  std::size_t solutions = 0;
+  auto closed_pass = [&] {
+    solutions = 0;
+    TimePass(
+        closed, n,
+        [&](std::size_t i) {
+          tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
+          solutions += static_cast<std::size_t>(found.count);
+          return found.count > 0;
+        },
+        [&](std::size_t i) {
+          tenon::kinematics::SolveIkClosedForm(arm, targets[i], options, found);
+          bool all = found.count > 0;
+          for (int k = 0; k < found.count; ++k) {
+            const JointVector q = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(found.q[static_cast<std::size_t>(k)].data());
+            all = all && Reproduces(arm, q, targets[i]);
+          }
+          return all;
+        });
+  };
+  // The same through SolveIk (its vectors allocated a solution).
+  Row vectors{"tenon SolveIk (all solutions, vectors)", "-"};
+  auto vectors_pass = [&] {
+    TimePass(
+        vectors, n, [&](std::size_t i) { return !tenon::kinematics::SolveIk(arm, targets[i]).solutions.empty(); },
+        [&](std::size_t i) {
+          const tenon::kinematics::IkResult result = tenon::kinematics::SolveIk(arm, targets[i]);
+          bool all = !result.solutions.empty();
+          for (const JointVector& q : result.solutions) all = all && Reproduces(arm, q, targets[i]);
+          return all;
+        });
+  };
+  struct SeededRows {
+    const char* name;
+    const std::vector<JointVector>* seeds;
+    int passes;
+    Row lma, nr, dls;
+  };
+  std::vector<SeededRows> seeded;
+  seeded.push_back({"near", &near, passes, {"KDL ChainIkSolverPos_LMA", "near"}, {"KDL ChainIkSolverPos_NR_JL", "near"},
+                    {"tenon damped least squares", "near"}});
+  seeded.push_back({"random", &far, random_passes, {"KDL ChainIkSolverPos_LMA", "random"},
+                    {"KDL ChainIkSolverPos_NR_JL", "random"}, {"tenon damped least squares", "random"}});
+
+  for (int pass = 0; pass < std::max(passes, random_passes); ++pass) {
+    if (pass < passes) {
+      closed_pass();
+      vectors_pass();
     }
-    {
-      KDL::ChainFkSolverPos_recursive fk(chain);
-      KDL::ChainIkSolverVel_pinv velocity(chain);
-      KDL::ChainIkSolverPos_NR_JL nr(chain, q_min, q_max, fk, velocity, 100, 1e-6);
-      Row row{"KDL ChainIkSolverPos_NR_JL", name};
-      std::vector<JointVector> out(n);
-      KDL::JntArray q_out(chain.getNrOfJoints());
-      const Stamp start = Now();
-      for (std::size_t i = 0; i < n; ++i) {
-        const int rc = nr.CartToJnt(ToKdl((*seeds)[i]), ToKdl(targets[i]), q_out);
-        row.reported += rc >= 0 ? 1 : 0;
-        out[i] = q_out.data;
-      }
-      SetTimes(row, start, n);
-      for (std::size_t i = 0; i < n; ++i) row.success += Reproduces(arm, out[i], targets[i]) ? 1 : 0;
-      rows.push_back(row);
-    }
-    {
-      tenon::kinematics::DlsOptions options;
-      options.restarts = 0;  // the seed alone, as KDL
-      Row row{"tenon damped least squares", name};
-      std::vector<JointVector> out(n);
-      const Stamp start = Now();
-      for (std::size_t i = 0; i < n; ++i) {
-        const auto result = tenon::kinematics::SolveDampedLeastSquares(arm, targets[i], (*seeds)[i], options);
-        row.reported += result.converged ? 1 : 0;
-        out[i] = result.q;
-      }
-      SetTimes(row, start, n);
-      for (std::size_t i = 0; i < n; ++i) row.success += Reproduces(arm, out[i], targets[i]) ? 1 : 0;
-      rows.push_back(row);
+    for (SeededRows& s : seeded) {
+      if (pass >= s.passes) continue;
+      KdlPass(s.lma, arm, targets, *s.seeds, lma, joints);
+      KdlPass(s.nr, arm, targets, *s.seeds, nr, joints);
+      SeededPass(s.dls, arm, targets, [&](std::size_t i, JointVector& q) {
+        const auto result = tenon::kinematics::SolveDampedLeastSquares(arm, targets[i], (*s.seeds)[i], dls);
+        q = result.q;
+        return result.converged;
+      });
     }
   }
+  std::printf("%s: %zu poses, %.2f closed-form solutions a pose within the limits\n", arm.Name().c_str(), n,
+              static_cast<double>(solutions) / static_cast<double>(n));
 
-  const double closed = rows.front().us_per_pose;
+  std::vector<Row> rows = {closed, vectors};
+  for (const SeededRows& s : seeded) {
+    if (s.passes <= 0) continue;
+    rows.push_back(s.lma);
+    rows.push_back(s.nr);
+    rows.push_back(s.dls);
+  }
+  const double closed_cpu = rows.front().us_per_pose;
   const double closed_wall = rows.front().wall_us_per_pose;
-  std::printf("| %s solver | seeds | success | solver says success | CPU us / pose | x closed form | wall us / pose | x closed form |\n",
+  std::printf("| %s solver | seeds | passes | success | solver says success | CPU us / pose | x closed form | wall us / pose | x closed form |\n",
               arm.Name().c_str());
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : rows) {
-    std::printf("| %s | %s | %.2f%% | %.2f%% | %.2f | %.1f | %.2f | %.1f |\n", row.solver.c_str(), row.seeds.c_str(),
-                100.0 * row.success / static_cast<double>(n), 100.0 * row.reported / static_cast<double>(n),
-                row.us_per_pose, row.us_per_pose / closed, row.wall_us_per_pose, row.wall_us_per_pose / closed_wall);
+    std::printf("| %s | %s | %d | %.2f%% | %.2f%% | %.2f | %.1f | %.2f | %.1f |\n", row.solver.c_str(), row.seeds.c_str(),
+                row.passes, 100.0 * row.success / static_cast<double>(n), 100.0 * row.reported / static_cast<double>(n),
+                row.us_per_pose, row.us_per_pose / closed_cpu, row.wall_us_per_pose, row.wall_us_per_pose / closed_wall);
   }
   std::printf("\n");
 }
@@ -264,7 +270,9 @@ void Compare(const SerialArm& arm, int count) {
 
 int main(int argc, char** argv) {
   const int count = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10000;
-  Compare(tenon::kinematics::Ur5e(), count);
-  Compare(tenon::kinematics::Puma560(), count);
+  const int passes = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const int random_passes = argc > 3 ? std::max(0, std::atoi(argv[3])) : 1;
+  Compare(tenon::kinematics::Ur5e(), count, passes, random_passes);
+  Compare(tenon::kinematics::Puma560(), count, passes, random_passes);
   return 0;
 }

@@ -104,16 +104,32 @@ void Normalise(double& c, double& s) {
 // base, giving theta1; the angle of the tool's z to z1 gives theta5; the
 // direction of z1 seen from the tool gives theta6; a planar 2R problem in
 // frame 1 gives theta2, theta3 and the sum of 2, 3 and 4 gives theta4.
+//
+// Hawkins forms T14 = T01^-1 T06 (T45 T56)^-1 as matrix products; only its
+// translation's x, y and its first column are needed, and with a1 = a4 = a5
+// = a6 = 0 and the twists (90, 0, 0, 90, -90, 0) deg they are written out
+// here on the flange's axes x6, y6, z6 (base frame):
+//   origin of frame 4 = p5 + d5 (s6 x6 + c6 y6),   p5 = p - d6 z6,
+//   x4 = c5 (c6 x6 - s6 y6) - s5 z6,
+// then seen from frame 1 (T01^-1: Rz(-theta1), Tz(-d1), Rx(-90 deg)),
+// (x, y) -> (c1 x + s1 y, z - d1). The two wrists of a shoulder differ by
+// theta5 -> -theta5, theta6 -> theta6 + pi (s5, c6, s6 change sign), which
+// turns x4 over (theta234 + pi) and moves frame 4's origin: one atan2 each
+// of theta6 and theta234 serves both wrists away from the singularity.
 // Inverse trigonometry only: one asin and atan2 for theta1, one acos a
-// shoulder, then for each wrist one atan2 (theta6), one acos (theta3), one
-// atan2 (theta2 + theta3 + theta4) and one atan2 an elbow (theta2, as one
+// shoulder, one atan2 for theta6 and one for theta2 + theta3 + theta4 a
+// shoulder, one acos (theta3) a wrist and one atan2 an elbow (theta2, as one
 // difference of angles); every cosine and sine comes from those arguments.
 void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const Thetas& reference, Candidates& out) {
   const auto& rows = arm.Rows();
+  const double d1 = rows[0].d;
   const double a2 = rows[1].a;
   const double a3 = rows[2].a;
   const double offset = rows[1].d + rows[2].d + rows[3].d;
+  const double d5 = rows[4].d;
   const double d6 = rows[5].d;
+  const double squares23 = a2 * a2 + a3 * a3;
+  const double inverse_2a2a3 = 1.0 / (2.0 * a2 * a3);
   const Eigen::Matrix3d& r = base_T_flange.linear();
   const Eigen::Vector3d x6 = r.col(0);
   const Eigen::Vector3d y6 = r.col(1);
@@ -134,33 +150,46 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
     bool clamped5 = clamped1;
     if (!ClampUnit(z6.x() * s1 - z6.y() * c1, c5, s5_abs, clamped5)) continue;
     const double t5 = std::acos(c5);
-    const Pose one_T_flange = arm.LinkTransformCosSin(1, c1, s1).inverse(Eigen::Isometry) * base_T_flange;
+    const bool singular = !(s5_abs > kSingularSine);
+    // The first wrist's theta6 (theta5 >= 0), and its cosine and sine.
+    double theta6_first = reference[5];
+    double c6_first = 0.0;
+    double s6_first = 0.0;
+    if (!singular) {
+      // z1 in the flange frame is (c6 s5, -s6 s5, c5).
+      c6_first = (x6.x() * s1 - x6.y() * c1) / s5_abs;
+      s6_first = (-y6.x() * s1 + y6.y() * c1) / s5_abs;
+      theta6_first = std::atan2(s6_first, c6_first);
+      Normalise(c6_first, s6_first);
+    } else {
+      c6_first = std::cos(theta6_first);
+      s6_first = std::sin(theta6_first);
+    }
+    double theta234_first = 0.0;
     for (const double sign5 : {1.0, -1.0}) {
       const double theta5 = sign5 * t5;
       const double s5 = sign5 * s5_abs;
-      double theta6 = reference[5];
-      double c6 = 0.0;
-      double s6 = 0.0;
-      if (std::abs(s5) > kSingularSine) {
-        // z1 in the flange frame is (c6 s5, -s6 s5, c5).
-        c6 = (x6.x() * s1 - x6.y() * c1) / s5;
-        s6 = (-y6.x() * s1 + y6.y() * c1) / s5;
-        theta6 = std::atan2(s6, c6);
-        Normalise(c6, s6);
-      } else {
-        c6 = std::cos(theta6);
-        s6 = std::sin(theta6);
+      // Away from the singularity the second wrist's (c6, s6) is the
+      // first's negated; at it, theta6 keeps the reference.
+      const double turn6 = singular ? 1.0 : sign5;
+      const double c6 = turn6 * c6_first;
+      const double s6 = turn6 * s6_first;
+      const double theta6 = singular || sign5 > 0 ? theta6_first : theta6_first + kPi;
+      // Frame 4's origin and x axis (base frame), then seen from frame 1.
+      const Eigen::Vector3d o4 = p5 + d5 * (s6 * x6 + c6 * y6);
+      const double px = c1 * o4.x() + s1 * o4.y();
+      const double py = o4.z() - d1;
+      double theta234 = theta234_first + kPi;
+      if (sign5 > 0 || singular) {
+        const Eigen::Vector3d x4 = c5 * (c6 * x6 - s6 * y6) - s5 * z6;
+        theta234 = std::atan2(x4.z(), c1 * x4.x() + s1 * x4.y());
+        if (sign5 > 0) theta234_first = theta234;
       }
-      const Pose four_T_flange = arm.LinkTransformCosSin(5, c5, s5) * arm.LinkTransformCosSin(6, c6, s6);
-      const Pose one_T_4 = one_T_flange * four_T_flange.inverse(Eigen::Isometry);
-      const double px = one_T_4.translation().x();
-      const double py = one_T_4.translation().y();
       double c3 = 0.0;
       double s3_abs = 0.0;
       bool clamped = clamped5;
-      if (!ClampUnit((px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3), c3, s3_abs, clamped)) continue;
+      if (!ClampUnit((px * px + py * py - squares23) * inverse_2a2a3, c3, s3_abs, clamped)) continue;
       const double t3 = std::acos(c3);
-      const double theta234 = std::atan2(one_T_4.linear()(1, 0), one_T_4.linear()(0, 0));
       const double along = a2 + a3 * c3;
       for (const double sign : {1.0, -1.0}) {
         const double theta3 = sign * t3;
@@ -274,19 +303,14 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
   }
 }
 
-// Squared distance of two 6-joint vectors.
-double SquaredDistance(const Thetas& a, const Thetas& b) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < 6; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return sum;
-}
-
 // The closed form on a checked target and reference (6 joints, a closed-form
 // structure): every branch, checked where clamped, brought into the limits,
 // no two alike, nearest the reference first. No heap allocation.
 void ClosedFormChecked(const SerialArm& arm, const Pose& world_T_tool, const double* reference,
                        const IkOptions& options, ClosedFormSolutions& out) {
-  out = ClosedFormSolutions{};
+  // Only the first `count` entries of out.q are meaningful: the rest is
+  // left as it was (no clearing of the 384 bytes; the profile showed it).
+  out.count = 0;
   const Pose base_T_flange =
       arm.WorldTBase().inverse(Eigen::Isometry) * world_T_tool * arm.FlangeTTool().inverse(Eigen::Isometry);
   const auto& rows = arm.Rows();
@@ -333,17 +357,29 @@ void ClosedFormChecked(const SerialArm& arm, const Pose& world_T_tool, const dou
   }
   out.solutions_ignoring_limits = reproduced;
   if (out.count > 1) {
-    // Nearest the reference first (ties in the order found).
-    Thetas ref;
-    for (std::size_t i = 0; i < 6; ++i) ref[i] = reference[i];
+    // Nearest the reference first, ties in the order found: an insertion
+    // sort of (distance, index) over at most 8, then one pass moving the
+    // solutions into place through a copy of those that move.
     std::array<std::pair<double, int>, 8> order;
     for (int i = 0; i < out.count; ++i) {
-      order[static_cast<std::size_t>(i)] = {SquaredDistance(out.q[static_cast<std::size_t>(i)], ref), i};
+      double sum = 0.0;
+      const Thetas& s = out.q[static_cast<std::size_t>(i)];
+      for (std::size_t j = 0; j < 6; ++j) sum += (s[j] - reference[j]) * (s[j] - reference[j]);
+      std::pair<double, int> entry{sum, i};
+      int k = i;
+      for (; k > 0 && entry < order[static_cast<std::size_t>(k - 1)]; --k) {
+        order[static_cast<std::size_t>(k)] = order[static_cast<std::size_t>(k - 1)];
+      }
+      order[static_cast<std::size_t>(k)] = entry;
     }
-    std::sort(order.begin(), order.begin() + out.count);
-    const std::array<Thetas, 8> unsorted = out.q;
-    for (int i = 0; i < out.count; ++i) {
-      out.q[static_cast<std::size_t>(i)] = unsorted[static_cast<std::size_t>(order[static_cast<std::size_t>(i)].second)];
+    int first_moved = 0;
+    while (first_moved < out.count && order[static_cast<std::size_t>(first_moved)].second == first_moved) ++first_moved;
+    if (first_moved < out.count) {
+      std::array<Thetas, 8> moved;
+      for (int i = first_moved; i < out.count; ++i) moved[static_cast<std::size_t>(i)] = out.q[static_cast<std::size_t>(i)];
+      for (int i = first_moved; i < out.count; ++i) {
+        out.q[static_cast<std::size_t>(i)] = moved[static_cast<std::size_t>(order[static_cast<std::size_t>(i)].second)];
+      }
     }
   }
   if (out.count > 0) {
