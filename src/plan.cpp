@@ -132,6 +132,11 @@ int Plan(const Options& options) {
       for (const auto& g : result.nogoods) rejected.push_back(g.reason);
       out["geometry_rejections"] = rejected;
     }
+    if (!result.added_order.empty()) {
+      Json added = Json::array();
+      for (const auto& [before, after] : result.added_order) added.push_back({{"before", before + 1}, {"after", after + 1}});
+      out["added_order"] = added;
+    }
     out["search"] = {{"strategy", options.search},
                      {"steps", result.stats.steps},
                      {"backtracks", result.stats.backtracks},

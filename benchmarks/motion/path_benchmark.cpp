@@ -1,7 +1,12 @@
 // Path planning on randomised cluttered tables: a UR5e carries a peg from
 // the bench to a fixed block's bore past N - 2 boxes strewn on the table.
 //
-//   tenon_motion_path_benchmark [TABLES] [N...]    (default 10 tables of 10, 30, 100 parts)
+//   tenon_motion_path_benchmark [--self-collision-cost] [TABLES] [N...]
+//                                   (default 10 tables of 10, 30, 100 parts)
+//
+// With --self-collision-cost every table's step is planned twice in turn,
+// with the robot's self-collision checks (the default) and without
+// (PathOptions::self_collision = false), and a row is printed for each.
 //
 // Each table: the block at a random place 350 to 600 mm from the base, the
 // peg at another, the clutter boxes (sides 20 to 80 mm, heights 20 to 120
@@ -81,16 +86,38 @@ std::string Table(int parts, unsigned seed) {
 
 }  // namespace
 
+struct Stats {
+  std::vector<double> times, lengths;
+  int ok = 0, planned = 0, searched = 0, most = 0;
+};
+
+void Print(const char* label, int parts, const Stats& st) {
+  auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1))];
+  };
+  double total = 0;
+  for (double t : st.times) total += t;
+  std::printf("| %d%s | %d | %d/%d | %.3f | %.3f | %.3f | %.2f | %d | %d |\n", parts, label, st.planned, st.ok, st.planned,
+              quantile(st.times, 0.5), quantile(st.times, 0.95), total, quantile(st.lengths, 0.5), st.searched, st.most);
+}
+
 int main(int argc, char** argv) {
-  const int tables = argc > 1 ? std::atoi(argv[1]) : 10;
+  bool self_cost = false;
+  int first = 1;
+  if (argc > 1 && std::string(argv[1]) == "--self-collision-cost") {
+    self_cost = true;
+    first = 2;
+  }
+  const int tables = argc > first ? std::atoi(argv[first]) : 10;
   std::vector<int> sizes;
-  for (int i = 2; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  for (int i = first + 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
   if (sizes.empty()) sizes = {10, 30, 100};
-  std::printf("| parts | tables | success | median CPU s | p95 CPU s | median path length (rad) | searched (> 1 iteration) | max iterations |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| parts | tables | success | median CPU s | p95 CPU s | total CPU s | median path length (rad) | searched (> 1 iteration) | max iterations |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (int parts : sizes) {
-    std::vector<double> times, lengths;
-    int ok = 0, planned = 0, searched = 0, most = 0;
+    Stats with, without;
     for (int t = 0; t < tables; ++t) {
       const std::string file = "/tmp/tenon_motion_bench_" + std::to_string(parts) + "_" + std::to_string(t) + ".yaml";
       if (FILE* f = std::fopen(file.c_str(), "w")) {
@@ -99,33 +126,34 @@ int main(int argc, char** argv) {
         std::fclose(f);
       }
       const tenon::Workspace ws = tenon::LoadWorkspace(file);
+      std::remove(file.c_str());
       const tenon::planner::PlanResult plan = tenon::planner::Plan(ws);
       if (plan.status != tenon::planner::PlanStatus::kPlanned) continue;
       const tenon::commands::Refinement refined = tenon::commands::Refine(ws, plan);
       if (!refined.ok) continue;
-      ++planned;
       const tenon::motion::RobotModel robot = *tenon::motion::MakeRobot(ws);
       const std::vector<tenon::motion::StepScene> scenes = tenon::motion::StepScenes(ws, refined.steps);
-      const double t0 = CpuSeconds();
-      const tenon::motion::StepPath path = tenon::motion::PlanStep(ws, robot, scenes[0]);
-      times.push_back(CpuSeconds() - t0);
-      if (path.iterations > 1) ++searched;
-      most = std::max(most, path.iterations);
-      if (path.ok) {
-        ++ok;
-        lengths.push_back(path.length);
+      for (int run = 0; run < (self_cost ? 2 : 1); ++run) {
+        Stats& st = run == 0 ? with : without;
+        tenon::motion::PathOptions options;
+        options.self_collision = run == 0;
+        ++st.planned;
+        const double t0 = CpuSeconds();
+        const tenon::motion::StepPath path = tenon::motion::PlanStep(ws, robot, scenes[0], options);
+        st.times.push_back(CpuSeconds() - t0);
+        if (path.iterations > 1) ++st.searched;
+        st.most = std::max(st.most, path.iterations);
+        if (path.ok) {
+          ++st.ok;
+          st.lengths.push_back(path.length);
+        }
+        std::fprintf(stderr, "%d parts, table %d%s: %s %.3f s, %d iterations%s%s\n", parts, t,
+                     run == 0 ? "" : " (no self-collision)", path.ok ? "path" : "none", st.times.back(), path.iterations,
+                     path.ok ? "" : ": ", path.ok ? "" : path.reason.c_str());
       }
-      std::fprintf(stderr, "%d parts, table %d: %s %.3f s, %d iterations%s%s\n", parts, t, path.ok ? "path" : "none",
-                   times.back(), path.iterations, path.ok ? "" : ": ", path.ok ? "" : path.reason.c_str());
-      std::remove(file.c_str());
     }
-    auto quantile = [](std::vector<double> v, double q) {
-      if (v.empty()) return 0.0;
-      std::sort(v.begin(), v.end());
-      return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1))];
-    };
-    std::printf("| %d | %d | %d/%d | %.3f | %.3f | %.2f | %d | %d |\n", parts, planned, ok, planned, quantile(times, 0.5),
-                quantile(times, 0.95), quantile(lengths, 0.5), searched, most);
+    Print(self_cost ? " with self-collision" : "", parts, with);
+    if (self_cost) Print(" without", parts, without);
   }
   return 0;
 }

@@ -36,9 +36,16 @@ struct Candidate {
 };
 
 // At most 8 branches (2 shoulders x 2 elbows x 2 wrists), in fixed storage.
+// Early rejection by the joint limits: a branch computed without clamping
+// (exact, so it would count as reproducing the target) whose joint computed
+// so far has no admissible value is not finished; it is only counted in
+// `skipped` (as a solution ignoring the limits). Off when every solution is
+// to be checked by forward kinematics.
 struct Candidates {
   std::array<Candidate, 8> at;
   int count = 0;
+  bool may_skip = false;
+  int skipped = 0;
   void Add(const Thetas& theta, bool clamped) {
     if (count < static_cast<int>(at.size())) at[static_cast<std::size_t>(count++)] = {theta, clamped};
   }
@@ -88,6 +95,12 @@ int BaseAngles(double x, double y, double offset, double reference, double theta
   cos_theta[1] = -(cp * cs + sp * ss);
   sin_theta[1] = -(sp * cs - cp * ss);
   return 2;
+}
+
+// Whether DH theta `theta` of joint `index` (0-based) has a value within the
+// joint's limits (as WrapIntoLimits would find it).
+bool Admits(const SerialArm& arm, int index, double theta) {
+  return arm.Admissible(index, theta - arm.Rows()[static_cast<std::size_t>(index)].offset);
 }
 
 // (c, s) scaled onto the unit circle (rounding only: the callers' pairs are
@@ -189,10 +202,21 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
       double s3_abs = 0.0;
       bool clamped = clamped5;
       if (!ClampUnit((px * px + py * py - squares23) * inverse_2a2a3, c3, s3_abs, clamped)) continue;
+      // Both elbows exist; none is finished if theta1, theta5 or theta6 is
+      // out of the limits.
+      const bool skip = out.may_skip && !clamped;
+      if (skip && !(Admits(arm, 0, theta1[i1]) && Admits(arm, 4, theta5) && Admits(arm, 5, theta6))) {
+        out.skipped += 2;
+        continue;
+      }
       const double t3 = std::acos(c3);
       const double along = a2 + a3 * c3;
       for (const double sign : {1.0, -1.0}) {
         const double theta3 = sign * t3;
+        if (skip && !Admits(arm, 2, theta3)) {
+          ++out.skipped;
+          continue;
+        }
         // atan2(py, px) - atan2(b, along) as one atan2 of the product of the
         // two directions, one conjugated.
         const double b = sign * a3 * s3_abs;
@@ -247,15 +271,27 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
     }
     const double phi_abs = std::acos(cos_phi);
     const double along = a2 + forearm * cos_phi;
+    // Every elbow of this shoulder exists, and each has two wrists: none
+    // is finished if theta1, theta3 or theta2 is out of the limits.
+    const bool skip = out.may_skip && !clamped;
+    const bool admits1 = !skip || Admits(arm, 0, theta1[i1]);
     for (const double sign_phi : {1.0, -1.0}) {
       const double sin_phi = sign_phi * sin_phi_abs;
+      const double theta3 = sign_phi * phi_abs - beta;
+      if (skip && !(admits1 && Admits(arm, 2, theta3))) {
+        out.skipped += 2;
+        continue;
+      }
       // theta2 = atan2(y, x) - atan2(forearm sin(phi), along), as one atan2.
       const double b = forearm * sin_phi;
       double c2 = x * along + y * b;
       double s2 = y * along - x * b;
       const double theta2 = std::atan2(s2, c2);
+      if (skip && !Admits(arm, 1, theta2)) {
+        out.skipped += 2;
+        continue;
+      }
       Normalise(c2, s2);
-      const double theta3 = sign_phi * phi_abs - beta;
       const double c3 = cos_phi * cos_beta + sin_phi * sin_beta;
       const double s3 = sin_phi * cos_beta - cos_phi * sin_beta;
       // R03 = Rz(t1) Rx(90) Rz(t2 + t3) Rx(-90) = Rz(t1) Ry(-(t2 + t3)).
@@ -317,13 +353,14 @@ void ClosedFormChecked(const SerialArm& arm, const Pose& world_T_tool, const dou
   Thetas reference_theta;
   for (std::size_t i = 0; i < 6; ++i) reference_theta[i] = reference[i] + rows[i].offset;
   Candidates candidates;
+  candidates.may_skip = !options.check_every_solution;
   if (arm.Structure() == ArmStructure::kThreeParallel) {
     SolveThreeParallel(arm, base_T_flange, reference_theta, candidates);
   } else {
     SolveSphericalWrist(arm, base_T_flange, reference_theta, candidates);
   }
 
-  int reproduced = 0;
+  int reproduced = candidates.skipped;
   for (int c = 0; c < candidates.count; ++c) {
     const Candidate& candidate = candidates.at[static_cast<std::size_t>(c)];
     Thetas q;

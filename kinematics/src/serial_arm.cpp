@@ -209,6 +209,17 @@ bool SerialArm::WrapIntoLimits(double* q, const double* reference) const {
   return true;
 }
 
+bool SerialArm::Admissible(int index, double v) const {
+  const DhRow& row = rows_[static_cast<std::size_t>(index)];
+  if (!std::isfinite(v)) return false;
+  // A range of a full turn or more admits every value (the UR5e's +-360 deg).
+  if ((v >= row.lower && v <= row.upper) || row.upper - row.lower >= kTwoPi) return true;
+  // As WrapIntoLimits: some turn k puts v + 2 pi k in [lower, upper] (with slack).
+  constexpr double kTurnsPerRad = 1.0 / kTwoPi;
+  return std::ceil((row.lower - kLimitSlack - v) * kTurnsPerRad) <=
+         std::floor((row.upper + kLimitSlack - v) * kTurnsPerRad);
+}
+
 Pose SerialArm::LinkTransform(int i, double q_i) const {
   const double theta = q_i + rows_[static_cast<std::size_t>(i - 1)].offset;
   return LinkTransformCosSin(i, std::cos(theta), std::sin(theta));

@@ -318,6 +318,8 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
   const double margin = step / 2;
   Scene exact(ws, robot, sc, 0);
   Scene plan(ws, robot, sc, margin);
+  exact.SetSelfCollision(options.self_collision);
+  plan.SetSelfCollision(options.self_collision);
   // The farthest a point of the robot lies from joint j's axis.
   double held_extent = 0;
   for (int o : sc.carried) held_extent += ws.objects[static_cast<std::size_t>(o)].size.norm();

@@ -89,6 +89,7 @@ struct Scene::Impl {
   // Pairs of robot bodies checked against each other (self-collision),
   // lower index first.
   std::vector<std::pair<int, int>> self_pairs;
+  bool self_collision = true;  // SetSelfCollision
   mutable long checks = 0;
 };
 
@@ -330,6 +331,7 @@ std::vector<Contact> Scene::Collisions(const JointVector& q, const std::vector<C
   // The arm against itself (every body's pose is set above): the contact's
   // obstacle is -1 - the other body.
   for (const auto& [lo, hi] : m.self_pairs) {
+    if (!m.self_collision) break;
     const Contact c{hi, SelfObstacle(lo)};
     if (Allowed(allowed, c)) continue;
     const fcl::CollisionObjectd& a = *m.bodies[static_cast<std::size_t>(lo)].object;
@@ -370,6 +372,8 @@ std::string Scene::ObstacleName(int obstacle) const {
 
 int Scene::Obstacles() const { return impl_->n_objects + 1; }
 int Scene::SelfPairs() const { return static_cast<int>(impl_->self_pairs.size()); }
+
+void Scene::SetSelfCollision(bool enabled) { impl_->self_collision = enabled; }
 int Scene::Bodies() const { return static_cast<int>(impl_->bodies.size()); }
 long Scene::Checks() const { return impl_->checks; }
 

@@ -240,14 +240,17 @@ bool AcyclicOrder(std::size_t n, const std::vector<std::pair<int, int>>& order) 
 /// the `order` constraints (the file's, or none when it has no `order`
 /// section: the list order is what the precedence overturns), and the orders
 /// allowed by them are searched, with the same database, goal network and
-/// answers. At most one round a task.
+/// answers. At most one round a task. `added_because`: the reason of the
+/// nogood that asked for each of result.added_order, in the same order.
 OrdersOutcome SearchOrdersLearningPrecedences(const Workspace& ws, const Database& db, const GoalNetwork& net,
                                               const std::vector<std::vector<int>>& preceding,
-                                              const PlanOptions& options, PlanResult& result) {
+                                              const PlanOptions& options, PlanResult& result,
+                                              std::vector<std::string>& added_because) {
   OrdersOutcome searched = SearchOrders(ws, db, net, preceding, options, result);
   std::vector<std::pair<int, int>> constraints = ws.has_order ? ws.order : std::vector<std::pair<int, int>>{};
   for (std::size_t round = 0; round < ws.tasks.size() && searched.best.status != PlanStatus::kPlanned; ++round) {
     std::optional<std::pair<int, int>> next;
+    const Nogood* asked_by = nullptr;
     for (const Nogood& g : searched.best.nogoods) {
       for (const auto& p : g.precede) {
         if (std::find(result.added_order.begin(), result.added_order.end(), p) != result.added_order.end()) continue;
@@ -255,6 +258,7 @@ OrdersOutcome SearchOrdersLearningPrecedences(const Workspace& ws, const Databas
         with.push_back(p);
         if (!AcyclicOrder(ws.tasks.size(), with)) continue;
         next = p;
+        asked_by = &g;
         break;
       }
       if (next) break;
@@ -262,6 +266,7 @@ OrdersOutcome SearchOrdersLearningPrecedences(const Workspace& ws, const Databas
     if (!next) break;
     constraints.push_back(*next);
     result.added_order.push_back(*next);
+    added_because.push_back(asked_by->reason);
     Workspace reordered = ws;
     reordered.order = constraints;
     reordered.has_order = true;
@@ -357,8 +362,16 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   SelectSubgoals(net, presenter);
 
   // The search with propagation (4.6), over the execution orders.
-  OrdersOutcome searched = SearchOrdersLearningPrecedences(ws, db, net, preceding, options, result);
+  std::vector<std::string> added_because;
+  OrdersOutcome searched = SearchOrdersLearningPrecedences(ws, db, net, preceding, options, result, added_because);
   const SearchOutcome& best = searched.best;
+  // The precedences learned from the validator, before the search in the
+  // orders they allow (the searches that asked for them are not shown).
+  for (std::size_t k = 0; k < result.added_order.size(); ++k) {
+    const auto [before, after] = result.added_order[k];
+    trace.Line("Order added: task " + std::to_string(before + 1) + " before task " + std::to_string(after + 1) +
+               ", because " + added_because[k] + ".");
+  }
   for (const auto& line : best.trace_lines) trace.Line(line);
   result.status = best.status;
   result.explanation = best.explanation;

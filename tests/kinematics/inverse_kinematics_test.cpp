@@ -1,11 +1,13 @@
 #include "tenon/core/error.hpp"
 #include "tenon/kinematics/inverse_kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
@@ -258,6 +260,49 @@ TEST(InverseKinematics, KeepsSameSolutionsWhenEverySolutionIsChecked) {
       for (std::size_t i = 0; i < fast.solutions.size(); ++i) EXPECT_EQ(fast.solutions[i], slow.solutions[i]);
     }
   }
+}
+
+TEST(InverseKinematics, RejectsBranchesEarlyByLimitsWithoutChangingTheAnswer) {
+  // Branches are dropped by the limits as soon as one joint is known (not
+  // finished, only counted) unless every solution is checked by forward
+  // kinematics: both must give the same solutions, the same count ignoring
+  // the limits and the same status, also where the limits cut most branches
+  // (the UR5e with every joint kept to +-100 deg, whose full-turn limits
+  // never reject; the PUMA's own limits and narrower ones).
+  auto narrowed = [](const SerialArm& arm, double half_range) {
+    std::vector<DhRow> rows = arm.Rows();
+    for (DhRow& row : rows) {
+      row.lower = std::max(row.lower, -half_range);
+      row.upper = std::min(row.upper, half_range);
+    }
+    return SerialArm(rows, arm.WorldTBase(), arm.FlangeTTool(), arm.Name() + " narrowed");
+  };
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  int outside = 0;
+  int cut = 0;
+  for (const auto& [arm, narrow] : {std::pair{Ur5e(), narrowed(Ur5e(), 100 * kDeg)},
+                                    std::pair{Puma560(), Puma560()},
+                                    std::pair{Puma560(), narrowed(Puma560(), 60 * kDeg)}}) {
+    IkOptions checked;
+    checked.check_every_solution = true;
+    for (const JointVector& q : bench::RandomJointSamples(arm, 1000, 37)) {
+      const Pose target = arm.WorldTTool(q);
+      const IkResult fast = SolveIk(narrow, target);
+      const IkResult slow = SolveIk(narrow, target, checked);
+      ASSERT_EQ(fast.status, slow.status) << narrow.Name();
+      ASSERT_EQ(fast.solutions_ignoring_limits, slow.solutions_ignoring_limits) << narrow.Name();
+      ASSERT_EQ(fast.solutions.size(), slow.solutions.size()) << narrow.Name();
+      for (std::size_t i = 0; i < fast.solutions.size(); ++i) EXPECT_EQ(fast.solutions[i], slow.solutions[i]);
+      ClosedFormSolutions fixed;
+      ASSERT_TRUE(SolveIkClosedForm(narrow, target, {}, fixed));
+      EXPECT_EQ(fixed.solutions_ignoring_limits, slow.solutions_ignoring_limits);
+      outside += fast.status == IkStatus::kOutsideLimits ? 1 : 0;
+      cut += fast.solutions_ignoring_limits > static_cast<int>(fast.solutions.size()) ? 1 : 0;
+    }
+  }
+  // The limits did cut: some poses have no solution within them, many lose some.
+  EXPECT_GT(outside, 0);
+  EXPECT_GT(cut, 1000);
 }
 
 TEST(InverseKinematics, ReportsOutsideLimitsWhenOnlyBranchesBeyondLimitsReach) {

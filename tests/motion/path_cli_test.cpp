@@ -89,4 +89,32 @@ TEST(MotionCli, BadStepOrNoArmIsBadInput) {
   EXPECT_TRUE(r.out.empty());
 }
 
+TEST(MotionCli, PlanPrintsTheOrderItAddedWhenATaskClearsTheWay) {
+  // In the file's order the spacer stands where the fingers must go to pick
+  // the peg; task 2 moves it away, so the search adds "2 before 1".
+  const Outcome r = Tenon("plan " + Data("reorder.yaml") + " --commands --json --trace --answers no");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["sequence"], nlohmann::json::parse("[2, 1]"));
+  ASSERT_TRUE(j.contains("added_order")) << r.out;
+  EXPECT_EQ(j["added_order"], nlohmann::json::parse(R"([{"before": 2, "after": 1}])"));
+  int lines = 0;
+  for (const auto& line : j["trace"]) {
+    const std::string text = line.get<std::string>();
+    if (text.rfind("Order added: task 2 before task 1, because goal 1 (fit peg into block", 0) != 0) continue;
+    ++lines;
+    EXPECT_NE(text.find("blocked by"), std::string::npos) << text;
+    EXPECT_NE(text.find("spacer"), std::string::npos) << text;
+  }
+  EXPECT_EQ(lines, 1) << r.out;
+  // The text trace says the same; without the robot's check (no
+  // --commands) the file's order holds and nothing is added.
+  const Outcome text = Tenon("plan " + Data("reorder.yaml") + " --commands --trace --answers no");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Order added: task 2 before task 1, because goal 1"), std::string::npos) << text.out;
+  const Outcome plain = Tenon("plan " + Data("reorder.yaml") + " --json --answers no");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("added_order")) << plain.out;
+}
+
 }  // namespace

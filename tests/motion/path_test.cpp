@@ -29,7 +29,7 @@ struct Planned {
   planner::PlanResult result;
 };
 
-Planned PlanFile(const std::string& name) {
+Planned PlanFile(const std::string& name, bool trace = false) {
   Planned p;
   p.ws = LoadWorkspace(Data(name));
   p.robot = *MakeRobot(p.ws);
@@ -47,6 +47,7 @@ Planned PlanFile(const std::string& name) {
   planner::PlanOptions po;
   po.answerer = &answers;
   po.validator = &chain;
+  po.trace = trace;
   p.result = planner::Plan(p.ws, po);  // one search: the order-dependent nogoods are the planner's
   return p;
 }
@@ -169,6 +170,37 @@ TEST(Motion, ATaskThatClearsTheWayIsMovedEarlier) {
   }
 }
 
+TEST(Motion, TraceSaysWhyAnOrderWasAddedWhenATaskClearsTheWay) {
+  Planned p = PlanFile("reorder.yaml", true);
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  ASSERT_EQ(p.result.added_order, (std::vector<std::pair<int, int>>{{1, 0}}));
+  // One line for the precedence, with the blocked step's goal, its
+  // features and the part in the way, before the search in the new order.
+  std::vector<std::string> added;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < p.result.trace.size(); ++i) {
+    if (p.result.trace[i].rfind("Order added: ", 0) == 0) {
+      added.push_back(p.result.trace[i]);
+      at = i;
+    }
+  }
+  ASSERT_EQ(added.size(), 1u);
+  const std::string& line = added[0];
+  EXPECT_EQ(line.rfind("Order added: task 2 before task 1, because goal 1 (fit peg into block, peg.", 0), 0u) << line;
+  EXPECT_NE(line.find("blocked by"), std::string::npos) << line;
+  EXPECT_NE(line.find("spacer"), std::string::npos) << line;
+  // The search in the new order follows it, and ends in the plan 2, 1.
+  bool search_after = false;
+  for (std::size_t i = at + 1; i < p.result.trace.size(); ++i) search_after = search_after || !p.result.trace[i].empty();
+  EXPECT_TRUE(search_after);
+  // Without the robot's check nothing is added, and nothing is said.
+  planner::PlanOptions plain;
+  plain.trace = true;
+  const planner::PlanResult without = planner::Plan(p.ws, plain);
+  EXPECT_TRUE(without.added_order.empty());
+  for (const std::string& l : without.trace) EXPECT_EQ(l.find("Order added"), std::string::npos) << l;
+}
+
 TEST(Motion, APillarInTheWayIsPassedByTheSearchOrNamedWhenTheBudgetIsTooSmall) {
   Planned p = PlanFile("pillar.yaml");
   ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
@@ -235,6 +267,14 @@ TEST(Motion, AConfigurationFoldingTheArmIntoItselfIsRejected) {
   EXPECT_TRUE(self);
   EXPECT_NE(scene.ObstacleName(contacts[0].obstacle).find("(the arm itself)"), std::string::npos);
   EXPECT_FALSE(scene.Free(folded));
+  // With the self-collision checks off (the benchmark's switch) the folded
+  // arm meets nothing in this empty scene; back on, it is rejected again.
+  Scene off = ArmAlone(ws, robot, scenes[0]);
+  off.SetSelfCollision(false);
+  EXPECT_TRUE(off.Free(folded));
+  EXPECT_TRUE(off.Collisions(folded).empty());
+  off.SetSelfCollision(true);
+  EXPECT_FALSE(off.Free(folded));
 }
 
 TEST(Motion, NoArmNoRobot) {

@@ -96,6 +96,10 @@ class SerialArm {
   /// The same on Dof() values at `q` and at `reference` (no size check, no
   /// allocation: the closed-form solver's fixed-size storage).
   bool WrapIntoLimits(double* q, const double* reference) const;
+  /// Whether joint `index` (0-based, no range check) has an admissible value
+  /// for q: one that `WrapIntoLimits` would accept for that joint (q within
+  /// its limits up to 2 pi turns and the same 1e-10 rad slack; finite).
+  bool Admissible(int index, double q) const;
 
   /// DH frame i-1 to frame i (i from 1 to Dof()) at joint value q_i (rad).
   Pose LinkTransform(int i, double q_i) const;

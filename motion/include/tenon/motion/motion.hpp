@@ -126,6 +126,9 @@ class Scene {
   int Bodies() const;
   /// Number of pairs of robot bodies checked against each other.
   int SelfPairs() const;
+  /// Checks those pairs (the default) or leaves them all out (only to
+  /// measure their cost: PathOptions::self_collision).
+  void SetSelfCollision(bool enabled);
   /// Number of collision checks (narrow-phase queries) so far.
   long Checks() const;
 
@@ -155,6 +158,10 @@ struct PathOptions {
   bool name_obstacles = true;
   /// How many of the most collided-with parts are tried for removal.
   int removal_candidates = 3;
+  /// Check the robot against itself (Scene::SelfPairs). Off only to measure
+  /// what the self-collision checks cost (benchmarks/motion); a path
+  /// planned without them may pass the arm through itself.
+  bool self_collision = true;
 };
 
 /// One grasp tried at a step.
