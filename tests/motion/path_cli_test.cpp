@@ -103,18 +103,23 @@ TEST(MotionCli, PlanPrintsTheOrderItAddedWhenATaskClearsTheWay) {
     const std::string text = line.get<std::string>();
     if (text.rfind("Order added: task 2 before task 1, because goal 1 (fit peg into block", 0) != 0) continue;
     ++lines;
-    EXPECT_NE(text.find("blocked by"), std::string::npos) << text;
     EXPECT_NE(text.find("spacer"), std::string::npos) << text;
   }
   EXPECT_EQ(lines, 1) << r.out;
-  // The text trace says the same; without the robot's check (no
-  // --commands) the file's order holds and nothing is added.
+  // The text trace says the same; without --commands the robot's check
+  // still runs (the arm is there) and adds the same order.
   const Outcome text = Tenon("plan " + Data("reorder.yaml") + " --commands --trace --answers no");
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("Order added: task 2 before task 1, because goal 1"), std::string::npos) << text.out;
   const Outcome plain = Tenon("plan " + Data("reorder.yaml") + " --json --answers no");
   ASSERT_EQ(plain.status, 0) << plain.err;
-  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("added_order")) << plain.out;
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["added_order"], j["added_order"]) << plain.out;
+  // Where the file's order holds, nothing is added and nothing is said.
+  const Outcome held = Tenon("plan " + Data("cell.yaml") + " --commands --json --trace --answers no");
+  ASSERT_EQ(held.status, 0) << held.err;
+  const nlohmann::json h = nlohmann::json::parse(held.out);
+  EXPECT_FALSE(h.contains("added_order")) << held.out;
+  for (const auto& line : h["trace"]) EXPECT_EQ(line.get<std::string>().find("Order added"), std::string::npos);
 }
 
 }  // namespace

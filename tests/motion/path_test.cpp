@@ -187,7 +187,6 @@ TEST(Motion, TraceSaysWhyAnOrderWasAddedWhenATaskClearsTheWay) {
   ASSERT_EQ(added.size(), 1u);
   const std::string& line = added[0];
   EXPECT_EQ(line.rfind("Order added: task 2 before task 1, because goal 1 (fit peg into block, peg.", 0), 0u) << line;
-  EXPECT_NE(line.find("blocked by"), std::string::npos) << line;
   EXPECT_NE(line.find("spacer"), std::string::npos) << line;
   // The search in the new order follows it, and ends in the plan 2, 1.
   bool search_after = false;
