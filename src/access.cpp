@@ -61,13 +61,7 @@ int Access(const Options& options) {
   if (plan.status != planner::PlanStatus::kPlanned)
     return NoVerdict(options, std::string(planner::ToString(plan.status)), plan.explanation, plan.trace,
                      ExitStatus(plan.status));
-  assembly::AssemblyState state = model.Initial();
-  for (int k = 0; k < options.after; ++k) {
-    const int t = plan.sequence[static_cast<std::size_t>(k)];
-    const auto& goal = plan.goals[static_cast<std::size_t>(t)];
-    const int node = plan.network.Goal(t).subgoals.front();
-    model.Execute(state, t, node, goal.mating);
-  }
+  const assembly::AssemblyState state = pipeline::StateAfter(model, plan, options.after);
   const geometry::AccessResult a = model.Check(state, id);
   if (a.status == geometry::AccessStatus::kUndecided)
     return NoVerdict(options, "undecided", a.reason, plan.trace, 3);

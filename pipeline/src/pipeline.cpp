@@ -49,6 +49,15 @@ Outcome Run(const Workspace& workspace, const Options& options) {
   return out;
 }
 
+assembly::AssemblyState StateAfter(const assembly::GeometricModel& model, const planner::PlanResult& plan, int steps) {
+  assembly::AssemblyState state = model.Initial();
+  for (int k = 0; k < steps; ++k) {
+    const int t = plan.sequence[static_cast<std::size_t>(k)];
+    model.Execute(state, t, plan.network.Goal(t).subgoals.front(), plan.goals[static_cast<std::size_t>(t)].mating);
+  }
+  return state;
+}
+
 std::optional<planner::SearchStrategy> SearchStrategyNamed(std::string_view name) {
   if (name == "fast") return planner::SearchStrategy::kConflictDirected;
   if (name == "chronological") return planner::SearchStrategy::kChronological;

@@ -182,12 +182,7 @@ py::dict Access(const WorkspaceHandle& h, int after, const std::string& feature,
     out["explanation"] = plan.explanation;
     return out;
   }
-  assembly::AssemblyState state = model.Initial();
-  for (int k = 0; k < after; ++k) {
-    const int t = plan.sequence[static_cast<std::size_t>(k)];
-    const int node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
-    model.Execute(state, t, node, plan.goals[static_cast<std::size_t>(t)].mating);
-  }
+  const assembly::AssemblyState state = pipeline::StateAfter(model, plan, after);
   const geometry::AccessResult a = model.Check(state, *id);
   if (a.status == geometry::AccessStatus::kUndecided) {
     out["status"] = "undecided";

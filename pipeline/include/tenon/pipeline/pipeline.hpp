@@ -45,6 +45,13 @@ struct Outcome {
 
 Outcome Run(const Workspace& workspace, const Options& options);
 
+/// The solid model's state after the first `steps` steps of a planned
+/// `plan`, each executed with the features the plan chose: what `tenon
+/// access --after` and the Python module's `access` check a feature
+/// against. `steps` is at most the plan's length (the caller checks it
+/// against the workspace's tasks).
+assembly::AssemblyState StateAfter(const assembly::GeometricModel& model, const planner::PlanResult& plan, int steps);
+
 /// The search strategy a user names: "fast" (conflict-directed, the default)
 /// or "chronological" (the paper's backtracking); none for another name. The
 /// command line and the Python module read `--search` / `search=` with it.
