@@ -133,7 +133,22 @@ int Plan(const Options& options) {
     }
     if (!result.added_order.empty()) {
       Json added = Json::array();
-      for (const auto& [before, after] : result.added_order) added.push_back({{"before", before + 1}, {"after", after + 1}});
+      for (std::size_t k = 0; k < result.added_order.size(); ++k) {
+        const auto [before, after] = result.added_order[k];
+        Json entry = {{"before", before + 1}, {"after", after + 1}};
+        if (k < result.added_order_reasons.size()) {
+          const planner::AddedOrderReason& why = result.added_order_reasons[k];
+          Json mating = Json::array();
+          for (const auto& [a, b] : why.mating) mating.push_back(Json::array({a, b}));
+          if (!why.mating.empty()) {
+            entry["goal"] = why.goal + 1;
+            entry["mating"] = mating;
+          }
+          entry["obstacles"] = why.obstacles;
+          entry["reason"] = why.reason;
+        }
+        added.push_back(entry);
+      }
       out["added_order"] = added;
     }
     out["search"] = {{"strategy", options.search},

@@ -49,6 +49,31 @@ void AddUnique(std::vector<std::pair<int, int>>& to, const std::vector<std::pair
     if (std::find(to.begin(), to.end(), c) == to.end()) to.push_back(c);
 }
 
+/// Whether object `x` is at its pose in the file before the step of task
+/// `t` in every execution order: no other task names it, or it is fixed and
+/// no other fixed part is joined to it by the other tasks (a side holding one
+/// fixed part never moves; GeometricModel::Execute brings the other side).
+bool UnmovedBefore(const Workspace& ws, int t, int x) {
+  std::vector<int> root(ws.objects.size());
+  for (std::size_t o = 0; o < root.size(); ++o) root[o] = static_cast<int>(o);
+  auto find = [&](int o) {
+    while (root[static_cast<std::size_t>(o)] != o) o = root[static_cast<std::size_t>(o)];
+    return o;
+  };
+  bool named = false;
+  for (std::size_t u = 0; u < ws.tasks.size(); ++u) {
+    if (static_cast<int>(u) == t) continue;
+    const int a = ws.ObjectIndex(ws.tasks[u].first), b = ws.ObjectIndex(ws.tasks[u].second);
+    named = named || a == x || b == x;
+    root[static_cast<std::size_t>(find(a))] = find(b);
+  }
+  if (!named) return true;
+  if (!ws.objects[static_cast<std::size_t>(x)].fixed) return false;
+  for (std::size_t o = 0; o < root.size(); ++o)
+    if (static_cast<int>(o) != x && ws.objects[o].fixed && find(static_cast<int>(o)) == find(x)) return false;
+  return true;
+}
+
 std::vector<PairView> Views(const Workspace& ws, const std::vector<MatingPair>& mating) {
   auto view = [&](FeatureId f) {
     const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
@@ -360,6 +385,7 @@ std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, co
           AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(ws.ObjectIndex(name))]);
           blockers += (blockers.empty() ? "" : ", ") + name;
         }
+        nogood.parts = r.blocked_by;  // where they are depends on the order: the order's nogood
         const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
         nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + "): " +
                         o.name + "." + o.features[static_cast<std::size_t>(f.feature)].name +
@@ -391,7 +417,12 @@ std::optional<Nogood> GeometryValidator::Check(const std::vector<int>& order, co
       nogood.choices = {{t, node}};
       AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(clash->a)]);
       AddUnique(nogood.choices, state.placed_by[static_cast<std::size_t>(clash->b)]);
-      auto name = [&](FeatureId f) {
+      nogood.parts = {ws.objects[static_cast<std::size_t>(clash->a)].name, ws.objects[static_cast<std::size_t>(clash->b)].name};
+      // The step's own two parts, each where the file puts it in every
+      // order: their poses at the step's end follow from the mating alone,
+      // so the clash holds whatever the order.
+      const bool own_parts = (clash->a == mover && clash->b == receiver) || (clash->a == receiver && clash->b == mover);
+      nogood.every_order = own_parts && UnmovedBefore(ws, t, mover) && UnmovedBefore(ws, t, receiver);      auto name = [&](FeatureId f) {
         const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
         return o.name + "." + o.features[static_cast<std::size_t>(f.feature)].name;
       };

@@ -84,18 +84,18 @@ class RuntimeValidator : public planner::PlanValidator {
                                        const planner::GoalNetwork& network) override {
     for (std::size_t i = 0; i < executed.size(); ++i)
       if (i >= order.size() || order[i] != executed[i].first)
-        return planner::Nogood{{}, "the executed steps must come first, in the order executed", {}};
+        return planner::Nogood{{}, "the executed steps must come first, in the order executed", {}, false, {}};
     for (const auto& [t, mating] : executed) {
       const int node = choice[static_cast<std::size_t>(t)];
       if (!SameMating(network.nodes[static_cast<std::size_t>(node)].mating, mating))
-        return planner::Nogood{{{t, node}}, "task " + std::to_string(t + 1) + " was executed with " + MatingText(ws_, mating), {}};
+        return planner::Nogood{{{t, node}}, "task " + std::to_string(t + 1) + " was executed with " + MatingText(ws_, mating), {}, false, {}};
     }
     for (std::size_t i = executed.size(); i < order.size(); ++i) {
       const int t = order[i];
       const int node = choice[static_cast<std::size_t>(t)];
       for (const Learned& l : learned)
         if (Matches(l, t, network.nodes[static_cast<std::size_t>(node)].mating))
-          return planner::Nogood{{{t, node}}, l.reason, {}};
+          return planner::Nogood{{{t, node}}, l.reason, {}, false, {}};
     }
     return std::nullopt;
   }

@@ -91,6 +91,9 @@ std::optional<planner::Nogood> PathValidator::Check(const std::vector<int>& orde
       }
       nogood.reason = "goal " + std::to_string(t + 1) + " (" + ws.tasks[static_cast<std::size_t>(t)].text + ", " + features +
                       "): " + path.reason;
+      // Where every part is depends on the order: the order's nogood
+      // (never Nogood::every_order).
+      for (int o : path.obstacles) nogood.parts.push_back(ObstacleNames(ws, {o}));
       for (int o : path.obstacles) {
         if (o >= static_cast<int>(ws.objects.size())) continue;
         const int by = moved_by[static_cast<std::size_t>(o)];

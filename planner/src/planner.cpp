@@ -129,15 +129,17 @@ struct OrdersOutcome {
 
 /// Searches one execution order. A plan the validator turns down adds a
 /// nogood, and the search goes on without that combination until a plan
-/// holds or none is left.
+/// holds or none is left. `every_order`: the nogoods found so far that hold
+/// in every order (Nogood::every_order), the search's starting point here;
+/// the ones found here join it.
 SearchOutcome SearchOrder(const Workspace& ws, const Database& db, const GoalNetwork& net,
                           const std::vector<int>& order, const PlanOptions& options, Presenter& presenter,
-                          QuestionCache& cache, SearchStats& stats) {
-  std::vector<Nogood> nogoods;
+                          QuestionCache& cache, SearchStats& stats, std::vector<Nogood>& every_order) {
+  std::vector<Nogood> nogoods = every_order;
   SearchOutcome outcome;
   std::vector<int> rejected;  // the choices of the last plan the validator turned down
   for (int round = 0;; ++round) {
-    outcome = RunSearch(ws, db, net, order, options, presenter, cache, nogoods);
+    outcome = RunSearch(ws, db, net, order, options, presenter, cache, nogoods, round == 0);
     if (outcome.status == PlanStatus::kPlanned && !rejected.empty() && presenter.enabled())
       for (std::size_t t = 0; t < rejected.size(); ++t) {
         if (outcome.choice[t] == rejected[t]) continue;
@@ -165,6 +167,7 @@ SearchOutcome SearchOrder(const Workspace& ws, const Database& db, const GoalNet
                             " plans in a row (the last: " + violation->reason + ")";
       break;
     }
+    if (violation->every_order) every_order.push_back(*violation);
     nogoods.push_back(std::move(*violation));
   }
   outcome.nogoods = nogoods;
@@ -175,7 +178,7 @@ SearchOutcome SearchOrder(const Workspace& ws, const Database& db, const GoalNet
 /// over none, less backtracking over more.
 OrdersOutcome SearchOrders(const Workspace& ws, const Database& db, const GoalNetwork& net,
                            const std::vector<std::vector<int>>& preceding, const PlanOptions& options,
-                           PlanResult& result) {
+                           PlanResult& result, std::vector<Nogood>& every_order) {
   OrdersOutcome out;
   const std::vector<std::vector<int>> orders = ExecutionOrders(ws, preceding, options, out.complete_orders);
   out.orders = orders.size();
@@ -185,7 +188,7 @@ OrdersOutcome SearchOrders(const Workspace& ws, const Database& db, const GoalNe
     ++result.stats.orders_tried;
     Trace order_trace(options.trace);
     Presenter presenter(ws, db, net, order_trace);
-    SearchOutcome outcome = SearchOrder(ws, db, net, order, options, presenter, cache, result.stats);
+    SearchOutcome outcome = SearchOrder(ws, db, net, order, options, presenter, cache, result.stats, every_order);
     result.stats.steps += outcome.stats.steps;
     result.stats.backtracks += outcome.stats.backtracks;
     result.stats.retries += outcome.stats.retries;
@@ -234,19 +237,36 @@ bool AcyclicOrder(std::size_t n, const std::vector<std::pair<int, int>>& order) 
   return true;
 }
 
+/// Why a nogood asked for a precedence: its rejected goal (the first of its
+/// choices, as every validator puts it), that goal's features and the parts
+/// it named.
+AddedOrderReason Because(const Database& db, const GoalNetwork& net, const Nogood& nogood) {
+  AddedOrderReason because;
+  because.reason = nogood.reason;
+  because.obstacles = nogood.parts;
+  if (nogood.choices.empty()) return because;
+  const auto [task, node] = nogood.choices.front();
+  because.goal = task;
+  if (node >= 0 && static_cast<std::size_t>(node) < net.nodes.size())
+    for (const MatingPair& p : net.nodes[static_cast<std::size_t>(node)].mating)
+      because.mating.emplace_back(db.Name(p.first), db.Name(p.second));
+  return because;
+}
+
 /// The orders tried, and when none holds a plan, the validator's
 /// order-dependent nogoods (Nogood::precede) taken one at a time: the
 /// first precedence not yet added that keeps the constraints acyclic joins
 /// the `order` constraints (the file's, or none when it has no `order`
 /// section: the list order is what the precedence overturns), and the orders
 /// allowed by them are searched, with the same database, goal network and
-/// answers. At most one round a task. `added_because`: the reason of the
-/// nogood that asked for each of result.added_order, in the same order.
+/// answers, and the nogoods that hold in every order (Nogood::every_order);
+/// the others are the order's. At most one round a task. Why each
+/// precedence was added goes to result.added_order_reasons.
 OrdersOutcome SearchOrdersLearningPrecedences(const Workspace& ws, const Database& db, const GoalNetwork& net,
                                               const std::vector<std::vector<int>>& preceding,
-                                              const PlanOptions& options, PlanResult& result,
-                                              std::vector<std::string>& added_because) {
-  OrdersOutcome searched = SearchOrders(ws, db, net, preceding, options, result);
+                                              const PlanOptions& options, PlanResult& result) {
+  std::vector<Nogood> every_order;
+  OrdersOutcome searched = SearchOrders(ws, db, net, preceding, options, result, every_order);
   std::vector<std::pair<int, int>> constraints = ws.has_order ? ws.order : std::vector<std::pair<int, int>>{};
   for (std::size_t round = 0; round < ws.tasks.size() && searched.best.status != PlanStatus::kPlanned; ++round) {
     std::optional<std::pair<int, int>> next;
@@ -266,11 +286,11 @@ OrdersOutcome SearchOrdersLearningPrecedences(const Workspace& ws, const Databas
     if (!next) break;
     constraints.push_back(*next);
     result.added_order.push_back(*next);
-    added_because.push_back(asked_by->reason);
+    result.added_order_reasons.push_back(Because(db, net, *asked_by));
     Workspace reordered = ws;
     reordered.order = constraints;
     reordered.has_order = true;
-    searched = SearchOrders(reordered, db, net, Preceding(reordered), options, result);
+    searched = SearchOrders(reordered, db, net, Preceding(reordered), options, result, every_order);
   }
   return searched;
 }
@@ -362,15 +382,14 @@ PlanResult Plan(const Workspace& ws, const PlanOptions& options) {
   SelectSubgoals(net, presenter);
 
   // The search with propagation (4.6), over the execution orders.
-  std::vector<std::string> added_because;
-  OrdersOutcome searched = SearchOrdersLearningPrecedences(ws, db, net, preceding, options, result, added_because);
+  OrdersOutcome searched = SearchOrdersLearningPrecedences(ws, db, net, preceding, options, result);
   const SearchOutcome& best = searched.best;
   // The precedences learned from the validator, before the search in the
   // orders they allow (the searches that asked for them are not shown).
   for (std::size_t k = 0; k < result.added_order.size(); ++k) {
     const auto [before, after] = result.added_order[k];
     trace.Line("Order added: task " + std::to_string(before + 1) + " before task " + std::to_string(after + 1) +
-               ", because " + added_because[k] + ".");
+               ", because " + result.added_order_reasons[k].reason + ".");
   }
   for (const auto& line : best.trace_lines) trace.Line(line);
   result.status = best.status;

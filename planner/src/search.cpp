@@ -55,9 +55,10 @@ struct PairCheck {
 class Search {
  public:
   Search(const Workspace& ws, const Database& db, const GoalNetwork& net, const std::vector<int>& order,
-         const PlanOptions& options, EventSink& events, QuestionCache& cache, const std::vector<Nogood>& nogoods)
+         const PlanOptions& options, EventSink& events, QuestionCache& cache, const std::vector<Nogood>& nogoods,
+         bool first_round)
       : ws_(ws), db_(db), net_(net), options_(options), events_(events), cache_(cache),
-        fast_(options.search == SearchStrategy::kConflictDirected), nogoods_(nogoods) {
+        fast_(options.search == SearchStrategy::kConflictDirected), first_round_(first_round), nogoods_(nogoods) {
     by_node_.assign(net.nodes.size(), {});
     for (std::size_t g = 0; g < nogoods.size(); ++g)
       for (auto [t, node] : nogoods[g].choices) by_node_[static_cast<std::size_t>(node)].push_back(static_cast<int>(g));
@@ -256,6 +257,7 @@ class Search {
   int visit_stamp_ = 0;
   SearchOutcome out_;
   std::string unanswered_;
+  bool first_round_ = true;  ///< the first search in this order
   const std::vector<Nogood>& nogoods_;
   std::vector<std::vector<int>> by_node_;  ///< per node: the nogoods it belongs to
 };
@@ -892,7 +894,7 @@ SearchOutcome Search::Run() {
     begins.other = static_cast<int>(nogoods_.size());
     events_.Emit(begins);
     // The current choices are the same in every round: said once.
-    if (nogoods_.empty())
+    if (first_round_)
       for (int t = 0; t < n_; ++t) Emit(SearchEvent::Kind::kCurrentChoice, domain_[static_cast<std::size_t>(t)].front(), t);
   }
   try {
@@ -938,8 +940,8 @@ SearchOutcome Search::Run() {
 
 SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
                         const std::vector<int>& order, const PlanOptions& options, EventSink& events,
-                        QuestionCache& cache, const std::vector<Nogood>& nogoods) {
-  return Search(ws, db, network, order, options, events, cache, nogoods).Run();
+                        QuestionCache& cache, const std::vector<Nogood>& nogoods, bool first_round) {
+  return Search(ws, db, network, order, options, events, cache, nogoods, first_round).Run();
 }
 
 }  // namespace tenon::planner

@@ -40,9 +40,11 @@ inline constexpr double kSameConfidence = 1e-12;
 void SortByPreference(const GoalNetwork& network, std::vector<int>& nodes);
 
 /// Searches for one feature-level subgoal per task, consistent under the
-/// execution order `order`. What it does is reported to `events`.
+/// execution order `order`, none completing one of `nogoods`. What it does
+/// is reported to `events`; `first_round`: the first search in this order
+/// (the current choices are said then).
 SearchOutcome RunSearch(const Workspace& ws, const Database& db, const GoalNetwork& network,
                         const std::vector<int>& order, const PlanOptions& options, EventSink& events,
-                        QuestionCache& cache, const std::vector<Nogood>& nogoods = {});
+                        QuestionCache& cache, const std::vector<Nogood>& nogoods = {}, bool first_round = true);
 
 }  // namespace tenon::planner

@@ -356,6 +356,61 @@ TEST(Interference, BearingLargerThanItsBoreIsInfeasibleNamingBothParts) {
   EXPECT_NE(r.nogoods[0].reason.find("penetrates"), std::string::npos) << r.nogoods[0].reason;
 }
 
+TEST(Interference, TheClashOfAStepsOwnPartsHoldsInEveryOrderOnlyWhenNoOtherTaskMovesThem) {
+  // Alone, the bearing and the housing are where the file puts them in any
+  // order: the nogood holds in every order (the search keeps it when it
+  // goes on to another order).
+  const auto alone = TestData("bearing-42-in-bore-41.yaml");
+  const ta::GeometricModel model(alone);
+  const tp::PlanResult r = PlanWithGeometry(alone, model);
+  ASSERT_EQ(r.status, tp::PlanStatus::kInfeasible);
+  ASSERT_FALSE(r.nogoods.empty());
+  for (const tp::Nogood& g : r.nogoods) {
+    EXPECT_NE(g.reason.find("bearing penetrates housing"), std::string::npos) << g.reason;
+    EXPECT_TRUE(g.every_order) << g.reason;
+    EXPECT_EQ(g.parts, (std::vector<std::string>{"bearing", "housing"}));
+  }
+  // A second task moves the bearing (into a tray), before the fit in
+  // another order: its pose before the fit, so the clash, may depend on the
+  // order, and the nogood is the order's.
+  const std::string text = R"(tenon: 1
+units: mm
+objects:
+  housing:
+    shape: box
+    size: [80, 80, 20]
+    fixed: true
+    features:
+      bore: {type: cylindrical-hole, diameter: 41, depth: 12, center: [0, 0, 10], normal: h-axis}
+  bearing:
+    shape: disc
+    size: [42, 42, 12]
+    pose: {position: [100, 0, 6]}
+    features:
+      inner: {type: cylindrical-hole, diameter: 20, depth: 12, center: [0, 0, 6], normal: h-axis}
+      face: {type: circular-face, diameter: 40, center: [0, 0, -6], normal: neg-h-axis}
+  tray:
+    shape: box
+    size: [100, 100, 20]
+    pose: {position: [-200, 0, 10]}
+    features:
+      pocket: {type: cylindrical-hole, diameter: 43, depth: 12, center: [0, 0, 10], normal: h-axis}
+tasks:
+  - fit bearing into housing
+  - fit bearing into tray
+)";
+  const auto moved = tenon::ParseWorkspace(text, "moved.yaml");
+  const ta::GeometricModel moved_model(moved);
+  const tp::PlanResult m = PlanWithGeometry(moved, moved_model);
+  int clashes = 0;
+  for (const tp::Nogood& g : m.nogoods) {
+    if (g.reason.find("bearing penetrates housing") == std::string::npos) continue;
+    ++clashes;
+    EXPECT_FALSE(g.every_order) << g.reason;
+  }
+  EXPECT_GT(clashes, 0) << tp::ToString(m.status) << ": " << m.explanation;
+}
+
 TEST(Interference, ExactFitBearingSharesNothingAndPlans) {
   const auto ws = TestData("bearing-42-in-bore-42.yaml");
   const ta::GeometricModel model(ws);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -97,13 +98,25 @@ TEST(MotionCli, PlanPrintsTheOrderItAddedWhenATaskClearsTheWay) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sequence"], nlohmann::json::parse("[2, 1]"));
   ASSERT_TRUE(j.contains("added_order")) << r.out;
-  EXPECT_EQ(j["added_order"], nlohmann::json::parse(R"([{"before": 2, "after": 1}])"));
+  ASSERT_EQ(j["added_order"].size(), 1u) << r.out;
+  // The precedence with why: the blocked goal, its features, the parts in
+  // the way and the rejection, which the trace's line repeats.
+  const nlohmann::json& added = j["added_order"][0];
+  EXPECT_EQ(added["before"], 2);
+  EXPECT_EQ(added["after"], 1);
+  EXPECT_EQ(added["goal"], 1);
+  EXPECT_EQ(added["mating"], nlohmann::json::parse(R"([["peg.tip", "block.bore"]])"));
+  ASSERT_TRUE(added["obstacles"].is_array()) << added;
+  EXPECT_NE(std::find(added["obstacles"].begin(), added["obstacles"].end(), "spacer"), added["obstacles"].end()) << added;
+  const std::string reason = added["reason"].get<std::string>();
+  EXPECT_EQ(reason.rfind("goal 1 (fit peg into block, peg.tip -> block.bore): ", 0), 0u) << reason;
   int lines = 0;
   for (const auto& line : j["trace"]) {
     const std::string text = line.get<std::string>();
     if (text.rfind("Order added: task 2 before task 1, because goal 1 (fit peg into block", 0) != 0) continue;
     ++lines;
     EXPECT_NE(text.find("spacer"), std::string::npos) << text;
+    EXPECT_EQ(text, "Order added: task 2 before task 1, because " + reason + ".");
   }
   EXPECT_EQ(lines, 1) << r.out;
   // The text trace says the same; without --commands the robot's check

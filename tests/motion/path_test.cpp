@@ -170,6 +170,21 @@ TEST(Motion, ATaskThatClearsTheWayIsMovedEarlier) {
   }
 }
 
+TEST(Motion, TheBlockedPathsNogoodIsTheOrdersAndSaysWhyTheOrderWasAdded) {
+  Planned p = PlanFile("reorder.yaml");
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  // Where the spacer is depends on the order: the path's nogood is never
+  // one of every order.
+  for (const planner::Nogood& g : p.result.nogoods) EXPECT_FALSE(g.every_order) << g.reason;
+  // Why the order was added: goal 1 with its features, the spacer in the way.
+  ASSERT_EQ(p.result.added_order_reasons.size(), 1u);
+  const planner::AddedOrderReason& why = p.result.added_order_reasons[0];
+  EXPECT_EQ(why.goal, 0);
+  EXPECT_EQ(why.mating, (std::vector<std::pair<std::string, std::string>>{{"peg.tip", "block.bore"}}));
+  EXPECT_NE(std::find(why.obstacles.begin(), why.obstacles.end(), "spacer"), why.obstacles.end());
+  EXPECT_NE(why.reason.find("spacer"), std::string::npos) << why.reason;
+}
+
 TEST(Motion, TraceSaysWhyAnOrderWasAddedWhenATaskClearsTheWay) {
   Planned p = PlanFile("reorder.yaml", true);
   ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;

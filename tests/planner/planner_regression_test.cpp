@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -205,7 +206,7 @@ TEST(PlannerWording, AfterAGeometricRejectionTheTraceShowsTheNewChoice) {
                                     const tp::GoalNetwork&) override {
       if (done) return std::nullopt;
       done = true;
-      return tp::Nogood{{{0, choice[0]}}, "h1 is blocked", {}};
+      return tp::Nogood{{{0, choice[0]}}, "h1 is blocked", {}, false, {}};
     }
   } validator;
   tp::PlanOptions options;
@@ -219,6 +220,70 @@ TEST(PlannerWording, AfterAGeometricRejectionTheTraceShowsTheNewChoice) {
                           "(fit feature s of peg in feature h2 of plate) instead of (fit feature s of peg in feature h1 of plate)."));
   EXPECT_TRUE(TraceHas(r, "to avoid the combination of choices the geometric model rejected."));
   EXPECT_FALSE(TraceHas(r, "arose from the constraint propagation")) << "no propagation conflict here";
+}
+
+TEST(PlannerOrders, ANogoodOfEveryOrderIsKeptWhenTheSearchAddsAnOrder) {
+  // Two tasks; the peg's preferred hole h1 is rejected by a stand-in for the
+  // solid model, marked as holding in every order; its other hole h2 is
+  // rejected only while task 1 comes first, asking for task 2 before it
+  // (as a path blocked by a part task 2 takes away).
+  const tenon::Workspace ws = tenon::ParseWorkspace(R"(tenon: 1
+objects:
+  plate:
+    size: [10, 6, 1]
+    fixed: true
+    features:
+      h1: {type: cylindrical-hole, diameter: 1.0, depth: 1, center: [-2, 0, 0.5]}
+      h2: {type: cylindrical-hole, diameter: 1.2, depth: 1, center: [2, 0, 0.5]}
+  peg:
+    size: [2, 1, 1]
+    pose: {position: [0, 10, 1]}
+    features:
+      s: {type: cylindrical-shaft, diameter: 1.0, height: 2, center: [0, 0, -0.5], normal: neg-h-axis}
+  base:
+    size: [4, 4, 1]
+    fixed: true
+    pose: {position: [20, 0, 0]}
+    features:
+      h: {type: cylindrical-hole, diameter: 1.0, depth: 1, center: [0, 0, 0.5]}
+  pin:
+    size: [2, 1, 1]
+    pose: {position: [20, 10, 1]}
+    features:
+      s: {type: cylindrical-shaft, diameter: 1.0, height: 2, center: [0, 0, -0.5], normal: neg-h-axis}
+tasks:
+  - fit peg into plate
+  - fit pin into base
+)", "orders.yaml");
+  struct StandIn : tp::PlanValidator {
+    int h1_checks = 0;
+    std::optional<tp::Nogood> Check(const std::vector<int>& order, const std::vector<int>& choice,
+                                    const tp::GoalNetwork& network) override {
+      const tenon::MatingPair& m = network.nodes[static_cast<std::size_t>(choice[0])].mating[0];
+      if (m.second.feature == 0) {  // plate.h1
+        ++h1_checks;
+        return tp::Nogood{{{0, choice[0]}}, "goal 1: peg penetrates plate", {}, true, {"peg", "plate"}};
+      }
+      if (order.front() == 0) return tp::Nogood{{{0, choice[0]}}, "goal 1: in the way: pin", {{1, 0}}, false, {"pin"}};
+      return std::nullopt;
+    }
+  } validator;
+  tp::PlanOptions options;
+  options.validator = &validator;
+  const tp::PlanResult r = tp::Plan(ws, options);
+  ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << r.explanation;
+  EXPECT_EQ(r.sequence, (std::vector<int>{1, 0}));
+  EXPECT_EQ(r.added_order, (std::vector<std::pair<int, int>>{{1, 0}}));
+  EXPECT_EQ(r.goals[0].mating_names, (Pairs{{"peg.s", "plate.h2"}}));
+  // h1 was checked once, in the first order: the search in the order it
+  // added already knew it (before, h1 was tried and rejected again there).
+  EXPECT_EQ(validator.h1_checks, 1);
+  EXPECT_EQ(r.stats.rejected_plans, 2);
+  ASSERT_EQ(r.added_order_reasons.size(), 1u);
+  EXPECT_EQ(r.added_order_reasons[0].goal, 0);
+  EXPECT_EQ(r.added_order_reasons[0].mating, (Pairs{{"peg.s", "plate.h2"}}));
+  EXPECT_EQ(r.added_order_reasons[0].reason, "goal 1: in the way: pin");
+  EXPECT_EQ(r.added_order_reasons[0].obstacles, (std::vector<std::string>{"pin"}));
 }
 
 TEST(PlannerWording, SearchStatisticsInWords) {

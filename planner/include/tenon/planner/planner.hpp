@@ -40,6 +40,17 @@ struct Nogood {
   /// PlanResult::added_order), as long as the `order` constraints stay
   /// acyclic; `choices` still hold for the order they were found in.
   std::vector<std::pair<int, int>> precede;
+  /// Whether the conflict holds in every execution order: the validator
+  /// found it from nothing that another order could change (see
+  /// assembly::GeometryValidator: two parts that no other task can move
+  /// before the step, meeting at the pose the step's mating gives). The
+  /// search keeps such a nogood when it goes on to another order; every
+  /// other nogood holds for the order it was found in and is dropped there.
+  bool every_order = false;
+  /// The parts the check named as the cause, by name: a path's obstacles
+  /// ("table" for the table), a feature's blockers, the parts that
+  /// interfere. Empty when it named none.
+  std::vector<std::string> parts;
 };
 
 /// Checks a complete plan, step by step, against something outside the rules
@@ -138,6 +149,16 @@ struct SearchStats {
 /// conflicts, ..., 1 execution order tried`.
 std::string SearchStatisticsText(const SearchStats& stats);
 
+/// Why a precedence was added (PlanResult::added_order): the nogood that
+/// asked for it.
+struct AddedOrderReason {
+  int goal = 0;  ///< the goal whose step was rejected (0-based task)
+  /// Its features, as `part.feature` (first operand's, second's).
+  std::vector<std::pair<std::string, std::string>> mating;
+  std::vector<std::string> obstacles;  ///< the parts named in the way (Nogood::parts)
+  std::string reason;                  ///< the nogood's reason
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kUndecided;
   std::vector<int> sequence;       ///< execution order, indices into Workspace::tasks (0-based)
@@ -156,6 +177,8 @@ struct PlanResult {
   /// from the validator's order-dependent nogoods (Nogood::precede), in the
   /// order added; empty when the file's order held.
   std::vector<std::pair<int, int>> added_order;
+  /// Why each of added_order was added, in the same order.
+  std::vector<AddedOrderReason> added_order_reasons;
   GoalNetwork network;
 };
 
