@@ -22,7 +22,7 @@ std::optional<planner::Nogood> CommandsValidator::Check(const std::vector<int>& 
     const int node = choice[t];
     if (node < 0) continue;
     g.mating = network.nodes[static_cast<std::size_t>(node)].mating;
-    g.op = network.nodes[static_cast<std::size_t>(node)].op;
+    g.op = network.Structure(node);
   }
   const Refinement r = Refine(ws, plan, options_);
   if (r.ok || r.failed_step < 0) return std::nullopt;

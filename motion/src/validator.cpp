@@ -26,7 +26,7 @@ planner::PlanResult AsPlan(const Workspace& ws, const std::vector<int>& order, c
     g.instruction = ws.tasks[t].text;
     g.operation = ws.tasks[t].operation;
     g.mating = node.mating;
-    g.op = node.op;
+    g.op = network.Structure(node);
     plan.goals.push_back(g);
   }
   return plan;

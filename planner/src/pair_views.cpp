@@ -15,8 +15,14 @@ PairView View(const MatingPair& pair, const Database& db) {
           {&db.feature(pair.second), db.object(pair.second.object).name, 0}};
 }
 
-std::vector<PairView> Views(const std::vector<MatingPair>& mating, const Database& db, bool symmetry) {
+std::vector<PairView> Views(std::span<const MatingPair> mating, const Database& db, bool symmetry) {
   std::vector<PairView> out;
+  Views(mating, db, symmetry, out);
+  return out;
+}
+
+void Views(std::span<const MatingPair> mating, const Database& db, bool symmetry, std::vector<PairView>& out) {
+  out.clear();
   out.reserve(mating.size());
   for (const MatingPair& p : mating) {
     PairView v = View(p, db);
@@ -26,7 +32,6 @@ std::vector<PairView> Views(const std::vector<MatingPair>& mating, const Databas
     }
     out.push_back(v);
   }
-  return out;
 }
 
 int SymmetryAngle(FeatureId id, const Database& db) {

@@ -7,8 +7,12 @@
 #include "tenon/planner/planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
+#include <map>
 #include <numeric>
 
 #include "pair_views.hpp"
@@ -97,12 +101,29 @@ void ApplyHeuristics(const Rulebase& rules, RuleContext& context, const GoalNetw
     for (int goal : net.object_goals) rule->Apply(goal, context);
 }
 
-/// Operator structures (figure 5), now that the sensor has told what it could.
+/// Operator structures (figure 5), now that the sensor has told what it
+/// could: each node's, held once per distinct value (the slots' bits).
 void BuildOperatorStructures(GoalNetwork& net, const Database& db) {
+  using Key = std::array<std::uint64_t, 5>;
+  auto key = [](const OperatorStructure& s) {
+    Key k{static_cast<std::uint64_t>(s.operation), 0, 0, 0, 0};
+    std::memcpy(&k[1], &s.angle_of_rotation, sizeof(double));
+    std::memcpy(&k[2], &s.receiver_distance, sizeof(double));
+    std::memcpy(&k[3], &s.insertion_distance, sizeof(double));
+    std::memcpy(&k[4], &s.threading_rotation, sizeof(double));
+    return k;
+  };
+  std::map<Key, std::uint32_t> index;
+  net.structures.clear();
+  std::vector<PairView> views;
   for (GoalNode& node : net.nodes) {
     if (node.level != GoalNode::Level::kFeature) continue;
-    const OperationSpec& spec = Spec(node.op.operation);
-    node.op = spec.Structure(Views(node.mating, db, spec.NeedsSymmetry()));
+    const OperationSpec& spec = Spec(node.operation);
+    Views(node.mating, db, spec.NeedsSymmetry(), views);
+    const OperatorStructure s = spec.Structure(views);
+    const auto [it, added] = index.emplace(key(s), static_cast<std::uint32_t>(net.structures.size()));
+    if (added) net.structures.push_back(s);
+    node.structure = it->second;
   }
 }
 
@@ -295,7 +316,7 @@ void ReportPlan(const Workspace& ws, const Database& db, const SearchOutcome& be
     for (const MatingPair& p : chosen.mating)
       for (FeatureId f : {p.second, p.first}) goal.preconditions.push_back({Condition::Kind::kAccessible, f, -1});
     for (const MatingPair& p : chosen.mating) {
-      const bool consumed = Consumes(chosen.op.operation, p, db, ws.tolerances);
+      const bool consumed = Consumes(chosen.operation, p, db, ws.tolerances);
       for (FeatureId f : {p.first, p.second})
         goal.effects.push_back({consumed ? Condition::Kind::kConsumed : Condition::Kind::kOccupied, f, -1});
     }
@@ -309,7 +330,7 @@ void ReportPlan(const Workspace& ws, const Database& db, const SearchOutcome& be
     choice.description = Describe(chosen, db);
     choice.confidence = chosen.confidence;
     choice.alternatives = static_cast<int>(goal.choice_points.size());
-    choice.op = chosen.op;
+    choice.op = net.Structure(chosen);
     // A tie: another candidate as good by every rule; the choice between
     // them was the tie rule's (SortByPreference), and the user is told.
     for (int c : goal.choice_points) {

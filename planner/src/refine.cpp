@@ -6,6 +6,8 @@
 #include "refine.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "presenter.hpp"
@@ -87,7 +89,7 @@ void Refiner::BuildGoals(const std::vector<std::vector<int>>& preceding) {
     goal.level = GoalNode::Level::kObject;
     goal.node_type = GoalNode::NodeType::kOr;
     goal.task = static_cast<int>(t);
-    goal.op.operation = ws_.tasks[t].operation;
+    goal.operation = ws_.tasks[t].operation;
     for (int p : preceding[t]) goal.preceding.push_back(p);
     net_.object_goals.push_back(static_cast<int>(net_.nodes.size()));
     net_.nodes.push_back(std::move(goal));
@@ -114,6 +116,23 @@ void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
   const std::size_t count = admitted.size() / width;
   std::vector<int> accepted;
   accepted.reserve(count);
+  // Profile sizes by feature, looked up once a task: a feature is in many
+  // candidates, and its record is large. One table for each side of the
+  // pairs (each side's features are of one object).
+  const bool insertion = Spec(task.operation).Insertion();
+  struct Sizes {
+    int object = -1;
+    std::vector<double> size;  // by feature; NaN until looked up
+  } sides[2];
+  auto profile_size = [&](Sizes& side, FeatureId f) {
+    if (side.object != f.object) {
+      side.object = f.object;
+      side.size.assign(db_.object(f.object).features.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    double& s = side.size[static_cast<std::size_t>(f.feature)];
+    if (std::isnan(s)) s = db_.feature(f).ProfileSize();
+    return s;
+  };
   for (std::size_t i = 0; i < count; ++i) {
     GoalNode& node = net_.nodes.emplace_back();
     node.level = GoalNode::Level::kFeature;
@@ -122,11 +141,11 @@ void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
     node.mating.assign(admitted.begin() + static_cast<std::ptrdiff_t>(i * width),
                        admitted.begin() + static_cast<std::ptrdiff_t>((i + 1) * width));
     node.task = t;
-    node.op.operation = task.operation;
+    node.operation = task.operation;
     node.enumeration_index = static_cast<int>(i);
-    if (Spec(task.operation).Insertion())
+    if (insertion)
       for (const MatingPair& p : node.mating)
-        node.size_difference += db_.feature(p.second).ProfileSize() - db_.feature(p.first).ProfileSize();
+        node.size_difference += profile_size(sides[1], p.second) - profile_size(sides[0], p.first);
     node.rules_applied.emplace_back("operation-constraints");
     node.confidence = 1.0 / static_cast<double>(count);
     accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
@@ -140,7 +159,7 @@ void Refiner::Remember(int t, const std::vector<MatingPair>& mating, bool admitt
   auto describe = [&] {
     GoalNode node;
     node.mating = mating;
-    node.op.operation = op;
+    node.operation = op;
     return Describe(node, db_);
   };
   auto& remarks = remarks_[static_cast<std::size_t>(t)];

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <set>
 #include <span>
@@ -52,7 +51,7 @@ class ClosenessOfFit : public HeuristicRule {
   std::string_view Name() const override { return "closeness-of-fit"; }
   void Apply(int goal, RuleContext& ctx) const override {
     GoalNode& g = Node(ctx.network, goal);
-    const Operation op = Node(ctx.network, g.subgoals.empty() ? goal : g.subgoals[0]).op.operation;
+    const Operation op = Node(ctx.network, g.subgoals.empty() ? goal : g.subgoals[0]).operation;
     if (g.subgoals.size() < 2 || !Spec(op).Insertion()) return;
     double best = std::numeric_limits<double>::infinity();
     for (int s : g.subgoals) best = std::min(best, Node(ctx.network, s).size_difference);
@@ -134,21 +133,46 @@ class FeatureSymmetry : public HeuristicRule {
     auto colour = [&](FeatureId f) {
       return ctx.database.SymmetryColours(f.object)[static_cast<std::size_t>(f.feature)];
     };
-    // Candidates alike up to symmetric features of the same object form a class.
-    std::map<std::vector<std::array<int, 4>>, std::vector<int>> classes;
+    // Candidates alike up to symmetric features of the same object form a
+    // class: a candidate's signature is its pairs' (object, colour) quads,
+    // sorted. The signatures go into one array and the candidates are
+    // sorted by them (stably: a class keeps the subgoals' order), one
+    // allocation a goal instead of one a candidate (a goal may have
+    // hundreds).
+    using Quad = std::array<int, 4>;
+    std::vector<Quad> quads;
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;  // each subgoal's quads
+    ranges.reserve(g.subgoals.size());
     for (int s : g.subgoals) {
-      std::vector<std::array<int, 4>> signature;
+      const std::size_t begin = quads.size();
       for (const MatingPair& p : Node(ctx.network, s).mating)
-        signature.push_back({p.first.object, colour(p.first), p.second.object, colour(p.second)});
-      std::sort(signature.begin(), signature.end());
-      classes[signature].push_back(s);
+        quads.push_back({p.first.object, colour(p.first), p.second.object, colour(p.second)});
+      std::sort(quads.begin() + static_cast<std::ptrdiff_t>(begin), quads.end());
+      ranges.emplace_back(begin, quads.size());
     }
+    auto signature = [&](std::size_t i) {
+      return std::span<const Quad>(quads.data() + ranges[i].first, ranges[i].second - ranges[i].first);
+    };
+    auto less = [](std::span<const Quad> a, std::span<const Quad> b) {
+      return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+    };
+    std::vector<std::size_t> by_signature(g.subgoals.size());
+    std::iota(by_signature.begin(), by_signature.end(), std::size_t{0});
+    std::stable_sort(by_signature.begin(), by_signature.end(),
+                     [&](std::size_t a, std::size_t b) { return less(signature(a), signature(b)); });
     std::vector<std::pair<int, int>> deferred;  // (subgoal, kept alternative)
-    for (auto& [signature, members] : classes) {
-      if (members.size() < 2) continue;
-      const int keep = Best(ctx.network, members);
-      for (int s : members)
-        if (s != keep) deferred.emplace_back(s, keep);
+    std::vector<int> members;
+    for (std::size_t i = 0; i < by_signature.size();) {
+      std::size_t j = i + 1;
+      while (j < by_signature.size() && !less(signature(by_signature[i]), signature(by_signature[j]))) ++j;
+      if (j - i >= 2) {
+        members.clear();
+        for (std::size_t k = i; k < j; ++k) members.push_back(g.subgoals[by_signature[k]]);
+        const int keep = Best(ctx.network, members);
+        for (int s : members)
+          if (s != keep) deferred.emplace_back(s, keep);
+      }
+      i = j;
     }
     if (deferred.empty()) return;
     std::sort(deferred.begin(), deferred.end(), [&](auto a, auto b) {
@@ -205,7 +229,7 @@ bool Reweight(GoalNetwork& network, std::span<const int> subgoals, const std::ve
 
 std::string Describe(const GoalNode& subgoal, const Database& db) {
   const auto& m = subgoal.mating;
-  const OperationSpec& spec = Spec(subgoal.op.operation);
+  const OperationSpec& spec = Spec(subgoal.operation);
   // The text's pieces, given to `put` in turn: once to measure, once to
   // write, so that the string is allocated once at its size (the network
   // holds one per candidate).

@@ -298,7 +298,7 @@ void Search::EmitVerdict(int earlier, const PairCheck& check) {
     e.kind = SearchEvent::Kind::kOccupied;
     for (const MatingPair& p : Node(earlier).mating)
       if (p.first == check.feature || p.second == check.feature)
-        e.consumed = Consumes(Node(earlier).op.operation, p, db_, ws_.tolerances);
+        e.consumed = Consumes(Node(earlier).operation, p, db_, ws_.tolerances);
   } else if (check.clash == Clash::kInaccessible) {
     e.kind = SearchEvent::Kind::kInaccessible;
   } else if (check.clash == Clash::kUnanswered) {

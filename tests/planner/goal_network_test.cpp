@@ -9,6 +9,7 @@
 
 #include "tenon/workspace/loader.hpp"
 #include "tenon/planner/compact_list.hpp"
+#include "tenon/planner/small_list.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/planner/rulebase.hpp"
 
@@ -86,6 +87,89 @@ TEST(GoalNetwork, FeatureLevelNodesAreSmallAndDescribedOnDemand) {
   EXPECT_EQ(r.goals[0].description, "(fit feature b1 of part-b in feature a3 of part-a)");
   ASSERT_EQ(chosen.rules_applied.size(), 1u);
   EXPECT_EQ(chosen.rules_applied[0], "operation-constraints");
+}
+
+TEST(GoalNetwork, FeatureLevelNodesHoldTheirPairsInPlaceAndShareTheirStructures) {
+  // Two allocations a node (its mating pairs and its one rule name) were
+  // most of the planner's malloc time on the 892-task benchmark; and the
+  // operator structure, 40 bytes a node, takes few distinct values.
+  for (const char* name : {"huber.yaml", "torras.yaml", "arbib.yaml"}) {
+    const auto ws = Example(name);
+    tp::FixedAnswerer yes(true);
+    tp::PlanOptions options;
+    options.answerer = &yes;
+    const auto r = tp::Plan(ws, options);
+    ASSERT_EQ(r.status, tp::PlanStatus::kPlanned) << name;
+    std::size_t features = 0;
+    for (const tp::GoalNode& node : r.network.nodes) {
+      if (node.level != tp::GoalNode::Level::kFeature) continue;
+      ++features;
+      const auto* begin = reinterpret_cast<const char*>(&node);
+      const auto in_node = [&](const void* p) {
+        const auto* c = static_cast<const char*>(p);
+        return c >= begin && c < begin + sizeof(node);
+      };
+      ASSERT_FALSE(node.mating.empty());
+      EXPECT_TRUE(in_node(node.mating.data())) << name << ": the mating pairs are in the node";
+      EXPECT_TRUE(in_node(node.rules_applied.data())) << name << ": the rule name is in the node";
+      ASSERT_LT(node.structure, r.network.structures.size());
+    }
+    EXPECT_GT(features, r.network.structures.size()) << name << ": structures are shared";
+    for (std::size_t t = 0; t < r.goals.size(); ++t) {
+      const int chosen = r.network.Goal(static_cast<int>(t)).subgoals.front();
+      const tenon::OperatorStructure& s = r.network.Structure(chosen);
+      EXPECT_EQ(s.operation, r.goals[t].operation) << name;
+      EXPECT_EQ(s.angle_of_rotation, r.goals[t].op.angle_of_rotation) << name;
+      EXPECT_EQ(s.receiver_distance, r.goals[t].op.receiver_distance) << name;
+      EXPECT_EQ(s.insertion_distance, r.goals[t].op.insertion_distance) << name;
+      EXPECT_EQ(s.threading_rotation, r.goals[t].op.threading_rotation) << name;
+    }
+  }
+}
+
+TEST(SmallList, KeepsNInPlaceAndMovesLongerListsToTheHeap) {
+  using Pairs = tp::SmallList<tenon::MatingPair, 2>;
+  Pairs a;
+  EXPECT_TRUE(a.empty());
+  EXPECT_EQ(a.capacity(), 2u);
+  a.push_back({{0, 1}, {2, 3}});
+  a.push_back({{4, 5}, {6, 7}});
+  const auto* in_place = a.data();
+  EXPECT_GE(reinterpret_cast<const char*>(in_place), reinterpret_cast<const char*>(&a));
+  EXPECT_LT(reinterpret_cast<const char*>(in_place), reinterpret_cast<const char*>(&a) + sizeof(a));
+  a.push_back(a[0]);  // an element of its own, while it moves to the heap
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_NE(a.data(), in_place);
+  EXPECT_EQ(a[2].first.feature, 1);
+  EXPECT_EQ(a[1].second.object, 6);
+  for (int i = 0; i < 20; ++i) a.push_back({{i, i}, {i, i}});
+  ASSERT_EQ(a.size(), 23u);
+  EXPECT_EQ(a.back().first.object, 19);
+  Pairs b = a;  // a copy owns its own block
+  b[0].first.object = 42;
+  EXPECT_EQ(a[0].first.object, 0);
+  Pairs c = std::move(b);  // the heap block moves
+  EXPECT_TRUE(b.empty());  // NOLINT: moved-from lists are empty
+  EXPECT_EQ(c.size(), 23u);
+  EXPECT_EQ(c[0].first.object, 42);
+  const std::vector<tenon::MatingPair> v = {{{9, 9}, {8, 8}}};
+  c = v;  // a vector in, as the rooms hand them
+  ASSERT_EQ(c.size(), 1u);
+  const std::vector<tenon::MatingPair> back = c;  // and out
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].second.feature, 8);
+  Pairs d = c;  // in place again: a short copy needs no block
+  Pairs e = std::move(d);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].first.object, 9);
+  e.clear();
+  EXPECT_TRUE(e.empty());
+  tp::SmallList<std::string_view, 1> names;
+  names.emplace_back("operation-constraints");
+  names.emplace_back("make-guess");
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_EQ(names.front(), "operation-constraints");
+  EXPECT_EQ(names.back(), "make-guess");
 }
 
 TEST(CompactList, BehavesAsAVectorInOnePointer) {

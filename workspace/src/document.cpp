@@ -9,47 +9,6 @@ namespace tenon::loader {
 
 // --- Node ---------------------------------------------------------------
 
-const NodeData& Node::Data() const { return doc_->nodes_[index_]; }
-
-std::string_view Node::Text() const {
-  if (!IsScalar()) return {};
-  const NodeData& d = Data();
-  return d.in_arena ? std::string_view(doc_->arena_).substr(d.a, d.b) : doc_->input_.substr(d.a, d.b);
-}
-
-std::size_t Node::size() const {
-  if (!doc_) return 0;
-  const NodeData& d = Data();
-  if (d.kind == NodeData::kSequence) return d.b;
-  if (d.kind == NodeData::kMap) return d.b / 2;
-  return 0;
-}
-
-Node Node::operator[](std::size_t i) const {
-  if (!IsSequence() || i >= Data().b) return {};
-  return Node(doc_, doc_->kids_[Data().a + i]);
-}
-
-Node Node::operator[](std::string_view key) const {
-  if (!IsMap()) return {};
-  const NodeData& d = Data();
-  for (std::uint32_t k = 0; k < d.b; k += 2) {
-    const Node key_node(doc_, doc_->kids_[d.a + k]);
-    if (key_node.IsScalar() && key_node.Text() == key) return Node(doc_, doc_->kids_[d.a + k + 1]);
-  }
-  return {};
-}
-
-Node Node::Key(std::size_t i) const {
-  if (!IsMap() || 2 * i >= Data().b) return {};
-  return Node(doc_, doc_->kids_[Data().a + 2 * i]);
-}
-
-Node Node::Value(std::size_t i) const {
-  if (!IsMap() || 2 * i >= Data().b) return {};
-  return Node(doc_, doc_->kids_[Data().a + 2 * i + 1]);
-}
-
 int Node::Line() const {
   if (!doc_ || !Data().located) return 0;
   return doc_->LineColumn(Data().pos).first;

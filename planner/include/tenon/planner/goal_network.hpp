@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tenon/planner/compact_list.hpp"
+#include "tenon/planner/small_list.hpp"
 #include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/workspace.hpp"
 
@@ -27,7 +28,10 @@ struct Condition {
 /// A node of the goal network (section 4.2), at the object or feature level.
 /// The network holds one feature-level node per admitted pairing (110,040
 /// on the 892-task benchmark of benchmarks/README.md), so a node is kept
-/// small: its lists are `CompactList`s (one pointer when empty), and a
+/// small: its lists are `CompactList`s (one pointer when empty), the
+/// candidate's mating pairs and rule name are held in the node
+/// (`SmallList`, no allocation), its operator structure is held once per
+/// distinct value by the network (`GoalNetwork::Structure`), and a
 /// feature-level node's text is made when asked for (`Describe`,
 /// tenon/planner/rulebase.hpp) instead of being held.
 struct GoalNode {
@@ -48,14 +52,19 @@ struct GoalNode {
   CompactList<Condition> effects;
   CompactList<int> choice_points;       ///< deferred feature-level nodes, best first
   CompactList<std::string_view> heuristics_applied;  ///< rule names (static strings)
-  CompactList<std::string_view> rules_applied;
+  SmallList<std::string_view, 1> rules_applied;
 
-  // Feature-level nodes: the candidate mating features.
-  std::vector<MatingPair> mating;
+  // Feature-level nodes: the candidate mating features (one pair, or two
+  // for an operation of two pairs, in place).
+  SmallList<MatingPair, 2> mating;
   double confidence = 0;
   int enumeration_index = -1;  ///< order of enumeration within the goal (ties go to the last)
   int task = -1;               ///< 0-based task of the object-level goal
-  OperatorStructure op;
+  Operation operation = Operation::kFit;
+  /// Feature-level nodes: the index of the operator structure (figure 5) in
+  /// `GoalNetwork::structures`, set once the sensor has told what it could;
+  /// read it with `GoalNetwork::Structure`.
+  std::uint32_t structure = 0;
   double size_difference = 0;  ///< sum over pairs of receiver size minus insertion size
 };
 
@@ -66,6 +75,13 @@ struct GoalNode {
 struct GoalNetwork {
   std::vector<GoalNode> nodes;
   std::vector<int> object_goals;  ///< node index of each task's goal
+  /// The distinct operator structures of the feature-level nodes, in order
+  /// of first use (a network of many candidates has few distinct ones).
+  std::vector<OperatorStructure> structures;
+
+  /// The operator structure of a feature-level node (figure 5).
+  const OperatorStructure& Structure(const GoalNode& node) const { return structures[node.structure]; }
+  const OperatorStructure& Structure(int node) const { return Structure(nodes[static_cast<std::size_t>(node)]); }
 
   /// The object-level goal of task `t` (0-based).
   const GoalNode& Goal(int t) const { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
