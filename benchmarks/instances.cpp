@@ -162,7 +162,7 @@ Workspace PegsIntoHoles(int pegs, int holes) {
   return ws;
 }
 
-Workspace ManyTasks(int tasks, int features, std::uint64_t seed) {
+Workspace ManyTasks(int tasks, int features, std::uint64_t seed, double pitch) {
   std::mt19937_64 rng(seed);
   Workspace ws;
   ws.file = "many-tasks";
@@ -172,10 +172,14 @@ Workspace ManyTasks(int tasks, int features, std::uint64_t seed) {
   const int plates = (hole_budget + 99) / 100;
   int made = 0;
   for (int p = 0; p < plates; ++p) {
-    Object plate = Part("plate" + std::to_string(p + 1), {20, 20, 1});
+    // The grid's centre stays where the pitch of 0.2 puts it, (0.9, 0.9);
+    // with that pitch the holes are exactly where they always were.
+    const double side = std::max(20.0, 10 * pitch + 4);
+    const double shift = (pitch - 0.2) * 4.5;
+    Object plate = Part("plate" + std::to_string(p + 1), {side, side, 1});
     for (int h = 0; h < 100 && made < hole_budget; ++h, ++made)
       plate.features.push_back(Hole("h" + std::to_string(h + 1), kDiameters[made % 5], 1,
-                                    {0.2 * (h % 10), 0.2 * (h / 10), 0.5}));
+                                    {pitch * (h % 10) - shift, pitch * (h / 10) - shift, 0.5}));
     ws.objects.push_back(std::move(plate));
   }
   for (int t = 0; t < tasks; ++t) {

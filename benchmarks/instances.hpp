@@ -27,7 +27,11 @@ Workspace RandomWorkspace(std::uint64_t seed, const RandomOptions& options = {})
 Workspace PegsIntoHoles(int pegs, int holes);
 
 /// About `tasks` tasks over about `features` features: plates with rows of
-/// holes of a few sizes, and one peg per task. Feasible.
-Workspace ManyTasks(int tasks, int features, std::uint64_t seed);
+/// holes of a few sizes, and one peg per task. Feasible. The holes of a
+/// plate stand on a 10 x 10 grid of `pitch` (0.2: the planner's and the
+/// execution's benchmarks; their pegs are then closer than a gripper's
+/// fingers would need); a plate is 20 square, or wider when the grid needs
+/// it, and the grid is centred on (0.9, 0.9) as with the pitch of 0.2.
+Workspace ManyTasks(int tasks, int features, std::uint64_t seed, double pitch = 0.2);
 
 }  // namespace tenon::instances

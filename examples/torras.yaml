@@ -5,7 +5,18 @@
 # radius 1.5 about it; H7 at 90 degrees from both H6 and H3. The pegs of I, J
 # and K stand 1.5 apart, so that J and K are exactly 2.0 long.
 # The appendix gives each peg a height of 2.0, more than its part's height:
-# we keep the numbers.
+# we keep the numbers. I's pegs run through its box (2.0 high, as tall as
+# they are), so the box is only their envelope (docs/geometry.md). J and K
+# are bars with two pegs standing out of one long side: each peg's free end
+# is 2.0 out from the bar's 2.0 x 0.5 face, so the bar rests 1.0 above the
+# plate when the pegs are in. Standing on that face, the bars are 0.5 thick
+# over the plate: lying flat (1.5 wide) over H3-H4 and H5-H6 they would meet
+# each other at their inner corners and rest on I1's end. J2 and K2, the
+# round surfaces the gripper holds, are the bars' rounded top edge (as thick
+# as the bar), 0.5 above its centre: 3.34 from each peg, farther than any
+# two holes are apart (3.0 at most). At the centre, 2.85 from a peg, they
+# would nearly match H4-H7 and H5-H7 (2.90) and give the planner candidates
+# the paper does not list.
 tenon: 1
 units: cm
 objects:
@@ -86,16 +97,16 @@ objects:
     size: [2.0, 1.5, 0.5]
     pose: {position: [0, 10, 0.25]}
     features:
-      j1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, 0, -0.25], normal: neg-h-axis, adjacent: [j2]}
-      j2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0, 0], normal: l-axis, adjacent: [j3]}
-      j3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, 0, -0.25], normal: neg-h-axis}
+      j1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, -2.75, 0], normal: neg-w-axis, adjacent: [j2]}
+      j2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0.5, 0], normal: l-axis, adjacent: [j3]}
+      j3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, -2.75, 0], normal: neg-w-axis}
   part-k:
     size: [2.0, 1.5, 0.5]
-    pose: {position: [0, 13, 0.25]}
+    pose: {position: [0, 14, 0.25]}
     features:
-      k1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, 0, -0.25], normal: neg-h-axis, adjacent: [k2]}
-      k2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0, 0], normal: l-axis, adjacent: [k3]}
-      k3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, 0, -0.25], normal: neg-h-axis}
+      k1: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [-0.75, -2.75, 0], normal: neg-w-axis, adjacent: [k2]}
+      k2: {type: cylindrical-surface, diameter: 0.5, height: 0.5, center: [0, 0.5, 0], normal: l-axis, adjacent: [k3]}
+      k3: {type: cylindrical-shaft, diameter: 0.5, height: 2.0, center: [0.75, -2.75, 0], normal: neg-w-axis}
 # The paper gives these parts nominal sizes: every fit is line to line (no
 # clearance) and no hole has a chamfer. In Whitney's quasi-static model such
 # a fit takes a peg only when it arrives without lateral or angular error,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "instances.hpp"
+#include "peg_with_post.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/workspace/loader.hpp"
@@ -43,19 +44,20 @@ void RefineBench(benchmark::State& state, const Workspace& ws, bool clearance) {
   state.counters["compliance_evals"] = static_cast<double>(r.compliance_evaluations);
 }
 
-// Torras's plan: the fingers' clearance off, because the example's parts end
-// inside one another (docs/commands.md); with it on, see BM_PegWithPost.
+// Torras's plan, the fingers' clearance on (the default).
 void BM_TorrasCommands(benchmark::State& state) {
   static const Workspace ws = LoadWorkspace(TENON_SOURCE_DIR "/examples/torras.yaml");
-  RefineBench(state, ws, false);
+  RefineBench(state, ws, true);
 }
 BENCHMARK(BM_TorrasCommands)->Unit(benchmark::kMillisecond);
 
 void BM_ManyTasksCommands(benchmark::State& state) {
   // The instance's fits are line to line (nominal sizes, no chamfers), as in
-  // the paper's examples: an ideal robot, as examples/torras.yaml has.
+  // the paper's examples: an ideal robot, as examples/torras.yaml has. Its
+  // holes 3 apart (the planner's benchmarks pack them 0.2 apart), so that
+  // a gripper's fingers fit between the pegs.
   static const Workspace ws = [&] {
-    Workspace w = instances::ManyTasks(static_cast<int>(state.range(0)), 4 * static_cast<int>(state.range(0)), 7);
+    Workspace w = instances::ManyTasks(static_cast<int>(state.range(0)), 4 * static_cast<int>(state.range(0)), 7, 3.0);
     w.robot.accuracy_position = 0;
     w.robot.accuracy_angle = 0;
     return w;
@@ -64,34 +66,8 @@ void BM_ManyTasksCommands(benchmark::State& state) {
 }
 BENCHMARK(BM_ManyTasksCommands)->Args({200, 0})->Args({200, 1})->Unit(benchmark::kMillisecond);
 
-constexpr const char* kPeg = R"(tenon: 1
-units: mm
-objects:
-  plate:
-    size: [50, 50, 10]
-    fixed: true
-    pose: {position: [0, 0, 5]}
-    features:
-      hole: {type: cylindrical-hole, diameter: 10, depth: 10, center: [0, 0, 5], normal: h-axis, chamfer: 1}
-  post:
-    size: [30, 8, 8]
-    fixed: true
-    pose: {position: [14, 0, 25], rotation: [0.7071067811865476, 0, 0.7071067811865476, 0]}
-  peg:
-    shape: rod
-    size: [12, 12, 10]
-    pose: {position: [80, 0, 6], rotation: [0.7071067811865476, 0, 0.7071067811865476, 0]}
-    features:
-      tip: {type: cylindrical-shaft, diameter: 9.98, height: 15, center: [0, 0, 20], normal: h-axis}
-      collar: {type: cylindrical-surface, diameter: 12, height: 10, center: [0, 0, 0], normal: h-axis}
-robot:
-  accuracy: {position: 0.2, angle: 0.1}
-tasks:
-  - fit peg into plate
-)";
-
 void BM_PegWithPost(benchmark::State& state) {
-  static const Workspace ws = ParseWorkspace(kPeg, "peg.yaml", ".");
+  static const Workspace ws = ParseWorkspace(bench::kPeg, "peg.yaml", ".");
   RefineBench(state, ws, true);
 }
 BENCHMARK(BM_PegWithPost)->Unit(benchmark::kMillisecond);
@@ -99,7 +75,7 @@ BENCHMARK(BM_PegWithPost)->Unit(benchmark::kMillisecond);
 /// The grasp of the peg (a post beside the hole, the fingers' clearance on)
 /// by NLopt and by an n x n grid: best quality and evaluations.
 void BM_GraspSearch(benchmark::State& state) {
-  static const Workspace ws = ParseWorkspace(kPeg, "peg.yaml", ".");
+  static const Workspace ws = ParseWorkspace(bench::kPeg, "peg.yaml", ".");
   const planner::PlanResult plan = PlanIt(ws);
   const commands::Solids solids(ws);
   commands::Options o;

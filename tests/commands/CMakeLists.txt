@@ -5,8 +5,9 @@ tenon_add_test(commands_clearance_test SOURCES clearance_test.cpp LIBS tenon_com
 # What was left of issue 10: the fingers against the parts' material, the
 # keying turn, the reorientation commands of the other relations.
 tenon_add_test(commands_more_test SOURCES fingers_keys_test.cpp LIBS tenon_commands tenon_planner tenon_workspace)
-# The command's flags (--finger-clearance, --no-finger-clearance).
-tenon_add_test(commands_cli_test SOURCES commands_cli_test.cpp)
+# The command's flags (--finger-clearance, --no-finger-clearance); the
+# libraries for the shared test header (commands_test_support.hpp).
+tenon_add_test(commands_cli_test SOURCES commands_cli_test.cpp LIBS tenon_commands tenon_planner tenon_workspace)
 target_compile_definitions(commands_cli_test PRIVATE TENON_BINARY="$<TARGET_FILE:tenon>")
 add_dependencies(commands_cli_test tenon)
 # The examples' grasps: fingers against the other parts' material, sampled on

@@ -8,6 +8,7 @@
 
 #include <fcl/fcl.h>
 
+#include "commands_test_support.hpp"
 #include "tenon/commands/clearance.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/planner/planner.hpp"
@@ -44,21 +45,11 @@ tasks:
   - fit peg into plate
 )";
 
-std::string Peg(const std::string& grasp) {
-  std::string t = kPeg;
-  t.replace(t.find("GRASP"), 5, grasp);
-  return t;
-}
+std::string Peg(const std::string& grasp) { return Replace(kPeg, "GRASP", grasp); }
 
 Refinement RefinePeg(const Workspace& ws, planner::PlanResult& plan) {
-  planner::FixedAnswerer yes(true);
-  planner::PlanOptions po;
-  po.answerer = &yes;
-  plan = planner::Plan(ws, po);
-  EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
-  Options options;
-  options.finger_clearance = true;  // the check under test (off by default)
-  return Refine(ws, plan, options);
+  plan = PlanIt(ws);
+  return RefineWith(ws, plan, true);  // the check under test
 }
 
 using Model = fcl::BVHModel<fcl::OBBRSSd>;

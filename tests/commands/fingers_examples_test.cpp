@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "commands_test_support.hpp"
 #include "tenon/assembly/geometric_model.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/geometry/part_geometry.hpp"
@@ -40,11 +41,7 @@ struct Checked {
 Checked CheckExample(const std::string& file, const Options& options, int n = 8) {
   Checked out;
   const Workspace ws = LoadWorkspace(file);
-  planner::FixedAnswerer yes(true);
-  planner::PlanOptions po;
-  po.answerer = &yes;
-  const planner::PlanResult plan = planner::Plan(ws, po);
-  EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
+  const planner::PlanResult plan = PlanIt(ws);
   out.refinement = Refine(ws, plan, options);
   if (!out.refinement.ok) return out;
   std::vector<geometry::PartGeometry> parts;
@@ -91,44 +88,29 @@ std::string Describe(const std::vector<Hit>& hits) {
   return s;
 }
 
-Options WithTheCheck() {
-  Options o;
-  o.finger_clearance = true;
-  return o;
-}
-
+// With the default options: the fingers' clearance is on.
 TEST(FingersOnTheExamples, HubersGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml", WithTheCheck());
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml", Options{});
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 6);  // two per step
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
 }
 
 TEST(FingersOnTheExamples, ArbibsGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/arbib.yaml", WithTheCheck());
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/arbib.yaml", Options{});
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 4);
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
 }
 
-TEST(FingersOnTheExamples, TorrassPartJCannotBeHeldClearAndTheIndependentCheckAgrees) {
-  const std::string file = std::string(TENON_SOURCE_DIR) + "/examples/torras.yaml";
-  // With the check, the refinement finds no clear grasp of part-j.
-  const Checked on = CheckExample(file, WithTheCheck());
-  ASSERT_FALSE(on.refinement.ok);
-  EXPECT_EQ(on.refinement.failed_what, "grasp");
-  EXPECT_NE(on.refinement.reason.find("part-j.j2: fingers hit part-h at the final pose"), std::string::npos)
-      << on.refinement.reason;
-  // Without it, the grasp the optimiser takes for part-j has part-h's
-  // material inside its fingers on the solid model: the rejection is true
-  // (the fingers are not in a hole counted as material).
-  Options off;
-  off.finger_clearance = false;
-  const Checked c = CheckExample(file, off);
+// Torras's bars J and K have their pegs standing out of the bar, so the
+// bar is material above the plate and the fingers on J2 and K2 stay out of
+// part-h and part-i.
+TEST(FingersOnTheExamples, TorrassGraspsAreClearOfTheOtherPartsMaterial) {
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/torras.yaml", Options{});
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
-  bool j_hits_h = false;
-  for (const Hit& h : c.hits) j_hits_h = j_hits_h || (h.step == 2 && h.finger_part == "part-j" && h.other == "part-h");
-  EXPECT_TRUE(j_hits_h) << Describe(c.hits);
+  EXPECT_EQ(c.fingers, 6);
+  EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Issue 10, what was left: the fingers' clearance against the parts'
-// material (cavities not counted), off by default for now; the keying turn of a FIT
+// material (cavities not counted), on by default; the keying turn of a FIT
 // with an angle of rotation; the reorientation commands of the other
 // relations (against, merge, coplanar, place-parallel, place-perpendicular).
 
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "commands_test_support.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/planner/planner.hpp"
@@ -19,66 +20,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-planner::PlanResult PlanIt(const Workspace& ws) {
-  planner::FixedAnswerer yes(true);
-  planner::PlanOptions po;
-  po.answerer = &yes;
-  planner::PlanResult plan = planner::Plan(ws, po);
-  EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
-  return plan;
-}
-
-std::string Replace(std::string t, const std::string& key, const std::string& value) {
-  t.replace(t.find(key), key.size(), value);
-  return t;
-}
-
-const Command* Find(const Step& s, const std::string& name) {
-  for (const Command& c : s.commands)
-    if (c.command == name) return &c;
-  return nullptr;
-}
-
-// A peg whose shaft goes into a block's bore, through the well of a ring
-// standing on the block: the collar the gripper holds ends up inside the
-// well, so the fingers are in the ring's cavity (a 50 well) or cut into its
-// wall (a 14 well around the 12 collar and fingers 2 thick).
-constexpr const char* kWell = R"(tenon: 1
-units: mm
-objects:
-  block:
-    size: [100, 100, 20]
-    fixed: true
-    pose: {position: [0, 0, 10]}
-    features:
-      bore: {type: cylindrical-hole, diameter: 10, depth: 10, center: [0, 0, 10], normal: h-axis, chamfer: 1}
-  ring:
-    shape: cylinder
-    size: [100, 100, 30]
-    fixed: true
-    pose: {position: [0, 0, 35]}
-    features:
-      well: {type: cylindrical-hole, diameter: WELL, depth: 30, center: [0, 0, 15], normal: h-axis}
-  peg:
-    shape: rod
-    size: [12, 12, 10]
-    pose: {position: [150, 0, 6], rotation: [0.7071067811865476, 0, 0.7071067811865476, 0]}
-    features:
-      tip: {type: cylindrical-shaft, diameter: 9.98, height: 15, center: [0, 0, 20], normal: h-axis}
-      collar: {type: cylindrical-surface, diameter: 12, height: 10, center: [0, 0, 0], normal: h-axis}
-robot:
-  gripper: {opening: [0, 40], finger: [4, 2, 10], force: [5, 140]}
-  accuracy: {position: 0.2, angle: 0.1}
-tasks:
-  - fit peg into block
-)";
-
 TEST(FingerMaterial, AFingerInsideAnotherPartsHoleIsClear) {
   const Workspace ws = ParseWorkspace(Replace(kWell, "WELL", "50"), "well.yaml", ".");
-  const planner::PlanResult plan = PlanIt(ws);
-  Options o;
-  o.finger_clearance = true;
-  const Refinement r = Refine(ws, plan, o);
+  const Refinement r = RefineWith(ws, PlanIt(ws), true);
   ASSERT_TRUE(r.ok) << r.reason;
   const Grasp& g = *r.steps.at(0).commands.front().grasp;
   EXPECT_EQ(g.features.at(0).feature, "peg.collar");
@@ -104,16 +48,12 @@ TEST(FingerMaterial, AFingerInsideAnotherPartsHoleIsClear) {
 TEST(FingerMaterial, AFingerThatCutsIntoANeighboursWallIsRejectedNamingIt) {
   const Workspace ws = ParseWorkspace(Replace(kWell, "WELL", "14"), "well.yaml", ".");
   const planner::PlanResult plan = PlanIt(ws);
-  Options on;
-  on.finger_clearance = true;
-  const Refinement r = Refine(ws, plan, on);
+  const Refinement r = RefineWith(ws, plan, true);
   ASSERT_FALSE(r.ok);
   EXPECT_EQ(r.failed_what, "grasp");
   EXPECT_NE(r.reason.find("peg.collar: fingers hit ring"), std::string::npos) << r.reason;
   // Without the check the same plan has a grasp.
-  Options off;
-  off.finger_clearance = false;
-  EXPECT_TRUE(Refine(ws, plan, off).ok);
+  EXPECT_TRUE(RefineWith(ws, plan, false).ok);
 }
 
 // A keyed peg: its key starts turned 40 degrees about the peg's axis from
@@ -150,9 +90,7 @@ TEST(Keying, AKeyTurnedFortyDegreesGetsTheTurnThatAlignsIt) {
   const Workspace ws = ParseWorkspace(Replace(kKeyed, "ROTATION", TurnedAboutZ(40)), "keyed.yaml", ".");
   const planner::PlanResult plan = PlanIt(ws);
   ASSERT_GT(plan.goals.at(0).op.angle_of_rotation, 0);
-  Options o;
-  o.finger_clearance = false;  // the grasp is not under test
-  const Refinement r = Refine(ws, plan, o);
+  const Refinement r = RefineWith(ws, plan, false);  // the grasp is not under test
   ASSERT_TRUE(r.ok) << r.reason;
   const Step& s = r.steps.at(0);
   ASSERT_TRUE(s.keying_rotation.has_value());
@@ -178,14 +116,12 @@ TEST(Keying, AKeyTurnedFortyDegreesGetsTheTurnThatAlignsIt) {
 
 TEST(Keying, AnAlignedKeyNeedsNoTurnAndAKeylessFitNoKeyingStep) {
   const Workspace ws = ParseWorkspace(Replace(kKeyed, "ROTATION", TurnedAboutZ(0)), "keyed.yaml", ".");
-  Options o;
-  o.finger_clearance = false;
-  const Refinement r = Refine(ws, PlanIt(ws), o);
+  const Refinement r = RefineWith(ws, PlanIt(ws), false);
   ASSERT_TRUE(r.ok) << r.reason;
   ASSERT_TRUE(r.steps.at(0).keying_rotation.has_value());
   EXPECT_NEAR(*r.steps.at(0).keying_rotation, 0, 1e-6);
   const Workspace ws2 = ParseWorkspace(Replace(kWell, "WELL", "50"), "well.yaml", ".");
-  const Refinement r2 = Refine(ws2, PlanIt(ws2), o);
+  const Refinement r2 = RefineWith(ws2, PlanIt(ws2), false);
   ASSERT_TRUE(r2.ok) << r2.reason;
   EXPECT_FALSE(r2.steps.at(0).keying_rotation.has_value());
   EXPECT_EQ(Find(r2.steps.at(0), "place-parallel"), nullptr);
@@ -222,9 +158,7 @@ tasks:
 Refinement RefineSeated(const std::string& relations) {
   static Workspace ws;  // Refinement refers to nothing in it; kept for the steps' names
   ws = ParseWorkspace(Replace(kSeated, "RELATIONS", relations), "seated.yaml", ".");
-  Options o;
-  o.finger_clearance = false;
-  return Refine(ws, PlanIt(ws), o);
+  return RefineWith(ws, PlanIt(ws), false);
 }
 
 TEST(Reorientation, ACollarSeatedOnTheTopGetsAgainst) {
@@ -290,9 +224,7 @@ robot:
 tasks:
   - fit pin.shaft into plate
 )", "pin.yaml", ".");
-  Options o;
-  o.finger_clearance = false;
-  const Refinement r = Refine(ws, PlanIt(ws), o);
+  const Refinement r = RefineWith(ws, PlanIt(ws), false);
   ASSERT_TRUE(r.ok) << r.reason;
   const Command* c = Find(r.steps.at(0), "merge");
   ASSERT_NE(c, nullptr);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "commands_test_support.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/commands/validator.hpp"
@@ -16,44 +17,21 @@
 namespace tenon::commands {
 namespace {
 
+// Plans `ws` into `plan` and refines it with the default options (the
+// fingers' clearance on).
 Refinement RefineFile(const Workspace& ws, planner::PlanResult& plan) {
-  planner::FixedAnswerer yes(true);
-  planner::PlanOptions po;
-  po.answerer = &yes;
-  plan = planner::Plan(ws, po);
-  EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
+  plan = PlanIt(ws);
   return Refine(ws, plan);
-}
-
-// The paper's examples leave each moving part inside the stationary one at
-// its final pose (their primitive bodies are thinner than the depths), so no
-// finger can be clear there: their relations, amounts and moving parts are
-// checked without the fingers' clearance.
-Refinement RefineExample(const Workspace& ws, planner::PlanResult& plan) {
-  planner::FixedAnswerer yes(true);
-  planner::PlanOptions po;
-  po.answerer = &yes;
-  plan = planner::Plan(ws, po);
-  EXPECT_EQ(plan.status, planner::PlanStatus::kPlanned) << plan.explanation;
-  Options o;
-  o.finger_clearance = false;
-  return Refine(ws, plan, o);
 }
 
 const Feature& F(const Workspace& ws, FeatureId id) {
   return ws.objects[static_cast<std::size_t>(id.object)].features[static_cast<std::size_t>(id.feature)];
 }
 
-const Command* Find(const Step& s, const std::string& name) {
-  for (const Command& c : s.commands)
-    if (c.command == name) return &c;
-  return nullptr;
-}
-
 TEST(Refine, EveryHuberStepHasMovingPartRelationsPoseAndCommands) {
   const Workspace ws = LoadWorkspace("examples/huber.yaml");
   planner::PlanResult plan;
-  const Refinement r = RefineExample(ws, plan);
+  const Refinement r = RefineFile(ws, plan);
   ASSERT_TRUE(r.ok) << r.reason;
   ASSERT_EQ(r.steps.size(), plan.sequence.size());
   for (const Step& s : r.steps) {
@@ -80,7 +58,7 @@ TEST(Refine, EveryHuberStepHasMovingPartRelationsPoseAndCommands) {
 TEST(Refine, AmountsAreHoleDepthsAndThreadRotationsAreWidthOverPitch) {
   const Workspace ws = LoadWorkspace("examples/huber.yaml");
   planner::PlanResult plan;
-  const Refinement r = RefineExample(ws, plan);
+  const Refinement r = RefineFile(ws, plan);
   ASSERT_TRUE(r.ok) << r.reason;
   int inserts = 0, threads = 0;
   for (const Step& s : r.steps) {
@@ -104,7 +82,7 @@ TEST(Refine, AmountsAreHoleDepthsAndThreadRotationsAreWidthOverPitch) {
 TEST(Refine, DoubleInsertAmountIsTheSmallerDepth) {
   const Workspace ws = LoadWorkspace("examples/torras.yaml");
   planner::PlanResult plan;
-  const Refinement r = RefineExample(ws, plan);
+  const Refinement r = RefineFile(ws, plan);
   ASSERT_TRUE(r.ok) << r.reason;
   int doubles = 0;
   for (const Step& s : r.steps) {
@@ -127,7 +105,7 @@ TEST(Refine, DoubleInsertAmountIsTheSmallerDepth) {
 TEST(Refine, SolvingAStepsRelationsAgainGivesItsPoseAndFreedom) {
   const Workspace ws = LoadWorkspace("examples/torras.yaml");
   planner::PlanResult plan;
-  const Refinement r = RefineExample(ws, plan);
+  const Refinement r = RefineFile(ws, plan);
   ASSERT_TRUE(r.ok) << r.reason;
   const int plate = ws.ObjectIndex("part-h");
   ASSERT_EQ(r.steps.size(), 3u);
@@ -158,7 +136,7 @@ TEST(Refine, NoCommandCarriesAFixedPart) {
   for (const char* file : {"examples/huber.yaml", "examples/torras.yaml"}) {
     const Workspace ws = LoadWorkspace(file);
     planner::PlanResult plan;
-    const Refinement r = RefineExample(ws, plan);
+    const Refinement r = RefineFile(ws, plan);
     ASSERT_TRUE(r.ok) << r.reason;
     for (const Step& s : r.steps) {
       for (const std::string& o : s.carried) EXPECT_FALSE(ws.FindObject(o)->fixed) << file << ": " << o;

@@ -95,6 +95,17 @@ TEST(Warnings, AFeatureOutsideItsPartsBox) {
   EXPECT_TRUE(Says(w, "lies outside the part's box")) << w[0].Format();
 }
 
+// A shaft's free end may stand out of the box when the shaft runs back to
+// it (Torras's bars); one that ends short of the box is still suspicious.
+TEST(Warnings, AShaftStandingOutOfItsPartsBoxIsNot) {
+  const std::string part = "  b:\n    size: [2, 1.5, 0.5]\n    features:\n      s: {type: cylindrical-shaft, diameter: 0.5, "
+                           "normal: neg-w-axis, center: [0.75, ";
+  EXPECT_TRUE(WarningsOf(kHead + part + "-2.75, 0], height: 2}\n").empty());
+  const auto w = WarningsOf(kHead + part + "-2.75, 0], height: 1.5}\n");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(Says(w, "lies outside the part's box")) << w[0].Format();
+}
+
 TEST(Warnings, PartsOverlappingWhereTheyStart) {
   const std::string two = "  a:\n    size: [4, 2, 1]\n  b:\n    size: [2, 1, 1]\n";
   const auto w = WarningsOf(kHead + two);

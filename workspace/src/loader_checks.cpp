@@ -100,7 +100,15 @@ void WarnSuspicious(const Workspace& ws, Values& values) {
     const double tol = 1e-6 * ext.maxCoeff();
     for (const Feature& f : o.features) {
       const std::string what = "feature " + o.name + "." + f.name;
-      if (((f.center.cwiseAbs() - ext / 2).array() > tol).any()) {
+      // A shaft or an external thread may stand out of the box: its free
+      // end (the centre) outside, as long as it runs back (height, width
+      // along -normal) to the box.
+      const double back = f.type == FeatureType::kCylindricalShaft              ? f.height
+                          : f.type == FeatureType::kThread && !f.internal ? f.width
+                                                                          : 0.0;
+      auto outside = [&](const Eigen::Vector3d& p) { return ((p.cwiseAbs() - ext / 2).array() > tol).any(); };
+      const bool stands_out = back > 0 && f.normal.norm() > 1e-12 && !outside(f.center - back * f.normal.normalized());
+      if (outside(f.center) && !stands_out) {
         values.Warn(f.location, what + ": its center (" + Num(f.center[0]) + ", " + Num(f.center[1]) + ", " +
                                     Num(f.center[2]) + ") lies outside the part's box (" + Num(ext[0]) + " x " +
                                     Num(ext[1]) + " x " + Num(ext[2]) + " about the object's origin)");
