@@ -177,6 +177,9 @@ Workspace ManyTasks(int tasks, int features, std::uint64_t seed, double pitch) {
     const double side = std::max(20.0, 10 * pitch + 4);
     const double shift = (pitch - 0.2) * 4.5;
     Object plate = Part("plate" + std::to_string(p + 1), {side, side, 1});
+    // Any other pitch lays the workspace out for a gripper: the plates in a
+    // row along x, 5 apart (with 0.2 they all stay at the origin).
+    if (pitch != 0.2) plate.world_T_object.translation() = Eigen::Vector3d(p * (side + 5), 0, 0.5);
     for (int h = 0; h < 100 && made < hole_budget; ++h, ++made)
       plate.features.push_back(Hole("h" + std::to_string(h + 1), kDiameters[made % 5], 1,
                                     {pitch * (h % 10) - shift, pitch * (h / 10) - shift, 0.5}));
@@ -193,6 +196,12 @@ Workspace ManyTasks(int tasks, int features, std::uint64_t seed, double pitch) {
     end.center = {0, 0, 1};
     peg.features.push_back(end);
     Relate(peg, "s", "e");
+    // ... and the pegs lying in rows of 100, 3 apart, beyond the plates' +y
+    // edge (with 0.2 they all start at the origin).
+    if (pitch != 0.2) {
+      const double side = std::max(20.0, 10 * pitch + 4);
+      peg.world_T_object.translation() = Eigen::Vector3d(3.0 * (t % 100), side / 2 + 5 + 3.0 * (t / 100), 0.5);
+    }
     const std::string plate = "plate" + std::to_string(t % plates + 1);
     ws.tasks.push_back(MakeTask(Operation::kFit, peg.name, plate));
     ws.objects.push_back(std::move(peg));

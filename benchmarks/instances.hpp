@@ -31,7 +31,9 @@ Workspace PegsIntoHoles(int pegs, int holes);
 /// plate stand on a 10 x 10 grid of `pitch` (0.2: the planner's and the
 /// execution's benchmarks; their pegs are then closer than a gripper's
 /// fingers would need); a plate is 20 square, or wider when the grid needs
-/// it, and the grid is centred on (0.9, 0.9) as with the pitch of 0.2.
+/// it, and the grid is centred on (0.9, 0.9) as with the pitch of 0.2. With
+/// that pitch every part starts at the origin; with any other, the plates
+/// stand in a row along x, 5 apart, and the pegs lie in rows beyond them.
 Workspace ManyTasks(int tasks, int features, std::uint64_t seed, double pitch = 0.2);
 
 }  // namespace tenon::instances

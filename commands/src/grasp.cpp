@@ -220,6 +220,37 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     }
   }
 
+  // The obstacles a finger can come near: every point of a finger's box,
+  // and of that box's bounding box in any frame (what the clearance's broad
+  // phase compares), lies within `reach` of the part's origin less a
+  // finger's thickness: the farthest contact of any candidate, plus half the
+  // thickness and length to the box's centre, plus sqrt(3) / 2 of the sum of
+  // its extents; `reach` takes 3 times the extents' sum for all that. The
+  // origin moves from the final pose back along the approach by the
+  // standoff. An obstacle whose solid's world box is farther is more than a
+  // finger's thickness from every finger, so, the clearance counting no
+  // farther than that, leaving it out changes nothing.
+  std::vector<const GraspProblem::Obstacle*> near;
+  if (pr.solids) {
+    double reach = 0;
+    for (const std::vector<Candidate>* cs : {&features, &body})
+      for (const Candidate& c : *cs)
+        reach = std::max(reach, c.origin.norm() + std::max(std::abs(c.lo), std::abs(c.hi)) + std::max(c.radius, c.gap / 2));
+    reach += 3 * (thick + gripper.finger[2] + width);
+    const Eigen::Vector3d p0 = pr.world_T_final.translation();
+    const Eigen::Vector3d p1 = p0 - pr.approach.normalized() * pr.standoff;
+    const Eigen::AlignedBox3d swept(p0.cwiseMin(p1) - Eigen::Vector3d::Constant(reach),
+                                    p0.cwiseMax(p1) + Eigen::Vector3d::Constant(reach));
+    for (const GraspProblem::Obstacle& ob : pr.obstacles) {
+      if (ob.carried) continue;  // they move with the part: not the stationary subassembly
+      const Eigen::AlignedBox3d& local = pr.solids->part(ob.object).bounding_box();
+      Eigen::AlignedBox3d world;
+      if (!local.isEmpty())
+        for (int k = 0; k < 8; ++k) world.extend(ob.world_T_object * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+      if (!world.isEmpty() && world.intersects(swept)) near.push_back(&ob);
+    }
+  }
+
   const Eigen::Vector3d gravity = pr.world_T_final.linear().transpose() * -Eigen::Vector3d::UnitZ();
   struct Eval {
     double quality = 0;
@@ -268,8 +299,8 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
         kinematics::Pose shift = kinematics::Pose::Identity();
         shift.translation() = -pr.approach.normalized() * pr.standoff * (4 - k) / 4.0;
         const kinematics::Pose world_T_part = shift * pr.world_T_final;
-        for (const GraspProblem::Obstacle& ob : pr.obstacles) {
-          if (ob.carried) continue;  // they move with the part: not the stationary subassembly
+        for (const GraspProblem::Obstacle* obp : near) {
+          const GraspProblem::Obstacle& ob = *obp;
           const kinematics::Pose& world_T_ob = ob.world_T_object;
           for (const Box& f : fingers) {
             Box w = f;
@@ -284,7 +315,10 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
         }
       }
       // Exact contact is not a collision (as in the accessibility query): a
-      // finger may rest flush on a part, not cut into it.
+      // finger may rest flush on a part, not cut into it. Clearance beyond a
+      // finger's thickness counts as that much (the obstacles beyond it are
+      // not tested, above).
+      least = std::min(least, thick);
       e.clear = (-1e-3 * thick - least) / std::max(thick, 1e-12);
       if (e.clear > 0 && e.blocked.empty()) e.blocked = where;
     }
