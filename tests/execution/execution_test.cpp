@@ -399,9 +399,10 @@ TEST(Execution, APartDroppedOnTheRobotsPathFallsFromItsPointOfThePath) {
 // validator never turns down a plan for another choice of an executed task
 // (before, a replan after step k could take one validation round for each
 // other candidate of each executed task: benchmarks/README.md). Randomised
-// pegs and plates (the execution benchmark's instance), solid model off.
+// pegs and plates (the execution benchmark's instance, its holes 3 apart so
+// that the fingers fit between the pegs), solid model off.
 TEST(Execution, AReplanKeepsTheExecutedStepsWithoutRejectedPlans) {
-  Workspace ws = instances::ManyTasks(10, 70, 7);
+  Workspace ws = instances::ManyTasks(10, 70, 7, 3.0);
   for (Object& o : ws.objects)
     for (Feature& feature : o.features)
       if (IsHollow(feature.type)) feature.chamfer = 0.2;
