@@ -162,7 +162,7 @@ Workspace PegsIntoHoles(int pegs, int holes) {
   return ws;
 }
 
-Workspace ManyTasks(int tasks, int features, std::uint64_t seed) {
+Workspace ManyTasks(int tasks, int features, std::uint64_t seed, double pitch) {
   std::mt19937_64 rng(seed);
   Workspace ws;
   ws.file = "many-tasks";
@@ -172,10 +172,17 @@ Workspace ManyTasks(int tasks, int features, std::uint64_t seed) {
   const int plates = (hole_budget + 99) / 100;
   int made = 0;
   for (int p = 0; p < plates; ++p) {
-    Object plate = Part("plate" + std::to_string(p + 1), {20, 20, 1});
+    // The grid's centre stays where the pitch of 0.2 puts it, (0.9, 0.9);
+    // with that pitch the holes are exactly where they always were.
+    const double side = std::max(20.0, 10 * pitch + 4);
+    const double shift = (pitch - 0.2) * 4.5;
+    Object plate = Part("plate" + std::to_string(p + 1), {side, side, 1});
+    // Any other pitch lays the workspace out for a gripper: the plates in a
+    // row along x, 5 apart (with 0.2 they all stay at the origin).
+    if (pitch != 0.2) plate.world_T_object.translation() = Eigen::Vector3d(p * (side + 5), 0, 0.5);
     for (int h = 0; h < 100 && made < hole_budget; ++h, ++made)
       plate.features.push_back(Hole("h" + std::to_string(h + 1), kDiameters[made % 5], 1,
-                                    {0.2 * (h % 10), 0.2 * (h / 10), 0.5}));
+                                    {pitch * (h % 10) - shift, pitch * (h / 10) - shift, 0.5}));
     ws.objects.push_back(std::move(plate));
   }
   for (int t = 0; t < tasks; ++t) {
@@ -189,6 +196,12 @@ Workspace ManyTasks(int tasks, int features, std::uint64_t seed) {
     end.center = {0, 0, 1};
     peg.features.push_back(end);
     Relate(peg, "s", "e");
+    // ... and the pegs lying in rows of 100, 3 apart, beyond the plates' +y
+    // edge (with 0.2 they all start at the origin).
+    if (pitch != 0.2) {
+      const double side = std::max(20.0, 10 * pitch + 4);
+      peg.world_T_object.translation() = Eigen::Vector3d(3.0 * (t % 100), side / 2 + 5 + 3.0 * (t / 100), 0.5);
+    }
     const std::string plate = "plate" + std::to_string(t % plates + 1);
     ws.tasks.push_back(MakeTask(Operation::kFit, peg.name, plate));
     ws.objects.push_back(std::move(peg));
