@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -143,26 +144,56 @@ std::vector<CompiledProblem::Step> CompiledProblem::Order() const {
   };
   std::vector<bool> placed(nb, true);
   for (int body : moving_) placed[static_cast<std::size_t>(body)] = false;
-  // Unplaced bodies with rows to placed ones, most rows first, then by index.
+  // Unplaced bodies with rows to placed ones, most rows first, then those
+  // whose placement gives the most other waiting bodies a second placed
+  // neighbour (each such body then closes a cycle), then by index. The
+  // second key closes the cycles of a mesh (a grid) as soon as they can
+  // close, each with one body on it placed freely since the last closure,
+  // instead of after a long run of free joints (a whole row) that the
+  // closure cannot move. On a chain or a tree it never decides anything
+  // that changes the placement (every body has one placed neighbour, in
+  // any order), and on a single ring it keeps the order around the ring.
   std::vector<int> rows(nb, 0);
-  std::set<std::pair<int, int>> ready;
-  auto count = [&](int body, int piece) {
+  std::vector<int> stamp(nb, -1);
+  int stamps = 0;
+  auto waiting = [&](int body) {
+    return !placed[static_cast<std::size_t>(body)] && rows[static_cast<std::size_t>(body)] > 0;
+  };
+  auto closes = [&](int body) {
+    ++stamps;
+    int n = 0;
+    for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
+      const int o = other(piece, body);
+      if (o == body || stamp[static_cast<std::size_t>(o)] == stamps) continue;
+      stamp[static_cast<std::size_t>(o)] = stamps;
+      n += waiting(o);
+    }
+    return n;
+  };
+  std::vector<std::tuple<int, int, int>> key(nb);
+  std::set<std::tuple<int, int, int>> ready;
+  auto rekey = [&](int body) {
     const auto b = static_cast<std::size_t>(body);
-    if (rows[b] > 0) ready.erase({-rows[b], body});
-    rows[b] += NumResiduals(pieces_[static_cast<std::size_t>(piece)]);
-    ready.insert({-rows[b], body});
+    if (!waiting(body)) return;
+    ready.erase(key[b]);
+    key[b] = {-rows[b], -closes(body), body};
+    ready.insert(key[b]);
   };
   for (int body : moving_) {
     for (int piece : pieces_of[static_cast<std::size_t>(body)]) {
-      if (placed[static_cast<std::size_t>(other(piece, body))]) count(body, piece);
+      if (placed[static_cast<std::size_t>(other(piece, body))]) {
+        rows[static_cast<std::size_t>(body)] += NumResiduals(pieces_[static_cast<std::size_t>(piece)]);
+      }
     }
   }
+  for (int body : moving_) rekey(body);
+  std::vector<int> touched;
   std::vector<Step> steps;
   std::size_t next_anchor = 0;
   for (std::size_t done = 0; done < moving_.size(); ++done) {
     Step step;
     if (!ready.empty()) {
-      step.body = ready.begin()->second;
+      step.body = std::get<2>(*ready.begin());
       ready.erase(ready.begin());
       std::vector<int> reached;
       for (int piece : pieces_of[static_cast<std::size_t>(step.body)]) {
@@ -179,10 +210,22 @@ std::vector<CompiledProblem::Step> CompiledProblem::Order() const {
       step.body = moving_[next_anchor];
     }
     placed[static_cast<std::size_t>(step.body)] = true;
+    // The waiting bodies whose keys change: the unplaced neighbours (more
+    // rows), and the waiting neighbours of those that start waiting now.
+    touched.clear();
     for (int piece : pieces_of[static_cast<std::size_t>(step.body)]) {
       const int o = other(piece, step.body);
-      if (!placed[static_cast<std::size_t>(o)]) count(o, piece);
+      const auto ob = static_cast<std::size_t>(o);
+      if (placed[ob]) continue;
+      if (rows[ob] == 0) {
+        for (int q : pieces_of[ob]) {
+          if (waiting(other(q, o))) touched.push_back(other(q, o));
+        }
+      }
+      rows[ob] += NumResiduals(pieces_[static_cast<std::size_t>(piece)]);
+      touched.push_back(o);
     }
+    for (int body : touched) rekey(body);
     steps.push_back(std::move(step));
   }
   return steps;
@@ -255,6 +298,7 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
       if (best_cost > enough) {
         pose = best;
         if (CloseLocally(step.body, placed, options.residual_tolerance)) continue;
+        if (CloseByBranches(step.body, placed, options, seed)) continue;
         pose = given;
         std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
         for (const Piece* p : local) {
@@ -285,13 +329,70 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
   }
 }
 
-bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, double tolerance) {
-  // The window: placed moving bodies within kDepth joints of `body`, at most
-  // kMaxBodies of them, nearest first. A window of three joints closed no
-  // square of a hinged 10 x 10 grid after the first had failed; eight
-  // closed most (measured in benchmarks/README.md).
-  constexpr int kDepth = 8;
-  constexpr std::size_t kMaxBodies = 64;
+bool CompiledProblem::CloseByBranches(int body, const std::vector<bool>& placed, const SolverOptions& options,
+                                      std::uint64_t seed) {
+  const double length = 1.0 / inv_length_;
+  const double enough = options.residual_tolerance * options.residual_tolerance;
+  const std::size_t nb = problem_.bodies().size();
+  auto is_placed = [&](int b) { return placed[static_cast<std::size_t>(b)]; };
+  auto moving = [&](int b) { return column_of_body_[static_cast<std::size_t>(b)] >= 0; };
+  // The pieces among placed bodies at `b`, those to `body` apart.
+  auto pieces_at = [&](int b, std::vector<const Piece*>* to_others, std::vector<int>* others) {
+    to_others->clear();
+    others->clear();
+    for (const Piece& p : pieces_) {
+      if (p.a.body != b && p.b.body != b) continue;
+      const int o = p.a.body == b ? p.b.body : p.a.body;
+      if (o == b || !is_placed(o)) continue;
+      if (o == body) continue;
+      to_others->push_back(&p);
+      if (std::find(others->begin(), others->end(), o) == others->end()) others->push_back(o);
+    }
+  };
+  std::vector<const Piece*> local;
+  std::vector<int> neighbours;
+  pieces_at(body, &local, &neighbours);
+  const PoseParameters given = (*state_)[static_cast<std::size_t>(body)];
+  std::vector<const Piece*> held;
+  std::vector<int> holders;
+  std::vector<bool> seen(nb, false);
+  for (int free : neighbours) {
+    if (!moving(free) || seen[static_cast<std::size_t>(free)]) continue;
+    seen[static_cast<std::size_t>(free)] = true;
+    pieces_at(free, &held, &holders);
+    if (holders.size() != 1) continue;  // held by several: its pose is not a free branch
+    const PoseParameters before = (*state_)[static_cast<std::size_t>(free)];
+    for (int k = 1; k <= 3; ++k) {
+      PoseParameters x = PlacementStart(before, k, seed, free);
+      if (!(PlaceBody(held, free, *state_, length, options.residual_tolerance, &x) <= enough)) continue;
+      if (PoseDistance2(x, before, inv_length_) < 1e-6) continue;  // the same branch
+      (*state_)[static_cast<std::size_t>(free)] = x;
+      PoseParameters best = given;
+      double best_cost = HUGE_VAL;
+      for (int j = 0; j < 4 && best_cost > enough; ++j) {
+        PoseParameters y = PlacementStart(given, j, seed, body);
+        const double cost = PlaceBody(local, body, *state_, length, options.residual_tolerance, &y);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = y;
+        }
+      }
+      (*state_)[static_cast<std::size_t>(body)] = best;
+      if (best_cost <= enough || CloseLocally(body, placed, options.residual_tolerance, 1, 16)) return true;
+      (*state_)[static_cast<std::size_t>(body)] = given;
+    }
+    (*state_)[static_cast<std::size_t>(free)] = before;
+  }
+  return false;
+}
+
+bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, double tolerance, int max_depth,
+                                   std::size_t max_bodies) {
+  // A window of three joints closed no square of a hinged 10 x 10 grid
+  // after the first had failed; eight closed most (measured in
+  // benchmarks/README.md).
+  const int kDepth = max_depth;
+  const std::size_t kMaxBodies = max_bodies;
   constexpr int kCloseIterations = 50;
   const std::size_t nb = problem_.bodies().size();
   std::vector<int> depth(nb, -1);

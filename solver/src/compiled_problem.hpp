@@ -112,7 +112,18 @@ class CompiledProblem {
   // held. Keeps the result and returns true when each of those relations
   // then has a squared scaled residual <= tolerance^2; otherwise puts the
   // poses back.
-  bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance);
+  // The window is the placed moving bodies within `depth` joints of `body`,
+  // at most `max_bodies` of them, nearest first.
+  bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance, int depth = 8,
+                    std::size_t max_bodies = 64);
+  // When that fails: the cycle's discrete branch is searched on the bodies
+  // next to `body` that only one other placed body holds (each placed
+  // freely, on a branch its start chose): each of them is placed again from
+  // its three half turns, `body` fitted to it, and the pair with its
+  // placed neighbours closed by a local descent (CloseLocally, one joint
+  // deep). Keeps the first that closes and returns true, else puts the
+  // poses back.
+  bool CloseByBranches(int body, const std::vector<bool>& placed, const SolverOptions& options, std::uint64_t seed);
 };
 
 }  // namespace tenon::solver::internal

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "solver/loop_families.hpp"
 #include "tenon/solver/solve.hpp"
 
 namespace tenon::solver {
@@ -34,12 +35,6 @@ struct Family {
   Problem problem;
   std::vector<Joint> joints;
 };
-
-Pose RandomTurn(std::mt19937_64& rng, double angle) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  const Vector3d w(g(rng), g(rng), g(rng));
-  return Pose(Eigen::AngleAxisd(angle, w.normalized()));
-}
 
 // Joints read off the true relative poses of `edges` (child, parent), so the
 // relations hold at `truth`; starts are the true poses turned by up to
@@ -68,7 +63,7 @@ Family Build(const std::vector<Pose>& truth, const std::vector<std::pair<int, in
   for (std::size_t i = 0; i < truth.size(); ++i) {
     Pose start = truth[i];
     if (i > 0) {
-      start.linear() = RandomTurn(rng, angle * u01(rng)).linear() * start.linear();
+      start.linear() = bench::RandomTurn(rng, angle * u01(rng)).linear() * start.linear();
       start.translation() += shift * u01(rng) * Vector3d(u(rng), u(rng), u(rng)).normalized();
     }
     f.problem.AddBody("b" + std::to_string(i), start, i == 0);
@@ -96,49 +91,15 @@ Family Build(const std::vector<Pose>& truth, const std::vector<std::pair<int, in
 // A ring of n bodies around a circle (body k on k - 1, body 0 on n - 1).
 Family Ring(int n, bool welded, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
-  std::vector<Pose> truth;
-  const double radius = n / (2.0 * M_PI);
-  for (int k = 0; k < n; ++k) {
-    const double theta = 2.0 * M_PI * k / n;
-    Pose p(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
-    p.translation() = Vector3d(radius * std::cos(theta), radius * std::sin(theta), 0.0);
-    if (k > 0) {
-      p = p * RandomTurn(rng, 0.3 + 0.4 * u01(rng));
-      p.translation() += 0.2 * Vector3d(u(rng), u(rng), u(rng));
-    }
-    truth.push_back(p);
-  }
-  std::vector<std::pair<int, int>> edges;
-  for (int k = 1; k < n; ++k) edges.emplace_back(k, k - 1);
-  edges.emplace_back(0, n - 1);
-  return Build(truth, edges, welded, 1.0, 1.0, rng);
+  const std::vector<Pose> truth = bench::RingTruth(n, rng);
+  return Build(truth, bench::RingEdges(n), welded, 1.0, 1.0, rng);
 }
 
 // side x side bodies, each joined to its right and lower neighbours.
 Family Grid(int side, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
-  std::vector<Pose> truth;
-  for (int i = 0; i < side; ++i) {
-    for (int j = 0; j < side; ++j) {
-      Pose p = Pose::Identity();
-      if (i + j > 0) {
-        p = RandomTurn(rng, 0.3 + 0.4 * u01(rng));
-        p.translation() = 0.2 * Vector3d(u(rng), u(rng), u(rng));
-      }
-      p.translation() += Vector3d(j, i, 0.0);
-      truth.push_back(p);
-    }
-  }
-  std::vector<std::pair<int, int>> edges;
-  for (int i = 0; i < side; ++i) {
-    for (int j = 0; j < side; ++j) {
-      if (j > 0) edges.emplace_back(i * side + j, i * side + j - 1);
-      if (i > 0) edges.emplace_back(i * side + j, (i - 1) * side + j);
-    }
-  }
-  return Build(truth, edges, true, 1.0, 1.0, rng);
+  const std::vector<Pose> truth = bench::GridTruth(side, rng);
+  return Build(truth, bench::GridEdges(side), true, 1.0, 1.0, rng);
 }
 
 // The worst error of the joints at the returned poses, computed here from
@@ -179,75 +140,27 @@ void Check(const Family& f, const SolverOptions& options, const std::string& wha
   }
 }
 
-// The encoding of benchmarks/solver/slvs_compare.cpp (`--family grid --joint
-// hinged --noise xlarge`), seed for seed: body-frame points and lines in the
-// bodies' z = 0 planes, the joint point on the line where the child's and
-// the parent's planes meet. Kept in step with that harness so that its
-// instances can be rerun here.
-Family HarnessHingedGrid(int side, std::uint64_t seed) {
-  std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(side) * 7919ULL + 3ULL);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
-  std::vector<Pose> truth;
-  for (int i = 0; i < side; ++i) {
-    for (int j = 0; j < side; ++j) {
-      Pose p = Pose::Identity();
-      if (i + j > 0) {
-        p = RandomTurn(rng, 0.3 + 0.4 * u01(rng));
-        p.translation() = 0.2 * Vector3d(u(rng), u(rng), u(rng));
-      }
-      p.translation() += Vector3d(j, i, 0.0);
-      truth.push_back(p);
-    }
+// The benchmark's instances (benchmarks/solver/loop_families.hpp, as
+// `tenon_solver_slvs_compare --family grid --joint hinged --noise xlarge`
+// draws them), seed for seed, judged by the harness's own check.
+void CheckHarness(const bench::Chain& c, const SolverOptions& options, const std::string& what, Tally* tally) {
+  const Summary s = Solve(bench::ToTenon(c), options);
+  std::vector<Pose> poses;
+  for (const auto& b : s.bodies) poses.push_back(b.world_T_body);
+  const bool holds = bench::MaxResidual(c, poses) < 1e-6;
+  ++tally->runs;
+  tally->converged += holds;
+  if (!holds) tally->open += " [" + what + ": " + SolveStatusName(s.status) + "]";
+  EXPECT_NE(s.status, SolveStatus::kInconsistent) << what << ": a consistent problem called inconsistent: " << s.message;
+  EXPECT_EQ(s.IsSolved(), holds) << what << ": status " << SolveStatusName(s.status);
+  if (!s.IsSolved()) {
+    EXPECT_FALSE(s.unsatisfied.empty()) << what;
   }
-  Family f;
-  for (int i = 0; i < side; ++i) {
-    for (int j = 0; j < side; ++j) {
-      for (int e = 0; e < 2; ++e) {
-        if ((e == 0 && j == 0) || (e == 1 && i == 0)) continue;
-        Joint jt;
-        jt.child = i * side + j;
-        jt.parent = e == 0 ? i * side + j - 1 : (i - 1) * side + j;
-        jt.welded = false;
-        const Pose parent_T_child =
-            truth[static_cast<std::size_t>(jt.parent)].inverse() * truth[static_cast<std::size_t>(jt.child)];
-        const Vector3d n_parent = parent_T_child.linear().transpose() * Vector3d::UnitZ();
-        const Vector3d dir = Vector3d::UnitZ().cross(n_parent).normalized();
-        const Vector3d x0 = parent_T_child.inverse().translation();
-        const Vector3d in_plane = Vector3d::UnitZ().cross(dir);
-        const double t = n_parent.dot(x0) / n_parent.dot(in_plane);
-        Vector3d a = t * in_plane + 0.3 * u(rng) * dir;
-        a.z() = 0.0;
-        const Vector3d b = parent_T_child * a;
-        const Vector3d m = parent_T_child.linear() * dir;
-        jt.a = a;
-        jt.b = Vector3d(b.x(), b.y(), 0.0);
-        jt.l = Vector3d(dir.x(), dir.y(), 0.0);
-        jt.m = Vector3d(m.x(), m.y(), 0.0);
-        f.joints.push_back(jt);
-      }
-    }
-  }
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<Pose> start = truth;
-  for (std::size_t k = 1; k < start.size(); ++k) {
-    Pose& s = start[k];
-    Vector3d w(g(rng), g(rng), g(rng));
-    s.linear() = Eigen::AngleAxisd(u01(rng), w.normalized()).toRotationMatrix() * s.linear();
-    Vector3d tr(g(rng), g(rng), g(rng));
-    s.translation() += std::cbrt(u01(rng)) * tr.normalized();
-  }
-  for (std::size_t k = 0; k < start.size(); ++k) f.problem.AddBody("b" + std::to_string(k), start[k], k == 0);
-  for (const Joint& j : f.joints) {
-    Relation c;
-    c.kind = Predicate::kCoincident;
-    c.arguments = {Entity::MakePoint(j.child, j.a), Entity::MakePoint(j.parent, j.b)};
-    f.problem.AddRelation(c);
-    Relation par;
-    par.kind = Predicate::kParallel;
-    par.arguments = {Entity::MakeAxis(j.child, {j.a, j.l}), Entity::MakeAxis(j.parent, {j.b, j.m})};
-    f.problem.AddRelation(par);
-  }
-  return f;
+}
+
+bench::Chain HarnessHingedGrid(int side, std::uint64_t seed) {
+  return bench::MakeFamily(bench::Family::kGrid, bench::Joint::kHinged, side, bench::Variant::kFull,
+                           bench::kNoises[3], seed);
 }
 
 // The hinged 10 x 10 grid of the benchmark's seed 11 (one start) was called
@@ -261,8 +174,29 @@ TEST(Loops, HingedGridsOfTheBenchmarkSeeds11And3AreNotCalledInconsistent) {
   SolverOptions one;
   one.num_starts = 1;
   Tally tally;
-  Check(HarnessHingedGrid(10, 11), one, "hinged grid 10 seed 11", &tally);
-  Check(HarnessHingedGrid(10, 3), one, "hinged grid 10 seed 3", &tally);
+  CheckHarness(HarnessHingedGrid(10, 11), one, "hinged grid 10 seed 11", &tally);
+  CheckHarness(HarnessHingedGrid(10, 3), one, "hinged grid 10 seed 3", &tally);
+}
+
+// The benchmark's hinged grids, one start. The placement used to grow along
+// the first row (ties broken by index), so the first square closed only
+// after a row of free hinges that its closure could not move: 19 of 20
+// 5 x 5 and 12 of 20 10 x 10 grids (seeds 1 to 20) converged. Now it closes
+// each cycle as soon as it can, and a cycle that will not close tries the
+// other branches of the body placed freely on it: 20 of 20 and 17 of 20
+// (seeds 10, 12 and 18 of the 10 x 10 are left undecided; 10 and 12
+// converged before). These are the seeds that did not converge before and
+// do now (the undecided ones cost seconds each, so the run of all 40 is the
+// benchmark's: benchmarks/README.md).
+TEST(Loops, HingedGridsOfTheBenchmarkCloseFromARadianOff) {
+  SolverOptions one;
+  one.num_starts = 1;
+  Tally tally;
+  CheckHarness(HarnessHingedGrid(5, 15), one, "hinged grid 5 seed 15", &tally);
+  for (std::uint64_t seed : {1, 5, 11, 13, 14, 16, 20}) {
+    CheckHarness(HarnessHingedGrid(10, seed), one, "hinged grid 10 seed " + std::to_string(seed), &tally);
+  }
+  EXPECT_EQ(tally.converged, tally.runs) << tally.open;
 }
 
 // Default options (the convergence target is for them).
