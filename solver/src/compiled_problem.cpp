@@ -129,7 +129,7 @@ double PoseDistance2(const PoseParameters& a, const PoseParameters& b, double in
 
 }  // namespace
 
-std::vector<CompiledProblem::Step> CompiledProblem::Order() const {
+std::vector<CompiledProblem::Step> CompiledProblem::Order(bool by_index) const {
   const std::size_t nb = problem_.bodies().size();
   std::vector<std::vector<int>> pieces_of(nb);
   auto moving = [&](int body) { return column_of_body_[static_cast<std::size_t>(body)] >= 0; };
@@ -176,7 +176,7 @@ std::vector<CompiledProblem::Step> CompiledProblem::Order() const {
     const auto b = static_cast<std::size_t>(body);
     if (!waiting(body)) return;
     ready.erase(key[b]);
-    key[b] = {-rows[b], -closes(body), body};
+    key[b] = {-rows[b], by_index ? 0 : -closes(body), body};
     ready.insert(key[b]);
   };
   for (int body : moving_) {
@@ -239,9 +239,27 @@ bool CompiledProblem::HasCycles() const {
 }
 
 void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
+  const PoseState start = *state_;
+  if (PlaceAlong(Order(), options, seed)) return;
+  // A cycle left open: the placement in the order by index alone, from the
+  // same start, kept when it leaves less misfit (each order closes grids
+  // that the other leaves open).
+  auto misfit = [&] {
+    double sum = 0.0;
+    for (double r : RelationResiduals()) sum += r * r;
+    return sum;
+  };
+  const double first_misfit = misfit();
+  const PoseState first = *state_;
+  *state_ = start;
+  PlaceAlong(Order(true), options, seed);
+  if (!(misfit() < first_misfit)) *state_ = first;
+}
+
+bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed) {
   const double length = 1.0 / inv_length_;
   std::vector<const Piece*> local, tree;
-  const std::vector<Step> steps = Order();
+  bool closed = true;
   const bool cycles = std::any_of(steps.begin(), steps.end(), [](const Step& s) { return s.neighbours > 1; });
   const double enough = options.residual_tolerance * options.residual_tolerance;
   // Of the fits to `pieces` from the given pose and its three half turns,
@@ -299,6 +317,7 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
         pose = best;
         if (CloseLocally(step.body, placed, options.residual_tolerance)) continue;
         if (CloseByBranches(step.body, placed, options, seed)) continue;
+        closed = false;
         pose = given;
         std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
         for (const Piece* p : local) {
@@ -327,6 +346,7 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
     }
     pose = best;
   }
+  return closed;
 }
 
 bool CompiledProblem::CloseByBranches(int body, const std::vector<bool>& placed, const SolverOptions& options,

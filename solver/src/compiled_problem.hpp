@@ -102,7 +102,11 @@ class CompiledProblem {
     std::vector<int> pieces;
     int neighbours = 0;  // distinct bodies those pieces reach
   };
-  std::vector<Step> Order() const;
+  // `by_index`: ties broken by index alone (the order before cycles were
+  // closed as soon as they can be), the placement's second try.
+  std::vector<Step> Order(bool by_index = false) const;
+  // One placement along `steps`; false when a cycle was left open.
+  bool PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed);
   // The placement's local closure, as incremental bundle adjustment does
   // (Snavely et al., "Modeling the world from Internet photo collections",
   // IJCV 2008, re-optimise as views are added): `body` closes a cycle that

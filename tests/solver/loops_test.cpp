@@ -182,18 +182,19 @@ TEST(Loops, HingedGridsOfTheBenchmarkSeeds11And3AreNotCalledInconsistent) {
 // the first row (ties broken by index), so the first square closed only
 // after a row of free hinges that its closure could not move: 19 of 20
 // 5 x 5 and 12 of 20 10 x 10 grids (seeds 1 to 20) converged. Now it closes
-// each cycle as soon as it can, and a cycle that will not close tries the
-// other branches of the body placed freely on it: 20 of 20 and 17 of 20
-// (seeds 10, 12 and 18 of the 10 x 10 are left undecided; 10 and 12
-// converged before). These are the seeds that did not converge before and
-// do now (the undecided ones cost seconds each, so the run of all 40 is the
-// benchmark's: benchmarks/README.md).
+// each cycle as soon as it can, a cycle that will not close tries the other
+// branches of the bodies placed freely on it, and a placement that leaves
+// a cycle open is tried again in the order by index: 20 of 20 and 19 of 20
+// (seed 18 of the 10 x 10 is left undecided). Seeds 1, 5, 11, 13, 14, 16
+// and 20 of the 10 x 10 and 15 of the 5 x 5 did not converge before; the
+// 10 x 10 ones take about a second each, so three of them are here and the
+// run of all 40 is the benchmark's (benchmarks/README.md).
 TEST(Loops, HingedGridsOfTheBenchmarkCloseFromARadianOff) {
   SolverOptions one;
   one.num_starts = 1;
   Tally tally;
   CheckHarness(HarnessHingedGrid(5, 15), one, "hinged grid 5 seed 15", &tally);
-  for (std::uint64_t seed : {1, 5, 11, 13, 14, 16, 20}) {
+  for (std::uint64_t seed : {1, 5, 11}) {
     CheckHarness(HarnessHingedGrid(10, seed), one, "hinged grid 10 seed " + std::to_string(seed), &tally);
   }
   EXPECT_EQ(tally.converged, tally.runs) << tally.open;
