@@ -74,6 +74,22 @@ struct Chain {
 
 inline Vector3d P3(const Vector2d& v) { return Vector3d(v.x(), v.y(), 0.0); }
 
+// Starting poses: the true world poses of bodies 1 to n - 1, each turned
+// by an angle uniform in [0, noise.angle] about a random axis and moved by
+// up to noise.length (uniform in the ball).
+inline void PerturbStarts(Chain* c, const Noise& noise, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  c->start = c->truth;
+  for (int k = 1; k < c->n; ++k) {
+    Pose& s = c->start[static_cast<std::size_t>(k)];
+    Vector3d w(g(rng), g(rng), g(rng));
+    s.linear() = Eigen::AngleAxisd(noise.angle * u01(rng), w.normalized()).toRotationMatrix() * s.linear();
+    Vector3d t(g(rng), g(rng), g(rng));
+    s.translation() += noise.length * std::cbrt(u01(rng)) * t.normalized();
+  }
+}
+
 inline Chain MakeChain(int n, Variant variant, const Noise& noise, std::uint64_t seed) {
   std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(n));
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -124,16 +140,7 @@ inline Chain MakeChain(int n, Variant variant, const Noise& noise, std::uint64_t
     for (int k = mid; k < n; ++k) c.known_dof[static_cast<std::size_t>(k)] = 1;
     c.known_total_dof = 1;
   }
-  // Starting poses.
-  std::normal_distribution<double> g(0.0, 1.0);
-  c.start = c.truth;
-  for (int k = 1; k < n; ++k) {
-    Pose& s = c.start[static_cast<std::size_t>(k)];
-    Vector3d w(g(rng), g(rng), g(rng));
-    s.linear() = Eigen::AngleAxisd(noise.angle * u01(rng), w.normalized()).toRotationMatrix() * s.linear();
-    Vector3d t(g(rng), g(rng), g(rng));
-    s.translation() += noise.length * std::cbrt(u01(rng)) * t.normalized();
-  }
+  PerturbStarts(&c, noise, rng);
   return c;
 }
 
@@ -289,15 +296,7 @@ inline Chain MakeFamily(Family family, Joint joint, int n, Variant variant, cons
       c.check_dof = false;
     }
   }
-  std::normal_distribution<double> g(0.0, 1.0);
-  c.start = c.truth;
-  for (int k = 1; k < c.n; ++k) {
-    Pose& s = c.start[static_cast<std::size_t>(k)];
-    Vector3d w(g(rng), g(rng), g(rng));
-    s.linear() = Eigen::AngleAxisd(noise.angle * u01(rng), w.normalized()).toRotationMatrix() * s.linear();
-    Vector3d tr(g(rng), g(rng), g(rng));
-    s.translation() += noise.length * std::cbrt(u01(rng)) * tr.normalized();
-  }
+  PerturbStarts(&c, noise, rng);
   return c;
 }
 
