@@ -102,7 +102,11 @@ class CompiledProblem {
     std::vector<int> pieces;
     int neighbours = 0;  // distinct bodies those pieces reach
   };
-  std::vector<Step> Order() const;
+  // `by_index`: ties broken by index alone (the order before cycles were
+  // closed as soon as they can be), the placement's second try.
+  std::vector<Step> Order(bool by_index = false) const;
+  // One placement along `steps`; false when a cycle was left open.
+  bool PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed);
   // The placement's local closure, as incremental bundle adjustment does
   // (Snavely et al., "Modeling the world from Internet photo collections",
   // IJCV 2008, re-optimise as views are added): `body` closes a cycle that
@@ -112,7 +116,18 @@ class CompiledProblem {
   // held. Keeps the result and returns true when each of those relations
   // then has a squared scaled residual <= tolerance^2; otherwise puts the
   // poses back.
-  bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance);
+  // The window is the placed moving bodies within `depth` joints of `body`,
+  // at most `max_bodies` of them, nearest first.
+  bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance, int depth = 8,
+                    std::size_t max_bodies = 64);
+  // When that fails: the cycle's discrete branch is searched on the bodies
+  // next to `body` that only one other placed body holds (each placed
+  // freely, on a branch its start chose): each of them is placed again from
+  // its three half turns, `body` fitted to it, and the pair with its
+  // placed neighbours closed by a local descent (CloseLocally, one joint
+  // deep). Keeps the first that closes and returns true, else puts the
+  // poses back.
+  bool CloseByBranches(int body, const std::vector<bool>& placed, const SolverOptions& options, std::uint64_t seed);
 };
 
 }  // namespace tenon::solver::internal
