@@ -381,11 +381,28 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0; j < nullity; ++j) basis(i, j) = normal(rng);
     }
-    for (int it = 0; it < 8; ++it) {
+    // Each step scales an eigenvector of eigenvalue lambda > tau by at most
+    // tau / (lambda + tau) <= 1/2 against the null ones, so, with every
+    // column kept at unit norm, the Rayleigh trace ||A B||_F^2 = sum over
+    // columns of sum lambda c^2 (which bounds tau times the squared weight
+    // of each column outside the null space) falls to a quarter or less per
+    // step, until it reaches the rounding of A B. Where a step takes less
+    // than that off, the basis has converged as far as floating point lets
+    // it, and the steps stop (at most kSubspaceSteps). The null directions
+    // keep their weights (a factor tau / (lambda + tau) near 1), so the
+    // columns stay independent without orthonormalising every step: one QR
+    // at the end, the costly part (O(n nullity^2)) of a step.
+    constexpr int kSubspaceSteps = 8;
+    double trace = HUGE_VAL;
+    for (int it = 0; it < kSubspaceSteps; ++it) {
       basis = ldlt.solve(basis);
-      Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
-      basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
+      basis.colwise().normalize();
+      const double next = (a * basis).squaredNorm();
+      if (!(next < 0.25 * trace)) break;
+      trace = next;
     }
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis);
+    basis = qr.householderQ() * Eigen::MatrixXd::Identity(n, nullity);
   }
   *null_basis = basis;
   *tested = want_redundancy;

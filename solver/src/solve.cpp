@@ -239,9 +239,10 @@ struct StartsOutcome {
 // at the first solution, or at the best point when none solves. Once a start
 // solves, `keep_searching` (called with `state` at that solution) decides
 // whether the remaining starts run, to look for discrete alternatives.
+// Starts before `first_start` are not run (one already made and failed).
 StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Context& ctx,
                         const std::function<bool()>& keep_searching,
-                        const std::function<bool()>* placement_failed = nullptr) {
+                        const std::function<bool()>* placement_failed = nullptr, int first_start = 0) {
   const SolverOptions& options = ctx.options;
   const double length = ctx.length;
   StartsOutcome out;
@@ -250,7 +251,7 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Conte
   const Snapshot base = Take(*state, bodies);
   double best_score = HUGE_VAL;
   const double inv_length = 1.0 / length;
-  for (int k = 0; k < options.num_starts; ++k) {
+  for (int k = first_start; k < options.num_starts; ++k) {
     Snapshot start = base;
     std::seed_seq seq = StartSequence(options.seed, bodies.empty() ? 0 : bodies.front(), k);
     if (k > 0) Perturb(&start, seq, length);
@@ -311,25 +312,41 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Conte
       out.best = result;
     }
   }
+  if (out.best.empty()) out.best = base;  // no start made
   Put(state, bodies, out.best);
   return out;
 }
 
 // The relations of the first part of `subset` that cannot be satisfied from
 // `start` (nor from the perturbed starts), or nothing if all of it solves.
+// `held`, if given, receives for each of them whether it holds at the best
+// point the search reached (the least-squares point of a failed descent).
 std::optional<std::vector<int>> FirstInconsistent(const Context& ctx, const std::vector<int>& subset,
-                                                  const PoseState& start) {
+                                                  const PoseState& start, std::vector<bool>* held = nullptr) {
   std::vector<int> constant;
   const std::vector<Component> comps = Components(ctx.problem, subset, &constant);
   for (int r : constant) {
     PoseState s = start;
     CompiledProblem compiled(ctx.problem, {r}, 1.0 / ctx.length, &s);
-    if (!AllSatisfied(compiled, ctx)) return std::vector<int>{r};
+    if (!AllSatisfied(compiled, ctx)) {
+      if (held != nullptr) held->assign(1, false);
+      return std::vector<int>{r};
+    }
   }
   for (const Component& comp : comps) {
     PoseState s = start;
     CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s);
-    if (!RunStarts(compiled, &s, ctx, [] { return false; }).solved) return comp.relations;
+    if (!RunStarts(compiled, &s, ctx, [] { return false; }).solved) {
+      if (held != nullptr) {
+        const std::vector<double> errors = compiled.LengthErrors(ctx.scales);
+        held->clear();
+        for (std::size_t k = 0; k < errors.size(); ++k) {
+          held->push_back(errors[k] <= ctx.options.residual_tolerance *
+                                           ctx.scales[static_cast<std::size_t>(comp.relations[k])]);
+        }
+      }
+      return comp.relations;
+    }
   }
   return std::nullopt;
 }
@@ -372,18 +389,35 @@ std::vector<int> FindConflict(const Context& ctx, const std::vector<int>& relati
     if (!seen[i]) order.push_back(static_cast<int>(i));
   }
   std::vector<int> conflict;
+  std::vector<bool> held;
   for (std::size_t k = 1;; k = std::min(2 * k, n)) {
     if (k > max_prefix) return {};  // no small conflict around the worst relation
     std::vector<int> prefix;
     for (std::size_t i = 0; i < k; ++i) prefix.push_back(relations[static_cast<std::size_t>(order[i])]);
     std::sort(prefix.begin(), prefix.end());
-    if (auto failing = FirstInconsistent(ctx, prefix, best)) {
+    if (auto failing = FirstInconsistent(ctx, prefix, best, &held)) {
       conflict = *failing;
       break;
     }
     if (k == n) {
       conflict = relations;  // the re-solves all failed to reproduce it: report the component
       return conflict;
+    }
+  }
+  // The conflict read from the failed descent first: at its least-squares
+  // point the misfit sits on the relations that fight each other, and those
+  // that hold there are most often outside the conflict. One test drops
+  // them all at once (a failing test costs a failed search, as much as a
+  // whole solve of the set); the deletion filter below then only runs over
+  // what is left. Where the relations left open are consistent on their
+  // own (a conflict with a member that held), nothing is dropped.
+  if (conflict.size() > 2) {
+    std::vector<int> open;
+    for (std::size_t k = 0; k < conflict.size(); ++k) {
+      if (!held[k]) open.push_back(conflict[k]);
+    }
+    if (!open.empty() && open.size() < conflict.size()) {
+      if (auto failing = FirstInconsistent(ctx, open, best)) conflict = *failing;
     }
   }
   // Deletion filter, last-added relations first: they are the least likely to
@@ -448,7 +482,14 @@ constexpr int kEvidenceParallels = 4;
 // descent. A search over both directions at once can miss the one branch
 // that holds in every start. That is evidence, not a proof; any other set,
 // or one that a search solves, is undecided.
-bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, const PoseState& start) {
+//
+// `failed_from_start` says that `conflict`, compiled as one set, already
+// failed a search with `ctx`'s options from `start` (FindConflict's tests):
+// where the thorough search's first starts would repeat those exactly (the
+// placement on, no cycle to branch over, no parallel to split: the same
+// seeds, the same descents), they are not made again.
+bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, const PoseState& start,
+                       bool failed_from_start = false) {
   if (conflict.empty()) return false;
   std::vector<int> constant;
   const std::vector<Component> comps = Components(ctx.problem, conflict, &constant);
@@ -488,7 +529,9 @@ bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, con
       }
       PoseState s = start;
       CompiledProblem compiled(ctx.problem, comp.relations, 1.0 / ctx.length, &s, signs);
-      solves = RunStarts(compiled, &s, strict, [] { return false; }).solved;
+      const bool repeat = failed_from_start && comps.size() == 1 && constant.empty() && parallels.empty() &&
+                          ctx.options.place_sequentially && !compiled.HasCycles();
+      solves = RunStarts(compiled, &s, strict, [] { return false; }, nullptr, repeat ? ctx.options.num_starts : 0).solved;
     }
     if (!solves) return true;  // this part of the set holds in no branch searched
   }
@@ -609,7 +652,7 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
       if (open.size() > static_cast<std::size_t>(kProbeSeeds)) open.resize(static_cast<std::size_t>(kProbeSeeds));
       for (int from : open) {
         std::vector<int> conflict = FindConflict(ctx, comp.relations, residuals, state, kProbeRelations, from);
-        if (!conflict.empty() && ShownInconsistent(ctx, conflict, state)) {
+        if (!conflict.empty() && ShownInconsistent(ctx, conflict, state, true)) {
           early_conflict = std::move(conflict);
           return true;
         }
@@ -660,7 +703,8 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
       const std::size_t max_prefix = comp.relations.size() > kProbeMinRelations ? kFinalPrefixRelations : SIZE_MAX;
       std::vector<int> conflict =
           early_conflict ? *early_conflict : FindConflict(ctx, comp.relations, residuals, state, max_prefix);
-      if (early_conflict || ShownInconsistent(ctx, conflict, state)) {
+      const bool tested = conflict.size() < comp.relations.size();  // not the whole-component fallback
+      if (early_conflict || ShownInconsistent(ctx, conflict, state, tested)) {
         summary.conflict_sets.push_back(std::move(conflict));
       } else {
         undecided_tried.push_back(TriedText(options, comp, conflict));
