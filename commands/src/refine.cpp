@@ -165,7 +165,28 @@ double Mass(const Object& object, const std::string& units) {
   return object.volume * metre * metre * metre * kSteelDensity;
 }
 
-Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Options& options) {
+namespace {
+
+bool SameOperator(const OperatorStructure& a, const OperatorStructure& b) {
+  return a.operation == b.operation && a.angle_of_rotation == b.angle_of_rotation && a.receiver_distance == b.receiver_distance &&
+         a.insertion_distance == b.insertion_distance && a.threading_rotation == b.threading_rotation;
+}
+
+/// Whether `a` (a previous step's record) read what `b` (the step about to
+/// be refined) reads, bit for bit.
+bool SameInputs(const StepRecord& a, const StepRecord& b) {
+  if (a.task != b.task || a.objects != b.objects || a.group_before != b.group_before || a.used != b.used || a.mating.size() != b.mating.size() ||
+      !SameOperator(a.op, b.op))
+    return false;
+  for (std::size_t i = 0; i < a.mating.size(); ++i)
+    if (!(a.mating[i].first == b.mating[i].first && a.mating[i].second == b.mating[i].second)) return false;
+  for (std::size_t i = 0; i < a.poses_before.size(); ++i)
+    if (a.poses_before[i].matrix() != b.poses_before[i].matrix()) return false;
+  return true;
+}
+
+/// Refine, taking from `previous` (when given) each step whose record matches.
+Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, const Options& options, const Refinement* previous) {
   Refinement out;
   if (plan.status != planner::PlanStatus::kPlanned) {
     out.reason = "no plan to refine: the plan is " + planner::ToString(plan.status);
@@ -213,6 +234,38 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
     const std::string where = "step " + std::to_string(k + 1) + " (task " + std::to_string(t + 1) + ": " + task.text + ")";
     const int a = ws.ObjectIndex(task.first), b = ws.ObjectIndex(task.second);
     const int ga = bench.group[static_cast<std::size_t>(a)], gb = bench.group[static_cast<std::size_t>(b)];
+    // What the step reads of the bench: the parts of its two sides (all of
+    // them when the fingers must clear every part); a previous step that
+    // read the same is taken as it was, with what it left on the bench.
+    StepRecord record;
+    record.task = t;
+    record.mating = goal.mating;
+    record.op = goal.op;
+    for (std::size_t o = 0; o < n; ++o)
+      if (options.finger_clearance || bench.group[o] == ga || bench.group[o] == gb) {
+        record.objects.push_back(static_cast<int>(o));
+        record.poses_before.push_back(bench.world_T_object[o]);
+        record.group_before.push_back(bench.group[o]);
+      }
+    for (const FeatureId& u : bench.used)
+      if (std::binary_search(record.objects.begin(), record.objects.end(), u.object)) record.used.push_back(u);
+    if (previous) {
+      const auto same = std::find_if(previous->records.begin(), previous->records.end(), [&](const StepRecord& r) { return SameInputs(r, record); });
+      if (same != previous->records.end()) {
+        for (std::size_t i = 0; i < same->objects.size(); ++i) {
+          bench.world_T_object[static_cast<std::size_t>(same->objects[i])] = same->poses_after[i];
+          bench.group[static_cast<std::size_t>(same->objects[i])] = same->group_after[i];
+        }
+        bench.used.insert(bench.used.end(), same->used_added.begin(), same->used_added.end());
+        out.grasp_evaluations += same->grasp_evaluations;
+        out.compliance_evaluations += same->compliance_evaluations;
+        out.steps.push_back(previous->steps[static_cast<std::size_t>(same - previous->records.begin())]);
+        out.records.push_back(*same);
+        ++out.reused;
+        continue;
+      }
+    }
+    const long grasp_before = out.grasp_evaluations, compliance_before = out.compliance_evaluations;
     Step step;
     step.task = t;
     step.instruction = task.text;
@@ -714,10 +767,28 @@ Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Op
       bench.group[static_cast<std::size_t>(o)] = gs;
     }
     for (const auto& pr : pairs) bench.used.insert(bench.used.end(), {pr.first, pr.second});
+    for (int o : record.objects) {
+      record.poses_after.push_back(bench.world_T_object[static_cast<std::size_t>(o)]);
+      record.group_after.push_back(bench.group[static_cast<std::size_t>(o)]);
+    }
+    for (const auto& pr : pairs) record.used_added.insert(record.used_added.end(), {pr.first, pr.second});
+    record.grasp_evaluations = out.grasp_evaluations - grasp_before;
+    record.compliance_evaluations = out.compliance_evaluations - compliance_before;
+    out.records.push_back(std::move(record));
     out.steps.push_back(std::move(step));
   }
   out.ok = true;
   return out;
+}
+
+}  // namespace
+
+Refinement Refine(const Workspace& ws, const planner::PlanResult& plan, const Options& options) {
+  return RefineSteps(ws, plan, options, nullptr);
+}
+
+Refinement RefineIncremental(const Workspace& ws, const planner::PlanResult& plan, const Refinement& previous, const Options& options) {
+  return RefineSteps(ws, plan, options, &previous);
 }
 
 }  // namespace tenon::commands

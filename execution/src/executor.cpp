@@ -340,10 +340,10 @@ Executor::Executor(const Workspace& workspace, const assembly::GeometricModel* m
 
 Executor::~Executor() = default;
 
-commands::Refinement Executor::RefinePlan(const planner::PlanResult& plan) const {
+commands::Refinement Executor::RefinePlan(const planner::PlanResult& plan, const commands::Refinement* previous) const {
   commands::Options options;
   options.solids = solids_.get();  // nullptr before Prepare: Refine builds its own
-  return commands::Refine(ws_, plan, options);
+  return previous ? commands::RefineIncremental(ws_, plan, *previous, options) : commands::Refine(ws_, plan, options);
 }
 
 planner::PlanResult Executor::PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
@@ -393,13 +393,13 @@ bool Executor::Prepare(std::string& reason) {
     reason = refined.reason;
     return false;
   }
-  steps_ = std::move(refined.steps);
+  refined_ = std::move(refined);
   return true;
 }
 
 FaultScope Executor::Scope() const {
   FaultScope scope;
-  for (const commands::Step& s : steps_) {
+  for (const commands::Step& s : refined_.steps) {
     scope.commands.emplace_back();
     for (const commands::Command& c : s.commands)
       if (std::find(scope.commands.back().begin(), scope.commands.back().end(), c.command) == scope.commands.back().end())
@@ -415,7 +415,11 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
   const Robot& robot = ws.robot;
   RunResult r;
   r.plan = plan_;
-  r.steps = steps_;
+  r.steps = refined_.steps;
+  // The refinement of the plan being executed: a replan refines again only
+  // the steps that differ from its steps.
+  const commands::Refinement* refinement = &refined_;
+  commands::Refinement replanned_refinement;
   r.paths = paths_;
   WorldState w = InitialWorld(ws);
   const WorldState initial = w;
@@ -541,7 +545,7 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
           plan.goals[static_cast<std::size_t>(done.first)] = r.plan.goals[static_cast<std::size_t>(done.first)];
         }
       std::optional<commands::Refinement> refined;
-      if (plan.status == planner::PlanStatus::kPlanned) refined = RefinePlan(plan);
+      if (plan.status == planner::PlanStatus::kPlanned) refined = RefinePlan(plan, refinement);
       r.repair_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       ++r.replans;
       Event e = event("replan");
@@ -578,7 +582,9 @@ RunResult Executor::Run(const ExecuteOptions& options) const {
                           " with " + MatingText(ws, plan.goals[static_cast<std::size_t>(new_task)].mating);
       if (k == 0) e.feedback.reason = "step 1 is now task " + std::to_string(new_task + 1) + " with " + MatingText(ws, plan.goals[static_cast<std::size_t>(new_task)].mating);
       r.plan = std::move(plan);
-      r.steps = std::move(refined->steps);
+      r.steps = refined->steps;
+      replanned_refinement = std::move(*refined);
+      refinement = &replanned_refinement;
       r.paths = std::move(paths);
       log(e);
       return true;

@@ -13,3 +13,4 @@ add_dependencies(commands_cli_test tenon)
 # the solid model independently of the optimiser's clearance test.
 tenon_add_test(commands_fingers_examples_test SOURCES fingers_examples_test.cpp
                LIBS tenon_commands tenon_planner tenon_assembly tenon_geometry tenon_workspace)
+tenon_add_test(refine_incremental_test SOURCES incremental_test.cpp LIBS tenon_commands tenon_planner tenon_workspace tenon_instances)

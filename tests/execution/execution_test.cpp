@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tenon/assembly/geometric_model.hpp"
+#include "tenon/commands/json.hpp"
 #include "tenon/execution/executor.hpp"
 #include "tenon/execution/faults.hpp"
 #include "tenon/motion/motion.hpp"
@@ -395,22 +396,36 @@ TEST(Execution, APartDroppedOnTheRobotsPathFallsFromItsPointOfThePath) {
   EXPECT_TRUE(run.assembled) << run.reason;
 }
 
+/// The execution benchmark's randomised pegs and plates,
+/// ManyTasks(tasks, 7 tasks, seed 7) with chamfered holes, solid model off,
+/// and an executor prepared on them.
+struct PegsAndPlates {
+  explicit PegsAndPlates(int tasks) : ws(instances::ManyTasks(tasks, 7 * tasks, 7)), no(false) {
+    for (Object& o : ws.objects)
+      for (Feature& feature : o.features)
+        if (IsHollow(feature.type)) feature.chamfer = 0.2;
+    planner::PlanOptions plan_options;
+    plan_options.answerer = &no;
+    executor = std::make_unique<Executor>(ws, nullptr, plan_options);
+    prepared = executor->Prepare(reason);
+  }
+  Workspace ws;
+  planner::FixedAnswerer no;
+  std::unique_ptr<Executor> executor;
+  std::string reason;
+  bool prepared = false;
+};
+
 // A replan searches what is left: the executed steps are pinned, so the
 // validator never turns down a plan for another choice of an executed task
 // (before, a replan after step k could take one validation round for each
 // other candidate of each executed task: benchmarks/README.md). Randomised
 // pegs and plates (the execution benchmark's instance), solid model off.
 TEST(Execution, AReplanKeepsTheExecutedStepsWithoutRejectedPlans) {
-  Workspace ws = instances::ManyTasks(10, 70, 7);
-  for (Object& o : ws.objects)
-    for (Feature& feature : o.features)
-      if (IsHollow(feature.type)) feature.chamfer = 0.2;
-  planner::FixedAnswerer no(false);
-  planner::PlanOptions plan_options;
-  plan_options.answerer = &no;
-  Executor executor(ws, nullptr, plan_options);
-  std::string reason;
-  ASSERT_TRUE(executor.Prepare(reason)) << reason;
+  PegsAndPlates f(10);
+  ASSERT_TRUE(f.prepared) << f.reason;
+  const Workspace& ws = f.ws;
+  Executor& executor = *f.executor;
   const WorldState initial = InitialWorld(ws);
   int replans = 0, later = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -436,6 +451,32 @@ TEST(Execution, AReplanKeepsTheExecutedStepsWithoutRejectedPlans) {
   }
   EXPECT_GT(later, 0) << "no replan after an executed step: the test checks nothing";
   EXPECT_GE(replans, later);
+}
+
+// A replan refines again only the steps that differ from those of the plan
+// before (commands::RefineIncremental): the steps a run ends with are those
+// of a full refinement of its final plan, after chains of replans.
+TEST(Execution, AReplansIncrementalRefinementIsTheFullOne) {
+  PegsAndPlates f(20);
+  ASSERT_TRUE(f.prepared) << f.reason;
+  const Workspace& ws = f.ws;
+  Executor& executor = *f.executor;
+  const commands::Solids solids(ws);
+  commands::Options options;
+  options.solids = &solids;
+  int replans = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    ExecuteOptions run_options;
+    run_options.fault_rate = 0.1;
+    run_options.seed = seed;
+    const RunResult run = executor.Run(run_options);
+    if (run.replans == 0 || run.plan.status != planner::PlanStatus::kPlanned) continue;
+    replans += run.replans;
+    const commands::Refinement full = commands::Refine(ws, run.plan, options);
+    ASSERT_TRUE(full.ok) << "seed " << seed << ": " << full.reason;
+    EXPECT_EQ(commands::StepsJson(full.steps), commands::StepsJson(run.steps)) << "seed " << seed;
+  }
+  EXPECT_GT(replans, 0) << "no replan: the test checks nothing";
 }
 
 TEST(World, BoxesInterpenetrateOnlyWhenTheyOverlap) {

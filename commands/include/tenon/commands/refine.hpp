@@ -33,6 +33,23 @@ struct Options {
   GraspOptions grasp;
 };
 
+/// What one refined step read of the bench (every part's pose, the rigid
+/// groups, the features used by the steps before it) and what it left there:
+/// RefineIncremental reuses a step whose record matches the bench it meets.
+/// The parts read are those of the step's two sides (every part when the
+/// fingers' clearance is checked: the grasp's obstacles).
+struct StepRecord {
+  int task = -1;
+  std::vector<MatingPair> mating;
+  OperatorStructure op;
+  std::vector<int> objects;                     ///< the parts read, by index
+  std::vector<kinematics::Pose> poses_before, poses_after;
+  std::vector<int> group_before, group_after;   ///< their rigid groups
+  std::vector<FeatureId> used;                  ///< the used features on them, in order
+  std::vector<FeatureId> used_added;            ///< what the step used
+  long grasp_evaluations = 0, compliance_evaluations = 0;
+};
+
 /// The commands of a plan, or why there are none.
 struct Refinement {
   bool ok = false;
@@ -47,6 +64,11 @@ struct Refinement {
   /// the insertion model's (WorstCase), over all steps.
   long grasp_evaluations = 0;
   long compliance_evaluations = 0;
+  /// One record for each step of `steps` (RefineIncremental's input).
+  std::vector<StepRecord> records;
+  /// RefineIncremental: the steps taken from the previous refinement; 0
+  /// from Refine. The one field in which the two differ.
+  int reused = 0;
 };
 
 /// Refines every step of a planned `plan` (status planned) on `workspace`:
@@ -58,6 +80,17 @@ struct Refinement {
 /// fixed part, gives ok = false with the reason. Never throws on user data
 /// that loaded.
 Refinement Refine(const Workspace& workspace, const planner::PlanResult& plan, const Options& options = {});
+
+/// Refine's result, exactly (every field but `reused`), computed again only
+/// for the steps of `plan` whose record in `previous` does not match: a step
+/// is taken from `previous` when it is the same task with the same mating
+/// pairs and operator structure and meets the same bench (the poses, groups
+/// and used features of the parts it reads), as the executed steps before a
+/// replan's failed step do, and the steps after it whose parts the change
+/// did not touch. `previous` must be a refinement of a plan on the same
+/// `workspace` with the same `options` (docs/commands.md).
+Refinement RefineIncremental(const Workspace& workspace, const planner::PlanResult& plan, const Refinement& previous,
+                             const Options& options = {});
 
 /// A step's relations solved for its moving part.
 struct RelationSolution {

@@ -117,7 +117,7 @@ class Executor {
   /// with the reason when there is no plan or no commands.
   bool Prepare(std::string& reason);
   const planner::PlanResult& initial_plan() const { return plan_; }
-  const std::vector<commands::Step>& initial_steps() const { return steps_; }
+  const std::vector<commands::Step>& initial_steps() const { return refined_.steps; }
   /// With an arm: the robot's path of each initial step (else empty).
   const std::vector<motion::StepPath>& initial_paths() const { return paths_; }
   /// Whether the workspace has an arm (the steps are executed on its paths).
@@ -133,7 +133,9 @@ class Executor {
   const assembly::GeometricModel* model_;
   planner::PlanOptions plan_options_;
   planner::PlanResult plan_;
-  std::vector<commands::Step> steps_;
+  /// The first plan's refinement (its steps, and the records a replan's
+  /// refinement reuses).
+  commands::Refinement refined_;
   std::vector<motion::StepPath> paths_;
   std::optional<motion::RobotModel> robot_;
   /// The robot's check of every plan (its cache of step paths is kept
@@ -153,8 +155,10 @@ class Executor {
   /// search over what is left (docs/execution.md).
   planner::PlanResult PlanWith(planner::PlanValidator& runtime, std::vector<motion::StepPath>& paths,
                                const std::vector<std::pair<int, std::vector<MatingPair>>>& executed = {}) const;
-  /// The commands of a plan (commands::Refine with the solids kept here).
-  commands::Refinement RefinePlan(const planner::PlanResult& plan) const;
+  /// The commands of a plan (commands::Refine with the solids kept here);
+  /// with `previous`, the refinement of the plan before, only the steps
+  /// that differ from its steps are refined again (commands::RefineIncremental).
+  commands::Refinement RefinePlan(const planner::PlanResult& plan, const commands::Refinement* previous = nullptr) const;
 };
 
 /// The invariant of the log (docs/execution.md): every event names a step
