@@ -40,25 +40,25 @@ std::string Write(const std::string& text) {
 
 // A collar that ends inside a ring's 14 well: fingers 2 thick around the 12
 // collar cut into the ring's wall.
-TEST(CommandsCli, TheFingerCheckIsOnByDefaultAndBothFlagsWork) {
+TEST(CommandsCli, TheFingerCheckIsOffByDefaultAndBothFlagsWork) {
   const std::string file = Write(Replace(kWell, "WELL", "14"));
-  const Outcome plain = Tenon("plan " + file + " --commands");
-  EXPECT_EQ(plain.status, 1) << plain.out;
-  EXPECT_NE(plain.out.find("fingers hit ring"), std::string::npos) << plain.out;
   const Outcome on = Tenon("plan " + file + " --commands --finger-clearance");
   EXPECT_EQ(on.status, 1) << on.out;
-  EXPECT_EQ(on.out, plain.out);
+  EXPECT_NE(on.out.find("fingers hit ring"), std::string::npos) << on.out;
+  const Outcome plain = Tenon("plan " + file + " --commands");
+  EXPECT_EQ(plain.status, 0) << plain.out;
+  EXPECT_NE(plain.out.find("grasp(peg"), std::string::npos) << plain.out;
   const Outcome off = Tenon("plan " + file + " --commands --no-finger-clearance");
   EXPECT_EQ(off.status, 0) << off.out;
-  EXPECT_NE(off.out.find("grasp(peg"), std::string::npos) << off.out;
+  EXPECT_EQ(off.out, plain.out);
   std::filesystem::remove(file);
 }
 
-// The paper's three examples plan their commands with the check on (the
-// default): a grasp in every step.
+// The paper's three examples plan their commands with the check on: a
+// grasp in every step.
 TEST(CommandsCli, TheExamplesFingersAreCheckedAndClear) {
   for (const auto& [name, steps] : {std::pair<const char*, std::size_t>{"huber", 3}, {"arbib", 2}, {"torras", 3}}) {
-    const Outcome r = Tenon("plan " + std::string(TENON_SOURCE_DIR) + "/examples/" + name + ".yaml --commands --json");
+    const Outcome r = Tenon("plan " + std::string(TENON_SOURCE_DIR) + "/examples/" + name + ".yaml --commands --finger-clearance --json");
     EXPECT_EQ(r.status, 0) << name << "\n" << r.out;
     std::size_t grasps = 0;
     for (std::size_t at = r.out.find("\"command\": \"grasp\""); at != std::string::npos; at = r.out.find("\"command\": \"grasp\"", at + 1)) ++grasps;

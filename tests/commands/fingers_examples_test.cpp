@@ -88,16 +88,22 @@ std::string Describe(const std::vector<Hit>& hits) {
   return s;
 }
 
-// With the default options: the fingers' clearance is on.
+// The refinement with the fingers' clearance on (off by default for now).
+Options Checking() {
+  Options options;
+  options.finger_clearance = true;
+  return options;
+}
+
 TEST(FingersOnTheExamples, HubersGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml", Options{});
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml", Checking());
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 6);  // two per step
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
 }
 
 TEST(FingersOnTheExamples, ArbibsGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/arbib.yaml", Options{});
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/arbib.yaml", Checking());
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 4);
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
@@ -107,7 +113,7 @@ TEST(FingersOnTheExamples, ArbibsGraspsAreClearOfTheOtherPartsMaterial) {
 // bar is material above the plate and the fingers on J2 and K2 stay out of
 // part-h and part-i.
 TEST(FingersOnTheExamples, TorrassGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/torras.yaml", Options{});
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/torras.yaml", Checking());
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 6);
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);

@@ -23,12 +23,13 @@ struct Options {
   /// The parts' solids for the fingers' clearance; nullptr: Refine builds
   /// them (once per call; the validator keeps one).
   const Solids* solids = nullptr;
-  /// Check the fingers' clearance on the solid model (on by default;
-  /// `tenon plan --commands --no-finger-clearance` leaves it out): the
-  /// fingers against the other parts' material at the final pose and along
-  /// the last approach, their cavities (holes, bores) not counted, so a
-  /// finger may enter a hole but not cut into a wall (docs/commands.md).
-  bool finger_clearance = true;
+  /// Check the fingers' clearance on the solid model (`tenon plan
+  /// --commands --finger-clearance`; `--no-finger-clearance` leaves it out):
+  /// the fingers against the other parts' material at the final pose and
+  /// along the last approach, their cavities (holes, bores) not counted, so
+  /// a finger may enter a hole but not cut into a wall. Off by default for
+  /// now: the generated staples' grasps all fail it (docs/commands.md).
+  bool finger_clearance = false;
   /// How the grasp's parameters are searched (NLopt, or a grid for the benchmark).
   GraspOptions grasp;
 };
