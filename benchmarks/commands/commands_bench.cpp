@@ -67,7 +67,7 @@ void BM_ManyTasksCommands(benchmark::State& state) {
 BENCHMARK(BM_ManyTasksCommands)->Args({200, 0})->Args({200, 1})->Unit(benchmark::kMillisecond);
 
 void BM_PegWithPost(benchmark::State& state) {
-  static const Workspace ws = ParseWorkspace(bench::kPeg, "peg.yaml", ".");
+  static const Workspace ws = ParseWorkspace(bench::PegWithPost(), "peg.yaml", ".");
   RefineBench(state, ws, true);
 }
 BENCHMARK(BM_PegWithPost)->Unit(benchmark::kMillisecond);
@@ -75,7 +75,7 @@ BENCHMARK(BM_PegWithPost)->Unit(benchmark::kMillisecond);
 /// The grasp of the peg (a post beside the hole, the fingers' clearance on)
 /// by NLopt and by an n x n grid: best quality and evaluations.
 void BM_GraspSearch(benchmark::State& state) {
-  static const Workspace ws = ParseWorkspace(bench::kPeg, "peg.yaml", ".");
+  static const Workspace ws = ParseWorkspace(bench::PegWithPost(), "peg.yaml", ".");
   const planner::PlanResult plan = PlanIt(ws);
   const commands::Solids solids(ws);
   commands::Options o;

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   for (const char* example : {"huber", "arbib", "torras"})
     Compare(std::string("examples/") + example + ".yaml",
             LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/examples/" + example + ".yaml"), grid, t);
-  Compare("peg beside a post", ParseWorkspace(bench::kPeg, "peg.yaml", "."), grid, t);
+  Compare("peg beside a post", ParseWorkspace(bench::PegWithPost(), "peg.yaml", "."), grid, t);
   for (std::uint64_t seed : {1, 2, 3}) {
     Workspace w = instances::ManyTasks(4, 16, seed, 3.0);
     w.robot.accuracy_position = 0;

@@ -1,7 +1,9 @@
 tenon_add_test(commands_test SOURCES refine_test.cpp whitney_test.cpp LIBS tenon_commands tenon_planner tenon_workspace)
 # The fingers' clearance checked with FCL, independently of commands' own test.
 find_package(fcl 0.7 REQUIRED)
+# Its workspace is the commands benchmarks' (benchmarks/commands/peg_with_post.hpp).
 tenon_add_test(commands_clearance_test SOURCES clearance_test.cpp LIBS tenon_commands tenon_planner tenon_workspace fcl)
+target_include_directories(commands_clearance_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 # What was left of issue 10: the fingers against the parts' material, the
 # keying turn, the reorientation commands of the other relations.
 tenon_add_test(commands_more_test SOURCES fingers_keys_test.cpp LIBS tenon_commands tenon_planner tenon_workspace)

@@ -8,6 +8,7 @@
 
 #include <fcl/fcl.h>
 
+#include "commands/peg_with_post.hpp"
 #include "commands_test_support.hpp"
 #include "tenon/commands/clearance.hpp"
 #include "tenon/commands/refine.hpp"
@@ -17,35 +18,7 @@
 namespace tenon::commands {
 namespace {
 
-// A plate with a chamfered hole; a peg whose body is its collar and whose
-// tip shaft stands out of it, so that nothing but the shaft enters the hole.
-constexpr const char* kPeg = R"(tenon: 1
-units: mm
-objects:
-  plate:
-    size: [50, 50, 10]
-    fixed: true
-    pose: {position: [0, 0, 5]}
-    features:
-      hole: {type: cylindrical-hole, diameter: 10, depth: 10, center: [0, 0, 5], normal: h-axis, chamfer: 1}
-  post:
-    size: [30, 8, 8]
-    fixed: true
-    pose: {position: [14, 0, 25], rotation: [0.7071067811865476, 0, 0.7071067811865476, 0]}
-  peg:
-    shape: rod
-    size: [12, 12, 10]
-    pose: {position: [80, 0, 6], rotation: [0.7071067811865476, 0, 0.7071067811865476, 0]}
-    features:
-      tip: {type: cylindrical-shaft, diameter: 9.98, height: 15, center: [0, 0, 20], normal: h-axis}
-      collar: {type: cylindrical-surface, diameter: 12, height: 10, center: [0, 0, 0], normal: h-axis, grasp: GRASP}
-robot:
-  accuracy: {position: 0.2, angle: 0.1}
-tasks:
-  - fit peg into plate
-)";
-
-std::string Peg(const std::string& grasp) { return Replace(kPeg, "GRASP", grasp); }
+std::string Peg(const std::string& grasp) { return bench::PegWithPost(grasp); }
 
 Refinement RefinePeg(const Workspace& ws, planner::PlanResult& plan) {
   plan = PlanIt(ws);
