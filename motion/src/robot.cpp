@@ -130,17 +130,26 @@ std::vector<StepScene> StepScenes(const Workspace& ws, const std::vector<command
     sc.world_T_moving_pick = world_T[static_cast<std::size_t>(mover)];
     sc.world_T_moving_final = st.world_T_moving;
     double approach = 0, depth = 0;
+    const commands::Command* contact = nullptr;  // `place`: the moving feature to the mouth
+    bool thread = false;
     for (const commands::Command& c : st.commands) {
       if (c.command == "grasp" && c.grasp) {
         sc.world_T_gripper = c.grasp->world_T_gripper;
         sc.opening = c.grasp->opening;
       } else if (c.command == "approach") {
         approach = c.amount;
+      } else if (c.command == "place" && c.args.size() == 2) {
+        contact = &c;
       } else if ((c.command == "insert" || c.command == "double-insert" || c.command == "thread") && !c.axes.empty()) {
         sc.insert_direction = c.axes[0].direction.normalized();
-        if (c.command != "thread") depth = c.amount;
+        thread = c.command == "thread";
+        if (!thread) depth = c.amount;
       }
     }
+    // A thread's amount is a rotation: its travel along the axis is how far
+    // the final pose has carried the moving feature past the mouth.
+    if (thread && contact)
+      depth = std::max(0.0, (st.world_T_moving * contact->args[0].point - contact->args[1].point).dot(sc.insert_direction));
     sc.pre_distance = approach + depth;
     out.push_back(std::move(sc));
     // The moving side joins the stationary one at its final pose.

@@ -291,6 +291,33 @@ TEST(Motion, AConfigurationFoldingTheArmIntoItselfIsRejected) {
   EXPECT_FALSE(off.Free(folded));
 }
 
+TEST(Motion, AThreadsPreInsertionPoseIsAboveTheMouthOfTheTappedHole) {
+  // The thread's command carries a rotation, not a travel: the approach must
+  // still start above the mouth, not from the final pose less the standoff
+  // (where the shank is still inside the tapped hole).
+  Planned p = PlanFile("screw.yaml");
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  const commands::Refinement refined = commands::Refine(p.ws, p.result);
+  ASSERT_TRUE(refined.ok) << refined.reason;
+  const std::vector<StepScene> scenes = StepScenes(p.ws, refined.steps);
+  ASSERT_EQ(scenes.size(), 1u);
+  const StepScene& sc = scenes[0];
+  double standoff = -1;
+  for (const commands::Command& c : refined.steps[0].commands)
+    if (c.command == "approach") standoff = c.amount;
+  ASSERT_GT(standoff, 0);
+  // The shank's free end: at the final pose 12 (the thread's width) down
+  // the tapped hole, whose mouth is the block's top at z = 30.
+  const Feature& shank = *p.ws.FindObject("bolt")->FindFeature("shank");
+  const Eigen::Vector3d end_final = sc.world_T_moving_final * shank.center;
+  EXPECT_NEAR(end_final.z(), 30 - 12, 1e-6);
+  EXPECT_NEAR(sc.pre_distance, standoff + 12, 1e-6);
+  const Eigen::Vector3d end_pre = end_final - sc.insert_direction * sc.pre_distance;
+  EXPECT_NEAR(end_pre.z(), 30 + standoff, 1e-6);
+  const StepPath path = PlanStep(p.ws, p.robot, sc);
+  ExpectDenselyFree(p.ws, p.robot, sc, path);
+}
+
 TEST(Motion, NoArmNoRobot) {
   Workspace ws = LoadWorkspace(Data("cell.yaml"));
   ws.robot.arm.clear();
