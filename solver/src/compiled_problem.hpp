@@ -31,6 +31,8 @@ class CompiledProblem {
 
   /// The relations, as given.
   const std::vector<int>& relations() const { return relations_; }
+  /// The problem they belong to.
+  const Problem& problem() const { return problem_; }
   /// Non-fixed bodies the relations touch, sorted.
   const std::vector<int>& moving_bodies() const { return moving_; }
 

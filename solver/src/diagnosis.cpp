@@ -420,6 +420,149 @@ bool SparseNullSpace(const Eigen::SparseMatrix<double>& a, const std::vector<std
   return true;
 }
 
+// The diagnosis of a component whose relations join its bodies as a tree
+// (each relation between two of its moving bodies, or one and the fixed
+// world, and no cycle among them), read joint by joint: the columns of a
+// child body c are written as its parent's motion carried rigidly, plus c's
+// motion relative to its parent, d_c. A relation depends on the relative
+// pose of its two bodies alone, so the rows of c's joint then see d_c alone,
+// through the block of the Jacobian at c's columns: the Jacobian becomes block
+// diagonal (a unit block triangular change of columns, which keeps the rank
+// and the leverage of every row), and each joint is a six-column dense
+// problem. The nullity is the sum of the joints' nullities (six for a root
+// that no fixed body holds); a relation is redundant exactly when it is
+// within its joint (DenseNullSpace on the block); and the motions a body can
+// make are its own joint's free motions plus its parent's, carried rigidly:
+// [w_p; v_p] carried to c is [w_p; v_p + w_p x (t_c - t_p) / L]. Nothing
+// when the relations are not a tree. The rank of each joint is judged
+// against that joint's largest singular value.
+std::optional<Diagnosis> TreeDiagnosis(const CompiledProblem& compiled, const PoseState& state,
+                                       const Eigen::SparseMatrix<double>& a,
+                                       const std::vector<std::pair<int, int>>& rows, const Eigen::VectorXd& norms,
+                                       double length, const SolverOptions& options) {
+  const Problem& problem = compiled.problem();
+  const auto& moving = compiled.moving_bodies();
+  const std::size_t nb = problem.bodies().size();
+  const int world = static_cast<int>(nb);  // every fixed body, one rigid side
+  std::vector<int> position(nb + 1, -1);   // in `moving`
+  for (std::size_t i = 0; i < moving.size(); ++i) position[static_cast<std::size_t>(moving[i])] = static_cast<int>(i);
+  auto side = [&](int body) { return problem.bodies()[static_cast<std::size_t>(body)].fixed ? world : body; };
+  // Each relation's two sides, and the joints (distinct pairs of sides).
+  const std::vector<int>& relations = compiled.relations();
+  std::vector<std::pair<int, int>> sides_of(relations.size());
+  std::vector<std::vector<std::pair<int, int>>> adjacent(nb + 1);  // (other side, relation position)
+  bool uses_world = false;
+  for (std::size_t k = 0; k < relations.size(); ++k) {
+    std::vector<int> sides;
+    for (const Entity& e : problem.relations()[static_cast<std::size_t>(relations[k])].arguments) {
+      const int s = side(e.body);
+      if (std::find(sides.begin(), sides.end(), s) == sides.end()) sides.push_back(s);
+    }
+    if (sides.size() != 2) return std::nullopt;  // within one side, or over three
+    sides_of[k] = {sides[0], sides[1]};
+    uses_world = uses_world || sides[0] == world || sides[1] == world;
+    adjacent[static_cast<std::size_t>(sides[0])].emplace_back(sides[1], static_cast<int>(k));
+    adjacent[static_cast<std::size_t>(sides[1])].emplace_back(sides[0], static_cast<int>(k));
+  }
+  // Breadth first from the world (or the first body): a tree reaches every
+  // body once, by one joint (relations to one parent may be several).
+  const int root = uses_world ? world : moving.front();
+  std::vector<int> parent(nb + 1, -2), order = {root};
+  parent[static_cast<std::size_t>(root)] = -1;
+  std::vector<std::vector<int>> joint(nb + 1);  // per child: its joint's relation positions
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    const int b = order[head];
+    for (const auto& [o, k] : adjacent[static_cast<std::size_t>(b)]) {
+      if (o == parent[static_cast<std::size_t>(b)]) continue;  // the joint to the parent, seen from the child
+      if (parent[static_cast<std::size_t>(o)] != -2) {
+        if (parent[static_cast<std::size_t>(o)] != b) return std::nullopt;  // reached twice: a cycle
+      } else {
+        parent[static_cast<std::size_t>(o)] = b;
+        order.push_back(o);
+      }
+      joint[static_cast<std::size_t>(o)].push_back(k);
+    }
+  }
+  if (order.size() != moving.size() + (uses_world ? 1 : 0)) return std::nullopt;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> by_rows = a;
+  Diagnosis out;
+  out.dof.assign(moving.size(), 0);
+  out.free_motions.assign(moving.size(), {});
+  out.complete = options.sparse_redundancy;
+  std::vector<Eigen::MatrixXd> image(moving.size());  // per body: its motions, tangent coordinates
+  for (int body : order) {
+    if (body == world) continue;
+    const int i = position[static_cast<std::size_t>(body)];
+    const Eigen::Index c0 = static_cast<Eigen::Index>(i) * kTangentSize;
+    // The joint's rows at this body's columns.
+    std::vector<int>& ks = joint[static_cast<std::size_t>(body)];
+    std::sort(ks.begin(), ks.end());
+    Eigen::Index count = 0;
+    for (int k : ks) count += rows[static_cast<std::size_t>(k)].second - rows[static_cast<std::size_t>(k)].first;
+    Eigen::MatrixXd block = Eigen::MatrixXd::Zero(count, kTangentSize);
+    std::vector<std::pair<int, int>> local;
+    Eigen::Index at = 0;
+    for (int k : ks) {
+      const auto [begin, end] = rows[static_cast<std::size_t>(k)];
+      local.emplace_back(static_cast<int>(at), static_cast<int>(at + end - begin));
+      for (int r = begin; r < end; ++r, ++at) {
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(by_rows, r); it; ++it) {
+          if (it.col() >= c0 && it.col() < c0 + kTangentSize) block(at, it.col() - c0) = it.value();
+        }
+      }
+    }
+    Eigen::MatrixXd null_scaled;
+    std::vector<bool> redundant;
+    if (count > 0) {
+      DenseNullSpace(block, local, options.rank_tolerance, &null_scaled, &redundant);
+    } else {
+      null_scaled = Eigen::MatrixXd::Identity(kTangentSize, kTangentSize);  // a root no fixed body holds
+    }
+    if (options.sparse_redundancy) {
+      for (std::size_t j = 0; j < ks.size(); ++j) {
+        if (redundant[j]) out.rank_redundant.push_back(relations[static_cast<std::size_t>(ks[j])]);
+      }
+    }
+    out.nullity += static_cast<int>(null_scaled.cols());
+    const Eigen::VectorXd inv_norms = norms.segment(c0, kTangentSize).cwiseInverse();
+    Eigen::MatrixXd own = inv_norms.asDiagonal() * null_scaled;
+    // The parent's motions carried to this body, then its own.
+    const int p = parent[static_cast<std::size_t>(body)];
+    Eigen::MatrixXd motions = own;
+    if (p != world && p >= 0) {
+      const Eigen::MatrixXd& up = image[static_cast<std::size_t>(position[static_cast<std::size_t>(p)])];
+      const PoseParameters& xc = state[static_cast<std::size_t>(body)];
+      const PoseParameters& xp = state[static_cast<std::size_t>(p)];
+      const Eigen::Vector3d d = Eigen::Vector3d(xc[4] - xp[4], xc[5] - xp[5], xc[6] - xp[6]) / length;
+      Eigen::MatrixXd carried = up;
+      for (Eigen::Index j = 0; j < up.cols(); ++j) {
+        carried.col(j).tail<3>() += Eigen::Vector3d(up.col(j).head<3>()).cross(d);
+      }
+      motions.resize(kTangentSize, own.cols() + carried.cols());
+      motions << carried, own;
+    }
+    // An orthonormal basis of them in the scaled coordinates, as the other
+    // paths name them (the left singular vectors of the body's block).
+    int dof = 0;
+    Eigen::MatrixXd basis(kTangentSize, 0);
+    if (motions.cols() > 0) {
+      const Eigen::MatrixXd scaled = norms.segment(c0, kTangentSize).asDiagonal() * motions;
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU);
+      const double top = svd.singularValues().size() > 0 ? svd.singularValues()[0] : 0.0;
+      for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) {
+        if (svd.singularValues()[k] > kMotionThreshold * top && svd.singularValues()[k] > 0.0) ++dof;
+      }
+      basis = inv_norms.asDiagonal() * svd.matrixU().leftCols(dof);
+    }
+    image[static_cast<std::size_t>(i)] = basis;
+    out.dof[static_cast<std::size_t>(i)] = dof;
+    const kinematics::Pose pose = FromParameters(state[static_cast<std::size_t>(body)].data());
+    out.free_motions[static_cast<std::size_t>(i)] = NameMotions(basis, pose.translation(), length);
+  }
+  std::sort(out.rank_redundant.begin(), out.rank_redundant.end());
+  return out;
+}
+
 }  // namespace
 
 std::optional<double> SparseInverse::Entry(Eigen::Index i, Eigen::Index j) const {
@@ -504,6 +647,9 @@ Diagnosis Diagnose(const CompiledProblem& compiled, const PoseState& state, doub
     norms[c] = negligible ? 1.0 : col_norms[c];
   }
   const Eigen::SparseMatrix<double> a = jac * scale.asDiagonal();
+  if (n > options.max_dense_columns && !compiled.moving_bodies().empty()) {
+    if (std::optional<Diagnosis> tree = TreeDiagnosis(compiled, state, a, rows, norms, length, options)) return *tree;
+  }
   Eigen::MatrixXd null_basis;
   std::vector<bool> redundant;
   bool tested = false;

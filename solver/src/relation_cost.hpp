@@ -60,7 +60,10 @@ std::vector<Piece> CompilePieces(const Relation& relation, int relation_index, d
 /// its pose in `poses`: Levenberg-Marquardt over the one body
 /// (ceres::TinySolver), which costs microseconds where a Ceres problem costs
 /// a setup. `length` is the characteristic length; the solve stops once the
-/// residual norm is far below `tolerance`. Returns the final sum of squares.
+/// residual norm is far below `tolerance`, or where a round of the descent
+/// has come to rest at a local minimum that is no solution (a positive
+/// semidefinite Hessian whose quadratic model keeps most of the cost).
+/// Returns the final sum of squares.
 double PlaceBody(const std::vector<const Piece*>& pieces, int body, const std::vector<PoseParameters>& poses,
                  double length, double tolerance, PoseParameters* x);
 

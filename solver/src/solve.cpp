@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <random>
@@ -472,6 +473,118 @@ constexpr std::size_t kFinalPrefixRelations = 64;
 // searched, so at most 2^kEvidenceParallels searches.
 constexpr int kEvidenceParallels = 4;
 
+// Whether two point relations (coincident, distance) on one relative pose
+// are proven unable to hold together, with no search: they tie two points
+// X1, X2 of one rigid side to two points Y1, Y2 of the other (a moving body,
+// or every fixed body together, the world) at distances d1, d2 (0 for
+// coincident), and the sides are rigid, so a = |X1 - X2| and b = |Y1 - Y2|
+// are fixed. Both relations hold iff the points close a quadrilateral
+// X1 Y1 Y2 X2 with sides d1, b, d2, a (with one side held, the other can be
+// moved to put Y1, Y2 at any two points b apart), and one exists, in a
+// plane, iff no side exceeds the sum of the other three. When one does by
+// more than the relations' tolerances allow (each distance may be off by
+// its tolerance in length units; four times that is asked), no pose
+// satisfies both. This is the
+// "distances that cannot add up" of issue 15: a proof for the pair, where
+// the thorough search below is evidence.
+bool DistancesCannotAddUp(const Context& ctx, int r1, int r2) {
+  const auto& bodies = ctx.problem.bodies();
+  struct Fact {
+    int near_body = -1, far_body = -1;  // far: -1 for the world
+    Eigen::Vector3d near_point, far_point;  // near: its body's frame; far: its body's frame, or the world's
+    double distance = 0.0;
+  };
+  auto side = [&](int body) { return bodies[static_cast<std::size_t>(body)].fixed ? -1 : body; };
+  auto fact = [&](int r) -> std::optional<Fact> {
+    const Relation& rel = ctx.problem.relations()[static_cast<std::size_t>(r)];
+    if (rel.kind != Predicate::kCoincident && rel.kind != Predicate::kDistance) return std::nullopt;
+    Fact f;
+    const Entity& e0 = rel.arguments[0];
+    const Entity& e1 = rel.arguments[1];
+    const bool first_near = side(e0.body) >= 0;
+    const Entity& n = first_near ? e0 : e1;
+    const Entity& o = first_near ? e1 : e0;
+    f.near_body = side(n.body);
+    f.far_body = side(o.body);
+    if (f.near_body < 0 || f.near_body == f.far_body) return std::nullopt;  // constant, or one body with itself
+    f.near_point = n.point;
+    f.far_point = f.far_body < 0 ? Eigen::Vector3d(bodies[static_cast<std::size_t>(o.body)].world_T_body * o.point)
+                                 : o.point;
+    f.distance = rel.kind == Predicate::kDistance ? rel.value.value_or(0.0) : 0.0;
+    return f;
+  };
+  const std::optional<Fact> f1 = fact(r1);
+  std::optional<Fact> f2 = fact(r2);
+  if (!f1 || !f2) return false;
+  if (f2->near_body != f1->near_body) {  // the same two sides, named the other way round
+    if (f2->far_body != f1->near_body || f1->far_body != f2->near_body) return false;
+    std::swap(f2->near_body, f2->far_body);
+    std::swap(f2->near_point, f2->far_point);
+  } else if (f2->far_body != f1->far_body) {
+    return false;
+  }
+  const double sides[4] = {f1->distance, (f1->far_point - f2->far_point).norm(), f2->distance,
+                           (f1->near_point - f2->near_point).norm()};
+  double sum = 0.0, longest = 0.0;
+  for (double x : sides) {
+    if (!std::isfinite(x) || !(x <= internal::kMaxMagnitude)) return false;
+    sum += x;
+    longest = std::max(longest, x);
+  }
+  const double slack = 2.0 * ctx.options.residual_tolerance *
+                       (ctx.scales[static_cast<std::size_t>(r1)] + ctx.scales[static_cast<std::size_t>(r2)]);
+  const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * sum;
+  return longest - (sum - longest) > 2.0 * slack + rounding;
+}
+
+// A pair of `relations` whose distances cannot add up (DistancesCannotAddUp),
+// looked for from the relations at positions `open` (in that order, the
+// worst misfit first) against every relation sharing a moving body with
+// each: the conflict read off the failed placement with no search. Each
+// relation of such a pair holds on its own (two points of different sides
+// at a distance >= 0), so the pair is an irreducible conflict, and none
+// smaller exists unless a relation on its own cannot hold, which needs its
+// entities on one rigid side (`relations` must have none such).
+std::optional<std::vector<int>> ProvenPair(const Context& ctx, const std::vector<int>& relations,
+                                           const std::vector<int>& open) {
+  std::vector<std::vector<int>> by_body(ctx.problem.bodies().size());
+  auto side = [&](const Entity& e) { return ctx.problem.bodies()[static_cast<std::size_t>(e.body)].fixed ? -1 : e.body; };
+  for (int r : relations) {
+    const Relation& rel = ctx.problem.relations()[static_cast<std::size_t>(r)];
+    bool one_side = true;
+    for (const Entity& e : rel.arguments) one_side = one_side && side(e) == side(rel.arguments.front());
+    if (one_side) return std::nullopt;  // a relation within one rigid side: it may fail on its own
+    for (int b : MovingBodiesOf(ctx.problem, r)) by_body[static_cast<std::size_t>(b)].push_back(r);
+  }
+  for (int k : open) {
+    const int r = relations[static_cast<std::size_t>(k)];
+    const Relation& rel = ctx.problem.relations()[static_cast<std::size_t>(r)];
+    if (rel.kind != Predicate::kCoincident && rel.kind != Predicate::kDistance) continue;
+    for (int b : MovingBodiesOf(ctx.problem, r)) {
+      for (int other : by_body[static_cast<std::size_t>(b)]) {
+        if (other != r && DistancesCannotAddUp(ctx, r, other)) return std::vector<int>{std::min(r, other), std::max(r, other)};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// Positions in `compiled.relations()` of the relations that do not hold,
+// the largest of `residuals` (parallel to them) first.
+std::vector<int> OpenByMisfit(const CompiledProblem& compiled, const Context& ctx, const std::vector<double>& residuals) {
+  const std::vector<double> errors = compiled.LengthErrors(ctx.scales);
+  std::vector<int> open;
+  for (std::size_t k = 0; k < errors.size(); ++k) {
+    if (!(errors[k] <= ctx.options.residual_tolerance * ctx.scales[static_cast<std::size_t>(compiled.relations()[k])])) {
+      open.push_back(static_cast<int>(k));
+    }
+  }
+  std::stable_sort(open.begin(), open.end(), [&](int a, int b) {
+    return residuals[static_cast<std::size_t>(a)] > residuals[static_cast<std::size_t>(b)];
+  });
+  return open;
+}
+
 // Whether `conflict` is shown inconsistent. A relation between fixed bodies
 // that does not hold is certain. Otherwise the set lies on one moving body
 // or on two bodies in all (kEvidenceBodies), holds at most
@@ -507,6 +620,10 @@ bool ShownInconsistent(const Context& ctx, const std::vector<int>& conflict, con
     }
   }
   if (moving > 1 && touched.size() > static_cast<std::size_t>(kEvidenceBodies)) return false;
+  // Two point relations whose distances cannot add up: proven, no search.
+  for (const Component& comp : comps) {
+    if (comp.relations.size() == 2 && DistancesCannotAddUp(ctx, comp.relations[0], comp.relations[1])) return true;
+  }
   SolverOptions thorough = ctx.options;
   thorough.num_starts = std::max(ctx.options.num_starts, 8);
   thorough.place_sequentially = true;
@@ -637,18 +754,13 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     std::optional<std::vector<int>> early_conflict;
     const std::function<bool()> probe = [&] {
       const std::vector<double> residuals = compiled.RelationResiduals();
-      const std::vector<double> errors = compiled.LengthErrors(ctx.scales);
       // From each of the worst few relations left open (a placement leaves
       // a conflict's misfit where it is met, and a cycle's where it closes).
-      std::vector<int> open;
-      for (std::size_t k = 0; k < errors.size(); ++k) {
-        if (!(errors[k] <= options.residual_tolerance * ctx.scales[static_cast<std::size_t>(comp.relations[k])])) {
-          open.push_back(static_cast<int>(k));
-        }
+      std::vector<int> open = OpenByMisfit(compiled, ctx, residuals);
+      if (auto pair = ProvenPair(ctx, comp.relations, open)) {
+        early_conflict = std::move(*pair);
+        return true;
       }
-      std::stable_sort(open.begin(), open.end(), [&](int a, int b) {
-        return residuals[static_cast<std::size_t>(a)] > residuals[static_cast<std::size_t>(b)];
-      });
       if (open.size() > static_cast<std::size_t>(kProbeSeeds)) open.resize(static_cast<std::size_t>(kProbeSeeds));
       for (int from : open) {
         std::vector<int> conflict = FindConflict(ctx, comp.relations, residuals, state, kProbeRelations, from);
@@ -701,6 +813,7 @@ Summary SolveValidated(const Problem& problem, const SolverOptions& options) {
     if (!starts.solved && options.find_conflicts) {
       const std::vector<double> residuals = compiled.RelationResiduals();
       const std::size_t max_prefix = comp.relations.size() > kProbeMinRelations ? kFinalPrefixRelations : SIZE_MAX;
+      if (!early_conflict) early_conflict = ProvenPair(ctx, comp.relations, OpenByMisfit(compiled, ctx, residuals));
       std::vector<int> conflict =
           early_conflict ? *early_conflict : FindConflict(ctx, comp.relations, residuals, state, max_prefix);
       const bool tested = conflict.size() < comp.relations.size();  // not the whole-component fallback

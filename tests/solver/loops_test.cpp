@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include "solver/loop_families.hpp"
@@ -260,6 +261,82 @@ TEST(Loops, PlantedConflictOnARingIsExactlyThePair) {
     const Summary s = Solve(f.problem, one);
     EXPECT_EQ(s.status, SolveStatus::kInconsistent) << "seed " << seed << ": " << s.message;
     EXPECT_EQ(s.conflicts, (std::vector<int>{coincident, distance})) << "seed " << seed << ": " << s.message;
+  }
+}
+
+// The free motions of a body as twists at the world origin (rotation, then
+// the velocity of the point at the origin), one column each.
+Eigen::MatrixXd Twists(const BodySolution& body) {
+  Eigen::MatrixXd t(6, static_cast<Eigen::Index>(body.free_motions.size()));
+  for (std::size_t k = 0; k < body.free_motions.size(); ++k) {
+    const FreeMotion& m = body.free_motions[k];
+    Eigen::Matrix<double, 6, 1> c;
+    if (m.kind == MotionKind::kTranslation) {
+      c << Vector3d::Zero(), m.direction;
+    } else {
+      c << m.direction, m.direction.cross(-m.point) + m.pitch * m.direction;
+    }
+    t.col(static_cast<Eigen::Index>(k)) = c;
+  }
+  return t;
+}
+
+int Rank(const Eigen::MatrixXd& m) {
+  if (m.cols() == 0) return 0;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
+  const auto& s = svd.singularValues();
+  int rank = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > 1e-6 * s[0];
+  return rank;
+}
+
+// Trees (the benchmark's, 40 bodies: 240 columns, past the dense limit) are
+// diagnosed joint by joint; the dense SVD of the whole Jacobian must agree:
+// every body's DOF (the known one: min(depth, 6) for hinges, 0 welded), the
+// same space of free motions (named in another basis where a body has two
+// to five), and no relation called redundant. With a relation given twice,
+// the copy and the original are the redundant pair.
+TEST(Loops, TreesAreDiagnosedJointByJointAsTheDenseSvdDoes) {
+  for (bench::Joint joint : {bench::Joint::kHinged, bench::Joint::kWelded}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const bench::Chain c = bench::MakeFamily(bench::Family::kTree, joint, 40, bench::Variant::kFull,
+                                               bench::kNoises[2], seed);
+      for (bool repeat : {false, true}) {
+        Problem p = bench::ToTenon(c);
+        std::vector<int> expected;
+        if (repeat) {
+          Relation copy = p.relations()[30];
+          copy.label = "repeated";
+          expected = {30, p.AddRelation(copy)};
+        }
+        SolverOptions tree;
+        tree.num_starts = 1;
+        SolverOptions dense = tree;
+        dense.max_dense_columns = 100000;
+        const Summary st = Solve(p, tree);
+        const Summary sd = Solve(p, dense);
+        const std::string what = std::string(joint == bench::Joint::kHinged ? "hinged" : "welded") + " tree, seed " +
+                                 std::to_string(seed) + (repeat ? ", a relation repeated" : "");
+        ASSERT_EQ(st.status, SolveStatus::kSolved) << what << ": " << st.message;
+        ASSERT_EQ(sd.status, SolveStatus::kSolved) << what << ": " << sd.message;
+        EXPECT_TRUE(st.diagnosis_complete) << what;
+        EXPECT_EQ(st.redundant, expected) << what;
+        EXPECT_EQ(sd.redundant, expected) << what;
+        for (std::size_t i = 1; i < st.bodies.size(); ++i) {
+          const BodySolution& bt = st.bodies[i];
+          const BodySolution& bd = sd.bodies[i];
+          EXPECT_EQ(bt.dof, c.known_dof[i]) << what << ", " << bt.name;
+          EXPECT_EQ(bd.dof, c.known_dof[i]) << what << ", " << bd.name;
+          ASSERT_EQ(bt.free_motions.size(), static_cast<std::size_t>(bt.dof)) << what << ", " << bt.name;
+          // The poses differ by rounding: both bases span one space there.
+          const Eigen::MatrixXd a = Twists(bt), b = Twists(bd);
+          Eigen::MatrixXd both(6, a.cols() + b.cols());
+          both << a, b;
+          EXPECT_EQ(Rank(a), bt.dof) << what << ", " << bt.name;
+          EXPECT_EQ(Rank(both), bt.dof) << what << ", " << bt.name << ": the free motions differ";
+        }
+      }
+    }
   }
 }
 

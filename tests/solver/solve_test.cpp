@@ -303,6 +303,44 @@ TEST(Solve, IncompatibleOffsetsAreInconsistentWithExactlyTheConflictingPair) {
   EXPECT_FALSE(s.relations[1].satisfied && s.relations[3].satisfied);
 }
 
+// A coincident point and a distance between the same two rigid sides:
+// with |r - a| = 1 on one side and |s - b| = 0.5 on the other, the distance
+// |r - s| can be anything from 0.5 to 1.5 while a and b coincide. Inside, it
+// is solved; outside, the pair is the conflict (distances that cannot add
+// up, between two moving bodies, and between a moving body and two fixed
+// ones, the world's side).
+TEST(Solve, ACoincidentPointAndADistanceConflictExactlyWhenTheyCannotAddUp) {
+  for (bool world : {false, true}) {
+    for (double d : {0.2, 0.7, 1.2, 1.8}) {
+      Builder b;
+      const int base = b.p.AddBody("base", Pose::Identity(), true);
+      const int post = world ? b.p.AddBody("post", MakePose({3, 0, 0}), true)
+                             : b.p.AddBody("post", MakePose({0.2, 0.1, 1.0}, 0.4, kX));
+      const int part = b.p.AddBody("part", MakePose({1.5, 0.3, 0.2}, 0.3, kZ));
+      if (!world) {
+        b.Add(Predicate::kCoincident, {Entity::MakePoint(post, Vector3d::Zero()), Entity::MakePoint(base, Vector3d(0, 0, 1))},
+              "post on base");
+      }
+      // a on the part meets b (on the base, or on the post); r on the part, s on the post.
+      const int side_b = world ? base : post;
+      const Vector3d b_point = world ? Vector3d(2.5, 0, 0) : Vector3d(0.5, 0, 0);
+      const Vector3d s_point = world ? Vector3d(0, 0, 0) : Vector3d(0.5, 0.5, 0);  // 0.5 from b either way
+      const int coincident = b.Add(Predicate::kCoincident, {Entity::MakePoint(part, Vector3d::Zero()),
+                                                            Entity::MakePoint(side_b, b_point)}, "a at b");
+      const int distance = b.Add(Predicate::kDistance, {Entity::MakePoint(part, Vector3d(0.6, 0.8, 0)),
+                                                        Entity::MakePoint(post, s_point)}, "r from s", {}, d);
+      const Summary s = Solve(b.p);
+      const std::string what = std::string(world ? "two fixed bodies" : "two moving bodies") + ", d " + std::to_string(d);
+      if (d > 0.5 && d < 1.5) {
+        ExpectAllSatisfied(s);
+      } else {
+        EXPECT_EQ(s.status, SolveStatus::kInconsistent) << what << ": " << s.message;
+        EXPECT_EQ(s.conflicts, (std::vector<int>{coincident, distance})) << what << ": " << s.message;
+      }
+    }
+  }
+}
+
 TEST(Solve, OpposedAndAlignedOnTheSameAxesConflict) {
   Builder b;
   const int base = b.p.AddBody("base", Pose::Identity(), true);
