@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "pose_error.hpp"
+#include "vector_math.hpp"
 
 namespace tenon::kinematics {
 namespace {
@@ -67,10 +68,11 @@ bool ClampUnit(double c, double& clamped_value, double& other, bool& clamped) {
 // The base joint's angles theta with  x sin(theta) - y cos(theta) = offset,
 // which put a point (x, y) on the plane `offset` away from the base axis, and
 // their cosines and sines (by the angle-sum formulas from the point's
-// direction and the asin, no cos or sin call). One angle when the point is on
-// the offset circle's edge; the reference when the point is on the axis and
-// the offset is zero (the base joint is free).
-int BaseAngles(double x, double y, double offset, double reference, double theta[2], double cos_theta[2],
+// direction phi = atan2(y, x), the caller's, and the asin; no cos or sin
+// call). One angle when the point is on the offset circle's edge; the
+// reference when the point is on the axis and the offset is zero (the base
+// joint is free; phi is then not used).
+int BaseAngles(double x, double y, double phi, double offset, double reference, double theta[2], double cos_theta[2],
                double sin_theta[2], bool& clamped) {
   const double r = std::sqrt(x * x + y * y);
   if (r <= kEdgeSlack * (1.0 + std::abs(offset))) {
@@ -85,7 +87,6 @@ int BaseAngles(double x, double y, double offset, double reference, double theta
   double cs = 0.0;
   if (!ClampUnit(offset / r, ss, cs, clamped)) return 0;
   const double s = std::asin(ss);
-  const double phi = std::atan2(y, x);
   const double cp = x / r;
   const double sp = y / r;
   theta[0] = phi + s;  // cos(phi + s), sin(phi + s)
@@ -100,7 +101,10 @@ int BaseAngles(double x, double y, double offset, double reference, double theta
 // Whether DH theta `theta` of joint `index` (0-based) has a value within the
 // joint's limits (as WrapIntoLimits would find it).
 bool Admits(const SerialArm& arm, int index, double theta) {
-  return arm.Admissible(index, theta - arm.Rows()[static_cast<std::size_t>(index)].offset);
+  const DhRow& row = arm.Rows()[static_cast<std::size_t>(index)];
+  const double q = theta - row.offset;
+  // The common case inline (within the limits, hence finite), as Admissible decides it.
+  return (q >= row.lower && q <= row.upper) || arm.Admissible(index, q);
 }
 
 // (c, s) scaled onto the unit circle (rounding only: the callers' pairs are
@@ -153,7 +157,8 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
   double cos1[2];
   double sin1[2];
   bool clamped1 = false;
-  const int n1 = BaseAngles(p5.x(), p5.y(), offset, reference[0], theta1, cos1, sin1, clamped1);
+  const int n1 =
+      BaseAngles(p5.x(), p5.y(), std::atan2(p5.y(), p5.x()), offset, reference[0], theta1, cos1, sin1, clamped1);
   for (int i1 = 0; i1 < n1; ++i1) {
     const double c1 = cos1[i1];
     const double s1 = sin1[i1];
@@ -236,6 +241,16 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
 // theta4 -> theta4 + pi, theta6 -> theta6 + pi (the third column's and the
 // product's signs flip), so one atan2 each serves both away from the wrist
 // singularity.
+//
+// No angle is an argument of a later step: each step goes on from the
+// cosines and sines it has at hand, and the inverse functions only give the
+// answer's angles. So they are taken together, in batches (detail::Atan2Many,
+// AcosMany: two a call where the vector library is there): the wrist point's
+// direction with the forearm's angle beta; the two shoulders' elbow acos;
+// the elbows' theta2; the wrists' theta5, theta4 and theta6. Each batch is
+// after the early rejection its angles allow (theta1 and theta3 before
+// theta2, theta2 before the wrist), so the same branches are finished and
+// counted as before, in the same order.
 void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const Thetas& reference,
                          Candidates& out) {
   const auto& rows = arm.Rows();
@@ -246,96 +261,184 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
   const double d4 = rows[3].d;
   const double d6 = rows[5].d;
   const double forearm = std::sqrt(a3 * a3 + d4 * d4);
-  const double beta = std::atan2(d4, a3);
   const double cos_beta = a3 / forearm;
   const double sin_beta = d4 / forearm;
   const Eigen::Matrix3d& r06 = base_T_flange.linear();
   const Eigen::Vector3d wrist = base_T_flange.translation() - d6 * r06.col(2);
 
+  // The wrist point's direction phi and the forearm's beta.
+  double directions[2];
+  {
+    const double y[2] = {wrist.y(), d4};
+    const double x[2] = {wrist.x(), a3};
+    detail::Atan2Many(y, x, directions, 2);
+  }
+  const double beta = directions[1];
   double theta1[2];
   double cos1[2];
   double sin1[2];
   bool clamped1 = false;
-  const int n1 = BaseAngles(wrist.x(), wrist.y(), offset, reference[0], theta1, cos1, sin1, clamped1);
-  for (int i1 = 0; i1 < n1; ++i1) {
-    const double c1 = cos1[i1];
-    const double s1 = sin1[i1];
-    const double x = c1 * wrist.x() + s1 * wrist.y();
-    const double y = wrist.z() - d1;
-    double cos_phi = 0.0;
+  const int n1 = BaseAngles(wrist.x(), wrist.y(), directions[0], offset, reference[0], theta1, cos1, sin1, clamped1);
+
+  // Each shoulder's planar 2R problem: the elbow's cosine, then both acos.
+  struct Shoulder {
+    double x = 0.0;
+    double y = 0.0;
+    double cos_phi = 1.0;  // the acos argument (1 where the shoulder has no elbow: unused)
     double sin_phi_abs = 0.0;
-    bool clamped = clamped1;
-    if (!ClampUnit((x * x + y * y - a2 * a2 - forearm * forearm) / (2.0 * a2 * forearm), cos_phi, sin_phi_abs,
-                   clamped)) {
-      continue;
-    }
-    const double phi_abs = std::acos(cos_phi);
-    const double along = a2 + forearm * cos_phi;
-    // Every elbow of this shoulder exists, and each has two wrists: none
-    // is finished if theta1, theta3 or theta2 is out of the limits.
-    const bool skip = out.may_skip && !clamped;
+    bool clamped = false;
+    bool exists = false;
+  };
+  Shoulder shoulders[2];
+  double cos_phi[2] = {1.0, 1.0};
+  for (int i1 = 0; i1 < n1; ++i1) {
+    Shoulder& sh = shoulders[i1];
+    sh.x = cos1[i1] * wrist.x() + sin1[i1] * wrist.y();
+    sh.y = wrist.z() - d1;
+    sh.clamped = clamped1;
+    sh.exists = ClampUnit((sh.x * sh.x + sh.y * sh.y - a2 * a2 - forearm * forearm) / (2.0 * a2 * forearm),
+                          sh.cos_phi, sh.sin_phi_abs, sh.clamped);
+    cos_phi[i1] = sh.exists ? sh.cos_phi : 1.0;
+  }
+  double phi_abs[2];
+  detail::AcosMany(cos_phi, phi_abs, n1);
+
+  // The elbows (two a shoulder), theta3 and theta2's atan2 arguments; none
+  // is finished if theta1 or theta3 is out of the limits.
+  struct Elbow {
+    int shoulder = 0;
+    double sin_phi = 0.0;
+    double theta3 = 0.0;
+    double c2 = 0.0;  // cos and sin of theta2 up to a common factor
+    double s2 = 0.0;
+    bool skip = false;
+  };
+  Elbow elbows[4];
+  double elbow_y[4];
+  double elbow_x[4];
+  int n_elbows = 0;
+  for (int i1 = 0; i1 < n1; ++i1) {
+    const Shoulder& sh = shoulders[i1];
+    if (!sh.exists) continue;
+    const double along = a2 + forearm * sh.cos_phi;
+    // Every elbow of this shoulder exists, and each has two wrists.
+    const bool skip = out.may_skip && !sh.clamped;
     const bool admits1 = !skip || Admits(arm, 0, theta1[i1]);
     for (const double sign_phi : {1.0, -1.0}) {
-      const double sin_phi = sign_phi * sin_phi_abs;
-      const double theta3 = sign_phi * phi_abs - beta;
+      const double sin_phi = sign_phi * sh.sin_phi_abs;
+      const double theta3 = sign_phi * phi_abs[i1] - beta;
       if (skip && !(admits1 && Admits(arm, 2, theta3))) {
         out.skipped += 2;
         continue;
       }
       // theta2 = atan2(y, x) - atan2(forearm sin(phi), along), as one atan2.
       const double b = forearm * sin_phi;
-      double c2 = x * along + y * b;
-      double s2 = y * along - x * b;
-      const double theta2 = std::atan2(s2, c2);
-      if (skip && !Admits(arm, 1, theta2)) {
-        out.skipped += 2;
-        continue;
+      Elbow& e = elbows[n_elbows];
+      e = {i1, sin_phi, theta3, sh.x * along + sh.y * b, sh.y * along - sh.x * b, skip};
+      elbow_y[n_elbows] = e.s2;
+      elbow_x[n_elbows] = e.c2;
+      ++n_elbows;
+    }
+  }
+  double theta2[4];
+  detail::Atan2Many(elbow_y, elbow_x, theta2, n_elbows);
+
+  // Each elbow's wrist (none if theta2 is out of the limits): the atan2
+  // arguments of theta5, theta4 and theta6, or, at the wrist singularity,
+  // the two solutions themselves.
+  struct Wrist {
+    bool finished = false;
+    bool singular = false;
+    int first = 0;  // of its three angles in the batch
+    Thetas singular_theta[2];
+  };
+  Wrist wrists[4];
+  double wrist_y[12];
+  double wrist_x[12];
+  int n_wrist_angles = 0;
+  for (int e = 0; e < n_elbows; ++e) {
+    const Elbow& elbow = elbows[e];
+    const int i1 = elbow.shoulder;
+    if (elbow.skip && !Admits(arm, 1, theta2[e])) {
+      out.skipped += 2;
+      continue;
+    }
+    Wrist& w = wrists[e];
+    w.finished = true;
+    double c2 = elbow.c2;
+    double s2 = elbow.s2;
+    Normalise(c2, s2);
+    const double cos_phi_e = shoulders[i1].cos_phi;
+    const double c3 = cos_phi_e * cos_beta + elbow.sin_phi * sin_beta;
+    const double s3 = elbow.sin_phi * cos_beta - cos_phi_e * sin_beta;
+    const double c1 = cos1[i1];
+    const double s1 = sin1[i1];
+    // R03 = Rz(t1) Rx(90) Rz(t2 + t3) Rx(-90) = Rz(t1) Ry(-(t2 + t3)).
+    const double c23 = c2 * c3 - s2 * s3;
+    const double s23 = s2 * c3 + c2 * s3;
+    Eigen::Matrix3d r03;
+    r03 << c1 * c23, -s1, -c1 * s23,  //
+        s1 * c23, c1, -s1 * s23,      //
+        s23, 0.0, c23;
+    const Eigen::Matrix3d m = r03.transpose() * r06;
+    // Third column of Rz(t4) Ry(-t5) Rz(t6) is (-c4 s5, -s4 s5, c5).
+    const double s5_abs = std::sqrt(m(0, 2) * m(0, 2) + m(1, 2) * m(1, 2));
+    const double norm5 = std::sqrt(s5_abs * s5_abs + m(2, 2) * m(2, 2));
+    const double c5 = m(2, 2) / norm5;
+    if (s5_abs > kSingularSine) {
+      const double s5 = s5_abs / norm5;
+      const double c4 = -m(0, 2) / s5_abs;
+      const double s4 = -m(1, 2) / s5_abs;
+      // Rz(theta6) = Ry(theta5) Rz(-theta4) M: theta6 from the whole
+      // matrix, so that it stays exact as the wrist nears its singularity.
+      // Only the first column of the product is needed.
+      const double u0 = c4 * m(0, 0) + s4 * m(1, 0);  // Rz(-theta4) M, column 0
+      const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
+      w.first = n_wrist_angles;
+      const double y[3] = {s5_abs, s4, u1};                     // theta5, theta4, theta6
+      const double x[3] = {m(2, 2), c4, c5 * u0 + s5 * m(2, 0)};
+      for (int k = 0; k < 3; ++k) {
+        wrist_y[n_wrist_angles] = y[k];
+        wrist_x[n_wrist_angles] = x[k];
+        ++n_wrist_angles;
       }
-      Normalise(c2, s2);
-      const double c3 = cos_phi * cos_beta + sin_phi * sin_beta;
-      const double s3 = sin_phi * cos_beta - cos_phi * sin_beta;
-      // R03 = Rz(t1) Rx(90) Rz(t2 + t3) Rx(-90) = Rz(t1) Ry(-(t2 + t3)).
-      const double c23 = c2 * c3 - s2 * s3;
-      const double s23 = s2 * c3 + c2 * s3;
-      Eigen::Matrix3d r03;
-      r03 << c1 * c23, -s1, -c1 * s23,  //
-          s1 * c23, c1, -s1 * s23,      //
-          s23, 0.0, c23;
-      const Eigen::Matrix3d m = r03.transpose() * r06;
-      // Third column of Rz(t4) Ry(-t5) Rz(t6) is (-c4 s5, -s4 s5, c5).
-      const double s5_abs = std::sqrt(m(0, 2) * m(0, 2) + m(1, 2) * m(1, 2));
-      const double norm5 = std::sqrt(s5_abs * s5_abs + m(2, 2) * m(2, 2));
-      const double c5 = m(2, 2) / norm5;
-      if (s5_abs > kSingularSine) {
-        const double theta5 = std::atan2(s5_abs, m(2, 2));
-        const double s5 = s5_abs / norm5;
-        const double c4 = -m(0, 2) / s5_abs;
-        const double s4 = -m(1, 2) / s5_abs;
-        const double theta4 = std::atan2(s4, c4);
-        // Rz(theta6) = Ry(theta5) Rz(-theta4) M: theta6 from the whole
-        // matrix, so that it stays exact as the wrist nears its singularity.
-        // Only the first column of the product is needed.
-        const double u0 = c4 * m(0, 0) + s4 * m(1, 0);  // Rz(-theta4) M, column 0
-        const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
+    } else {
+      // Singular wrist: theta4 is free and takes the reference; theta6
+      // makes up the sum (both signs of the vanishing theta5 kept).
+      w.singular = true;
+      const double theta4 = reference[3];
+      const double c4 = std::cos(theta4);
+      const double s4 = std::sin(theta4);
+      const double u0 = c4 * m(0, 0) + s4 * m(1, 0);
+      const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
+      for (int k = 0; k < 2; ++k) {
+        const double sign = k == 0 ? 1.0 : -1.0;
+        const double theta5 = std::atan2(sign * s5_abs, m(2, 2));
+        const double s5 = sign * s5_abs / norm5;
         const double theta6 = std::atan2(u1, c5 * u0 + s5 * m(2, 0));
-        out.Add({theta1[i1], theta2, theta3, theta4, theta5, theta6}, clamped);
-        out.Add({theta1[i1], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi}, clamped);
-      } else {
-        // Singular wrist: theta4 is free and takes the reference; theta6
-        // makes up the sum (both signs of the vanishing theta5 kept).
-        const double theta4 = reference[3];
-        const double c4 = std::cos(theta4);
-        const double s4 = std::sin(theta4);
-        const double u0 = c4 * m(0, 0) + s4 * m(1, 0);
-        const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
-        for (const double sign : {1.0, -1.0}) {
-          const double theta5 = std::atan2(sign * s5_abs, m(2, 2));
-          const double s5 = sign * s5_abs / norm5;
-          const double theta6 = std::atan2(u1, c5 * u0 + s5 * m(2, 0));
-          out.Add({theta1[i1], theta2, theta3, theta4, theta5, theta6}, clamped);
-        }
+        w.singular_theta[k] = {theta1[i1], theta2[e], elbow.theta3, theta4, theta5, theta6};
       }
     }
+  }
+  double wrist_angles[12];
+  detail::Atan2Many(wrist_y, wrist_x, wrist_angles, n_wrist_angles);
+
+  for (int e = 0; e < n_elbows; ++e) {
+    const Wrist& w = wrists[e];
+    if (!w.finished) continue;
+    const Elbow& elbow = elbows[e];
+    const bool clamped = shoulders[elbow.shoulder].clamped;
+    if (w.singular) {
+      out.Add(w.singular_theta[0], clamped);
+      out.Add(w.singular_theta[1], clamped);
+      continue;
+    }
+    const double theta5 = wrist_angles[w.first];
+    const double theta4 = wrist_angles[w.first + 1];
+    const double theta6 = wrist_angles[w.first + 2];
+    const double t1 = theta1[elbow.shoulder];
+    out.Add({t1, theta2[e], elbow.theta3, theta4, theta5, theta6}, clamped);
+    out.Add({t1, theta2[e], elbow.theta3, theta4 + kPi, -theta5, theta6 + kPi}, clamped);
   }
 }
 

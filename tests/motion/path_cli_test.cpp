@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -88,6 +89,40 @@ TEST(MotionCli, BadStepOrNoArmIsBadInput) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("no robot arm"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
+}
+
+// Issue 11 item 6 through the command: each bad robot section of the corpus
+// (tests/data/bad, whose messages the loader's test checks) exits 2 from
+// `tenon plan --commands` and `tenon path`, before any planning, with the
+// place (file:line:col) and the key of the robot section, and no output.
+TEST(MotionCli, BadRobotSectionExitsTwoLocated) {
+  const std::pair<const char*, const char*> files[] = {
+      {"119-dh-not-finite.yaml", "robot.arm.dh[1].d: must be a finite number"},
+      {"120-dh-limits-reversed.yaml", "robot.arm.dh[0].limits: the range is empty"},
+      {"121-unknown-arm.yaml", "robot.arm: unknown arm `kuka-kr6`"},
+      {"122-base-not-rigid.yaml", "robot.base.matrix: not a rigid transform"},
+      {"123-base-quaternion-not-unit.yaml", "robot.base.rotation: not a unit quaternion"},
+  };
+  for (const auto& [name, message] : files) {
+    const std::string file = std::string(TENON_SOURCE_DIR) + "/tests/data/bad/" + name;
+    for (const std::string& command : {"plan " + file + " --commands", "path " + file + " --step 1"}) {
+      SCOPED_TRACE(command);
+      const Outcome r = Tenon(command + " --answers no");
+      EXPECT_EQ(r.status, 2) << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+      // "error: FILE:LINE:COL: robot...."
+      const std::string located = "error: " + file + ":";
+      ASSERT_EQ(r.err.rfind(located, 0), 0u) << r.err;
+      std::size_t at = located.size();
+      for (int field = 0; field < 2; ++field) {
+        const std::size_t digits = r.err.find_first_not_of("0123456789", at);
+        ASSERT_NE(digits, at) << "line and column: " << r.err;
+        ASSERT_EQ(r.err[digits], ':') << r.err;
+        at = digits + 1;
+      }
+      EXPECT_EQ(r.err.compare(at, std::string(message).size() + 1, " " + std::string(message)), 0) << r.err;
+    }
+  }
 }
 
 TEST(MotionCli, PlanPrintsTheOrderItAddedWhenATaskClearsTheWay) {
