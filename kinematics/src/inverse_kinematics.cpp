@@ -232,6 +232,21 @@ void SolveThreeParallel(const SerialArm& arm, const Pose& base_T_flange, const T
   }
 }
 
+// Up to N atan2 arguments gathered for one batched call (detail::Atan2Many).
+template <int N>
+struct Atan2Batch {
+  double y[N];
+  double x[N];
+  int count = 0;
+  // Adds atan2(y, x); returns where its angle will be.
+  int Add(double y_value, double x_value) {
+    y[count] = y_value;
+    x[count] = x_value;
+    return count++;
+  }
+  void Evaluate(double* angles) const { detail::Atan2Many(y, x, angles, count); }
+};
+
 // PUMA type (Paul, Shimano and Mayer 1981; Craig, ch. 4), in DH thetas. The
 // wrist centre (origin of frame 4, where axes 4, 5 and 6 meet) lies d6 back
 // along the tool's z and depends on theta1-3 only: theta1 from its lateral
@@ -267,12 +282,11 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
   const Eigen::Vector3d wrist = base_T_flange.translation() - d6 * r06.col(2);
 
   // The wrist point's direction phi and the forearm's beta.
+  Atan2Batch<2> direction_batch;
+  direction_batch.Add(wrist.y(), wrist.x());
+  direction_batch.Add(d4, a3);
   double directions[2];
-  {
-    const double y[2] = {wrist.y(), d4};
-    const double x[2] = {wrist.x(), a3};
-    detail::Atan2Many(y, x, directions, 2);
-  }
+  direction_batch.Evaluate(directions);
   const double beta = directions[1];
   double theta1[2];
   double cos1[2];
@@ -314,9 +328,7 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
     bool skip = false;
   };
   Elbow elbows[4];
-  double elbow_y[4];
-  double elbow_x[4];
-  int n_elbows = 0;
+  Atan2Batch<4> theta2_batch;  // one a elbow, in the same order
   for (int i1 = 0; i1 < n1; ++i1) {
     const Shoulder& sh = shoulders[i1];
     if (!sh.exists) continue;
@@ -333,15 +345,14 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
       }
       // theta2 = atan2(y, x) - atan2(forearm sin(phi), along), as one atan2.
       const double b = forearm * sin_phi;
-      Elbow& e = elbows[n_elbows];
-      e = {i1, sin_phi, theta3, sh.x * along + sh.y * b, sh.y * along - sh.x * b, skip};
-      elbow_y[n_elbows] = e.s2;
-      elbow_x[n_elbows] = e.c2;
-      ++n_elbows;
+      const double c2 = sh.x * along + sh.y * b;
+      const double s2 = sh.y * along - sh.x * b;
+      elbows[theta2_batch.Add(s2, c2)] = {i1, sin_phi, theta3, c2, s2, skip};
     }
   }
+  const int n_elbows = theta2_batch.count;
   double theta2[4];
-  detail::Atan2Many(elbow_y, elbow_x, theta2, n_elbows);
+  theta2_batch.Evaluate(theta2);
 
   // Each elbow's wrist (none if theta2 is out of the limits): the atan2
   // arguments of theta5, theta4 and theta6, or, at the wrist singularity,
@@ -353,9 +364,7 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
     Thetas singular_theta[2];
   };
   Wrist wrists[4];
-  double wrist_y[12];
-  double wrist_x[12];
-  int n_wrist_angles = 0;
+  Atan2Batch<12> wrist_batch;
   for (int e = 0; e < n_elbows; ++e) {
     const Elbow& elbow = elbows[e];
     const int i1 = elbow.shoulder;
@@ -394,14 +403,9 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
       // Only the first column of the product is needed.
       const double u0 = c4 * m(0, 0) + s4 * m(1, 0);  // Rz(-theta4) M, column 0
       const double u1 = -s4 * m(0, 0) + c4 * m(1, 0);
-      w.first = n_wrist_angles;
-      const double y[3] = {s5_abs, s4, u1};                     // theta5, theta4, theta6
-      const double x[3] = {m(2, 2), c4, c5 * u0 + s5 * m(2, 0)};
-      for (int k = 0; k < 3; ++k) {
-        wrist_y[n_wrist_angles] = y[k];
-        wrist_x[n_wrist_angles] = x[k];
-        ++n_wrist_angles;
-      }
+      w.first = wrist_batch.Add(s5_abs, m(2, 2));  // theta5
+      wrist_batch.Add(s4, c4);                      // theta4
+      wrist_batch.Add(u1, c5 * u0 + s5 * m(2, 0));  // theta6
     } else {
       // Singular wrist: theta4 is free and takes the reference; theta6
       // makes up the sum (both signs of the vanishing theta5 kept).
@@ -421,7 +425,7 @@ void SolveSphericalWrist(const SerialArm& arm, const Pose& base_T_flange, const 
     }
   }
   double wrist_angles[12];
-  detail::Atan2Many(wrist_y, wrist_x, wrist_angles, n_wrist_angles);
+  wrist_batch.Evaluate(wrist_angles);
 
   for (int e = 0; e < n_elbows; ++e) {
     const Wrist& w = wrists[e];
