@@ -49,7 +49,7 @@ std::vector<Step> Steps(const tenon::Workspace& ws, const ta::GeometricModel& mo
   for (const int t : plan.sequence) {
     Step s;
     s.task = t;
-    s.node = plan.network.nodes[static_cast<std::size_t>(t)].subgoals.front();
+    s.node = plan.network.Goal(t).subgoals.front();
     s.mating = plan.goals[static_cast<std::size_t>(t)].mating;
     const int mover = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(t)].first);
     const int receiver = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(t)].second);

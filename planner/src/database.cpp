@@ -133,7 +133,7 @@ std::vector<FeatureId> Database::Sense(int object_index) {
 }
 
 std::vector<int> GoalNetwork::Candidates(int t) const {
-  const GoalNode& goal = nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])];
+  const ObjectGoal& goal = Goal(t);
   std::vector<int> out = goal.subgoals.ToVector();
   out.insert(out.end(), goal.choice_points.begin(), goal.choice_points.end());
   std::sort(out.begin(), out.end(), [&](int a, int b) {

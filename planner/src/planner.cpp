@@ -131,10 +131,10 @@ void BuildOperatorStructures(GoalNetwork& net, const Database& db) {
 /// the others wait among the choice points, best first.
 void SelectSubgoals(GoalNetwork& net, Presenter& presenter) {
   for (std::size_t t = 0; t < net.object_goals.size(); ++t) {
-    GoalNode& goal = net.Goal(static_cast<int>(t));
+    ObjectGoal& goal = net.Goal(static_cast<int>(t));
     std::vector<int> order = net.Candidates(static_cast<int>(t));
     SortByPreference(net, order);
-    goal.rules_applied.emplace_back("make-guess");
+    net.GoalNodeOf(static_cast<int>(t)).rules_applied.emplace_back("make-guess");
     if (goal.subgoals.size() > 1) presenter.Guess(static_cast<int>(t), order[0]);
     goal.subgoals = {order[0]};
     goal.choice_points.assign(order.begin() + 1, order.end());
@@ -323,7 +323,7 @@ void ReportPlan(const Workspace& ws, const Database& db, const SearchOutcome& be
   result.sequence = best.order;
   for (std::size_t t = 0; t < ws.tasks.size(); ++t) {
     const int node_index = best.choice[t];
-    GoalNode& goal = net.Goal(static_cast<int>(t));
+    ObjectGoal& goal = net.Goal(static_cast<int>(t));
     const GoalNode& chosen = net.nodes[static_cast<std::size_t>(node_index)];
     std::vector<int> all = net.Candidates(static_cast<int>(t));
     SortByPreference(net, all);

@@ -119,7 +119,7 @@ void Presenter::Candidates(const std::vector<std::size_t>& possibilities,
   trace_.Line("After applying the constraints associated with the operations the feature level subgoals "
               "for each object level goal along with its confidence rate are:");
   for (std::size_t t = 0; t < ws_.tasks.size(); ++t) {
-    const GoalNode& goal = net_.Goal(static_cast<int>(t));
+    const ObjectGoal& goal = net_.Goal(static_cast<int>(t));
     trace_.Line("Object Level Goal: " + goal.description + ". (" + std::to_string(goal.subgoals.size()) + " of " +
                 std::to_string(possibilities[t]) + " pairings pass the operation constraints)");
     for (int s : goal.subgoals) trace_.Line("  " + Description(s) + "  " + Num(net_.nodes[static_cast<std::size_t>(s)].confidence));

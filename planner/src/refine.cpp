@@ -84,36 +84,37 @@ std::size_t Refiner::Pairings(const Task& task, Visit visit) const {
 void Refiner::BuildGoals(const std::vector<std::vector<int>>& preceding) {
   const std::size_t n = ws_.tasks.size();
   for (std::size_t t = 0; t < n; ++t) {
-    GoalNode goal;
-    goal.description = GoalDescription(ws_.tasks[t]);
-    goal.level = GoalNode::Level::kObject;
-    goal.node_type = GoalNode::NodeType::kOr;
-    goal.task = static_cast<int>(t);
-    goal.operation = ws_.tasks[t].operation;
-    for (int p : preceding[t]) goal.preceding.push_back(p);
+    GoalNode node;
+    node.level = GoalNode::Level::kObject;
+    node.node_type = GoalNode::NodeType::kOr;
+    node.task = static_cast<int>(t);
+    node.operation = ws_.tasks[t].operation;
     net_.object_goals.push_back(static_cast<int>(net_.nodes.size()));
-    net_.nodes.push_back(std::move(goal));
+    net_.nodes.push_back(std::move(node));
+    ObjectGoal& goal = net_.goals.emplace_back();
+    goal.description = GoalDescription(ws_.tasks[t]);
+    for (int p : preceding[t]) goal.preceding.push_back(p);
   }
   for (std::size_t t = 0; t < n; ++t)
     for (int p : preceding[t]) net_.Goal(p).successors.push_back(static_cast<int>(t));
 }
 
-std::vector<MatingPair> Refiner::Admitted(int t) {
+std::size_t Refiner::Admit(int t, std::vector<bool>& admits) {
   const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
-  std::vector<MatingPair> admitted;  // the admitted pairings, flattened
+  std::size_t count = 0;
   possibilities_[static_cast<std::size_t>(t)] = Pairings(task, [&](const std::vector<MatingPair>& mating) {
-    const bool admits = rules_.Admits(task.operation, mating, db_, ws_.tolerances);
-    if (explain_) Remember(t, mating, admits);
-    if (admits) admitted.insert(admitted.end(), mating.begin(), mating.end());
+    const bool admitted = rules_.Admits(task.operation, mating, db_, ws_.tolerances);
+    if (explain_) Remember(t, mating, admitted);
+    admits.push_back(admitted);
+    count += admitted;
   });
-  return admitted;
+  return count;
 }
 
-void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
+void Refiner::AddCandidates(int t, const std::vector<bool>& admits, std::size_t first, std::size_t count) {
   const Task& task = ws_.tasks[static_cast<std::size_t>(t)];
   const int goal = net_.object_goals[static_cast<std::size_t>(t)];
   const std::size_t width = PairingWidth(task.operation);
-  const std::size_t count = admitted.size() / width;
   std::vector<int> accepted;
   accepted.reserve(count);
   // Profile sizes by feature, looked up once a task: a feature is in many
@@ -133,13 +134,15 @@ void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
     if (std::isnan(s)) s = db_.feature(f).ProfileSize();
     return s;
   };
-  for (std::size_t i = 0; i < count; ++i) {
+  // The pairings again, in the same order: those admitted become nodes.
+  std::size_t pairing = first, i = 0;
+  Pairings(task, [&](const std::vector<MatingPair>& mating) {
+    if (!admits[pairing++]) return;
     GoalNode& node = net_.nodes.emplace_back();
     node.level = GoalNode::Level::kFeature;
     node.node_type = width > 1 ? GoalNode::NodeType::kAnd : GoalNode::NodeType::kOr;
     node.parent = goal;
-    node.mating.assign(admitted.begin() + static_cast<std::ptrdiff_t>(i * width),
-                       admitted.begin() + static_cast<std::ptrdiff_t>((i + 1) * width));
+    node.mating.assign(mating.begin(), mating.end());
     node.task = t;
     node.operation = task.operation;
     node.enumeration_index = static_cast<int>(i);
@@ -149,8 +152,9 @@ void Refiner::AddCandidates(int t, const std::vector<MatingPair>& admitted) {
     node.rules_applied.emplace_back("operation-constraints");
     node.confidence = 1.0 / static_cast<double>(count);
     accepted.push_back(static_cast<int>(net_.nodes.size()) - 1);
-  }
-  net_.nodes[static_cast<std::size_t>(goal)].subgoals = std::move(accepted);
+    ++i;
+  });
+  net_.Goal(t).subgoals = std::move(accepted);
   net_.nodes[static_cast<std::size_t>(goal)].rules_applied.emplace_back("operation-constraints");
 }
 
@@ -188,18 +192,18 @@ std::string Refiner::Enumerate() {
   const std::size_t n = ws_.tasks.size();
   possibilities_.assign(n, 0);
   remarks_.assign(n, {});
-  // Every task's admitted pairings first, so that the network grows once.
-  std::vector<std::vector<MatingPair>> admitted(n);
+  // Every task's pairings are judged first, a bit each, so that the
+  // network grows once; then the admitted ones become nodes.
+  std::vector<bool> admits;
+  std::vector<std::size_t> first(n), count(n);
   std::size_t total = 0;
   for (std::size_t t = 0; t < n; ++t) {
-    admitted[t] = Admitted(static_cast<int>(t));
-    total += admitted[t].size() / PairingWidth(ws_.tasks[t].operation);
+    first[t] = admits.size();
+    count[t] = Admit(static_cast<int>(t), admits);
+    total += count[t];
   }
   net_.nodes.reserve(net_.nodes.size() + total);
-  for (std::size_t t = 0; t < n; ++t) {
-    AddCandidates(static_cast<int>(t), admitted[t]);
-    std::vector<MatingPair>().swap(admitted[t]);
-  }
+  for (std::size_t t = 0; t < n; ++t) AddCandidates(static_cast<int>(t), admits, first[t], count[t]);
   for (std::size_t t = 0; t < n; ++t)
     if (net_.Goal(static_cast<int>(t)).subgoals.empty()) return NoCandidate(static_cast<int>(t));
   return {};

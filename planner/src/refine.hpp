@@ -39,13 +39,13 @@ class Refiner {
   const std::vector<std::vector<Remark>>& remarks() const { return remarks_; }
 
  private:
-  /// Task t's pairings that the rules admit, flattened (Pairs() mating
-  /// pairs each), in enumeration order; counts the possibilities and keeps
-  /// the remarks.
-  std::vector<MatingPair> Admitted(int t);
-  /// Adds task t's feature-level subgoals, one per admitted pairing, each at
-  /// the same confidence.
-  void AddCandidates(int t, const std::vector<MatingPair>& admitted);
+  /// Judges task t's pairings in enumeration order, appending to `admits`
+  /// whether the rules admit each; counts the possibilities, keeps the
+  /// remarks, and returns how many were admitted.
+  std::size_t Admit(int t, std::vector<bool>& admits);
+  /// Adds task t's feature-level subgoals, one per admitted pairing
+  /// (`admits` from `first`, `count` of them), each at the same confidence.
+  void AddCandidates(int t, const std::vector<bool>& admits, std::size_t first, std::size_t count);
   void Remember(int t, const std::vector<MatingPair>& mating, bool admitted);
   /// Why no pairing of task t passes, from the pairings that came furthest
   /// through the rules (reasons are built here only).

@@ -50,7 +50,7 @@ class ClosenessOfFit : public HeuristicRule {
  public:
   std::string_view Name() const override { return "closeness-of-fit"; }
   void Apply(int goal, RuleContext& ctx) const override {
-    GoalNode& g = Node(ctx.network, goal);
+    ObjectGoal& g = ctx.network.Goal(Node(ctx.network, goal).task);
     const Operation op = Node(ctx.network, g.subgoals.empty() ? goal : g.subgoals[0]).operation;
     if (g.subgoals.size() < 2 || !Spec(op).Insertion()) return;
     double best = std::numeric_limits<double>::infinity();
@@ -79,7 +79,7 @@ class DistinguishingFeatures : public HeuristicRule {
  public:
   std::string_view Name() const override { return "find-distinguishing-feature"; }
   void Apply(int goal, RuleContext& ctx) const override {
-    GoalNode& g = Node(ctx.network, goal);
+    ObjectGoal& g = ctx.network.Goal(Node(ctx.network, goal).task);
     if (g.subgoals.size() < 2) return;
     const int best = Best(ctx.network, g.subgoals);
     const GoalNode& cand = Node(ctx.network, best);
@@ -128,7 +128,7 @@ class FeatureSymmetry : public HeuristicRule {
  public:
   std::string_view Name() const override { return "feature-symmetry"; }
   void Apply(int goal, RuleContext& ctx) const override {
-    GoalNode& g = Node(ctx.network, goal);
+    ObjectGoal& g = ctx.network.Goal(Node(ctx.network, goal).task);
     if (g.subgoals.size() < 2) return;
     auto colour = [&](FeatureId f) {
       return ctx.database.SymmetryColours(f.object)[static_cast<std::size_t>(f.feature)];

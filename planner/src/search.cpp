@@ -59,9 +59,9 @@ class Search {
          bool first_round)
       : ws_(ws), db_(db), net_(net), options_(options), events_(events), cache_(cache),
         fast_(options.search == SearchStrategy::kConflictDirected), first_round_(first_round), nogoods_(nogoods) {
-    by_node_.assign(net.nodes.size(), {});
     for (std::size_t g = 0; g < nogoods.size(); ++g)
-      for (auto [t, node] : nogoods[g].choices) by_node_[static_cast<std::size_t>(node)].push_back(static_cast<int>(g));
+      for (auto [t, node] : nogoods[g].choices) by_node_.emplace_back(node, static_cast<int>(g));
+    std::stable_sort(by_node_.begin(), by_node_.end(), [](auto a, auto b) { return a.first < b.first; });
     n_ = static_cast<int>(order.size());
     order_ = order;
     position_.assign(static_cast<std::size_t>(n_), 0);
@@ -76,22 +76,25 @@ class Search {
     pruned_.assign(net.nodes.size(), -1);
     prune_log_.assign(static_cast<std::size_t>(n_), {});
     choice_.assign(static_cast<std::size_t>(n_), -1);
-    feature_begin_.reserve(net.nodes.size() + 1);
-    for (const GoalNode& node : net.nodes) {
-      feature_begin_.push_back(feature_pool_.size());
-      for (const MatingPair& p : node.mating) feature_pool_.insert(feature_pool_.end(), {p.first, p.second});
-    }
-    feature_begin_.push_back(feature_pool_.size());
     int next = 0;
     for (std::size_t o = 0; o < ws.objects.size(); ++o) {
       global_.emplace_back();
       for (std::size_t f = 0; f < ws.objects[o].features.size(); ++f) global_.back().push_back(next++);
     }
     feature_count_ = next;
-    users_.assign(static_cast<std::size_t>(feature_count_), {});
+    // users_ in CSR form: count, then place (in task and domain order).
+    users_begin_.assign(static_cast<std::size_t>(feature_count_) + 1, 0);
     for (int t = 0; t < n_; ++t)
       for (int c : domain_[static_cast<std::size_t>(t)])
-        for (FeatureId f : Features(c)) users_[static_cast<std::size_t>(Global(f))].push_back(c);
+        for (FeatureId f : Features(c)) ++users_begin_[static_cast<std::size_t>(Global(f)) + 1];
+    for (std::size_t f = 0; f < static_cast<std::size_t>(feature_count_); ++f) users_begin_[f + 1] += users_begin_[f];
+    users_.resize(static_cast<std::size_t>(users_begin_.back()));
+    {
+      std::vector<int> place(users_begin_.begin(), users_begin_.end() - 1);
+      for (int t = 0; t < n_; ++t)
+        for (int c : domain_[static_cast<std::size_t>(t)])
+          for (FeatureId f : Features(c)) users_[static_cast<std::size_t>(place[static_cast<std::size_t>(Global(f))]++)] = c;
+    }
     alive_.assign(static_cast<std::size_t>(n_), 0);
     for (int t = 0; t < n_; ++t) alive_[static_cast<std::size_t>(t)] = static_cast<int>(domain_[static_cast<std::size_t>(t)].size());
     depth_of_.assign(static_cast<std::size_t>(n_), 0);
@@ -119,9 +122,44 @@ class Search {
 
  private:
   const GoalNode& Node(int i) const { return net_.nodes[static_cast<std::size_t>(i)]; }
-  std::span<const FeatureId> Features(int node) const {
-    const auto i = static_cast<std::size_t>(node);
-    return {feature_pool_.data() + feature_begin_[i], feature_begin_[i + 1] - feature_begin_[i]};
+  /// A node's mating features: each pair's first, then its second.
+  class FeatureView {
+   public:
+    class Iterator {
+     public:
+      Iterator(const MatingPair* pairs, std::size_t k) : pairs_(pairs), k_(k) {}
+      FeatureId operator*() const { return k_ % 2 == 0 ? pairs_[k_ / 2].first : pairs_[k_ / 2].second; }
+      Iterator& operator++() {
+        ++k_;
+        return *this;
+      }
+      bool operator!=(const Iterator& other) const { return k_ != other.k_; }
+
+     private:
+      const MatingPair* pairs_;
+      std::size_t k_;
+    };
+    explicit FeatureView(const SmallList<MatingPair, 2>& mating) : pairs_(mating.data()), size_(2 * mating.size()) {}
+    std::size_t size() const { return size_; }
+    FeatureId operator[](std::size_t k) const { return *Iterator(pairs_, k); }
+    Iterator begin() const { return {pairs_, 0}; }
+    Iterator end() const { return {pairs_, size_}; }
+
+   private:
+    const MatingPair* pairs_;
+    std::size_t size_;
+  };
+  FeatureView Features(int node) const { return FeatureView(Node(node).mating); }
+  /// The recorded nogoods that node belongs to, as (node, nogood).
+  std::span<const std::pair<int, int>> NogoodsOf(int node) const {
+    const auto by = [](const std::pair<int, int>& a, const std::pair<int, int>& b) { return a.first < b.first; };
+    const auto [begin, end] = std::equal_range(by_node_.begin(), by_node_.end(), std::pair<int, int>(node, 0), by);
+    return {begin, end};
+  }
+  /// The candidates that use global feature f.
+  std::span<const int> Users(int f) const {
+    const auto i = static_cast<std::size_t>(f);
+    return {users_.data() + users_begin_[i], static_cast<std::size_t>(users_begin_[i + 1] - users_begin_[i])};
   }
   int Global(FeatureId f) const { return global_[static_cast<std::size_t>(f.object)][static_cast<std::size_t>(f.feature)]; }
   bool Operand(int t, int object) const {
@@ -201,14 +239,12 @@ class Search {
   std::vector<int> pruned_;  ///< per node: the depth that pruned it, or -1
   std::vector<int> alive_;   ///< per task: candidates not pruned
   std::vector<int> depth_of_;  ///< per task: its depth in the search
-  std::vector<std::vector<int>> users_;  ///< per global feature: the candidates that use it
+  /// Per global feature f: the candidates that use it,
+  /// users_[users_begin_[f] .. users_begin_[f + 1]).
+  std::vector<int> users_, users_begin_;
   std::vector<int> mark_;    ///< scratch for Matching
   std::vector<std::vector<int>> prune_log_;
   std::vector<int> choice_;
-  /// The mating features of every node, flattened: node i's are
-  /// feature_pool_[feature_begin_[i] .. feature_begin_[i + 1]).
-  std::vector<FeatureId> feature_pool_;
-  std::vector<std::size_t> feature_begin_;
   std::vector<std::vector<int>> global_;
   int feature_count_ = 0;
   /// Every pair of choices checked that could find something, by
@@ -259,7 +295,9 @@ class Search {
   std::string unanswered_;
   bool first_round_ = true;  ///< the first search in this order
   const std::vector<Nogood>& nogoods_;
-  std::vector<std::vector<int>> by_node_;  ///< per node: the nogoods it belongs to
+  /// (node, nogood) for every choice of every nogood, by node (nogoods in
+  /// order within a node).
+  std::vector<std::pair<int, int>> by_node_;
 };
 
 std::optional<FeatureId> Search::Shared(int a, int b) const {
@@ -505,7 +543,7 @@ bool Search::ForwardCheck(int d, int node, std::set<int>& conflict) {
   // yet chosen that uses one of its features is out.
   int wiped = -1;
   for (FeatureId f : Features(node))
-    for (int c : users_[static_cast<std::size_t>(Global(f))]) {
+    for (int c : Users(Global(f))) {
       const int t2 = Node(c).task;
       if (depth_of_[static_cast<std::size_t>(t2)] <= d || pruned_[static_cast<std::size_t>(c)] >= 0) continue;
       pruned_[static_cast<std::size_t>(c)] = d;
@@ -742,7 +780,7 @@ bool Search::Assign(int d, std::set<int>& conflict) {
       considered_.push_back({node, frame_at_depth_[static_cast<std::size_t>(checked - 1)], checked});
     // A recorded nogood whose other choices are all made: this one completes it.
     bool completes_nogood = false;
-    for (int g : by_node_[static_cast<std::size_t>(node)]) {
+    for (const auto& [member, g] : NogoodsOf(node)) {
       std::vector<int> depths;
       bool all = true;
       for (auto [t2, n2] : nogoods_[static_cast<std::size_t>(g)].choices) {

@@ -38,13 +38,14 @@ TEST(GoalNetwork, HuberSlotsHoldPreconditionsPostconditionsAndEffects) {
   options.answerer = &yes;
   const auto r = tp::Plan(ws, options);
   ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
-  const tp::GoalNode& g1 = r.network.nodes[0];
-  EXPECT_EQ(g1.level, tp::GoalNode::Level::kObject);
-  EXPECT_EQ(g1.node_type, tp::GoalNode::NodeType::kOr);
+  const tp::GoalNode& n1 = r.network.GoalNodeOf(0);
+  EXPECT_EQ(n1.level, tp::GoalNode::Level::kObject);
+  EXPECT_EQ(n1.node_type, tp::GoalNode::NodeType::kOr);
+  const tp::ObjectGoal& g1 = r.network.Goal(0);
   EXPECT_EQ(g1.successors.ToVector(), std::vector<int>{1});
-  EXPECT_EQ(r.network.nodes[1].preceding.ToVector(), std::vector<int>{0});
+  EXPECT_EQ(r.network.Goal(1).preceding.ToVector(), std::vector<int>{0});
   ASSERT_EQ(g1.subgoals.size(), 1u);
-  EXPECT_EQ(r.network.nodes[static_cast<std::size_t>(g1.subgoals[0])].parent, 0);
+  EXPECT_EQ(r.network.nodes[static_cast<std::size_t>(g1.subgoals[0])].parent, r.network.object_goals[0]);
   EXPECT_EQ(g1.choice_points.size(), 2u);
   using K = tp::Condition::Kind;
   EXPECT_TRUE(Has(g1.preconditions, K::kAccessible, ws, "part-a.a3"));
@@ -54,36 +55,36 @@ TEST(GoalNetwork, HuberSlotsHoldPreconditionsPostconditionsAndEffects) {
   // A 3.4 face in a 3.6 hole is not a close fit: occupied, not consumed.
   EXPECT_TRUE(Has(g1.effects, K::kOccupied, ws, "part-a.a3"));
   // Threading consumes.
-  EXPECT_TRUE(Has(r.network.nodes[1].effects, K::kConsumed, ws, "part-a.a4"));
+  EXPECT_TRUE(Has(r.network.Goal(1).effects, K::kConsumed, ws, "part-a.a4"));
   const auto& applied = g1.heuristics_applied;
   EXPECT_NE(std::find(applied.begin(), applied.end(), "closeness-of-fit"), applied.end());
   EXPECT_NE(std::find(applied.begin(), applied.end(), "find-distinguishing-feature"), applied.end());
-  EXPECT_NE(std::find(g1.rules_applied.begin(), g1.rules_applied.end(), "make-guess"), g1.rules_applied.end());
+  EXPECT_NE(std::find(n1.rules_applied.begin(), n1.rules_applied.end(), "make-guess"), n1.rules_applied.end());
 }
 
 TEST(GoalNetwork, ArbibCloseFitConsumesTheHole) {
   const auto ws = Example("arbib.yaml");
   const auto r = tp::Plan(ws, {});
   ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
-  EXPECT_TRUE(Has(r.network.nodes[0].effects, tp::Condition::Kind::kConsumed, ws, "part-e.e2"));
-  EXPECT_EQ(r.network.nodes[0].choice_points.size(), 3u);
+  EXPECT_TRUE(Has(r.network.Goal(0).effects, tp::Condition::Kind::kConsumed, ws, "part-e.e2"));
+  EXPECT_EQ(r.network.Goal(0).choice_points.size(), 3u);
 }
 
 TEST(GoalNetwork, FeatureLevelNodesAreSmallAndDescribedOnDemand) {
   // One node per admitted pairing: 110,040 on the 892-task benchmark
-  // (benchmarks/README.md). With a std::vector per list a node was 360 bytes.
-  EXPECT_LE(sizeof(tp::GoalNode), 200u);
+  // (benchmarks/README.md). With a std::vector per list a node was 360
+  // bytes; with the object-level goals' text and lists in the node, 200.
+  EXPECT_LE(sizeof(tp::GoalNode), 104u);
   const auto ws = Example("huber.yaml");
   tp::FixedAnswerer yes(true);
   tp::PlanOptions options;
   options.answerer = &yes;
   const auto r = tp::Plan(ws, options);
   ASSERT_EQ(r.status, tp::PlanStatus::kPlanned);
-  const tp::GoalNode& goal = r.network.Goal(0);
+  const tp::ObjectGoal& goal = r.network.Goal(0);
   EXPECT_EQ(goal.description, "(fit part-b in part-a)");
   const tp::GoalNode& chosen = r.network.nodes[static_cast<std::size_t>(goal.subgoals.front())];
   EXPECT_EQ(chosen.level, tp::GoalNode::Level::kFeature);
-  EXPECT_TRUE(chosen.description.empty()) << "a feature-level node's text is made when asked for";
   EXPECT_EQ(r.goals[0].description, "(fit feature b1 of part-b in feature a3 of part-a)");
   ASSERT_EQ(chosen.rules_applied.size(), 1u);
   EXPECT_EQ(chosen.rules_applied[0], "operation-constraints");

@@ -326,3 +326,44 @@ TEST(BadInput, JsonErrorsAreLocatedLikeYaml) {
   EXPECT_EQ(from_json[0].location.line, 2);
   EXPECT_EQ(from_json[0].location.column, 60);
 }
+
+TEST(BadInput, ALoadedFileIsLocatedAsItsTextIs) {
+  // LoadWorkspace frees the file's text once the tree is read (an ASCII
+  // file's tree keeps copies of its scalars and counts columns from the line
+  // starts alone); ParseWorkspace reads a text its caller keeps. Every
+  // corpus file must give the same messages at the same places both ways.
+  auto diagnose = [](auto&& load) {
+    std::vector<std::string> out;
+    try {
+      load();
+    } catch (const tenon::InvalidInput& e) {
+      for (const tenon::Diagnostic& d : e.diagnostics()) out.push_back(d.Format());
+    }
+    return out;
+  };
+  std::size_t located = 0;
+  for (const fs::path& file : CorpusFiles()) {
+    SCOPED_TRACE(file.filename().string());
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto loaded = diagnose([&] { tenon::LoadWorkspace(file.string()); });
+    const auto parsed = diagnose([&] { tenon::ParseWorkspace(text, file.string(), file.parent_path().string()); });
+    EXPECT_EQ(loaded, parsed);
+    for (const std::string& d : loaded) located += d.find(".yaml:0:0") == std::string::npos;
+  }
+  EXPECT_GT(located, 40u) << "most corpus messages have a line and a column";
+  // A good file's warnings, located the same way (a feature outside its part's box).
+  TempFile file("warned");
+  const std::string text =
+      "tenon: 1\nobjects:\n  peg:\n    size: [2, 1, 1]\n    features:\n      tip: {type: circular-face, "
+      "diameter: 1, center: [0, 0, 5], normal: [0, 0, 1]}\n";
+  std::ofstream(file.path, std::ios::binary) << text;
+  const auto loaded = tenon::LoadWorkspaceWithWarnings(file.path.string());
+  const auto parsed = tenon::ParseWorkspaceWithWarnings(text, file.path.string(), file.path.parent_path().string());
+  ASSERT_FALSE(loaded.warnings.empty());
+  ASSERT_EQ(loaded.warnings.size(), parsed.warnings.size());
+  for (std::size_t i = 0; i < loaded.warnings.size(); ++i) {
+    EXPECT_EQ(loaded.warnings[i].Format(), parsed.warnings[i].Format());
+    EXPECT_EQ(loaded.warnings[i].location.line, 6);
+  }
+}

@@ -10,18 +10,18 @@ namespace tenon::loader {
 // --- Node ---------------------------------------------------------------
 
 int Node::Line() const {
-  if (!doc_ || !Data().located) return 0;
+  if (!doc_) return 0;
   return doc_->LineColumn(Data().pos).first;
 }
 
 int Node::Column() const {
-  if (!doc_ || !Data().located) return 0;
+  if (!doc_) return 0;
   return doc_->LineColumn(Data().pos).second;
 }
 
 // --- Document -----------------------------------------------------------
 
-Document::Document(std::string_view input) : input_(input) {
+Document::Document(std::string_view input) : input_(input), input_size_(input.size()) {
   // About one node in five bytes of a workspace file, one kid each; a plain
   // scalar's text may be copied. Reserving spares the copies of growth.
   nodes_.reserve(input.size() / 5 + 16);
@@ -29,8 +29,30 @@ Document::Document(std::string_view input) : input_(input) {
   arena_.reserve(input.size() / 4 + 16);
   line_starts_.reserve(input.size() / 24 + 16);
   line_starts_.push_back(0);
-  for (std::size_t i = 0; i < input.size(); ++i)
+  unsigned char high = 0;
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    high |= static_cast<unsigned char>(input[i]);
     if (input[i] == '\n') line_starts_.push_back(static_cast<std::uint32_t>(i + 1));
+  }
+  ascii_ = (high & 0x80) == 0;
+}
+
+void Document::ReleaseInput() {
+  std::size_t size = arena_.size();
+  for (const NodeData& d : nodes_)
+    if (d.kind() == NodeData::kScalar && !d.in_arena()) size += d.b();
+  std::string arena;
+  arena.reserve(size);
+  arena.append(arena_);
+  for (NodeData& d : nodes_) {
+    if (d.kind() != NodeData::kScalar || d.in_arena()) continue;
+    const std::uint32_t at = static_cast<std::uint32_t>(arena.size());
+    arena.append(input_.substr(d.a, d.b()));
+    d.a = at;
+    d.Set(NodeData::kScalar, d.quoted(), true, d.b());
+  }
+  arena_ = std::move(arena);
+  input_ = {};
 }
 
 std::pair<int, int> Document::LineColumn(std::size_t pos) const {
@@ -38,8 +60,10 @@ std::pair<int, int> Document::LineColumn(std::size_t pos) const {
   const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());  // 1-based
   const std::size_t start = line_starts_[line - 1];
   // Columns count characters, not bytes (a UTF-8 continuation byte starts none).
+  const std::size_t end = std::min(pos, input_size_);
+  if (ascii_) return {static_cast<int>(line), static_cast<int>(end > start ? end - start : 0) + 1};
   int column = 1;
-  for (std::size_t i = start; i < pos && i < input_.size(); ++i)
+  for (std::size_t i = start; i < end; ++i)
     if ((static_cast<unsigned char>(input_[i]) & 0xC0) != 0x80) ++column;
   return {static_cast<int>(line), column};
 }
@@ -47,25 +71,23 @@ std::pair<int, int> Document::LineColumn(std::size_t pos) const {
 std::uint32_t Document::AddScalar(std::size_t pos, std::string_view text, bool quoted) {
   NodeData d;
   d.pos = static_cast<std::uint32_t>(pos);
-  d.kind = NodeData::kScalar;
-  d.quoted = quoted;
   const char* begin = input_.data();
+  bool in_arena = false;
   if (text.data() >= begin && text.data() + text.size() <= begin + input_.size()) {
     d.a = static_cast<std::uint32_t>(text.data() - begin);
   } else {
-    d.in_arena = 1;
+    in_arena = true;
     d.a = static_cast<std::uint32_t>(arena_.size());
     arena_.append(text);
   }
-  d.b = static_cast<std::uint32_t>(text.size());
+  d.Set(NodeData::kScalar, quoted, in_arena, static_cast<std::uint32_t>(text.size()));
   nodes_.push_back(d);
   return static_cast<std::uint32_t>(nodes_.size() - 1);
 }
 
-std::uint32_t Document::AddNull(std::size_t pos, bool located) {
+std::uint32_t Document::AddNull(std::size_t pos) {
   NodeData d;
   d.pos = static_cast<std::uint32_t>(pos);
-  d.located = located;
   nodes_.push_back(d);
   return static_cast<std::uint32_t>(nodes_.size() - 1);
 }
@@ -74,9 +96,8 @@ std::uint32_t Document::AddCollection(NodeData::Kind kind, std::size_t pos, cons
                                       std::size_t count) {
   NodeData d;
   d.pos = static_cast<std::uint32_t>(pos);
-  d.kind = kind;
   d.a = static_cast<std::uint32_t>(kids_.size());
-  d.b = static_cast<std::uint32_t>(count);
+  d.Set(kind, false, false, static_cast<std::uint32_t>(count));
   kids_.insert(kids_.end(), kids, kids + count);
   nodes_.push_back(d);
   return static_cast<std::uint32_t>(nodes_.size() - 1);
@@ -102,8 +123,8 @@ void CheckExpandedSize(const Document& doc, const LoadLimits& limits, Diagnostic
     const NodeData& d = doc.At(i);
     std::uint64_t total = 1;
     int h = 0;
-    if (d.kind == NodeData::kSequence || d.kind == NodeData::kMap) {
-      for (std::uint32_t k = 0; k < d.b; ++k) {
+    if (d.kind() == NodeData::kSequence || d.kind() == NodeData::kMap) {
+      for (std::uint32_t k = 0; k < d.b(); ++k) {
         const std::uint32_t kid = doc.Kid(d.a + k);
         total = std::min(cap, total + expanded[kid]);
         h = std::max(h, height[kid] + 1);
@@ -136,8 +157,8 @@ void CheckExpandedSize(const Document& doc, const LoadLimits& limits, Diagnostic
       throw Abort{};
     }
     const NodeData& d = doc.At(f.node);
-    if (d.kind == NodeData::kSequence || d.kind == NodeData::kMap)
-      for (std::uint32_t k = d.b; k-- > 0;) stack.push_back({doc.Kid(d.a + k), f.depth + 1});
+    if (d.kind() == NodeData::kSequence || d.kind() == NodeData::kMap)
+      for (std::uint32_t k = d.b(); k-- > 0;) stack.push_back({doc.Kid(d.a + k), f.depth + 1});
   }
 }
 

@@ -27,31 +27,20 @@ struct Condition {
 
 /// A node of the goal network (section 4.2), at the object or feature level.
 /// The network holds one feature-level node per admitted pairing (110,040
-/// on the 892-task benchmark of benchmarks/README.md), so a node is kept
-/// small: its lists are `CompactList`s (one pointer when empty), the
-/// candidate's mating pairs and rule name are held in the node
-/// (`SmallList`, no allocation), its operator structure is held once per
-/// distinct value by the network (`GoalNetwork::Structure`), and a
-/// feature-level node's text is made when asked for (`Describe`,
-/// tenon/planner/rulebase.hpp) instead of being held.
+/// on the 892-task benchmark of benchmarks/README.md), so a node holds only
+/// what a feature-level node needs: the candidate's mating pairs and rule
+/// name in place (`SmallList`, no allocation), its operator structure once
+/// per distinct value in the network (`GoalNetwork::Structure`), and its
+/// text made when asked for (`Describe`, tenon/planner/rulebase.hpp). What
+/// only an object-level goal has, its text and its lists, is its
+/// `ObjectGoal` (`GoalNetwork::Goal`), one per task.
 struct GoalNode {
   enum class Level : std::uint8_t { kObject, kFeature, kSpatialRelation, kPrimitiveAction };
   enum class NodeType : std::uint8_t { kAnd, kOr };
 
-  /// Object-level goals: `(fit part-b in part-a)`. Empty for a feature-level
-  /// node: its text is `Describe(node, database)`.
-  std::string description;
   Level level = Level::kObject;
   NodeType node_type = NodeType::kOr;
-  int parent = -1;                      ///< index in GoalNetwork::nodes
-  CompactList<int> preceding;           ///< object-level goals that must come first
-  CompactList<int> successors;          ///< object-level goals that must come after
-  CompactList<int> subgoals;            ///< feature-level nodes still under consideration
-  CompactList<Condition> preconditions;
-  CompactList<Condition> postconditions;
-  CompactList<Condition> effects;
-  CompactList<int> choice_points;       ///< deferred feature-level nodes, best first
-  CompactList<std::string_view> heuristics_applied;  ///< rule names (static strings)
+  int parent = -1;  ///< index in GoalNetwork::nodes
   SmallList<std::string_view, 1> rules_applied;
 
   // Feature-level nodes: the candidate mating features (one pair, or two
@@ -59,7 +48,7 @@ struct GoalNode {
   SmallList<MatingPair, 2> mating;
   double confidence = 0;
   int enumeration_index = -1;  ///< order of enumeration within the goal (ties go to the last)
-  int task = -1;               ///< 0-based task of the object-level goal
+  int task = -1;               ///< 0-based task of the goal (the node's own, or its parent's)
   Operation operation = Operation::kFit;
   /// Feature-level nodes: the index of the operator structure (figure 5) in
   /// `GoalNetwork::structures`, set once the sensor has told what it could;
@@ -68,13 +57,28 @@ struct GoalNode {
   double size_difference = 0;  ///< sum over pairs of receiver size minus insertion size
 };
 
+/// What an object-level goal has beyond its node: its text and its lists
+/// (slots of section 4.2), one per task (`GoalNetwork::Goal`).
+struct ObjectGoal {
+  std::string description;              ///< `(fit part-b in part-a)`
+  CompactList<int> preceding;           ///< object-level goals that must come first
+  CompactList<int> successors;          ///< object-level goals that must come after
+  CompactList<int> subgoals;            ///< feature-level nodes still under consideration
+  CompactList<Condition> preconditions;
+  CompactList<Condition> postconditions;
+  CompactList<Condition> effects;
+  CompactList<int> choice_points;       ///< deferred feature-level nodes, best first
+  CompactList<std::string_view> heuristics_applied;  ///< rule names (static strings)
+};
+
 /// The network: object-level goals and their feature-level subgoals. A
-/// task's goal is found through `object_goals` (`Goal(t)`), never by taking
-/// the task's index for a node index: the planner happens to put the goals
-/// first, in task order, but no reader may rely on it.
+/// task's goal node is found through `object_goals` (`GoalNodeOf(t)`), never
+/// by taking the task's index for a node index: the planner happens to put
+/// the goals first, in task order, but no reader may rely on it.
 struct GoalNetwork {
   std::vector<GoalNode> nodes;
   std::vector<int> object_goals;  ///< node index of each task's goal
+  std::vector<ObjectGoal> goals;  ///< each task's object-level goal: its text and lists
   /// The distinct operator structures of the feature-level nodes, in order
   /// of first use (a network of many candidates has few distinct ones).
   std::vector<OperatorStructure> structures;
@@ -83,9 +87,12 @@ struct GoalNetwork {
   const OperatorStructure& Structure(const GoalNode& node) const { return structures[node.structure]; }
   const OperatorStructure& Structure(int node) const { return Structure(nodes[static_cast<std::size_t>(node)]); }
 
-  /// The object-level goal of task `t` (0-based).
-  const GoalNode& Goal(int t) const { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
-  GoalNode& Goal(int t) { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
+  /// The object-level goal of task `t` (0-based): its text and lists.
+  const ObjectGoal& Goal(int t) const { return goals[static_cast<std::size_t>(t)]; }
+  ObjectGoal& Goal(int t) { return goals[static_cast<std::size_t>(t)]; }
+  /// The node of task `t`'s object-level goal.
+  const GoalNode& GoalNodeOf(int t) const { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
+  GoalNode& GoalNodeOf(int t) { return nodes[static_cast<std::size_t>(object_goals[static_cast<std::size_t>(t)])]; }
 
   /// The feature-level nodes of task `t`, in enumeration order, deferred or not.
   std::vector<int> Candidates(int t) const;
