@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -172,17 +173,19 @@ bool SameOperator(const OperatorStructure& a, const OperatorStructure& b) {
          a.insertion_distance == b.insertion_distance && a.threading_rotation == b.threading_rotation;
 }
 
-/// Whether `a` (a previous step's record) read what `b` (the step about to
-/// be refined) reads, bit for bit.
-bool SameInputs(const StepRecord& a, const StepRecord& b) {
-  if (a.task != b.task || a.objects != b.objects || a.group_before != b.group_before || a.used != b.used || a.mating.size() != b.mating.size() ||
-      !SameOperator(a.op, b.op))
-    return false;
-  for (std::size_t i = 0; i < a.mating.size(); ++i)
-    if (!(a.mating[i].first == b.mating[i].first && a.mating[i].second == b.mating[i].second)) return false;
-  for (std::size_t i = 0; i < a.poses_before.size(); ++i)
-    if (a.poses_before[i].matrix() != b.poses_before[i].matrix()) return false;
-  return true;
+bool SamePose(const kinematics::Pose& a, const kinematics::Pose& b) { return a.matrix() == b.matrix(); }
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool SameInsertion(const StepRecord::Insertion& r, const InsertionTask& t, const ComplianceRanges& g) {
+  const InsertionTask& a = r.task;
+  const ComplianceRanges& b = r.ranges;
+  return SameBits(a.hole_diameter, t.hole_diameter) && SameBits(a.peg_diameter, t.peg_diameter) && SameBits(a.friction, t.friction) &&
+         SameBits(a.chamfer, t.chamfer) && SameBits(a.depth, t.depth) && SameBits(a.tip_distance, t.tip_distance) &&
+         SameBits(a.lateral_error, t.lateral_error) && SameBits(a.angular_error, t.angular_error) && SameBits(a.hold_force, t.hold_force) &&
+         SameBits(a.reference_force, t.reference_force) && SameBits(b.lateral_min, g.lateral_min) && SameBits(b.lateral_max, g.lateral_max) &&
+         SameBits(b.axial_min, g.axial_min) && SameBits(b.axial_max, g.axial_max) && SameBits(b.angular_min, g.angular_min) &&
+         SameBits(b.angular_max, g.angular_max) && SameBits(b.center_min, g.center_min) && SameBits(b.center_max, g.center_max);
 }
 
 /// Refine, taking from `previous` (when given) each step whose record matches.
@@ -225,6 +228,57 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
   const Solids* solids = options.solids;
   if (!solids) solids = &own_solids.emplace(ws);
   long& grasp_evaluations = out.grasp_evaluations;
+  auto used_on = [&](int object) {
+    std::vector<FeatureId> u;
+    for (const FeatureId& f : bench.used)
+      if (f.object == object) u.push_back(f);
+    return u;
+  };
+  auto turn_group = [&](int g, const kinematics::Pose& turn) {
+    for (int o : members(g)) bench.world_T_object[static_cast<std::size_t>(o)] = turn * bench.world_T_object[static_cast<std::size_t>(o)];
+  };
+  // The end of a step, refined or taken from `previous`: the faces of the
+  // moving part that end up against or flush with a face of the stationary
+  // side (FaceContacts, on the bench as it is), then the moving side joins
+  // the stationary one at the solved pose.
+  auto finish = [&](Step& step, StepRecord& record) {
+    const int mover = record.moving, gs = bench.group[static_cast<std::size_t>(record.stationary)];
+    const int gm = bench.group[static_cast<std::size_t>(mover)];
+    const std::vector<Command> faces = FaceContacts(ws, mover, step.world_T_moving, members(gs), bench.world_T_object);
+    const auto at = step.commands.begin() + static_cast<std::ptrdiff_t>(record.faces_begin);
+    step.commands.insert(step.commands.erase(at, step.commands.begin() + static_cast<std::ptrdiff_t>(record.faces_end)), faces.begin(), faces.end());
+    record.faces_end = record.faces_begin + faces.size();
+    const kinematics::Pose delta = step.world_T_moving * bench.world_T_object[static_cast<std::size_t>(mover)].inverse();
+    for (int o : members(gm)) {
+      bench.world_T_object[static_cast<std::size_t>(o)] = delta * bench.world_T_object[static_cast<std::size_t>(o)];
+      bench.group[static_cast<std::size_t>(o)] = gs;
+    }
+    bench.used.insert(bench.used.end(), record.used_added.begin(), record.used_added.end());
+  };
+  // OptimizeCompliance of an insertion solved before, bit for bit, in this
+  // refinement or in `previous`, is that solution (it is deterministic).
+  auto solve_insertion = [&](const InsertionTask& it, const ComplianceRanges& ranges, StepRecord& record) {
+    const std::vector<StepRecord>* before = previous ? &previous->records : nullptr;
+    for (const std::vector<StepRecord>* rs : {static_cast<const std::vector<StepRecord>*>(&out.records), before})
+      for (std::size_t i = 0; rs && i < rs->size(); ++i)
+        for (const StepRecord::Insertion& done : (*rs)[i].insertions)
+          if (SameInsertion(done, it, ranges)) {
+            record.insertions.push_back(done);
+            return done.solution;
+          }
+    for (const StepRecord::Insertion& done : record.insertions)
+      if (SameInsertion(done, it, ranges)) return done.solution;
+    record.insertions.push_back({it, ranges, OptimizeCompliance(it, ranges)});
+    return record.insertions.back().solution;
+  };
+  // The record of each task in `previous` (a plan has a task once).
+  std::vector<int> previous_of(ws.tasks.size(), -1);
+  if (previous)
+    for (std::size_t i = 0; i < previous->records.size() && i < previous->steps.size(); ++i) {
+      const int task = previous->records[i].task;
+      if (task >= 0 && task < static_cast<int>(ws.tasks.size()) && previous_of[static_cast<std::size_t>(task)] < 0)
+        previous_of[static_cast<std::size_t>(task)] = static_cast<int>(i);
+    }
 
   for (std::size_t k = 0; k < plan.sequence.size(); ++k) {
     const int t = plan.sequence[k];
@@ -234,37 +288,39 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
     const std::string where = "step " + std::to_string(k + 1) + " (task " + std::to_string(t + 1) + ": " + task.text + ")";
     const int a = ws.ObjectIndex(task.first), b = ws.ObjectIndex(task.second);
     const int ga = bench.group[static_cast<std::size_t>(a)], gb = bench.group[static_cast<std::size_t>(b)];
-    // What the step reads of the bench: the parts of its two sides (all of
-    // them when the fingers must clear every part); a previous step that
-    // read the same is taken as it was, with what it left on the bench.
-    StepRecord record;
-    record.task = t;
-    record.mating = goal.mating;
-    record.op = goal.op;
-    for (std::size_t o = 0; o < n; ++o)
-      if (options.finger_clearance || bench.group[o] == ga || bench.group[o] == gb) {
-        record.objects.push_back(static_cast<int>(o));
-        record.poses_before.push_back(bench.world_T_object[o]);
-        record.group_before.push_back(bench.group[o]);
-      }
-    for (const FeatureId& u : bench.used)
-      if (std::binary_search(record.objects.begin(), record.objects.end(), u.object)) record.used.push_back(u);
-    if (previous) {
-      const auto same = std::find_if(previous->records.begin(), previous->records.end(), [&](const StepRecord& r) { return SameInputs(r, record); });
-      if (same != previous->records.end()) {
-        for (std::size_t i = 0; i < same->objects.size(); ++i) {
-          bench.world_T_object[static_cast<std::size_t>(same->objects[i])] = same->poses_after[i];
-          bench.group[static_cast<std::size_t>(same->objects[i])] = same->group_after[i];
-        }
-        bench.used.insert(bench.used.end(), same->used_added.begin(), same->used_added.end());
-        out.grasp_evaluations += same->grasp_evaluations;
-        out.compliance_evaluations += same->compliance_evaluations;
-        out.steps.push_back(previous->steps[static_cast<std::size_t>(same - previous->records.begin())]);
-        out.records.push_back(*same);
+    // A step of the refinement before that read the same of the bench (its
+    // record, StepRecord) is taken as it was, its flush faces found again.
+    if (previous && previous_of[static_cast<std::size_t>(t)] >= 0) {
+      const std::size_t i = static_cast<std::size_t>(previous_of[static_cast<std::size_t>(t)]);
+      const StepRecord& r = previous->records[i];
+      if (r.mating.size() == goal.mating.size() &&
+          std::equal(r.mating.begin(), r.mating.end(), goal.mating.begin(),
+                     [](const MatingPair& x, const MatingPair& y) { return x.first == y.first && x.second == y.second; }) &&
+          SameOperator(r.op, goal.op) && SamePose(r.first_pose, bench.world_T_object[static_cast<std::size_t>(a)]) &&
+          SamePose(r.second_pose, bench.world_T_object[static_cast<std::size_t>(b)]) && r.first_side == members(ga) &&
+          r.second_side == members(gb) && r.used == used_on(r.moving) &&
+          (!options.finger_clearance || std::equal(r.poses.begin(), r.poses.end(), bench.world_T_object.begin(), bench.world_T_object.end(), SamePose))) {
+        StepRecord record = r;
+        Step step = previous->steps[i];
+        if (record.turn) turn_group(bench.group[static_cast<std::size_t>(record.stationary)], *record.turn);
+        finish(step, record);
+        out.grasp_evaluations += record.grasp_evaluations;
+        out.compliance_evaluations += record.compliance_evaluations;
+        out.steps.push_back(std::move(step));
+        out.records.push_back(std::move(record));
         ++out.reused;
         continue;
       }
     }
+    StepRecord record;
+    record.task = t;
+    record.mating = goal.mating;
+    record.op = goal.op;
+    record.first_side = members(ga);
+    record.second_side = members(gb);
+    record.first_pose = bench.world_T_object[static_cast<std::size_t>(a)];
+    record.second_pose = bench.world_T_object[static_cast<std::size_t>(b)];
+    if (options.finger_clearance) record.poses = bench.world_T_object;
     const long grasp_before = out.grasp_evaluations, compliance_before = out.compliance_evaluations;
     Step step;
     step.task = t;
@@ -300,6 +356,9 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
     const int mover = first_moves ? a : b, holder = first_moves ? b : a;
     const int gm = bench.group[static_cast<std::size_t>(mover)], gs = bench.group[static_cast<std::size_t>(holder)];
     const bool holder_fixed = fixed_member(gs) >= 0;
+    record.moving = mover;
+    record.stationary = holder;
+    record.used = used_on(mover);
     step.moving = ws.objects[static_cast<std::size_t>(mover)].name;
     step.stationary = ws.objects[static_cast<std::size_t>(holder)].name;
     step.carried = {step.moving};
@@ -337,7 +396,8 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
           kinematics::Pose turn = kinematics::Pose::Identity();
           turn.linear() = Eigen::Quaterniond::FromTwoVectors(ns, Eigen::Vector3d::UnitZ()).toRotationMatrix();
           turn.translation() = c - turn.linear() * c;
-          for (int o : members(gs)) bench.world_T_object[static_cast<std::size_t>(o)] = turn * bench.world_T_object[static_cast<std::size_t>(o)];
+          turn_group(gs, turn);
+          record.turn = turn;
           z.status = "applied";
           const double angle = std::acos(std::clamp(ns.dot(Eigen::Vector3d::UnitZ()), -1.0, 1.0)) * 180 / kPi;
           z.note = step.stationary + " turned " + FormatNumber(angle) + " deg about " + name(s0) + "'s centre (from " + Vec(ns) + ")";
@@ -623,7 +683,7 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
           it.angular_error = cc.angular_error;
           it.hold_force = 2 * gripper.friction * gripper.force.max / options.grip_safety - weight;
           it.reference_force = reference;
-          const ComplianceSolution cs = OptimizeCompliance(it, ranges);
+          const ComplianceSolution cs = solve_insertion(it, ranges, record);
           feasible = cs.feasible;
           why = cs.why;
           cc.chamfer_crossing = cc.lateral_error <= std::max(0.0, (D - d) / 2) + cc.chamfer + 1e-12;
@@ -713,7 +773,7 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
         step.commands.push_back(*c);
       }
     }
-    for (Command& c : FaceContacts(ws, mover, step.world_T_moving, members(gs), bench.world_T_object)) step.commands.push_back(c);
+    record.faces_begin = record.faces_end = step.commands.size();  // the flush faces: finish()
     {
       Command c;
       c.command = "approach";
@@ -760,18 +820,8 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
       step.commands.push_back(b2);
     }
 
-    // The moving side joins the stationary one at the solved pose.
-    const kinematics::Pose delta = step.world_T_moving * old_T.inverse();
-    for (int o : members(gm)) {
-      bench.world_T_object[static_cast<std::size_t>(o)] = delta * bench.world_T_object[static_cast<std::size_t>(o)];
-      bench.group[static_cast<std::size_t>(o)] = gs;
-    }
-    for (const auto& pr : pairs) bench.used.insert(bench.used.end(), {pr.first, pr.second});
-    for (int o : record.objects) {
-      record.poses_after.push_back(bench.world_T_object[static_cast<std::size_t>(o)]);
-      record.group_after.push_back(bench.group[static_cast<std::size_t>(o)]);
-    }
     for (const auto& pr : pairs) record.used_added.insert(record.used_added.end(), {pr.first, pr.second});
+    finish(step, record);
     record.grasp_evaluations = out.grasp_evaluations - grasp_before;
     record.compliance_evaluations = out.compliance_evaluations - compliance_before;
     out.records.push_back(std::move(record));

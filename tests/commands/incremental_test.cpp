@@ -43,17 +43,23 @@ std::string PoseText(const kinematics::Pose& p) {
   return s;
 }
 
+bool SamePairs(const std::vector<MatingPair>& a, const std::vector<MatingPair>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i].first == b[i].first && a[i].second == b[i].second)) return false;
+  return true;
+}
+
 bool SameRecord(const StepRecord& a, const StepRecord& b) {
-  if (a.task != b.task || a.objects != b.objects || a.group_before != b.group_before || a.group_after != b.group_after || a.used != b.used ||
-      a.used_added != b.used_added || a.grasp_evaluations != b.grasp_evaluations || a.compliance_evaluations != b.compliance_evaluations ||
-      a.mating.size() != b.mating.size() || a.poses_before.size() != b.poses_before.size() || a.poses_after.size() != b.poses_after.size())
+  if (a.task != b.task || !SamePairs(a.mating, b.mating) || a.first_side != b.first_side || a.second_side != b.second_side ||
+      a.moving != b.moving || a.stationary != b.stationary || a.used != b.used || a.used_added != b.used_added ||
+      a.faces_begin != b.faces_begin || a.faces_end != b.faces_end || a.grasp_evaluations != b.grasp_evaluations ||
+      a.compliance_evaluations != b.compliance_evaluations || a.poses.size() != b.poses.size() || a.turn.has_value() != b.turn.has_value())
     return false;
-  for (std::size_t i = 0; i < a.mating.size(); ++i)
-    if (!(a.mating[i].first == b.mating[i].first && a.mating[i].second == b.mating[i].second)) return false;
-  for (std::size_t i = 0; i < a.poses_before.size(); ++i)
-    if (a.poses_before[i].matrix() != b.poses_before[i].matrix()) return false;
-  for (std::size_t i = 0; i < a.poses_after.size(); ++i)
-    if (a.poses_after[i].matrix() != b.poses_after[i].matrix()) return false;
+  if (a.first_pose.matrix() != b.first_pose.matrix() || a.second_pose.matrix() != b.second_pose.matrix()) return false;
+  if (a.turn && a.turn->matrix() != b.turn->matrix()) return false;
+  for (std::size_t i = 0; i < a.poses.size(); ++i)
+    if (a.poses[i].matrix() != b.poses[i].matrix()) return false;
   return true;
 }
 
@@ -74,6 +80,43 @@ void ExpectSame(const Refinement& full, const Refinement& incremental, const std
   for (std::size_t i = 0; i < full.records.size(); ++i) EXPECT_TRUE(SameRecord(full.records[i], incremental.records[i])) << what << ", record " << i + 1;
 }
 
+/// The stationary part's feature of `goal`'s single mating pair, or null.
+FeatureId* StationaryFeature(const Workspace& ws, planner::GoalChoice& goal) {
+  if (goal.mating.size() != 1) return nullptr;
+  const int stationary = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(goal.task)].second);
+  FeatureId& f = goal.mating[0].first.object == stationary ? goal.mating[0].first : goal.mating[0].second;
+  return f.object == stationary ? &f : nullptr;
+}
+
+/// The features of `f`'s part of its type and size that no goal of `plan` uses.
+std::vector<int> FreeAlike(const Workspace& ws, const planner::PlanResult& plan, FeatureId f) {
+  const Object& o = ws.objects[static_cast<std::size_t>(f.object)];
+  const Feature& now = o.features[static_cast<std::size_t>(f.feature)];
+  std::vector<int> free;
+  for (std::size_t j = 0; j < o.features.size(); ++j) {
+    const Feature& c = o.features[j];
+    if (static_cast<int>(j) == f.feature || c.type != now.type || c.diameter != now.diameter) continue;
+    const FeatureId id{f.object, static_cast<int>(j)};
+    bool used = false;
+    for (const planner::GoalChoice& g : plan.goals)
+      for (const MatingPair& p : g.mating) used = used || p.first == id || p.second == id;
+    if (!used) free.push_back(static_cast<int>(j));
+  }
+  return free;
+}
+
+/// `plan` with step `j`'s stationary feature moved to the `choice`-th
+/// (modulo their number) of FreeAlike, the order kept: a replan's failed
+/// insertion moved to another hole. False when there is none.
+bool MovedTo(const Workspace& ws, planner::PlanResult& plan, std::size_t j, std::size_t choice) {
+  FeatureId* f = StationaryFeature(ws, plan.goals[static_cast<std::size_t>(plan.sequence[j])]);
+  if (!f) return false;
+  const std::vector<int> free = FreeAlike(ws, plan, *f);
+  if (free.empty()) return false;
+  f->feature = free[choice % free.size()];
+  return true;
+}
+
 /// A plan like a replan's after `k` executed steps: the first `k` steps
 /// kept, the rest shuffled, and about a third of those moved to another
 /// feature of the stationary part of the same type and size that no other
@@ -84,25 +127,10 @@ planner::PlanResult Perturbed(const Workspace& ws, const planner::PlanResult& pl
   std::shuffle(out.sequence.begin() + static_cast<std::ptrdiff_t>(k), out.sequence.end(), rng);
   for (std::size_t i = k; i < out.sequence.size(); ++i) {
     if (std::uniform_real_distribution<double>(0, 1)(rng) > 1.0 / 3) continue;
-    planner::GoalChoice& goal = out.goals[static_cast<std::size_t>(out.sequence[i])];
-    if (goal.mating.size() != 1) continue;
-    const int stationary = ws.ObjectIndex(ws.tasks[static_cast<std::size_t>(goal.task)].second);
-    MatingPair& pair = goal.mating[0];
-    FeatureId& f = pair.first.object == stationary ? pair.first : pair.second;
-    if (f.object != stationary) continue;
-    const Object& o = ws.objects[static_cast<std::size_t>(stationary)];
-    const Feature& now = o.features[static_cast<std::size_t>(f.feature)];
-    std::vector<int> free;
-    for (std::size_t j = 0; j < o.features.size(); ++j) {
-      const Feature& c = o.features[j];
-      if (static_cast<int>(j) == f.feature || c.type != now.type || c.diameter != now.diameter) continue;
-      bool used = false;
-      for (const planner::GoalChoice& g : out.goals)
-        for (const MatingPair& p : g.mating)
-          used = used || p.first == FeatureId{stationary, static_cast<int>(j)} || p.second == FeatureId{stationary, static_cast<int>(j)};
-      if (!used) free.push_back(static_cast<int>(j));
-    }
-    if (!free.empty()) f.feature = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+    FeatureId* f = StationaryFeature(ws, out.goals[static_cast<std::size_t>(out.sequence[i])]);
+    if (!f) continue;
+    const std::vector<int> free = FreeAlike(ws, out, *f);
+    if (!free.empty()) f->feature = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
   }
   return out;
 }
@@ -145,6 +173,10 @@ TEST(RefineIncremental, GivesRefinesResultOnTheExamples) {
   }
 }
 
+// With the fingers' clearance the grasp reads every part as an obstacle: a
+// peg moved into another hole of the plate changes what the fingers of the
+// later steps must clear (here a later grasp fails, or is another), and
+// those steps are refined again: taken as they were, they would differ.
 TEST(RefineIncremental, WithTheFingersClearanceEveryPartIsRead) {
   const Workspace ws = Chamfered(instances::ManyTasks(4, 28, 3));
   Options options;
@@ -154,8 +186,50 @@ TEST(RefineIncremental, WithTheFingersClearanceEveryPartIsRead) {
   int reused = 0;
   CheckChain(ws, false, options, 4, 3, reused);
   const planner::PlanResult plan = PlanOf(ws, false);
-  const Refinement full = Refine(ws, plan, options);
-  for (const StepRecord& r : full.records) EXPECT_EQ(r.objects.size(), ws.objects.size());
+  const Refinement before = Refine(ws, plan, options);
+  ASSERT_TRUE(before.ok) << before.reason;
+  for (const StepRecord& r : before.records) EXPECT_EQ(r.poses.size(), ws.objects.size());
+  int changed = 0;
+  for (std::size_t j : {0, 1}) {
+    planner::PlanResult other = plan;
+    ASSERT_TRUE(MovedTo(ws, other, j, 0));
+    const Refinement full = Refine(ws, other, options);
+    const Refinement incremental = RefineIncremental(ws, other, before, options);
+    ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
+    EXPECT_EQ(incremental.reused, static_cast<int>(j)) << "step " << j + 1 << " moved";
+    bool differs = !full.ok;
+    for (std::size_t i = j + 1; i < full.steps.size(); ++i) differs = differs || StepsJson({full.steps[i]}) != StepsJson({before.steps[i]});
+    changed += differs;
+  }
+  EXPECT_EQ(changed, 2);
+}
+
+// One peg of a plate put into another hole, as a replan does after a failed
+// insertion: every other step is taken from the refinement before (the
+// steps after it into the same plate meet a plate whose group holds that peg
+// elsewhere, which they do not read but for the faces flush with theirs),
+// and the result is still Refine's. Some later steps' flush faces do change
+// with the moved peg: taken with the faces they had, they would differ.
+TEST(RefineIncremental, APegMovedInItsPlateLeavesTheOtherStepsToBeTaken) {
+  const Workspace ws = Chamfered(instances::ManyTasks(20, 140, 7));
+  const planner::PlanResult plan = PlanOf(ws, false);
+  const Refinement before = Refine(ws, plan, Options{});
+  ASSERT_TRUE(before.ok) << before.reason;
+  const std::size_t n = plan.sequence.size();
+  int moved = 0, faces_changed = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    planner::PlanResult other = plan;
+    if (!MovedTo(ws, other, j, j)) continue;
+    ++moved;
+    const Refinement full = Refine(ws, other, Options{});
+    const Refinement incremental = RefineIncremental(ws, other, before, Options{});
+    ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
+    if (!full.ok) continue;
+    EXPECT_EQ(incremental.reused, static_cast<int>(n) - 1) << "step " << j + 1 << " moved";
+    for (std::size_t i = j + 1; i < n; ++i) faces_changed += StepsJson({full.steps[i]}) != StepsJson({before.steps[i]});
+  }
+  EXPECT_GT(moved, 10);
+  EXPECT_GT(faces_changed, 0);
 }
 
 }  // namespace

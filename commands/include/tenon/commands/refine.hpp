@@ -2,11 +2,13 @@
 // A plan's steps refined to the robot's commands (sections 3.3 and 4.7 of
 // the paper; docs/commands.md).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tenon/commands/grasp.hpp"
 #include "tenon/commands/step.hpp"
+#include "tenon/commands/whitney.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/solver/summary.hpp"
 #include "tenon/workspace/workspace.hpp"
@@ -34,21 +36,42 @@ struct Options {
   GraspOptions grasp;
 };
 
-/// What one refined step read of the bench (every part's pose, the rigid
-/// groups, the features used by the steps before it) and what it left there:
-/// RefineIncremental reuses a step whose record matches the bench it meets.
-/// The parts read are those of the step's two sides (every part when the
-/// fingers' clearance is checked: the grasp's obstacles).
+/// What one refined step read of the bench, and what it did there:
+/// RefineIncremental reuses a step whose record matches the bench it meets
+/// (docs/commands.md). A step reads the members of the rigid groups of its
+/// task's two objects (which side moves, the masses, what is carried), the
+/// poses of those two objects (the turn of the stationary side, the solved
+/// pose, the grasp at the pick and the insertion from it) and the features
+/// the moving part used before (the fingers keep off them); with the
+/// fingers' clearance, every part's pose too (the grasp's obstacles). The
+/// other members' poses are read only by the faces found flush with or
+/// against the stationary side at the final pose, which are computed again
+/// on the bench met each time the step is taken.
 struct StepRecord {
   int task = -1;
   std::vector<MatingPair> mating;
   OperatorStructure op;
-  std::vector<int> objects;                     ///< the parts read, by index
-  std::vector<kinematics::Pose> poses_before, poses_after;
-  std::vector<int> group_before, group_after;   ///< their rigid groups
-  std::vector<FeatureId> used;                  ///< the used features on them, in order
-  std::vector<FeatureId> used_added;            ///< what the step used
+  std::vector<int> first_side, second_side;  ///< the members of the task's first and second object's groups, by index
+  kinematics::Pose first_pose = kinematics::Pose::Identity(), second_pose = kinematics::Pose::Identity();  ///< those two objects'
+  int moving = -1, stationary = -1;          ///< object indices
+  std::vector<FeatureId> used;               ///< the moving part's used features, in order
+  std::vector<kinematics::Pose> poses;       ///< every part's, with the fingers' clearance; else empty
+  /// What it did: the turn of the stationary side (subgoal 2), the commands
+  /// the flush faces gave (`commands[faces_begin, faces_end)` of the step),
+  /// the features it used.
+  std::optional<kinematics::Pose> turn;
+  std::size_t faces_begin = 0, faces_end = 0;
+  std::vector<FeatureId> used_added;
   long grasp_evaluations = 0, compliance_evaluations = 0;
+  /// The insertions it solved (OptimizeCompliance, deterministic): a later
+  /// step, or a step of a later refinement, with the same task and ranges,
+  /// bit for bit, takes the solution.
+  struct Insertion {
+    InsertionTask task;
+    ComplianceRanges ranges;
+    ComplianceSolution solution;
+  };
+  std::vector<Insertion> insertions;
 };
 
 /// The commands of a plan, or why there are none.
@@ -85,11 +108,12 @@ Refinement Refine(const Workspace& workspace, const planner::PlanResult& plan, c
 /// Refine's result, exactly (every field but `reused`), computed again only
 /// for the steps of `plan` whose record in `previous` does not match: a step
 /// is taken from `previous` when it is the same task with the same mating
-/// pairs and operator structure and meets the same bench (the poses, groups
-/// and used features of the parts it reads), as the executed steps before a
-/// replan's failed step do, and the steps after it whose parts the change
-/// did not touch. `previous` must be a refinement of a plan on the same
-/// `workspace` with the same `options` (docs/commands.md).
+/// pairs and operator structure and meets the same bench where it reads it
+/// (StepRecord), its flush faces found again, as the executed steps before
+/// a replan's failed step do, and the steps after it whose groups, parts
+/// and moving part's features the change did not touch. `previous` must be
+/// a refinement of a plan on the same `workspace` with the same `options`
+/// (docs/commands.md).
 Refinement RefineIncremental(const Workspace& workspace, const planner::PlanResult& plan, const Refinement& previous,
                              const Options& options = {});
 
