@@ -32,7 +32,7 @@ struct Options {
   bool verbose = false;  ///< -v: the command's own diagnostics on stderr
   bool strict = false;   ///< --strict: the file's warnings are errors (exit 2)
   bool commands = false;  ///< plan: print each step's robot commands (docs/commands.md)
-  bool finger_clearance = false;  ///< plan --commands: check the fingers' clearance on the solid model (--finger-clearance: on, --no-finger-clearance: off)
+  bool finger_clearance = true;  ///< plan --commands: check the fingers' clearance on the solid model (on by default; --no-finger-clearance: off)
   std::string output;     ///< view, export: -o, the file written
   int step = 0;           ///< path: the plan step (1-based)
   bool robot_paths = true;  ///< plan: check each step's reach and path when the robot has an arm

@@ -29,6 +29,13 @@ constexpr double kSpacing = 20;   // hole grid, mm
 constexpr double kPlateHeight = 10;
 constexpr double kHoleDepth = 8;
 constexpr double kClearance = 0.2;
+// A peg's or staple's body (its head), above the shafts: the shafts stand
+// kHoleDepth out of its bottom face, so once they are in their holes the
+// body rests on the plate's top and the gripper holds its sides above the
+// plate (docs/commands.md, "Grasp": a finger grips a part above where it
+// seats). A body whose shafts ran back into it would sink into the plate
+// with them, and no finger could reach it there.
+constexpr double kBodyHeight = 8;
 // A nut of the bolts family: its height is the band of its thread, and of
 // the bolt's upper thread; the bolt stands this much and 2 mm more above
 // the plate once it is in its tapped hole, so the nut ends 2 mm above the
@@ -100,33 +107,39 @@ std::string Emit(const std::string& family, std::uint64_t seed, int size, int co
   std::vector<std::string> tasks;
   int counts[3] = {0, 0, 0};
   for (const Mover& m : movers) {
-    // A bolt with a nut is long enough to stand above the plate for it, and
-    // as wide as it is long (a size is written largest first).
-    const double height = m.kind == Mover::kBolt ? kHoleDepth + (m.nut ? kNutHeight + kNutStandoff : 0)
-                                                 : std::min(8.0, m.diameter + 6);
+    // Pegs, staples and bolts without a nut: a body (a head) of
+    // kBodyHeight with the shafts standing out below it, standing on the
+    // shafts' ends. A bolt with a nut is a stud, long enough to stand above
+    // the plate for the nut (and the gripper), and as wide as it is long (a
+    // size is written largest first).
+    const bool headed = m.kind != Mover::kBolt || !m.nut;
+    const double height = headed ? kBodyHeight : kHoleDepth + kNutHeight + kNutStandoff;
+    const double standing = headed ? kHoleDepth + kBodyHeight / 2 : height / 2;
     const double body = m.nut ? std::max(m.diameter + 6, height) : m.diameter + 6;
     const double extent = m.kind == Mover::kStaple ? m.span + body : body;
     const std::string name = std::string(m.kind == Mover::kPeg ? "peg-" : m.kind == Mover::kStaple ? "staple-" : "bolt-") +
                              std::to_string(++counts[m.kind]);
     os << "  " << name << ":\n    size: [" << Num(extent) << ", " << Num(body) << ", " << Num(height) << "]\n";
-    os << "    pose: {position: " << V(x + extent / 2, y0, height / 2) << "}\n    features:\n";
+    os << "    pose: {position: " << V(x + extent / 2, y0, standing) << "}\n    features:\n";
     const std::string d = Num(m.diameter - kClearance);
+    const double tip = -kBodyHeight / 2 - kHoleDepth;  // a shaft's free end, below the body
     if (m.kind == Mover::kPeg) {
-      os << "      s1: {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(height) << ", center: "
-         << V(0, 0, -height / 2) << ", normal: neg-h-axis}\n";
+      os << "      s1: {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(kHoleDepth) << ", center: "
+         << V(0, 0, tip) << ", normal: neg-h-axis}\n";
       tasks.push_back("fit " + name + " into plate");
     } else if (m.kind == Mover::kStaple) {
       for (int s = 0; s < 2; ++s)
-        os << "      s" << s + 1 << ": {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(height)
-           << ", center: " << V((s ? 1 : -1) * m.span / 2, 0, -height / 2) << ", normal: neg-h-axis}\n";
+        os << "      s" << s + 1 << ": {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(kHoleDepth)
+           << ", center: " << V((s ? 1 : -1) * m.span / 2, 0, tip) << ", normal: neg-h-axis}\n";
       tasks.push_back("double-insert " + name + " into plate");
     } else {
       // The lower end goes into a tapped hole: its shaft and thread are the
       // hole's depth long.
+      const double end = headed ? tip : -height / 2;
       os << "      s1: {type: cylindrical-shaft, diameter: " << d << ", height: " << Num(kHoleDepth) << ", center: "
-         << V(0, 0, -height / 2) << ", normal: neg-h-axis, adjacent: [t1]}\n";
+         << V(0, 0, end) << ", normal: neg-h-axis, adjacent: [t1]}\n";
       os << "      t1: {type: thread, internal: false, diameter: " << d << ", width: " << Num(kHoleDepth)
-         << ", pitch: 1, center: " << V(0, 0, -height / 2) << ", normal: neg-h-axis}\n";
+         << ", pitch: 1, center: " << V(0, 0, end) << ", normal: neg-h-axis}\n";
       tasks.push_back("thread plate with " + name);  // the enclosing (internal) thread first
       if (m.nut) {
         // The upper end: a thread of the nut's height, at the free end.

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--commands", options.commands, "print each step's robot commands (docs/commands.md)");
   plan->add_flag("--finger-clearance,!--no-finger-clearance", options.finger_clearance,
                  "with --commands: reject grasps whose fingers meet another part's material at the final pose or on "
-                 "the last approach (off by default; --no-finger-clearance leaves the check out; docs/commands.md)");
+                 "the last approach (on by default; --no-finger-clearance leaves the check out; docs/commands.md)");
 
   CLI::App* solve = app.add_subcommand("solve", "Find poses that satisfy the file's spatial relations");
   common(solve);

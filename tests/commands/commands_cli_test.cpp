@@ -40,30 +40,55 @@ std::string Write(const std::string& text) {
 
 // A collar that ends inside a ring's 14 well: fingers 2 thick around the 12
 // collar cut into the ring's wall.
-TEST(CommandsCli, TheFingerCheckIsOffByDefaultAndBothFlagsWork) {
+TEST(CommandsCli, TheFingerCheckIsOnByDefaultAndBothFlagsWork) {
   const std::string file = Write(Replace(kWell, "WELL", "14"));
+  const Outcome plain = Tenon("plan " + file + " --commands");
+  EXPECT_EQ(plain.status, 1) << plain.out;
+  EXPECT_NE(plain.out.find("fingers hit ring"), std::string::npos) << plain.out;
   const Outcome on = Tenon("plan " + file + " --commands --finger-clearance");
   EXPECT_EQ(on.status, 1) << on.out;
-  EXPECT_NE(on.out.find("fingers hit ring"), std::string::npos) << on.out;
-  const Outcome plain = Tenon("plan " + file + " --commands");
-  EXPECT_EQ(plain.status, 0) << plain.out;
-  EXPECT_NE(plain.out.find("grasp(peg"), std::string::npos) << plain.out;
+  EXPECT_EQ(on.out, plain.out);
   const Outcome off = Tenon("plan " + file + " --commands --no-finger-clearance");
   EXPECT_EQ(off.status, 0) << off.out;
-  EXPECT_EQ(off.out, plain.out);
+  EXPECT_NE(off.out.find("grasp(peg"), std::string::npos) << off.out;
   std::filesystem::remove(file);
 }
 
-// The paper's three examples plan their commands with the check on: a
-// grasp in every step.
+// The paper's three examples plan their commands with the check on (the
+// default): a grasp in every step.
 TEST(CommandsCli, TheExamplesFingersAreCheckedAndClear) {
   for (const auto& [name, steps] : {std::pair<const char*, std::size_t>{"huber", 3}, {"arbib", 2}, {"torras", 3}}) {
-    const Outcome r = Tenon("plan " + std::string(TENON_SOURCE_DIR) + "/examples/" + name + ".yaml --commands --finger-clearance --json");
+    const Outcome r = Tenon("plan " + std::string(TENON_SOURCE_DIR) + "/examples/" + name + ".yaml --commands --json");
     EXPECT_EQ(r.status, 0) << name << "\n" << r.out;
     std::size_t grasps = 0;
     for (std::size_t at = r.out.find("\"command\": \"grasp\""); at != std::string::npos; at = r.out.find("\"command\": \"grasp\"", at + 1)) ++grasps;
     EXPECT_EQ(grasps, steps) << name << "\n" << r.out;
   }
+}
+
+// Every generated family that plans plans its commands with the check on
+// (the default): a generated peg, staple or headed bolt has a body above
+// its shafts, which rests on the plate's top at the final pose, so the
+// fingers on its sides are clear of the plate. (With shafts running back
+// into the body, the whole part sank into the plate and every grasp cut
+// into it: "fingers hit plate at the final pose".)
+TEST(CommandsCli, GeneratedPartsAreHeldClearOfThePlate) {
+  const std::string file = (std::filesystem::temp_directory_path() / ("tenon_commands_cli_gen." + std::to_string(getpid()) + ".yaml")).string();
+  for (const char* family : {"plates-and-pegs", "staples", "bolts", "mixed", "symmetric", "clutter"}) {
+    for (const char* size : {"3", "8"}) {
+      const Outcome g = Tenon(std::string("generate ") + family + " --seed 1 --size " + size + " -o " + file);
+      ASSERT_EQ(g.status, 0) << family << "\n" << g.out;
+      const Outcome r = Tenon("plan " + file + " --commands");
+      EXPECT_EQ(r.status, 0) << family << " " << size << "\n" << r.out.substr(0, 2000);
+      EXPECT_EQ(r.out.find("fingers hit"), std::string::npos) << family << " " << size;
+      std::size_t steps = 0, grasps = 0;
+      for (std::size_t at = r.out.find("\nstep "); at != std::string::npos; at = r.out.find("\nstep ", at + 1)) ++steps;
+      for (std::size_t at = r.out.find("grasp("); at != std::string::npos; at = r.out.find("grasp(", at + 1)) ++grasps;
+      EXPECT_GT(steps, 0u) << family << " " << size;
+      EXPECT_EQ(grasps, steps) << family << " " << size;
+    }
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace

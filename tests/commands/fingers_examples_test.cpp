@@ -88,22 +88,16 @@ std::string Describe(const std::vector<Hit>& hits) {
   return s;
 }
 
-// The refinement with the fingers' clearance on (off by default for now).
-Options Checking() {
-  Options options;
-  options.finger_clearance = true;
-  return options;
-}
-
+// With the default options: the fingers' clearance is on.
 TEST(FingersOnTheExamples, HubersGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml", Checking());
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml", Options{});
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 6);  // two per step
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
 }
 
 TEST(FingersOnTheExamples, ArbibsGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/arbib.yaml", Checking());
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/arbib.yaml", Options{});
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 4);
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);
@@ -113,7 +107,7 @@ TEST(FingersOnTheExamples, ArbibsGraspsAreClearOfTheOtherPartsMaterial) {
 // bar is material above the plate and the fingers on J2 and K2 stay out of
 // part-h and part-i.
 TEST(FingersOnTheExamples, TorrassGraspsAreClearOfTheOtherPartsMaterial) {
-  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/torras.yaml", Checking());
+  const Checked c = CheckExample(std::string(TENON_SOURCE_DIR) + "/examples/torras.yaml", Options{});
   ASSERT_TRUE(c.refinement.ok) << c.refinement.reason;
   EXPECT_EQ(c.fingers, 6);
   EXPECT_TRUE(c.hits.empty()) << Describe(c.hits);

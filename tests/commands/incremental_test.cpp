@@ -132,8 +132,12 @@ void CheckChain(const Workspace& ws, bool answer, const Options& options, int ro
 
 TEST(RefineIncremental, GivesRefinesResultOnManyReplanLikePlans) {
   const Workspace ws = Chamfered(instances::ManyTasks(20, 140, 7));
+  // Its pegs start 0.2 apart, closer than any finger fits: the fingers'
+  // clearance is left out (the test below has it).
+  Options options;
+  options.finger_clearance = false;
   int reused = 0;
-  CheckChain(ws, false, Options{}, 30, 11, reused);
+  CheckChain(ws, false, options, 30, 11, reused);
   EXPECT_GT(reused, 0);
 }
 

@@ -2,3 +2,4 @@ tenon_add_test(geometry_accessibility_test SOURCES accessibility_test.cpp LIBS t
 tenon_add_test(geometry_mesh_test SOURCES part_geometry_test.cpp LIBS tenon_geometry)
 tenon_add_test(geometry_cross_check_test SOURCES fcl_cross_check_test.cpp LIBS tenon_geometry_fcl)
 tenon_add_test(geometry_interference_test SOURCES interference_test.cpp LIBS tenon_geometry)
+tenon_add_test(geometry_box_material_test SOURCES box_material_test.cpp LIBS tenon_geometry)

@@ -16,14 +16,14 @@ objects:
     size: [20, 20, 20]
     pose: {position: [350, -200, 25]}
     features:
-      tip: {type: cylindrical-shaft, diameter: 9.8, height: 15, center: [0, 0, -10], normal: neg-h-axis}
+      tip: {type: cylindrical-shaft, diameter: 9.8, height: 20, center: [0, 0, -30], normal: neg-h-axis}
       side-1: {type: rectangular-face, length: 20, width: 20, center: [0, 10, 0], normal: w-axis}
       side-2: {type: rectangular-face, length: 20, width: 20, center: [0, -10, 0], normal: neg-w-axis}
   spacer:
     size: [20, 20, 20]
     pose: {position: [350, -176, 25]}
     features:
-      tip: {type: cylindrical-shaft, diameter: 7.8, height: 15, center: [0, 0, -10], normal: neg-h-axis}
+      tip: {type: cylindrical-shaft, diameter: 7.8, height: 20, center: [0, 0, -30], normal: neg-h-axis}
       end-1: {type: rectangular-face, length: 20, width: 20, center: [10, 0, 0], normal: l-axis}
       end-2: {type: rectangular-face, length: 20, width: 20, center: [-10, 0, 0], normal: neg-l-axis}
   holder:

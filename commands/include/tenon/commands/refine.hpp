@@ -27,9 +27,8 @@ struct Options {
   /// --commands --finger-clearance`; `--no-finger-clearance` leaves it out):
   /// the fingers against the other parts' material at the final pose and
   /// along the last approach, their cavities (holes, bores) not counted, so
-  /// a finger may enter a hole but not cut into a wall. Off by default for
-  /// now: the generated staples' grasps all fail it (docs/commands.md).
-  bool finger_clearance = false;
+  /// a finger may enter a hole but not cut into a wall. On by default.
+  bool finger_clearance = true;
   /// How the grasp's parameters are searched (NLopt, or a grid for the benchmark).
   GraspOptions grasp;
 };

@@ -33,8 +33,10 @@ struct BoxMaterialResult {
 /// CGAL AABB trees of the accessibility query); when the box meets the
 /// solids, the box is sampled on a regular grid of cell centres (at least 4
 /// cells across its thinnest side and no coarser than the part's own
-/// material samples, at most 32768 cells) and each sample inside the part's
-/// bounding box is tested with `IsMaterial`. A box resting flush on a face
+/// material samples, at most 32768 cells) and the samples inside the part's
+/// bounding box are tested as `IsMaterial` does (only the cavities whose
+/// bounding boxes meet the box's), deepest first, up to the first material
+/// one: `depth` is the deepest material sample's. A box resting flush on a face
 /// is not a hit (the samples lie half a cell inside the box and a surface is
 /// not material); material reaching into the box less than half a cell
 /// deep may be missed. Deterministic. Throws `tenon::InvalidArgument` for a
