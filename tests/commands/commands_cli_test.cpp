@@ -78,7 +78,7 @@ TEST(CommandsCli, GeneratedPartsAreHeldClearOfThePlate) {
     for (const char* size : {"3", "8"}) {
       const Outcome g = Tenon(std::string("generate ") + family + " --seed 1 --size " + size + " -o " + file);
       ASSERT_EQ(g.status, 0) << family << "\n" << g.out;
-      const Outcome r = Tenon("plan " + file + " --commands");
+      const Outcome r = Tenon("plan " + file + " --commands --finger-clearance");
       EXPECT_EQ(r.status, 0) << family << " " << size << "\n" << r.out.substr(0, 2000);
       EXPECT_EQ(r.out.find("fingers hit"), std::string::npos) << family << " " << size;
       std::size_t steps = 0, grasps = 0;
