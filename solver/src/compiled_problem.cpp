@@ -238,9 +238,9 @@ bool CompiledProblem::HasCycles() const {
   return false;
 }
 
-void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
+void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed, bool give_up_when_open) {
   const PoseState start = *state_;
-  if (PlaceAlong(Order(), options, seed)) return;
+  if (PlaceAlong(Order(), options, seed, give_up_when_open) || give_up_when_open) return;
   // A cycle left open: the placement in the order by index alone, from the
   // same start, kept when it leaves less misfit (each order closes grids
   // that the other leaves open).
@@ -252,11 +252,12 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed) {
   const double first_misfit = misfit();
   const PoseState first = *state_;
   *state_ = start;
-  PlaceAlong(Order(true), options, seed);
+  PlaceAlong(Order(true), options, seed, false);
   if (!(misfit() < first_misfit)) *state_ = first;
 }
 
-bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed) {
+bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed,
+                                 bool give_up_when_open) {
   const double length = 1.0 / inv_length_;
   std::vector<const Piece*> local, tree;
   bool closed = true;
@@ -296,7 +297,7 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
     // of the branches of that joint, the one nearest its given pose (a
     // chain takes any branch, a cycle closes only through the right ones).
     // A body closing a cycle takes the first fit to all its placed
-    // neighbours; when none of four starts fits (a branch upstream is
+    // neighbours; when none of its starts fits (a branch upstream is
     // wrong, or the loop needs the joint descent), the placed bodies near
     // it are moved with it to close the cycle (CloseLocally); when that
     // fails too, it is placed on its tree edge alone, the neighbour with the most rows, so that the misfit
@@ -305,7 +306,10 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
     if (cycles && step.neighbours == 1) {
       if (nearest_fit(local, step.body, given, &pose)) continue;
     } else if (cycles) {
-      for (; first < 4 && best_cost > enough; ++first) {
+      // Every start before the window moves: a body fitted to two placed
+      // neighbours (ten equations on six unknowns for two hinges) often
+      // misses from the first four when its start is a radian off.
+      for (; first < kPlacementStarts && best_cost > enough; ++first) {
         PoseParameters x = PlacementStart(given, first, seed, step.body);
         const double cost = PlaceBody(local, step.body, *state_, length, options.residual_tolerance, &x);
         if (cost < best_cost) {
@@ -316,8 +320,9 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
       if (best_cost > enough) {
         pose = best;
         if (CloseLocally(step.body, placed, options.residual_tolerance)) continue;
-        if (CloseByBranches(step.body, placed, options, seed)) continue;
+        if (!give_up_when_open && CloseByBranches(step.body, placed, options, seed)) continue;
         closed = false;
+        if (give_up_when_open) return false;
         pose = given;
         std::vector<std::pair<int, int>> rows;  // (rows, neighbour)
         for (const Piece* p : local) {
@@ -349,8 +354,43 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
   return closed;
 }
 
+bool CompiledProblem::ShortCycle(int from, int body, const std::vector<int>& targets, const std::vector<bool>& placed,
+                                 int max_joints) const {
+  const std::size_t nb = problem_.bodies().size();
+  std::vector<int> depth(nb, -1);
+  std::vector<int> queue = {from};
+  depth[static_cast<std::size_t>(from)] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int b = queue[head];
+    const int d = depth[static_cast<std::size_t>(b)];
+    if (b != from && std::find(targets.begin(), targets.end(), b) != targets.end()) return true;
+    if (d >= max_joints) continue;
+    for (const Piece& p : pieces_) {
+      if (p.a.body != b && p.b.body != b) continue;
+      const int o = p.a.body == b ? p.b.body : p.a.body;
+      const auto ob = static_cast<std::size_t>(o);
+      if (o == body || !placed[ob] || depth[ob] >= 0) continue;
+      depth[ob] = d + 1;
+      queue.push_back(o);
+    }
+  }
+  return false;
+}
+
 bool CompiledProblem::CloseByBranches(int body, const std::vector<bool>& placed, const SolverOptions& options,
                                       std::uint64_t seed) {
+  // Poses of a free neighbour sampled: its three half turns, then random
+  // orientations, each fitted to its one holder. A hinge's angle is a
+  // continuous branch that a few half turns do not reach: with 3 samples
+  // the hinged 10 x 10 grid of the benchmark's seed 18 and the 17 x 17 of
+  // seed 2 left a square open; with 63 every square of seeds 1 to 20
+  // closed (benchmarks/README.md, sixth pass).
+  constexpr int kSamples = 63;
+  // Only a cycle of at most this many joints besides the two at `body` is
+  // closed so (a square of a grid: 2); the samples' depth-1 closure moves
+  // three bodies, which cannot take up the misfit of a long cycle (a ring),
+  // where the scan would only cost time.
+  constexpr int kShortCycleJoints = 4;
   const double length = 1.0 / inv_length_;
   const double enough = options.residual_tolerance * options.residual_tolerance;
   const std::size_t nb = problem_.bodies().size();
@@ -376,16 +416,27 @@ bool CompiledProblem::CloseByBranches(int body, const std::vector<bool>& placed,
   std::vector<const Piece*> held;
   std::vector<int> holders;
   std::vector<bool> seen(nb, false);
+  struct Sample {
+    double misfit;  // of `body`'s best fit to its placed neighbours
+    PoseParameters free_pose, body_pose;
+  };
+  std::vector<Sample> samples;
   for (int free : neighbours) {
     if (!moving(free) || seen[static_cast<std::size_t>(free)]) continue;
     seen[static_cast<std::size_t>(free)] = true;
     pieces_at(free, &held, &holders);
     if (holders.size() != 1) continue;  // held by several: its pose is not a free branch
+    if (!ShortCycle(free, body, neighbours, placed, kShortCycleJoints)) continue;
     const PoseParameters before = (*state_)[static_cast<std::size_t>(free)];
-    for (int k = 1; k <= 3; ++k) {
+    samples.clear();
+    for (int k = 1; k <= kSamples; ++k) {
       PoseParameters x = PlacementStart(before, k, seed, free);
       if (!(PlaceBody(held, free, *state_, length, options.residual_tolerance, &x) <= enough)) continue;
       if (PoseDistance2(x, before, inv_length_) < 1e-6) continue;  // the same branch
+      if (std::any_of(samples.begin(), samples.end(),
+                      [&](const Sample& s) { return PoseDistance2(s.free_pose, x, inv_length_) < 1e-6; })) {
+        continue;
+      }
       (*state_)[static_cast<std::size_t>(free)] = x;
       PoseParameters best = given;
       double best_cost = HUGE_VAL;
@@ -397,10 +448,23 @@ bool CompiledProblem::CloseByBranches(int body, const std::vector<bool>& placed,
           best = y;
         }
       }
-      (*state_)[static_cast<std::size_t>(body)] = best;
-      if (best_cost <= enough || CloseLocally(body, placed, options.residual_tolerance, 1, 16)) return true;
-      (*state_)[static_cast<std::size_t>(body)] = given;
+      if (best_cost <= enough) {
+        (*state_)[static_cast<std::size_t>(body)] = best;
+        return true;
+      }
+      samples.push_back({best_cost, x, best});
     }
+    // None fits outright: the pair closed by a local descent from each
+    // sample, the least misfit first (measured: the first closes in most
+    // squares, the 25th in the worst seen).
+    std::stable_sort(samples.begin(), samples.end(),
+                     [](const Sample& a, const Sample& b) { return a.misfit < b.misfit; });
+    for (const Sample& sample : samples) {
+      (*state_)[static_cast<std::size_t>(free)] = sample.free_pose;
+      (*state_)[static_cast<std::size_t>(body)] = sample.body_pose;
+      if (CloseLocally(body, placed, options.residual_tolerance, 1, 16)) return true;
+    }
+    (*state_)[static_cast<std::size_t>(body)] = given;
     (*state_)[static_cast<std::size_t>(free)] = before;
   }
   return false;

@@ -42,7 +42,12 @@ class CompiledProblem {
   /// then seeded random orientations (`seed`), until one start does. Each
   /// body is a six-parameter problem, so a start far from the solution costs
   /// microseconds per body instead of failing a long chain's global descent.
-  void Place(const SolverOptions& options, std::uint64_t seed);
+  /// With `give_up_when_open`, a cycle that neither the closing body's fits
+  /// nor the local descent closes is not searched over branches: the
+  /// placement stops there (the bodies after it keep their poses) and is
+  /// not tried again in the order by index, so that a start that only looks
+  /// for another solution gives up fast.
+  void Place(const SolverOptions& options, std::uint64_t seed, bool give_up_when_open = false);
 
   /// Whether the placement order closes a cycle: some body is placed against
   /// two or more bodies placed before it (or a fixed one and another).
@@ -106,7 +111,8 @@ class CompiledProblem {
   // closed as soon as they can be), the placement's second try.
   std::vector<Step> Order(bool by_index = false) const;
   // One placement along `steps`; false when a cycle was left open.
-  bool PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed);
+  bool PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed,
+                  bool give_up_when_open);
   // The placement's local closure, as incremental bundle adjustment does
   // (Snavely et al., "Modeling the world from Internet photo collections",
   // IJCV 2008, re-optimise as views are added): `body` closes a cycle that
@@ -120,14 +126,23 @@ class CompiledProblem {
   // at most `max_bodies` of them, nearest first.
   bool CloseLocally(int body, const std::vector<bool>& placed, double tolerance, int depth = 8,
                     std::size_t max_bodies = 64);
-  // When that fails: the cycle's discrete branch is searched on the bodies
-  // next to `body` that only one other placed body holds (each placed
-  // freely, on a branch its start chose): each of them is placed again from
-  // its three half turns, `body` fitted to it, and the pair with its
-  // placed neighbours closed by a local descent (CloseLocally, one joint
-  // deep). Keeps the first that closes and returns true, else puts the
+  // When that fails: the cycle's branch is searched on the bodies next to
+  // `body` that only one other placed body holds (each placed freely, on a
+  // branch its start chose) and that lie on a short cycle through `body`:
+  // each is placed again from its half turns and from random orientations
+  // (samples of its discrete and continuous branches: a hinge's flip and
+  // its angle), `body` fitted to it; a fit that holds is kept, else the
+  // pair with its placed neighbours is closed by a local descent
+  // (CloseLocally, one joint deep) from each sample, the least misfit
+  // first. Keeps the first that closes and returns true, else puts the
   // poses back.
   bool CloseByBranches(int body, const std::vector<bool>& placed, const SolverOptions& options, std::uint64_t seed);
+  // Whether a placed body of `targets` other than `from` is reached from
+  // `from` within `max_joints` joints among placed bodies, not through
+  // `body`: `from` and that target close a cycle through `body` of at most
+  // max_joints + 2 joints.
+  bool ShortCycle(int from, int body, const std::vector<int>& targets, const std::vector<bool>& placed,
+                  int max_joints) const;
 };
 
 }  // namespace tenon::solver::internal

@@ -259,7 +259,9 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Conte
     bool solved = false;
     const std::uint64_t placement_seed = SeedFrom(seq);
     if (options.place_sequentially) {
-      compiled.Place(options, placement_seed);
+      // Once a start has solved, the others look for alternatives only:
+      // their placement gives up at the first cycle it cannot close.
+      compiled.Place(options, placement_seed, out.solved);
       solved = AllSatisfied(compiled, ctx);
       // The first placement failed: a conflict among a few relations near
       // its worst misfit, shown as such, ends the search before the joint

@@ -189,14 +189,19 @@ TEST(Loops, HingedGridsOfTheBenchmarkSeeds11And3AreNotCalledInconsistent) {
 // and 20 of the 10 x 10 and 15 of the 5 x 5 did not converge before; the
 // 10 x 10 ones take about a second each, so three of them are here and the
 // run of all 40 is the benchmark's (benchmarks/README.md).
+// Then a square whose free hinge had to turn by more than its half turns
+// reach stayed open: the 10 x 10 of seed 18 and the 17 x 17 of seed 2 were
+// undecided. Now the free neighbour's angle is sampled (63 poses) and
+// each square closes in the placement.
 TEST(Loops, HingedGridsOfTheBenchmarkCloseFromARadianOff) {
   SolverOptions one;
   one.num_starts = 1;
   Tally tally;
   CheckHarness(HarnessHingedGrid(5, 15), one, "hinged grid 5 seed 15", &tally);
-  for (std::uint64_t seed : {1, 5, 11}) {
+  for (std::uint64_t seed : {1, 5, 11, 18}) {
     CheckHarness(HarnessHingedGrid(10, seed), one, "hinged grid 10 seed " + std::to_string(seed), &tally);
   }
+  CheckHarness(HarnessHingedGrid(17, 2), one, "hinged grid 17 seed 2", &tally);
   EXPECT_EQ(tally.converged, tally.runs) << tally.open;
 }
 
