@@ -71,7 +71,9 @@ int Execute(const Options& options, const ExecuteArgs& args) {
   }
   plan_options.answerer = &chain;
 
-  execution::Executor executor(ws, model ? &*model : nullptr, plan_options);
+  commands::Options commands_options;
+  commands_options.finger_clearance = options.finger_clearance;
+  execution::Executor executor(ws, model ? &*model : nullptr, plan_options, commands_options);
   std::string reason;
   if (!executor.Prepare(reason)) {
     // No plan to run. With --json the document says so (one document on

@@ -82,9 +82,12 @@ int main(int argc, char** argv) {
   common(plan);
   planning(plan);
   plan->add_flag("--commands", options.commands, "print each step's robot commands (docs/commands.md)");
-  plan->add_flag("--finger-clearance,!--no-finger-clearance", options.finger_clearance,
-                 "with --commands: reject grasps whose fingers meet another part's material at the final pose or on "
-                 "the last approach (on by default; --no-finger-clearance leaves the check out; docs/commands.md)");
+  const auto fingers = [&](CLI::App* sub, const char* when) {
+    sub->add_flag("--finger-clearance,!--no-finger-clearance", options.finger_clearance,
+                  std::string(when) + "reject grasps whose fingers meet another part's material at the final pose or on "
+                  "the last approach (on by default; --no-finger-clearance leaves the check out; docs/commands.md)");
+  };
+  fingers(plan, "with --commands: ");
 
   CLI::App* solve = app.add_subcommand("solve", "Find poses that satisfy the file's spatial relations");
   common(solve);
@@ -148,6 +151,7 @@ int main(int argc, char** argv) {
   CLI::App* execute = app.add_subcommand("execute", "Run the plan on a simulated robot, with faults and repairs (docs/execution.md)");
   common(execute);
   planning(execute);
+  fingers(execute, "");
   tenon::cli::ExecuteArgs execute_args;
   CLI::Option* faults_flag = execute->add_option("--faults", execute_args.faults, "faults to inject, a YAML file");
   CLI::Option* rate_flag =

@@ -15,6 +15,10 @@
 // process's peak resident memory after the row (getrusage). A replan is the
 // planner's search (with its validators) and the refinement of the new plan
 // into commands; the search's median is given on its own.
+//
+// The fingers' clearance is left out (commands::Options::finger_clearance,
+// on by default): ManyTasks starts its pegs 0.2 apart, closer than any
+// finger fits, and the figures in benchmarks/README.md were measured so.
 
 #include <algorithm>
 #include <chrono>
@@ -48,7 +52,9 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
   chain.Add(&no);
   tenon::planner::PlanOptions options;
   options.answerer = &chain;
-  tenon::execution::Executor executor(ws, model ? &*model : nullptr, options);
+  tenon::commands::Options commands_options;
+  commands_options.finger_clearance = false;  // see the top of the file
+  tenon::execution::Executor executor(ws, model ? &*model : nullptr, options, commands_options);
   std::string reason;
   if (!executor.Prepare(reason)) {
     std::printf("| %s | no plan: %s |\n", name.c_str(), reason.c_str());

@@ -333,15 +333,20 @@ struct Strike {
 
 }  // namespace
 
-Executor::Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options)
-    : ws_(workspace), model_(model), plan_options_(std::move(plan_options)), robot_(motion::MakeRobot(workspace)) {
+Executor::Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options,
+                   commands::Options commands_options)
+    : ws_(workspace),
+      model_(model),
+      plan_options_(std::move(plan_options)),
+      commands_options_(commands_options),
+      robot_(motion::MakeRobot(workspace)) {
   if (robot_) path_validator_ = std::make_unique<motion::PathValidator>(workspace, *robot_);
 }
 
 Executor::~Executor() = default;
 
 commands::Refinement Executor::RefinePlan(const planner::PlanResult& plan, const commands::Refinement* previous) const {
-  commands::Options options;
+  commands::Options options = commands_options_;
   options.solids = solids_.get();  // nullptr before Prepare: Refine builds its own
   return previous ? commands::RefineIncremental(ws_, plan, *previous, options) : commands::Refine(ws_, plan, options);
 }

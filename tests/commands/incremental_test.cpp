@@ -217,7 +217,12 @@ TEST(RefineIncremental, WithTheFingersClearanceEveryPartIsRead) {
 TEST(RefineIncremental, APegMovedInItsPlateLeavesTheOtherStepsToBeTaken) {
   const Workspace ws = Chamfered(instances::ManyTasks(20, 140, 7));
   const planner::PlanResult plan = PlanOf(ws, false);
-  const Refinement before = Refine(ws, plan, Options{});
+  // Its pegs start 0.2 apart, closer than any finger fits: the locality
+  // is that of a step without the fingers' clearance (with it, every part's
+  // pose is read: WithTheFingersClearanceEveryPartIsRead).
+  Options options;
+  options.finger_clearance = false;
+  const Refinement before = Refine(ws, plan, options);
   ASSERT_TRUE(before.ok) << before.reason;
   const std::size_t n = plan.sequence.size();
   int moved = 0, faces_changed = 0;
@@ -225,8 +230,8 @@ TEST(RefineIncremental, APegMovedInItsPlateLeavesTheOtherStepsToBeTaken) {
     planner::PlanResult other = plan;
     if (!MovedTo(ws, other, j, j)) continue;
     ++moved;
-    const Refinement full = Refine(ws, other, Options{});
-    const Refinement incremental = RefineIncremental(ws, other, before, Options{});
+    const Refinement full = Refine(ws, other, options);
+    const Refinement incremental = RefineIncremental(ws, other, before, options);
     ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
     if (!full.ok) continue;
     EXPECT_EQ(incremental.reused, static_cast<int>(n) - 1) << "step " << j + 1 << " moved";

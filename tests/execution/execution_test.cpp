@@ -417,6 +417,28 @@ struct PegsAndPlates {
   bool prepared = false;
 };
 
+// The executor refines with the commands' options it is given: the
+// benchmark's pegs 0.2 apart leave no room for the fingers, which the
+// default (the fingers' clearance on) says, and with the check left out
+// (`tenon execute --no-finger-clearance`) the plan is refined.
+TEST(Execution, TheFingersClearanceIsTheExecutorsCommandsOption) {
+  Workspace ws = instances::ManyTasks(10, 70, 7);
+  for (Object& o : ws.objects)
+    for (Feature& feature : o.features)
+      if (IsHollow(feature.type)) feature.chamfer = 0.2;
+  planner::FixedAnswerer no(false);
+  planner::PlanOptions plan_options;
+  plan_options.answerer = &no;
+  std::string reason;
+  Executor checked(ws, nullptr, plan_options);
+  EXPECT_FALSE(checked.Prepare(reason));
+  EXPECT_NE(reason.find("fingers hit"), std::string::npos) << reason;
+  commands::Options off;
+  off.finger_clearance = false;
+  Executor unchecked(ws, nullptr, plan_options, off);
+  EXPECT_TRUE(unchecked.Prepare(reason)) << reason;
+}
+
 // A replan searches what is left: the executed steps are pinned, so the
 // validator never turns down a plan for another choice of an executed task
 // (before, a replan after step k could take one validation round for each

@@ -106,11 +106,13 @@ struct RunResult {
 };
 
 /// The strategic planner with run-time knowledge: the workspace, the solid
-/// model (may be null: the rules alone) and the planner's options (its
-/// answerer; the validator is set here).
+/// model (may be null: the rules alone), the planner's options (its
+/// answerer; the validator is set here) and the commands' (the fingers'
+/// clearance; the solid model is set here).
 class Executor {
  public:
-  Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options);
+  Executor(const Workspace& workspace, const assembly::GeometricModel* model, planner::PlanOptions plan_options,
+           commands::Options commands_options = {});
   ~Executor();
 
   /// Plans and refines the first plan (no run-time knowledge). Returns false
@@ -132,6 +134,7 @@ class Executor {
   const Workspace& ws_;
   const assembly::GeometricModel* model_;
   planner::PlanOptions plan_options_;
+  commands::Options commands_options_;
   planner::PlanResult plan_;
   /// The first plan's refinement (its steps, and the records a replan's
   /// refinement reuses).
