@@ -107,10 +107,30 @@ struct Checker {
     // many indices before reading them, so a count larger than the line's
     // indices (or than the mesh's vertices) is refused here. Vertex lines
     // come first, one a line; the header line may have carried more tokens.
+    // CGAL reads on from the header's counts without a line break: what
+    // follows them on their line is the first vertex, or with no vertices
+    // the first face (a face count of 3e15 there made CGAL reserve that
+    // many indices: the mesh fuzzer's allocation-size-too-big).
     const std::size_t header_tokens = first + 3;
     std::uintmax_t skip = counts[0];
     std::uintmax_t face = 0;
-    if (tokens.size() > header_tokens) skip = skip > 0 ? skip - 1 : 0;  // a vertex on the header's line
+    auto check_face = [&](const std::vector<std::string>& w) {
+      ++face;
+      const std::string& k = w[0];
+      if (k.size() > 18 || !std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isdigit(c); }))
+        Fail("OFF face " + std::to_string(face) + " does not start with its vertex count");
+      const std::uintmax_t n = std::stoull(k);
+      if (n + 1 > w.size() || n > counts[0])
+        Fail("OFF face " + std::to_string(face) + " claims " + k + " vertices but lists " +
+             std::to_string(w.size() - 1) + " indices");
+    };
+    if (tokens.size() > header_tokens) {
+      if (skip > 0) {
+        --skip;  // a vertex on the header's line
+      } else if (counts[1] > 0) {
+        check_face(std::vector<std::string>(tokens.begin() + static_cast<std::ptrdiff_t>(header_tokens), tokens.end()));
+      }
+    }
     while (face < counts[1] && std::getline(in, line)) {
       line = line.substr(0, line.find('#'));
       std::istringstream words(line);
@@ -121,14 +141,7 @@ struct Checker {
         --skip;
         continue;
       }
-      ++face;
-      const std::string& k = w[0];
-      if (k.size() > 18 || !std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isdigit(c); }))
-        Fail("OFF face " + std::to_string(face) + " does not start with its vertex count");
-      const std::uintmax_t n = std::stoull(k);
-      if (n + 1 > w.size() || n > counts[0])
-        Fail("OFF face " + std::to_string(face) + " claims " + k + " vertices but lists " +
-             std::to_string(w.size() - 1) + " indices");
+      check_face(w);
     }
   }
 

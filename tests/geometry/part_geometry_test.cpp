@@ -57,6 +57,9 @@ TEST(PartGeometry, RejectsMalformedMeshesWithClearErrors) {
   // Found by the mesh fuzzer: CGAL reserved a billion indices for this face.
   EXPECT_NE(LoadError("huge_face.off").find("OFF face 4 claims 1000000000 vertices"), std::string::npos)
       << LoadError("huge_face.off");
+  // With no vertices, CGAL reads the first face from the header's own line.
+  EXPECT_NE(LoadError("face_on_header_line.off").find("OFF face 1 claims 3344444444444444 vertices"), std::string::npos)
+      << LoadError("face_on_header_line.off");
   EXPECT_FALSE(LoadError("garbage.obj").empty());
   EXPECT_NE(LoadError("too_many_vertices.off").find("limit"), std::string::npos);
   EXPECT_NE(LoadError("inward.off").find("inward"), std::string::npos);
