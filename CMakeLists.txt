@@ -41,6 +41,22 @@ if(TENON_SANITIZE)
   add_link_options(-fsanitize=${TENON_SANITIZE})
 endif()
 
+option(TENON_COMPRESS_DEBUG_INFO "Compress the debug information of objects and programs (-gz)" ON)
+if(TENON_COMPRESS_DEBUG_INFO)
+  # Every program that links the geometry library carries the debug
+  # information of CGAL's and Ceres' templates: 180 to 270 MB a program,
+  # 7 GB for a build tree with the tests. zlib brings that to about a third;
+  # gdb, addr2line and the sanitizers' symbolizers read it as it is.
+  include(CheckCXXCompilerFlag)
+  include(CheckLinkerFlag)
+  check_cxx_compiler_flag(-gz TENON_CXX_HAS_GZ)
+  check_linker_flag(CXX -gz TENON_LINKER_HAS_GZ)
+  if(TENON_CXX_HAS_GZ AND TENON_LINKER_HAS_GZ)
+    add_compile_options(-gz)
+    add_link_options(-gz)
+  endif()
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(cmake/TenonLibrary.cmake)
