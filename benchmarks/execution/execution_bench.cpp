@@ -16,9 +16,12 @@
 // planner's search (with its validators) and the refinement of the new plan
 // into commands; the search's median is given on its own.
 //
-// The fingers' clearance is left out (commands::Options::finger_clearance,
-// on by default): ManyTasks starts its pegs 0.2 apart, closer than any
-// finger fits, and the figures in benchmarks/README.md were measured so.
+// The fingers' clearance (commands::Options::finger_clearance, on by
+// default, as in `tenon execute`) is checked on the examples' rows and left
+// out on the first ManyTasks rows: ManyTasks starts its pegs 0.2 apart,
+// closer than any finger fits, and the first figures in benchmarks/README.md
+// were measured so. The rows marked "pitch 3, fingers checked" set the pegs
+// and holes 3 apart, so that the fingers fit between them, and check them.
 
 #include <algorithm>
 #include <chrono>
@@ -39,7 +42,7 @@
 
 namespace {
 
-void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry, int runs) {
+void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry, int runs, bool fingers_checked) {
   std::optional<tenon::assembly::GeometricModel> model;
   if (geometry) model.emplace(ws);
   std::optional<tenon::assembly::GeometryAnswerer> answerer;
@@ -53,7 +56,7 @@ void Measure(const std::string& name, const tenon::Workspace& ws, bool geometry,
   tenon::planner::PlanOptions options;
   options.answerer = &chain;
   tenon::commands::Options commands_options;
-  commands_options.finger_clearance = false;  // see the top of the file
+  commands_options.finger_clearance = fingers_checked;  // see the top of the file
   tenon::execution::Executor executor(ws, model ? &*model : nullptr, options, commands_options);
   std::string reason;
   if (!executor.Prepare(reason)) {
@@ -113,9 +116,12 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   if (!many_only)
     for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml"})
-      Measure(file, tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file), true, runs);
+      Measure(file, tenon::LoadWorkspace(std::string(TENON_SOURCE_DIR) + "/" + file), true, runs, true);
   for (int tasks : {10, 50, 100})
     Measure("ManyTasks(" + std::to_string(tasks) + ", " + std::to_string(7 * tasks) + ", seed 7), chamfered, geometry off",
-            Chamfered(tenon::instances::ManyTasks(tasks, 7 * tasks, 7)), false, std::max(1, runs / 5));
+            Chamfered(tenon::instances::ManyTasks(tasks, 7 * tasks, 7)), false, std::max(1, runs / 5), false);
+  for (int tasks : {10, 50, 100})
+    Measure("ManyTasks(" + std::to_string(tasks) + ", " + std::to_string(7 * tasks) + ", seed 7, pitch 3), chamfered, geometry off, fingers checked",
+            Chamfered(tenon::instances::ManyTasks(tasks, 7 * tasks, 7, 3.0)), false, std::max(1, runs / 5), true);
   return 0;
 }

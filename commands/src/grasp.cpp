@@ -482,7 +482,9 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
   grasp.why = std::string(c.features.empty() ? "no allowed grasp feature fits; across the body, " : "") + c.name +
               ": NLopt COBYLA over the position along it and the turn (" + std::to_string(evaluations) +
               " evaluations), grasp quality " + FormatNumber(best.quality) + " (the loads may grow that much before the full grip slips), opening " +
-              FormatNumber(c.opening) + ", fingers clear of the other parts at the final pose and on the last approach";
+              FormatNumber(c.opening) +
+              (pr.solids ? ", fingers clear of the other parts at the final pose and on the last approach"
+                         : ", the fingers' clearance of the other parts not checked (the check is off)");
   return grasp;
 }
 

@@ -18,6 +18,7 @@
 #include "tenon/solver/solve.hpp"
 #include "tenon/workspace/keying.hpp"
 #include "tenon/workspace/operation.hpp"
+#include "tenon/workspace/units.hpp"
 
 namespace tenon::commands {
 
@@ -158,11 +159,7 @@ double Mass(const Object& object, const std::string& units) {
   if (object.mass) return *object.mass;
   // The file's length unit in metres; the spec's default unit is mm, and an
   // unknown unit is read as mm too (docs/commands.md).
-  double metre = 1e-3;
-  const std::string u = Lower(units);
-  if (u == "cm") metre = 1e-2;
-  else if (u == "m") metre = 1;
-  else if (u == "in" || u == "inch") metre = 0.0254;
+  const double metre = UnitInMm(units).value_or(1) * 1e-3;
   return object.volume * metre * metre * metre * kSteelDensity;
 }
 

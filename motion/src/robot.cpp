@@ -7,6 +7,7 @@
 #include "tenon/commands/grasp.hpp"
 #include "tenon/core/error.hpp"
 #include "tenon/kinematics/builtin_arms.hpp"
+#include "tenon/workspace/units.hpp"
 #include "tenon/motion/motion.hpp"
 
 namespace tenon::motion {
@@ -15,21 +16,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// The file's length unit in millimetres (the spec's default is mm).
-double UnitInMm(const std::string& units) {
-  if (units == "cm") return 10;
-  if (units == "m") return 1000;
-  if (units == "in" || units == "inch") return 25.4;
-  return 1;
-}
-
 }  // namespace
 
 std::optional<RobotModel> MakeRobot(const Workspace& ws) {
   const Robot& r = ws.robot;
   if (!r.given || r.arm.empty()) return std::nullopt;
   RobotModel model;
-  model.unit_mm = UnitInMm(ws.units);
+  model.unit_mm = UnitInMm(ws.units).value_or(1);  // the loader warned of any other text
   const double s = 1 / model.unit_mm;  // mm to the file's unit
   try {
     if (r.arm == "dh") {

@@ -54,6 +54,20 @@ TEST(CommandsCli, TheFingerCheckIsOnByDefaultAndBothFlagsWork) {
   std::filesystem::remove(file);
 }
 
+// A grasp's reason says which checks ran: with the check left out it does
+// not claim the fingers clear of the other parts.
+TEST(CommandsCli, AGraspsReasonSaysWhetherTheFingersWereChecked) {
+  const std::string file = std::string(TENON_SOURCE_DIR) + "/examples/huber.yaml";
+  const Outcome on = Tenon("plan " + file + " --commands --json");
+  const Outcome off = Tenon("plan " + file + " --commands --json --no-finger-clearance");
+  ASSERT_EQ(on.status, 0) << on.out;
+  ASSERT_EQ(off.status, 0) << off.out;
+  EXPECT_NE(on.out.find("fingers clear of the other parts"), std::string::npos) << on.out;
+  EXPECT_EQ(on.out.find("not checked"), std::string::npos) << on.out;
+  EXPECT_EQ(off.out.find("fingers clear of the other parts"), std::string::npos) << off.out;
+  EXPECT_NE(off.out.find("the fingers' clearance of the other parts not checked"), std::string::npos) << off.out;
+}
+
 // The paper's three examples plan their commands with the check on (the
 // default): a grasp in every step.
 TEST(CommandsCli, TheExamplesFingersAreCheckedAndClear) {

@@ -249,6 +249,9 @@ TEST(Refine, MassDefaultsToSteelInTheFileUnit) {
   EXPECT_NEAR(Mass(o, "mm"), 7.85e-3, 1e-12);
   EXPECT_NEAR(Mass(o, ""), 7.85e-3, 1e-12);
   EXPECT_NEAR(Mass(o, "cm"), 7.85, 1e-9);
+  EXPECT_NEAR(Mass(o, "CM"), 7.85, 1e-9);
+  EXPECT_NEAR(Mass(o, "centimetres"), 7.85, 1e-9);
+  EXPECT_NEAR(Mass(o, "furlongs"), 7.85e-3, 1e-12);  // read as mm, and warned of by the loader
   o.mass = 2.5;
   EXPECT_EQ(Mass(o, "mm"), 2.5);
 }

@@ -86,6 +86,12 @@ TEST(ExecuteCli, BadFaultsAndRatesExitTwoLocated) {
   EXPECT_NE(rate.err.find("outside [0, 1]"), std::string::npos) << rate.err;
   const Output negative = Tenon("examples/huber.yaml --fault-rate -0.1");
   EXPECT_EQ(negative.status, 2) << negative.err;
+  // The fingers' clearance is a flag: a value it cannot take is named.
+  const Output flag = Tenon("examples/huber.yaml --finger-clearance=maybe");
+  EXPECT_EQ(flag.status, 2) << flag.err;
+  EXPECT_NE(flag.err.find("--finger-clearance"), std::string::npos) << flag.err;
+  EXPECT_NE(flag.err.find("maybe"), std::string::npos) << flag.err;
+  EXPECT_TRUE(flag.out.empty()) << flag.out;
 }
 
 TEST(ExecuteCli, TrialsCountRunsWithAndWithoutReplanning) {

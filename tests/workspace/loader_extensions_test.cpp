@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tenon/workspace/loader.hpp"
+#include "tenon/workspace/units.hpp"
 
 namespace {
 
@@ -75,6 +76,30 @@ TEST(Warnings, ASecondDocumentIsIgnoredWithAWarning) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_TRUE(Says(w, "a second YAML document")) << w[0].Format();
   EXPECT_EQ(w[0].location.line, 5);
+}
+
+TEST(Warnings, AUnitTenonDoesNotReadIsWarnedOfAtItsKey) {
+  const std::string body = "objects:\n  b:\n    size: [4, 2, 1]\n";
+  for (const char* known : {"mm", "CM", "Millimetres", "meter", "inches", "in"})
+    EXPECT_TRUE(WarningsOf(std::string("tenon: 1\nunits: ") + known + "\n" + body).empty()) << known;
+  const auto w = WarningsOf("tenon: 1\nunits: furlongs\n" + body);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(Says(w, "units \"furlongs\" is not a unit Tenon reads")) << w[0].Format();
+  EXPECT_TRUE(Says(w, "as mm")) << w[0].Format();
+  EXPECT_EQ(w[0].location.line, 2);
+}
+
+TEST(Units, TheWordsTenonReadsInMillimetres) {
+  EXPECT_EQ(tenon::UnitInMm(""), 1);
+  EXPECT_EQ(tenon::UnitInMm("mm"), 1);
+  EXPECT_EQ(tenon::UnitInMm("Centimeters"), 10);
+  EXPECT_EQ(tenon::UnitInMm("M"), 1000);
+  EXPECT_EQ(tenon::UnitInMm("metres"), 1000);
+  EXPECT_EQ(tenon::UnitInMm("inch"), 25.4);
+  EXPECT_EQ(tenon::UnitInMm("inches"), 25.4);
+  EXPECT_FALSE(tenon::UnitInMm("furlongs"));
+  EXPECT_FALSE(tenon::UnitInMm("ms"));
+  EXPECT_FALSE(tenon::UnitInMm("mm "));
 }
 
 TEST(Warnings, AHoleDeeperThanItsPart) {

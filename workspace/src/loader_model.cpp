@@ -16,6 +16,7 @@
 #include "tenon/core/text.hpp"
 #include "tenon/workspace/operation.hpp"
 #include "tenon/workspace/task_language.hpp"
+#include "tenon/workspace/units.hpp"
 
 namespace tenon::loader {
 
@@ -627,7 +628,13 @@ void ModelBuilder::Build(const Document& doc, Workspace& ws) {
                                 " (this program reads version 1)");
   }
   if (root["units"]) {
-    if (auto s = v_.String(root["units"], "units")) ws.units = *s;
+    if (auto s = v_.String(root["units"], "units")) {
+      ws.units = *s;
+      if (!UnitInMm(ws.units))
+        v_.Warn(v_.Loc(root["units"]), "units \"" + Echo(ws.units) + "\"" +
+                                           " is not a unit Tenon reads (mm, cm, m, in); a part's mass and a built-in "
+                                           "arm take the lengths as mm");
+    }
   }
   if (root["tolerances"]) ReadTolerances(root["tolerances"], ws.tolerances);
   if (root["classes"]) ReadClasses(root["classes"]);
