@@ -123,7 +123,22 @@ double GraspQuality(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Ro
   return worst > 0 ? std::min(1.0 / worst, 1e6) : 1e6;
 }
 
-Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const GraspOptions& options) {
+std::vector<int> ObstaclesMeeting(const Solids& solids, const std::vector<GraspProblem::Obstacle>& obstacles,
+                                  const Eigen::AlignedBox3d& region) {
+  std::vector<int> near;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const GraspProblem::Obstacle& ob = obstacles[i];
+    if (ob.carried) continue;  // they move with the part: not the stationary subassembly
+    const Eigen::AlignedBox3d& local = solids.part(ob.object).bounding_box();
+    Eigen::AlignedBox3d world;
+    if (!local.isEmpty())
+      for (int k = 0; k < 8; ++k) world.extend(ob.world_T_object * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+    if (!world.isEmpty() && world.intersects(region)) near.push_back(static_cast<int>(i));
+  }
+  return near;
+}
+
+Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const GraspOptions& options, ClearanceScope* scope) {
   const Object& o = ws.objects[static_cast<std::size_t>(pr.object)];
   Robot::Gripper gripper = EffectiveGripper(ws);
   if (!ws.robot.gripper.given) {
@@ -241,14 +256,11 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     const Eigen::Vector3d p1 = p0 - pr.approach.normalized() * pr.standoff;
     const Eigen::AlignedBox3d swept(p0.cwiseMin(p1) - Eigen::Vector3d::Constant(reach),
                                     p0.cwiseMax(p1) + Eigen::Vector3d::Constant(reach));
-    for (const GraspProblem::Obstacle& ob : pr.obstacles) {
-      if (ob.carried) continue;  // they move with the part: not the stationary subassembly
-      const Eigen::AlignedBox3d& local = pr.solids->part(ob.object).bounding_box();
-      Eigen::AlignedBox3d world;
-      if (!local.isEmpty())
-        for (int k = 0; k < 8; ++k) world.extend(ob.world_T_object * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
-      if (!world.isEmpty() && world.intersects(swept)) near.push_back(&ob);
-    }
+    const std::vector<int> meeting = ObstaclesMeeting(*pr.solids, pr.obstacles, swept);
+    for (int i : meeting) near.push_back(&pr.obstacles[static_cast<std::size_t>(i)]);
+    if (scope) *scope = {swept, meeting};
+  } else if (scope) {
+    *scope = {};
   }
 
   const Eigen::Vector3d gravity = pr.world_T_final.linear().transpose() * -Eigen::Vector3d::UnitZ();

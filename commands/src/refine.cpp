@@ -277,6 +277,30 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
         previous_of[static_cast<std::size_t>(task)] = static_cast<int>(i);
     }
 
+  // The parts that a step's grasp could meet, as its grasp sees them: every
+  // object but the moving part (those carried with it marked), at its pose
+  // on the bench, the stationary side turned by `turn` (subgoal 2) when the
+  // step is yet to turn it.
+  auto clearance_poses = [&](int mover, const Eigen::AlignedBox3d& region, const std::optional<kinematics::Pose>& turn,
+                             int stationary) {
+    std::vector<GraspProblem::Obstacle> obstacles;
+    const int gm = bench.group[static_cast<std::size_t>(mover)], gs = bench.group[static_cast<std::size_t>(stationary)];
+    for (std::size_t o = 0; o < n; ++o)
+      if (static_cast<int>(o) != mover)
+        obstacles.push_back({static_cast<int>(o), turn && bench.group[o] == gs ? *turn * bench.world_T_object[o] : bench.world_T_object[o],
+                             bench.group[o] == gm});
+    std::vector<std::pair<int, kinematics::Pose>> poses;
+    for (int i : ObstaclesMeeting(*solids, obstacles, region))
+      poses.emplace_back(obstacles[static_cast<std::size_t>(i)].object, obstacles[static_cast<std::size_t>(i)].world_T_object);
+    return poses;
+  };
+  // The same parts in the record's clearance region, at the same poses.
+  auto same_clearance_scope = [&](const StepRecord& r) {
+    const auto now = clearance_poses(r.moving, r.clearance_region, r.turn, r.stationary);
+    return std::equal(now.begin(), now.end(), r.clearance_poses.begin(), r.clearance_poses.end(),
+                      [](const auto& x, const auto& y) { return x.first == y.first && SamePose(x.second, y.second); });
+  };
+
   for (std::size_t k = 0; k < plan.sequence.size(); ++k) {
     const int t = plan.sequence[k];
     const planner::GoalChoice& goal = plan.goals[static_cast<std::size_t>(t)];
@@ -295,8 +319,8 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
                      [](const MatingPair& x, const MatingPair& y) { return x.first == y.first && x.second == y.second; }) &&
           SameOperator(r.op, goal.op) && SamePose(r.first_pose, bench.world_T_object[static_cast<std::size_t>(a)]) &&
           SamePose(r.second_pose, bench.world_T_object[static_cast<std::size_t>(b)]) && r.first_side == members(ga) &&
-          r.second_side == members(gb) && r.used == used_on(r.moving) &&
-          (!options.finger_clearance || std::equal(r.poses.begin(), r.poses.end(), bench.world_T_object.begin(), bench.world_T_object.end(), SamePose))) {
+          r.second_side == members(gb) && r.used == used_on(r.moving) && r.fingers_checked == options.finger_clearance &&
+          (!options.finger_clearance || same_clearance_scope(r))) {
         StepRecord record = r;
         Step step = previous->steps[i];
         if (record.turn) turn_group(bench.group[static_cast<std::size_t>(record.stationary)], *record.turn);
@@ -317,7 +341,7 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
     record.second_side = members(gb);
     record.first_pose = bench.world_T_object[static_cast<std::size_t>(a)];
     record.second_pose = bench.world_T_object[static_cast<std::size_t>(b)];
-    if (options.finger_clearance) record.poses = bench.world_T_object;
+    record.fingers_checked = options.finger_clearance;
     const long grasp_before = out.grasp_evaluations, compliance_before = out.compliance_evaluations;
     Step step;
     step.task = t;
@@ -602,8 +626,10 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
     }
     gp.solids = options.finger_clearance ? solids : nullptr;
     bool grasp_ok = false;
-    Grasp grasp = ChooseGrasp(ws, gp, grasp_ok, options.grasp);
+    ClearanceScope scope;
+    Grasp grasp = ChooseGrasp(ws, gp, grasp_ok, options.grasp, &scope);
     grasp_evaluations += grasp.evaluations;
+    record.clearance_region = scope.region;
     auto no_grasp = [&]() {
       out.reason = where + ": no feasible grasp: " + grasp.why;
       out.failed_step = static_cast<int>(k);
@@ -719,10 +745,12 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
     gp.torque = task.operation == Operation::kThread ? cc.friction * cc.peak_force * thread_diameter / 2 : 0;
     {
       std::vector<Entity> axes = grasp.mating_axes;
-      grasp = ChooseGrasp(ws, gp, grasp_ok, options.grasp);
+      grasp = ChooseGrasp(ws, gp, grasp_ok, options.grasp, &scope);
       grasp_evaluations += grasp.evaluations;
       if (!grasp_ok) return no_grasp();
       grasp.mating_axes = axes;
+      record.clearance_region.extend(scope.region);
+      if (options.finger_clearance) record.clearance_poses = clearance_poses(mover, record.clearance_region, std::nullopt, holder);
     }
     {
       const Eigen::Vector3d axis = (old_T.linear() * m0.normal).normalized();

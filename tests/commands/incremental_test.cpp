@@ -54,12 +54,17 @@ bool SameRecord(const StepRecord& a, const StepRecord& b) {
   if (a.task != b.task || !SamePairs(a.mating, b.mating) || a.first_side != b.first_side || a.second_side != b.second_side ||
       a.moving != b.moving || a.stationary != b.stationary || a.used != b.used || a.used_added != b.used_added ||
       a.faces_begin != b.faces_begin || a.faces_end != b.faces_end || a.grasp_evaluations != b.grasp_evaluations ||
-      a.compliance_evaluations != b.compliance_evaluations || a.poses.size() != b.poses.size() || a.turn.has_value() != b.turn.has_value())
+      a.compliance_evaluations != b.compliance_evaluations || a.fingers_checked != b.fingers_checked ||
+      a.clearance_poses.size() != b.clearance_poses.size() || a.turn.has_value() != b.turn.has_value())
     return false;
   if (a.first_pose.matrix() != b.first_pose.matrix() || a.second_pose.matrix() != b.second_pose.matrix()) return false;
   if (a.turn && a.turn->matrix() != b.turn->matrix()) return false;
-  for (std::size_t i = 0; i < a.poses.size(); ++i)
-    if (a.poses[i].matrix() != b.poses[i].matrix()) return false;
+  if (a.clearance_region.isEmpty() != b.clearance_region.isEmpty() ||
+      (!a.clearance_region.isEmpty() && (a.clearance_region.min() != b.clearance_region.min() || a.clearance_region.max() != b.clearance_region.max())))
+    return false;
+  for (std::size_t i = 0; i < a.clearance_poses.size(); ++i)
+    if (a.clearance_poses[i].first != b.clearance_poses[i].first || a.clearance_poses[i].second.matrix() != b.clearance_poses[i].second.matrix())
+      return false;
   return true;
 }
 
@@ -177,11 +182,11 @@ TEST(RefineIncremental, GivesRefinesResultOnTheExamples) {
   }
 }
 
-// With the fingers' clearance the grasp reads every part as an obstacle: a
+// With the fingers' clearance the grasp reads the parts near the fingers: a
 // peg moved into another hole of the plate changes what the fingers of the
 // later steps must clear (here a later grasp fails, or is another), and
 // those steps are refined again: taken as they were, they would differ.
-TEST(RefineIncremental, WithTheFingersClearanceEveryPartIsRead) {
+TEST(RefineIncremental, WithTheFingersClearanceThePartsNearTheFingersAreRead) {
   const Workspace ws = Chamfered(instances::ManyTasks(4, 28, 3));
   Options options;
   options.finger_clearance = true;
@@ -192,7 +197,12 @@ TEST(RefineIncremental, WithTheFingersClearanceEveryPartIsRead) {
   const planner::PlanResult plan = PlanOf(ws, false);
   const Refinement before = Refine(ws, plan, options);
   ASSERT_TRUE(before.ok) << before.reason;
-  for (const StepRecord& r : before.records) EXPECT_EQ(r.poses.size(), ws.objects.size());
+  for (const StepRecord& r : before.records) {
+    EXPECT_TRUE(r.fingers_checked);
+    EXPECT_FALSE(r.clearance_region.isEmpty());
+    // The plate the peg goes into is in the region of its fingers.
+    EXPECT_TRUE(std::any_of(r.clearance_poses.begin(), r.clearance_poses.end(), [&](const auto& p) { return p.first == r.stationary; }));
+  }
   int changed = 0;
   for (std::size_t j : {0, 1}) {
     planner::PlanResult other = plan;
@@ -208,6 +218,36 @@ TEST(RefineIncremental, WithTheFingersClearanceEveryPartIsRead) {
   EXPECT_EQ(changed, 2);
 }
 
+// Pegs 3 apart, fingers checked: a peg moved into another hole changes the
+// steps whose fingers come near either hole, and no other. The steps whose
+// fingers' region holds neither the peg's old place nor its new one are
+// taken from the refinement before (with every part's pose read, none after
+// the moved step was), and the result is still Refine's.
+TEST(RefineIncremental, WithTheFingersClearanceAPegMovedFarAwayLeavesTheLaterStepsToBeTaken) {
+  const Workspace ws = Chamfered(instances::ManyTasks(20, 140, 7, 3.0));
+  const planner::PlanResult plan = PlanOf(ws, false);
+  Options options;
+  const Solids solids(ws);
+  options.solids = &solids;
+  const Refinement before = Refine(ws, plan, options);
+  ASSERT_TRUE(before.ok) << before.reason;
+  const std::size_t n = plan.sequence.size();
+  int moved = 0, later_taken = 0;
+  for (std::size_t j = 0; j + 1 < n; j += 3) {
+    planner::PlanResult other = plan;
+    if (!MovedTo(ws, other, j, j)) continue;
+    ++moved;
+    const Refinement full = Refine(ws, other, options);
+    const Refinement incremental = RefineIncremental(ws, other, before, options);
+    ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
+    if (!full.ok) continue;
+    EXPECT_GE(incremental.reused, static_cast<int>(j)) << "step " << j + 1 << " moved";
+    later_taken += std::max(0, incremental.reused - static_cast<int>(j));
+  }
+  EXPECT_GT(moved, 3);
+  EXPECT_GT(later_taken, 0);
+}
+
 // One peg of a plate put into another hole, as a replan does after a failed
 // insertion: every other step is taken from the refinement before (the
 // steps after it into the same plate meet a plate whose group holds that peg
@@ -218,8 +258,8 @@ TEST(RefineIncremental, APegMovedInItsPlateLeavesTheOtherStepsToBeTaken) {
   const Workspace ws = Chamfered(instances::ManyTasks(20, 140, 7));
   const planner::PlanResult plan = PlanOf(ws, false);
   // Its pegs start 0.2 apart, closer than any finger fits: the locality
-  // is that of a step without the fingers' clearance (with it, every part's
-  // pose is read: WithTheFingersClearanceEveryPartIsRead).
+  // is that of a step without the fingers' clearance (with it, see
+  // WithTheFingersClearanceAPegMovedFarAwayLeavesTheLaterStepsToBeTaken).
   Options options;
   options.finger_clearance = false;
   const Refinement before = Refine(ws, plan, options);

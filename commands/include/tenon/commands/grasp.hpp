@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tenon/commands/clearance.hpp"
 #include "tenon/commands/step.hpp"
 #include "tenon/workspace/workspace.hpp"
@@ -50,6 +52,22 @@ struct GraspProblem {
   const Solids* solids = nullptr;       ///< nullptr: no clearance check
 };
 
+/// What the fingers' clearance of a grasp looked at (ChooseGrasp): the
+/// region that every finger of every candidate stays within, with a
+/// finger's thickness about it, at the final pose and along the last
+/// approach; and the obstacles, not carried, whose solid's world box meets
+/// it. A part outside the region, wherever it lies, cannot change the grasp
+/// (RefineIncremental reuses a step on that). Empty without solids.
+struct ClearanceScope {
+  Eigen::AlignedBox3d region;
+  std::vector<int> near;  ///< indices into GraspProblem::obstacles
+};
+
+/// The obstacles of `obstacles`, not carried, whose solid's world box meets
+/// `region`: indices, in order.
+std::vector<int> ObstaclesMeeting(const Solids& solids, const std::vector<GraspProblem::Obstacle>& obstacles,
+                                  const Eigen::AlignedBox3d& region);
+
 enum class GraspSearch { kNlopt, kGrid };
 
 struct GraspOptions {
@@ -70,7 +88,9 @@ struct GraspOptions {
 /// forbidden contact. The force is then the least that holds the loads with
 /// the safety factor; beyond the gripper's force the candidate is rejected.
 /// `ok` false when no candidate is left; `why` and `rejected` say why.
-Grasp ChooseGrasp(const Workspace& workspace, const GraspProblem& problem, bool& ok, const GraspOptions& options = {});
+/// `scope`, when given, receives what the clearance looked at.
+Grasp ChooseGrasp(const Workspace& workspace, const GraspProblem& problem, bool& ok, const GraspOptions& options = {},
+                  ClearanceScope* scope = nullptr);
 
 /// The grasp quality (docs/commands.md): the largest factor by which the
 /// loads (weight at the centre of mass, the push at the load point, the

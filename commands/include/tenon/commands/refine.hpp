@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tenon/commands/grasp.hpp"
@@ -54,7 +55,12 @@ struct StepRecord {
   kinematics::Pose first_pose = kinematics::Pose::Identity(), second_pose = kinematics::Pose::Identity();  ///< those two objects'
   int moving = -1, stationary = -1;          ///< object indices
   std::vector<FeatureId> used;               ///< the moving part's used features, in order
-  std::vector<kinematics::Pose> poses;       ///< every part's, with the fingers' clearance; else empty
+  /// Whether the grasp checked the fingers' clearance; if so, the region it
+  /// looked at and the parts it found there with their poses
+  /// (ClearanceScope): a part elsewhere cannot change the step.
+  bool fingers_checked = false;
+  Eigen::AlignedBox3d clearance_region;
+  std::vector<std::pair<int, kinematics::Pose>> clearance_poses;
   /// What it did: the turn of the stationary side (subgoal 2), the commands
   /// the flush faces gave (`commands[faces_begin, faces_end)` of the step),
   /// the features it used.
