@@ -162,6 +162,16 @@ int Plan(const Options& options) {
       for (std::size_t k = 0; k < paths.size(); ++k) {
         const Json p = Json::parse(motion::PathJson(ws, paths[k]));
         for (auto it = p.begin(); it != p.end(); ++it) out["steps"][k][it.key()] = it.value();
+        if (!paths[k].regrasp.empty()) {
+          // The regrasp's commands follow the step's grasp.
+          Json& commands = out["steps"][k]["commands"];
+          for (std::size_t c = 0; c < commands.size(); ++c) {
+            if (commands[c].value("command", std::string()) != "grasp") continue;
+            const Json added = Json::parse(motion::RegraspCommandsJson(ws, paths[k], commands[c].dump()));
+            commands.insert(commands.begin() + static_cast<std::ptrdiff_t>(c + 1), added.begin(), added.end());
+            break;
+          }
+        }
       }
     if (refined && !refined->ok) out["commands_failure"] = refined->reason;
     AddWarnings(out);

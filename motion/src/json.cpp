@@ -77,6 +77,46 @@ std::string PathJson(const Workspace& ws, const StepPath& path) {
   out["path_length_deg"] = Deg(path.length);
   out["planner_iterations"] = path.iterations;
   out["reach"] = reach;
+  if (!path.regrasp.empty())
+    out["regrasp"] = {{"placement", PoseJson(path.placement)},
+                      {"placements_tried", path.placements_tried},
+                      {"transfer", Json::parse(PathJson(ws, path.regrasp.front()))}};
+  return out.dump();
+}
+
+std::string RegraspCommandsJson(const Workspace&, const StepPath& path, const std::string& grasp_command) {
+  Json out = Json::array();
+  if (path.regrasp.empty() || path.grasp < 0 || path.regrasp.front().held.empty()) return out.dump();
+  const Json grasp = Json::parse(grasp_command);
+  const std::string object = grasp.value("object", std::string());
+  // The part's motion from the pick to the placement.
+  const Pose delta = path.placement * path.regrasp.front().held.front().inverse();
+  auto point = [&](const Json& p) {
+    const Eigen::Vector3d v = delta * Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    return Json::array({Clean(v.x()), Clean(v.y()), Clean(v.z())});
+  };
+  auto direction = [&](const Json& p) {
+    const Eigen::Vector3d v = delta.linear() * Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    return Json::array({Clean(v.x()), Clean(v.y()), Clean(v.z())});
+  };
+  out.push_back({{"command", "move"},
+                 {"object", object},
+                 {"pose", PoseJson(path.placement)},
+                 {"why", "put down on the table, turned: no grasp approaches both the pick and the final pose from above (a regrasp)"}});
+  out.push_back({{"command", "release"}, {"object", object}, {"why", "let go of it on the table"}});
+  Json again = grasp;
+  if (again.contains("features"))
+    for (Json& f : again["features"])
+      if (f.contains("position")) f["position"] = point(f["position"]);
+  if (again.contains("mating_axes"))
+    for (Json& a : again["mating_axes"]) {
+      if (a.contains("point")) a["point"] = point(a["point"]);
+      if (a.contains("direction")) a["direction"] = direction(a["direction"]);
+    }
+  if (again.contains("gripper")) again["gripper"]["pose"] = PoseJson(path.grasps[static_cast<std::size_t>(path.grasp)].world_T_gripper);
+  again["why"] = "again where it was put down, " + path.grasps[static_cast<std::size_t>(path.grasp)].label +
+                 ", the same contacts moved with it: from there a grasp approaches the final pose from above";
+  out.push_back(again);
   return out.dump();
 }
 
@@ -96,6 +136,14 @@ std::string PathText(const Workspace& ws, const StepPath& path) {
   };
   os << "  joints at the pick " << joints(path.pick) << ", pre-insertion " << joints(path.pre_insert) << ", final "
      << joints(path.final_q) << (path.same_branch ? " (one IK branch)" : " (the branch changes)") << "\n";
+  if (!path.regrasp.empty()) {
+    const Eigen::Vector3d t = path.placement.translation();
+    os << "  regrasp: put down on the table at [" << FormatNumber(Clean(t.x())) << ", " << FormatNumber(Clean(t.y())) << ", "
+       << FormatNumber(Clean(t.z())) << "], turned (placement " << path.placements_tried << " tried); to the placement:\n";
+    std::istringstream first(PathText(ws, path.regrasp.front()));
+    for (std::string line; std::getline(first, line);) os << "  " << line << "\n";
+    os << "  from the placement:\n";
+  }
   os << "  path: " << path.path.size() << " waypoints (lift " << path.lift << "), " << FormatNumber(Deg(path.length))
      << " deg of joint motion, " << path.iterations << " planner iterations; approach " << path.approach.size()
      << " waypoints along the insertion axis\n";

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -294,6 +295,87 @@ void AddObstacle(std::vector<int>& to, int o) {
   if (std::find(to.begin(), to.end(), o) == to.end()) to.push_back(o);
 }
 
+/// The downward component (world) of the approach of the commands' grasp
+/// turned by `angle` about its closing axis, the smaller of the two at the
+/// pick and at the final pose (the part's turn between them carries the
+/// approach with it): > 0 from above at both, < 0 from below at one.
+double Downward(const StepScene& sc, double angle) {
+  const Eigen::Vector3d a = sc.world_T_gripper.linear() * (Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitZ());
+  const Eigen::Matrix3d turn = sc.world_T_moving_final.linear() * sc.world_T_moving_pick.linear().transpose();
+  return std::min(-a.z(), -(turn * a).z());
+}
+
+/// The turn about the closing axis, in whole degrees, whose approach points
+/// down the most at both poses (the first of equals from -179 degrees up),
+/// and that downward component.
+double BestDownward(const StepScene& sc, double* angle = nullptr) {
+  double best = -2;
+  for (int k = -179; k <= 180; ++k) {
+    const double a = k * kPi / 180, d = Downward(sc, a);
+    if (d > best + 1e-12) {
+      best = d;
+      if (angle) *angle = a;
+    }
+  }
+  return best;
+}
+
+/// The two transfers of a regrasp through `placement` (TransferScenes).
+std::vector<StepScene> RegraspScenes(const Workspace& ws, const StepScene& sc, const Pose& placement) {
+  StepScene down = sc;
+  down.world_T_moving_final = placement;
+  down.insert_direction = -Eigen::Vector3d::UnitZ();
+  double extent = 0;
+  for (int o : sc.carried) extent = std::max(extent, ws.objects[static_cast<std::size_t>(o)].size.maxCoeff());
+  down.pre_distance = std::max(sc.pre_distance, extent);
+  down.stationary = {static_cast<int>(ws.objects.size())};  // the table
+  StepScene again = sc;
+  const Pose delta = placement * sc.world_T_moving_pick.inverse();
+  for (int o : sc.carried) again.world_T_object[static_cast<std::size_t>(o)] = delta * sc.world_T_object[static_cast<std::size_t>(o)];
+  again.world_T_moving_pick = placement;
+  again.world_T_gripper = delta * sc.world_T_gripper;
+  return {down, again};
+}
+
+/// Where the carried parts may be put down for a regrasp: resting on a face
+/// of the moving part's bounding box (its x, -x, y, -y, z, -z face down),
+/// turned 0, 90, 180 or 270 degrees about the vertical, at the pick's
+/// place with their lowest point on the bench top; not where it lies, nor
+/// a turn about the vertical alone. Only those from which the commands'
+/// grasp, turned about its closing axis, approaches from above (by at least
+/// `min_down`) in both transfers, the most downward first.
+std::vector<Pose> Placements(const Workspace& ws, const Scene& scene, const StepScene& sc, double min_down) {
+  const Pose& pick = sc.world_T_moving_pick;
+  std::vector<std::pair<double, Pose>> ranked;
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Vector3d n = Eigen::Vector3d::Unit(k / 2) * (k % 2 == 0 ? 1.0 : -1.0);
+    const Eigen::Vector3d down = pick.linear() * n;
+    if (down.z() < -1 + 1e-9) continue;  // already the face it rests on
+    const Eigen::Matrix3d tip = Eigen::Quaterniond::FromTwoVectors(down, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int yaw = 0; yaw < 4; ++yaw) {
+      Pose p = Pose::Identity();
+      p.linear() = Eigen::AngleAxisd(yaw * kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix() * tip * pick.linear();
+      p.translation() = pick.translation();
+      const Pose delta = p * pick.inverse();
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int o : sc.carried) {
+        const Eigen::AlignedBox3d& b = scene.SolidBox(o);
+        for (int c = 0; c < 8; ++c)
+          lowest = std::min(lowest, (delta * sc.world_T_object[static_cast<std::size_t>(o)] *
+                                     b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).z());
+      }
+      p.translation().z() += scene.BenchTop() - lowest;
+      const std::vector<StepScene> two = RegraspScenes(ws, sc, p);
+      const double d = std::min(BestDownward(two[0]), BestDownward(two[1]));
+      if (d >= min_down) ranked.push_back({-d, p});
+    }
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first - 1e-9; });
+  std::vector<Pose> out;
+  for (const auto& [d, p] : ranked) out.push_back(p);
+  return out;
+}
+
 /// What a grasp needs for the search: the lift, the start, the goals with
 /// their approaches.
 struct Reached {
@@ -310,7 +392,10 @@ struct Reached {
 
 }  // namespace
 
-StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene& sc, const PathOptions& options) {
+namespace {
+
+/// One transfer: the grasps tried, their reach, the path of the first reachable.
+StepPath PlanDirect(const Workspace& ws, const RobotModel& robot, const StepScene& sc, const PathOptions& options) {
   StepPath out;
   const kinematics::SerialArm& arm = robot.arm;
   const int n = arm.Dof();
@@ -333,6 +418,12 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
     plan_check.lever.push_back(lever);
   }
   auto stationary = [&](int o) { return std::find(sc.stationary.begin(), sc.stationary.end(), o) != sc.stationary.end(); };
+  // The table is stationary only for a part put down on it (a regrasp):
+  // then the carried parts alone may touch it.
+  const int table = static_cast<int>(ws.objects.size());
+  auto carried_body = [&](int b) {
+    return std::find(sc.carried.begin(), sc.carried.end(), ws.ObjectIndex(exact.BodyName(b))) != sc.carried.end();
+  };
   const Pose moving_T_world = sc.world_T_moving_pick.inverse();
   double lift_height = sc.pre_distance;
   for (int o : sc.carried) lift_height = std::max(lift_height, ws.objects[static_cast<std::size_t>(o)].size.maxCoeff());
@@ -350,6 +441,16 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
     tries.push_back({angle, false});
     tries.push_back({angle, true});
   }
+  // The table: the turn whose approach points down the most at both poses
+  // is tried too, after the others; those approaching from below at either
+  // pose come last (stably: the order above otherwise).
+  double best_angle = 0;
+  if (BestDownward(sc, &best_angle) > 0 &&
+      std::none_of(tries.begin(), tries.end(), [&](const auto& t) { return std::abs(t.first - best_angle) < 1e-9; })) {
+    tries.push_back({best_angle, false});
+    tries.push_back({best_angle, true});
+  }
+  std::stable_partition(tries.begin(), tries.end(), [&](const auto& t) { return Downward(sc, t.first) >= -1e-9; });
   std::optional<Reached> reached;
   std::vector<int> pose_obstacles;
   for (const auto& [angle, flip] : tries) {
@@ -453,7 +554,8 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
             }
         bool ok = true;
         for (const Contact& c : exact.Collisions(qf, goal.allowed_exact)) {
-          if (stationary(c.obstacle) && (exact.BodyName(c.body).rfind("arm link", 0) != 0)) {
+          if (stationary(c.obstacle) && exact.BodyName(c.body).rfind("arm link", 0) != 0 &&
+              (c.obstacle < table || carried_body(c.body))) {
             goal.allowed_exact.push_back(c);
             continue;
           }
@@ -463,7 +565,7 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
         }
         if (!ok) continue;
         for (const Contact& c : plan.Collisions(qf, goal.allowed_plan))
-          if (stationary(c.obstacle)) goal.allowed_plan.push_back(c);
+          if (stationary(c.obstacle) && (c.obstacle < table || carried_body(c.body))) goal.allowed_plan.push_back(c);
         if (!Chain(robot, plan_check, qq, sc.insert_direction * sc.pre_distance, goal.allowed_plan, goal.approach, why, hit)) {
           fail(6, "on the approach along the insertion axis, " + std::string(hit ? Meets(plan, *hit) : why), hit);
           continue;
@@ -579,6 +681,41 @@ StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene&
   out.same_branch = gi == 0 && turn < kPi / 2;
   out.ok = true;
   return out;
+}
+
+}  // namespace
+
+StepPath PlanStep(const Workspace& ws, const RobotModel& robot, const StepScene& sc, const PathOptions& options) {
+  StepPath direct = PlanDirect(ws, robot, sc, options);
+  if (direct.ok || direct.grasp >= 0 || !options.regrasp) return direct;
+  // No grasp reaches the step. A regrasp only when the part's turn is what
+  // defeats them: no turn of the grasp approaches both poses from above.
+  if (BestDownward(sc) >= options.regrasp_min_down) return direct;
+  PathOptions once = options;
+  once.regrasp = false;
+  const Scene scene(ws, robot, sc, 0);
+  const std::vector<Pose> placements = Placements(ws, scene, sc, options.regrasp_min_down);
+  for (const Pose& placement : placements) {
+    ++direct.placements_tried;
+    const std::vector<StepScene> two = RegraspScenes(ws, sc, placement);
+    StepPath first = PlanDirect(ws, robot, two[0], once);
+    if (!first.ok) continue;
+    StepPath second = PlanDirect(ws, robot, two[1], once);
+    if (!second.ok) continue;
+    second.regrasp.push_back(std::move(first));
+    second.placement = placement;
+    second.placements_tried = direct.placements_tried;
+    return second;
+  }
+  direct.reason += placements.empty()
+                       ? "; no regrasp: no placement on the table lets a grasp approach from above in both transfers"
+                       : "; no regrasp: " + std::to_string(placements.size()) + " placements on the table tried";
+  return direct;
+}
+
+std::vector<StepScene> TransferScenes(const Workspace& ws, const StepScene& sc, const StepPath& path) {
+  if (path.regrasp.empty()) return {sc};
+  return RegraspScenes(ws, sc, path.placement);
 }
 
 }  // namespace tenon::motion

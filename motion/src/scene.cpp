@@ -91,6 +91,8 @@ struct Scene::Impl {
   std::vector<std::pair<int, int>> self_pairs;
   bool self_collision = true;  // SetSelfCollision
   mutable long checks = 0;
+  double bench_top = 0;                   // the lowest part's lowest point
+  std::vector<Eigen::AlignedBox3d> boxes; // per object, its own frame
 };
 
 Scene::Scene(const Workspace& ws, const RobotModel& robot, const StepScene& step, double margin)
@@ -127,6 +129,8 @@ Scene::Scene(const Workspace& ws, const RobotModel& robot, const StepScene& step
     }
   }
   const double table_gap = std::max(1e-6, 0.5 / robot.unit_mm);  // half a millimetre
+  m.bench_top = lowest;
+  m.boxes = boxes;
   for (std::size_t o = 0; o < ws.objects.size(); ++o) {
     m.obstacle_ids[o] = static_cast<int>(o);
     if (carried(static_cast<int>(o))) continue;
@@ -376,5 +380,7 @@ int Scene::SelfPairs() const { return static_cast<int>(impl_->self_pairs.size())
 void Scene::SetSelfCollision(bool enabled) { impl_->self_collision = enabled; }
 int Scene::Bodies() const { return static_cast<int>(impl_->bodies.size()); }
 long Scene::Checks() const { return impl_->checks; }
+double Scene::BenchTop() const { return impl_->bench_top; }
+const Eigen::AlignedBox3d& Scene::SolidBox(int object) const { return impl_->boxes.at(static_cast<std::size_t>(object)); }
 
 }  // namespace tenon::motion

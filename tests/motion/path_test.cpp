@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <string>
 
 #include "tenon/assembly/geometric_model.hpp"
@@ -29,9 +31,9 @@ struct Planned {
   planner::PlanResult result;
 };
 
-Planned PlanFile(const std::string& name, bool trace = false) {
+Planned PlanPath(const std::string& file, bool trace = false) {
   Planned p;
-  p.ws = LoadWorkspace(Data(name));
+  p.ws = LoadWorkspace(file);
   p.robot = *MakeRobot(p.ws);
   assembly::GeometricModel model(p.ws);
   assembly::GeometryAnswerer answerer(model);
@@ -51,6 +53,8 @@ Planned PlanFile(const std::string& name, bool trace = false) {
   p.result = planner::Plan(p.ws, po);  // one search: the order-dependent nogoods are the planner's
   return p;
 }
+
+Planned PlanFile(const std::string& name, bool trace = false) { return PlanPath(Data(name), trace); }
 
 /// Every joint vector between a and b, no joint turning more than 0.002 rad
 /// from one to the next, is free in the exact model.
@@ -95,6 +99,104 @@ void ExpectDenselyFree(const Workspace& ws, const RobotModel& robot, const StepS
   // The lift's contacts are the carried part's only.
   for (const Contact& c : path.allowed_lift)
     EXPECT_NE(std::find(sc.carried.begin(), sc.carried.end(), ws.ObjectIndex(exact.BodyName(c.body))), sc.carried.end());
+}
+
+/// Every transfer of a step re-checked densely: the step's own, or after a
+/// regrasp the transfer to the placement and the one from it; the part put
+/// down lies on the bench there, touching nothing but in the exact model
+/// free of the table and every other part.
+void ExpectStepDenselyFree(const Workspace& ws, const RobotModel& robot, const StepScene& sc, const StepPath& path) {
+  ASSERT_TRUE(path.ok) << path.reason;
+  const std::vector<StepScene> scenes = TransferScenes(ws, sc, path);
+  ASSERT_EQ(scenes.size(), path.regrasp.size() + 1);
+  if (!path.regrasp.empty()) {
+    SCOPED_TRACE("the transfer to the placement on the table");
+    const StepPath& first = path.regrasp.front();
+    ExpectDenselyFree(ws, robot, scenes[0], first);
+    ASSERT_GE(first.grasp, 0);
+    Scene exact(ws, robot, scenes[0], 0);
+    exact.SetGrasp(first.grasps[static_cast<std::size_t>(first.grasp)].world_T_gripper);
+    EXPECT_TRUE(exact.MovingAt(first.final_q).isApprox(path.placement, 1e-6));
+    const std::vector<Contact> at = exact.Collisions(first.final_q);
+    EXPECT_TRUE(at.empty()) << exact.BodyName(at[0].body) << " meets " << exact.ObstacleName(at[0].obstacle);
+    // Resting on the bench: the carried parts' lowest point is its top.
+    double lowest = std::numeric_limits<double>::infinity();
+    const Pose delta = path.placement * sc.world_T_moving_pick.inverse();
+    for (int o : sc.carried)
+      for (int c = 0; c < 8; ++c)
+        lowest = std::min(lowest, (delta * sc.world_T_object[static_cast<std::size_t>(o)] *
+                                   exact.SolidBox(o).corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).z());
+    EXPECT_NEAR(lowest, exact.BenchTop(), 1e-9);
+    // The second transfer starts where the first left the part.
+    EXPECT_TRUE(scenes[1].world_T_moving_pick.isApprox(path.placement, 1e-12));
+  }
+  SCOPED_TRACE(path.regrasp.empty() ? "the step's transfer" : "the transfer from the placement");
+  ExpectDenselyFree(ws, robot, scenes.back(), path);
+}
+
+TEST(Motion, EveryExampleWithAnArmHasAReachableGraspAndACollisionFreePathForEveryStep) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(TENON_SOURCE_DIR) + "/examples"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  int with_arm = 0;
+  for (const std::string& file : files) {
+    if (!MakeRobot(LoadWorkspace(file))) continue;
+    ++with_arm;
+    SCOPED_TRACE(file);
+    Planned p = PlanPath(file);
+    ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+    const commands::Refinement refined = commands::Refine(p.ws, p.result);
+    ASSERT_TRUE(refined.ok) << refined.reason;
+    const std::vector<StepScene> scenes = StepScenes(p.ws, refined.steps);
+    ASSERT_EQ(scenes.size(), p.ws.tasks.size());
+    for (const StepScene& sc : scenes) {
+      SCOPED_TRACE("step " + std::to_string(sc.step + 1));
+      const StepPath path = PlanStep(p.ws, p.robot, sc);
+      ASSERT_GE(path.grasp, 0) << path.reason;
+      EXPECT_TRUE(path.grasps[static_cast<std::size_t>(path.grasp)].reachable);
+      ExpectStepDenselyFree(p.ws, p.robot, sc, path);
+    }
+  }
+  // Not vacuous: the examples hold a cell with an arm.
+  EXPECT_GE(with_arm, 1);
+}
+
+TEST(Motion, APartTurnedOverIsPutDownOnItsSideAndGraspedAgainFromAbove) {
+  // The peg lies upside down and goes into the bore shaft first. A half
+  // turn about a horizontal axis reverses the vertical component of every
+  // approach, so no grasp comes from above at both the pick and the final
+  // pose; the peg is put down on its side and grasped again.
+  const std::string file = std::string(TENON_SOURCE_DIR) + "/examples/flipped-peg-cell.yaml";
+  Planned p = PlanPath(file);
+  ASSERT_EQ(p.result.status, planner::PlanStatus::kPlanned) << p.result.explanation;
+  const commands::Refinement refined = commands::Refine(p.ws, p.result);
+  ASSERT_TRUE(refined.ok) << refined.reason;
+  const std::vector<StepScene> scenes = StepScenes(p.ws, refined.steps);
+  const StepScene& sc = scenes[0];
+  ASSERT_EQ(p.ws.objects[static_cast<std::size_t>(sc.carried[0])].name, "peg");
+  // Without the regrasp every grasp fails, the table or the arm in the way.
+  PathOptions direct;
+  direct.regrasp = false;
+  const StepPath without = PlanStep(p.ws, p.robot, sc, direct);
+  ASSERT_FALSE(without.ok);
+  EXPECT_EQ(without.grasp, -1) << without.reason;
+  const StepPath path = PlanStep(p.ws, p.robot, sc);
+  ASSERT_TRUE(path.ok) << path.reason;
+  ASSERT_EQ(path.regrasp.size(), 1u);
+  // On its side: the peg's axis (its z) lies horizontal at the placement.
+  EXPECT_LT(std::abs((path.placement.linear() * Eigen::Vector3d::UnitZ()).z()), 1e-9);
+  // Both grasps approach from above where they hold the part.
+  const std::vector<StepScene> two = TransferScenes(p.ws, sc, path);
+  const StepPath& first = path.regrasp.front();
+  auto down = [](const Pose& world_T_gripper) { return -(world_T_gripper.linear() * Eigen::Vector3d::UnitZ()).z(); };
+  const Pose& g1 = first.grasps[static_cast<std::size_t>(first.grasp)].world_T_gripper;
+  const Pose& g2 = path.grasps[static_cast<std::size_t>(path.grasp)].world_T_gripper;
+  EXPECT_GT(down(g1), 0.1);
+  EXPECT_GT(down(two[0].world_T_moving_final * two[0].world_T_moving_pick.inverse() * g1), 0.1);
+  EXPECT_GT(down(g2), 0.1);
+  EXPECT_GT(down(two[1].world_T_moving_final * two[1].world_T_moving_pick.inverse() * g2), 0.1);
+  ExpectStepDenselyFree(p.ws, p.robot, sc, path);
 }
 
 TEST(Motion, EveryStepOfTheCellHasACollisionFreePathCheckedDensely) {

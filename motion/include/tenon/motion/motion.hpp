@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tenon/commands/step.hpp"
 #include "tenon/kinematics/serial_arm.hpp"
 #include "tenon/kinematics/spatial.hpp"
@@ -131,6 +133,11 @@ class Scene {
   void SetSelfCollision(bool enabled);
   /// Number of collision checks (narrow-phase queries) so far.
   long Checks() const;
+  /// Height of the bench top: the lowest point of the parts where the file
+  /// puts them (the table plane lies half a millimetre below it).
+  double BenchTop() const;
+  /// Bounding box of an object's solid, in the object's frame.
+  const Eigen::AlignedBox3d& SolidBox(int object) const;
 
  private:
   struct Impl;
@@ -162,6 +169,15 @@ struct PathOptions {
   /// what the self-collision checks cost (benchmarks/motion); a path
   /// planned without them may pass the arm through itself.
   bool self_collision = true;
+  /// When no grasp reaches both the pick and the final pose, and the part
+  /// turns so far between them that no grasp approaches both from above
+  /// (`regrasp_min_down`), put the part down on the table turned and grasp
+  /// it again (docs/motion.md, "Regrasp").
+  bool regrasp = true;
+  /// The least downward component (sine of the angle below the horizontal)
+  /// of a grasp's approach, at both poses of a transfer, for the grasp to
+  /// count as one from above.
+  double regrasp_min_down = 0.5;
 };
 
 /// One grasp tried at a step.
@@ -206,6 +222,15 @@ struct StepPath {
   double length = 0;               ///< joint-space length of `path`, rad
   int iterations = 0;              ///< planner iterations used
   int raw_waypoints = 0;           ///< before shortcutting
+  /// A regrasp: empty, or the one transfer before this path, from the pick
+  /// to `placement` (the moving part's pose put down on the table), where
+  /// the part is released and grasped again; this path (`pick`, `grasps`)
+  /// then starts from the second grasp at the placement.
+  std::vector<StepPath> regrasp;
+  Pose placement = Pose::Identity();
+  /// How many placements were tried for a regrasp (0: none was needed or
+  /// none was tried).
+  int placements_tried = 0;
 };
 
 /// Checks the step's grasps (the commands' one, then its turns) for
@@ -213,6 +238,14 @@ struct StepPath {
 /// is none, names the obstacles. Deterministic.
 StepPath PlanStep(const Workspace& workspace, const RobotModel& robot, const StepScene& step,
                   const PathOptions& options = {});
+
+/// The scenes of a step's transfers as `PlanStep` planned them: the step's
+/// own scene, or, after a regrasp, the scene of the transfer to the
+/// placement (its final pose the placement, the approach straight down, the
+/// table its stationary side) and that of the transfer from the placement
+/// (the carried parts at the placement, the commands' grasp moved with
+/// them), matching {path.regrasp[0], path}.
+std::vector<StepScene> TransferScenes(const Workspace& workspace, const StepScene& step, const StepPath& path);
 
 /// Object names of `obstacles` ("table" for the table), joined by ", ".
 std::string ObstacleNames(const Workspace& workspace, const std::vector<int>& obstacles);
