@@ -16,6 +16,8 @@ echo "== tenon plan examples/huber.yaml --commands   (what the robot does, step 
 build/src/tenon plan examples/huber.yaml --commands </dev/null || echo "(exit $?)"
 echo "== tenon plan examples/arbib.yaml --commands"
 build/src/tenon plan examples/arbib.yaml --commands </dev/null
+echo "== tenon plan examples/flipped-peg-cell.yaml --commands   (a UR5e: the paths, with a regrasp)"
+build/src/tenon plan examples/flipped-peg-cell.yaml --commands </dev/null
 echo "== tenon access examples/huber.yaml --after 1 --feature part-a.a4"
 build/src/tenon access examples/huber.yaml --after 1 --feature part-a.a4 </dev/null
 echo "== tenon solve examples/peg-in-block.yaml"

@@ -122,6 +122,15 @@ std::string RegraspCommandsJson(const Workspace&, const StepPath& path, const st
 
 std::string PathText(const Workspace& ws, const StepPath& path) {
   std::ostringstream os;
+  if (!path.regrasp.empty()) {
+    const Eigen::Vector3d t = path.placement.translation();
+    os << "  regrasp: put down on the table at [" << FormatNumber(Clean(t.x())) << ", " << FormatNumber(Clean(t.y())) << ", "
+       << FormatNumber(Clean(t.z())) << "], turned (" << path.placements_tried << (path.placements_tried == 1 ? " placement" : " placements")
+       << " tried); to the placement:\n";
+    std::istringstream first(PathText(ws, path.regrasp.front()));
+    for (std::string line; std::getline(first, line);) os << "  " << line << "\n";
+    os << "  from the placement:\n";
+  }
   for (const GraspTry& g : path.grasps)
     os << "  grasp " << g.label << ": " << (g.reachable ? "reachable" : "rejected: " + g.reason) << "\n";
   if (!path.ok) {
@@ -136,14 +145,6 @@ std::string PathText(const Workspace& ws, const StepPath& path) {
   };
   os << "  joints at the pick " << joints(path.pick) << ", pre-insertion " << joints(path.pre_insert) << ", final "
      << joints(path.final_q) << (path.same_branch ? " (one IK branch)" : " (the branch changes)") << "\n";
-  if (!path.regrasp.empty()) {
-    const Eigen::Vector3d t = path.placement.translation();
-    os << "  regrasp: put down on the table at [" << FormatNumber(Clean(t.x())) << ", " << FormatNumber(Clean(t.y())) << ", "
-       << FormatNumber(Clean(t.z())) << "], turned (placement " << path.placements_tried << " tried); to the placement:\n";
-    std::istringstream first(PathText(ws, path.regrasp.front()));
-    for (std::string line; std::getline(first, line);) os << "  " << line << "\n";
-    os << "  from the placement:\n";
-  }
   os << "  path: " << path.path.size() << " waypoints (lift " << path.lift << "), " << FormatNumber(Deg(path.length))
      << " deg of joint motion, " << path.iterations << " planner iterations; approach " << path.approach.size()
      << " waypoints along the insertion axis\n";

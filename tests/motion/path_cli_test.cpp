@@ -7,11 +7,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -168,6 +170,48 @@ TEST(MotionCli, PlanPrintsTheOrderItAddedWhenATaskClearsTheWay) {
   const nlohmann::json h = nlohmann::json::parse(held.out);
   EXPECT_FALSE(h.contains("added_order")) << held.out;
   for (const auto& line : h["trace"]) EXPECT_EQ(line.get<std::string>().find("Order added"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MotionCli, ARegraspAddsItsCommandsAfterTheGraspAndItsTransferToTheStep) {
+  // The peg lies upside down: put down on its side and grasped again.
+  const std::string file = std::string(TENON_SOURCE_DIR) + "/examples/flipped-peg-cell.yaml";
+  const Outcome r = Tenon("plan " + file + " --commands --json --answers no");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["steps"].size(), 1u);
+  const nlohmann::json& s = j["steps"][0];
+  ASSERT_TRUE(s.contains("regrasp")) << s.dump();
+  std::vector<std::string> names;
+  for (const auto& c : s["commands"]) names.push_back(c["command"]);
+  ASSERT_GE(names.size(), 4u);
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 4),
+            (std::vector<std::string>{"grasp", "move", "release", "grasp"}));
+  // The move puts the peg where the regrasp says; the second grasp is the
+  // reachable one of the step's own reach.
+  EXPECT_EQ(s["commands"][1]["pose"], s["regrasp"]["placement"]);
+  nlohmann::json reached;
+  for (const auto& g : s["reach"])
+    if (g["reachable"]) reached = g["pose"];
+  EXPECT_EQ(s["commands"][3]["gripper"]["pose"], reached);
+  // The first transfer ends at the placement, the step's path starts there.
+  const nlohmann::json& t = s["regrasp"]["transfer"];
+  EXPECT_EQ(t["approach"].back(), t["joints_at"]["final"]);
+  auto near = [](const nlohmann::json& a, const nlohmann::json& b) {
+    double d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a["position"][k].get<double>() - b["position"][k].get<double>()));
+    return d < 1e-4;
+  };
+  EXPECT_TRUE(near(t["approach_held"].back(), s["regrasp"]["placement"])) << t["approach_held"].back().dump();
+  EXPECT_TRUE(near(s["held"].front(), s["regrasp"]["placement"])) << s["held"].front().dump();
+  // The text says so.
+  const Outcome text = Tenon("plan " + file + " --commands --answers no");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("regrasp: put down on the table"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("from the placement:"), std::string::npos) << text.out;
 }
 
 }  // namespace
