@@ -240,10 +240,19 @@ bool CompiledProblem::HasCycles() const {
 
 void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed, bool give_up_when_open) {
   const PoseState start = *state_;
-  if (PlaceAlong(Order(), options, seed, give_up_when_open) || give_up_when_open) return;
+  const std::vector<Step> order = Order();
+  if (PlaceAlong(order, options, seed, give_up_when_open) || give_up_when_open) return;
+  // A cycle left open can be closed later by another body's local closure
+  // (its window moves the bodies of the open cycle too).
+  if (PiecesHold(options)) return;
   // A cycle left open: the placement in the order by index alone, from the
   // same start, kept when it leaves less misfit (each order closes grids
-  // that the other leaves open).
+  // that the other leaves open). Where that order is the same (a ring, a
+  // chain), the placement would be the same: not done again.
+  const std::vector<Step> by_index = Order(true);
+  const bool same = std::equal(order.begin(), order.end(), by_index.begin(), by_index.end(),
+                               [](const Step& x, const Step& y) { return x.body == y.body && x.pieces == y.pieces; });
+  if (same) return;
   auto misfit = [&] {
     double sum = 0.0;
     for (double r : RelationResiduals()) sum += r * r;
@@ -252,8 +261,28 @@ void CompiledProblem::Place(const SolverOptions& options, std::uint64_t seed, bo
   const double first_misfit = misfit();
   const PoseState first = *state_;
   *state_ = start;
-  PlaceAlong(Order(true), options, seed, false);
+  PlaceAlong(by_index, options, seed, false);
   if (!(misfit() < first_misfit)) *state_ = first;
+}
+
+double CompiledProblem::PieceSquare(std::size_t i, std::vector<double>* r) const {
+  const Piece& p = pieces_[i];
+  const double* params[2] = {(*state_)[static_cast<std::size_t>(p.a.body)].data(),
+                             (*state_)[static_cast<std::size_t>(p.b.body)].data()};
+  r->assign(static_cast<std::size_t>(NumResiduals(p)), 0.0);
+  if (!costs_[i]->Evaluate(params, r->data(), nullptr)) return HUGE_VAL;
+  double sq = 0.0;
+  for (double v : *r) sq += v * v;
+  return sq;
+}
+
+bool CompiledProblem::PiecesHold(const SolverOptions& options) const {
+  const double enough = options.residual_tolerance * options.residual_tolerance;
+  std::vector<double> r;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    if (!(PieceSquare(i, &r) <= enough)) return false;
+  }
+  return true;
 }
 
 bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed,
@@ -261,6 +290,7 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
   const double length = 1.0 / inv_length_;
   std::vector<const Piece*> local, tree;
   bool closed = true;
+  bool edge_open = false;
   const bool cycles = std::any_of(steps.begin(), steps.end(), [](const Step& s) { return s.neighbours > 1; });
   const double enough = options.residual_tolerance * options.residual_tolerance;
   // Of the fits to `pieces` from the given pose and its three half turns,
@@ -319,8 +349,8 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
       }
       if (best_cost > enough) {
         pose = best;
-        if (CloseLocally(step.body, placed, options.residual_tolerance)) continue;
-        if (!give_up_when_open && CloseByBranches(step.body, placed, options, seed)) continue;
+        if (!edge_open && CloseLocally(step.body, placed, options.residual_tolerance)) continue;
+        if (!give_up_when_open && !edge_open && CloseByBranches(step.body, placed, options, seed)) continue;
         closed = false;
         if (give_up_when_open) return false;
         pose = given;
@@ -350,6 +380,16 @@ bool CompiledProblem::PlaceAlong(const std::vector<Step>& steps, const SolverOpt
       }
     }
     pose = best;
+    // A body tied to one placed body that none of its starts fits: the
+    // relations of that one joint fail (a conflict on one relative pose, or
+    // a fit the descent missed). A cycle through it cannot close, and the
+    // local closures after it are not attempted at all (on a ring every
+    // cycle runs through it): the placement has failed, and what follows it
+    // (the conflict probe, the joint descent) takes over. No consistent
+    // ring or grid of the benchmarks had such a body (rings of 10 to 100,
+    // grids of 5 x 5 and 10 x 10, welded and hinged, 20 seeds each:
+    // benchmarks/README.md, seventh pass); chains and trees close no cycle.
+    if (best_cost > enough && step.neighbours == 1) edge_open = true;
   }
   return closed;
 }
@@ -532,17 +572,7 @@ bool CompiledProblem::CloseLocally(int body, const std::vector<bool>& placed, do
   bool closed = true;
   std::vector<double> r;
   for (int i : used) {
-    const Piece& p = pieces_[static_cast<std::size_t>(i)];
-    const double* params[2] = {(*state_)[static_cast<std::size_t>(p.a.body)].data(),
-                               (*state_)[static_cast<std::size_t>(p.b.body)].data()};
-    r.assign(static_cast<std::size_t>(NumResiduals(p)), 0.0);
-    double sq = 0.0;
-    if (costs_[static_cast<std::size_t>(i)]->Evaluate(params, r.data(), nullptr)) {
-      for (double v : r) sq += v * v;
-    } else {
-      sq = HUGE_VAL;
-    }
-    if (!(sq <= enough)) {
+    if (!(PieceSquare(static_cast<std::size_t>(i), &r) <= enough)) {
       closed = false;
       break;
     }
@@ -708,17 +738,7 @@ std::vector<double> CompiledProblem::RelationResiduals() const {
   std::vector<double> squares(relations_.size(), 0.0);
   std::vector<double> r;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
-    const Piece& p = pieces_[i];
-    const double* params[2] = {(*state_)[static_cast<std::size_t>(p.a.body)].data(),
-                               (*state_)[static_cast<std::size_t>(p.b.body)].data()};
-    r.assign(static_cast<std::size_t>(NumResiduals(p)), 0.0);
-    double sq = 0.0;
-    if (costs_[i]->Evaluate(params, r.data(), nullptr)) {
-      for (double v : r) sq += v * v;
-    } else {
-      sq = HUGE_VAL;
-    }
-    squares[static_cast<std::size_t>(piece_relation_[i])] += sq;
+    squares[static_cast<std::size_t>(piece_relation_[i])] += PieceSquare(i, &r);
   }
   for (double& s : squares) s = std::sqrt(s);
   return squares;

@@ -115,6 +115,11 @@ class CompiledProblem {
   // One placement along `steps`; false when a cycle was left open.
   bool PlaceAlong(const std::vector<Step>& steps, const SolverOptions& options, std::uint64_t seed,
                   bool give_up_when_open);
+  // Squared scaled residual of piece `i` at the current poses (HUGE_VAL
+  // where it cannot be evaluated); `r` is scratch.
+  double PieceSquare(std::size_t i, std::vector<double>* r) const;
+  // Whether every piece has a squared scaled residual within the tolerance.
+  bool PiecesHold(const SolverOptions& options) const;
   // The placement's local closure, as incremental bundle adjustment does
   // (Snavely et al., "Modeling the world from Internet photo collections",
   // IJCV 2008, re-optimise as views are added): `body` closes a cycle that
