@@ -122,6 +122,26 @@ bool MovedTo(const Workspace& ws, planner::PlanResult& plan, std::size_t j, std:
   return true;
 }
 
+/// For every `stride`-th step j of `plan` whose stationary feature can be
+/// moved (MovedTo): the plan with it moved, refined in full and from
+/// `before`, the two the same (ExpectSame); then, when it refined,
+/// `check(j, full, incremental)`. Returns how many steps were moved.
+template <typename Check>
+int EachStepMoved(const Workspace& ws, const planner::PlanResult& plan, const Refinement& before, const Options& options,
+                  std::size_t stride, Check check) {
+  int moved = 0;
+  for (std::size_t j = 0; j < plan.sequence.size(); j += stride) {
+    planner::PlanResult other = plan;
+    if (!MovedTo(ws, other, j, j)) continue;
+    ++moved;
+    const Refinement full = Refine(ws, other, options);
+    const Refinement incremental = RefineIncremental(ws, other, before, options);
+    ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
+    if (full.ok) check(j, full, incremental);
+  }
+  return moved;
+}
+
 /// A plan like a replan's after `k` executed steps: the first `k` steps
 /// kept, the rest shuffled, and about a third of those moved to another
 /// feature of the stationary part of the same type and size that no other
@@ -231,19 +251,11 @@ TEST(RefineIncremental, WithTheFingersClearanceAPegMovedFarAwayLeavesTheLaterSte
   options.solids = &solids;
   const Refinement before = Refine(ws, plan, options);
   ASSERT_TRUE(before.ok) << before.reason;
-  const std::size_t n = plan.sequence.size();
-  int moved = 0, later_taken = 0;
-  for (std::size_t j = 0; j + 1 < n; j += 3) {
-    planner::PlanResult other = plan;
-    if (!MovedTo(ws, other, j, j)) continue;
-    ++moved;
-    const Refinement full = Refine(ws, other, options);
-    const Refinement incremental = RefineIncremental(ws, other, before, options);
-    ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
-    if (!full.ok) continue;
+  int later_taken = 0;
+  const int moved = EachStepMoved(ws, plan, before, options, 3, [&](std::size_t j, const Refinement&, const Refinement& incremental) {
     EXPECT_GE(incremental.reused, static_cast<int>(j)) << "step " << j + 1 << " moved";
     later_taken += std::max(0, incremental.reused - static_cast<int>(j));
-  }
+  });
   EXPECT_GT(moved, 3);
   EXPECT_GT(later_taken, 0);
 }
@@ -265,18 +277,11 @@ TEST(RefineIncremental, APegMovedInItsPlateLeavesTheOtherStepsToBeTaken) {
   const Refinement before = Refine(ws, plan, options);
   ASSERT_TRUE(before.ok) << before.reason;
   const std::size_t n = plan.sequence.size();
-  int moved = 0, faces_changed = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    planner::PlanResult other = plan;
-    if (!MovedTo(ws, other, j, j)) continue;
-    ++moved;
-    const Refinement full = Refine(ws, other, options);
-    const Refinement incremental = RefineIncremental(ws, other, before, options);
-    ExpectSame(full, incremental, "step " + std::to_string(j + 1) + " moved");
-    if (!full.ok) continue;
+  int faces_changed = 0;
+  const int moved = EachStepMoved(ws, plan, before, options, 1, [&](std::size_t j, const Refinement& full, const Refinement& incremental) {
     EXPECT_EQ(incremental.reused, static_cast<int>(n) - 1) << "step " << j + 1 << " moved";
     for (std::size_t i = j + 1; i < n; ++i) faces_changed += StepsJson({full.steps[i]}) != StepsJson({before.steps[i]});
-  }
+  });
   EXPECT_GT(moved, 10);
   EXPECT_GT(faces_changed, 0);
 }
