@@ -5,6 +5,7 @@
 #include "tenon/commands/clearance.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tenon/geometry/box_material.hpp"
 
@@ -35,8 +36,22 @@ Solids::Solids(const Workspace& workspace) {
   }
 }
 
-double Solids::Clearance(const Box& box, int object, const kinematics::Pose& world_T_object) const {
+double Solids::Clearance(const Box& box, int object, const kinematics::Pose& world_T_object, double enough) const {
   const geometry::PartGeometry& part = *parts_[static_cast<std::size_t>(object)];
+  const Eigen::AlignedBox3d& pb = part.bounding_box();
+  if (std::isfinite(enough) && !pb.isEmpty() && box.half.allFinite() && box.half.minCoeff() > 0.0) {
+    // BoxMaterial's gap is the distance between the box's bounding box (in
+    // the part's frame, within the bounding sphere's radius of its centre on
+    // each axis) and the part's; with room for roundoff.
+    const Eigen::Vector3d c =
+        world_T_object.linear().transpose() * (box.world_T_box.translation() - world_T_object.translation());
+    const double radius = box.half.norm();
+    double apart = 0.0;
+    for (int k = 0; k < 3; ++k) apart = std::max({apart, c[k] - radius - pb.max()[k], pb.min()[k] - c[k] - radius});
+    const double roundoff = 1e-9 * std::max({1.0, c.cwiseAbs().maxCoeff() + radius, pb.min().cwiseAbs().maxCoeff(),
+                                             pb.max().cwiseAbs().maxCoeff()});
+    if (apart >= enough + roundoff) return enough;
+  }
   const kinematics::Pose object_T_box = world_T_object.inverse(Eigen::Isometry) * box.world_T_box;
   const geometry::BoxMaterialResult r = geometry::BoxMaterial(part, object_T_box, box.half);
   return r.hits ? -r.depth : r.gap;

@@ -305,7 +305,7 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
           for (const Box& f : fingers) {
             Box w = f;
             w.world_T_box = world_T_part * f.world_T_box;
-            const double cl = pr.solids->Clearance(w, ob.object, world_T_ob);
+            const double cl = pr.solids->Clearance(w, ob.object, world_T_ob, thick);  // beyond thick: thick, below
             if (cl < least) {
               least = cl;
               where = "fingers hit " + ws.objects[static_cast<std::size_t>(ob.object)].name +

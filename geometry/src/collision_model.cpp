@@ -12,6 +12,7 @@
 #include "collision_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <utility>
 #include <iterator>
@@ -45,6 +46,9 @@ struct Solid {
   /// For a convex solid, its face planes (unit outward normal n, offset d:
   /// inside is n.p < d); empty otherwise.
   std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  /// `planes` less the repeats of a face's plane (each triangle of a face
+  /// gives it again, to within roundoff), for `Excludes`.
+  std::vector<std::pair<Eigen::Vector3d, double>> faces;
   double slack = 0.0;  // of the plane test, in length
   std::size_t index = 0;  // in the solids given
 };
@@ -68,6 +72,18 @@ std::vector<std::pair<Eigen::Vector3d, double>> ConvexPlanes(const TriangleMesh&
     for (const Eigen::Vector3d& v : mesh.vertices)
       if (n.dot(v) - d > slack) return {};
   return planes;
+}
+
+// Whether the solid prism and the solid share a point: a triangle whose box
+// meets `bbox` (the prism's) meets the prism, or the prism lies inside.
+bool Meets(const Solid& solid, const ConvexPrism& prism, const CGAL::Bbox_3& bbox, std::vector<Primitive::Id>& near) {
+  near.clear();
+  solid.tree->all_intersected_primitives(bbox, std::back_inserter(near));
+  for (const Primitive::Id face : near) {
+    const auto& t = solid.triangles[static_cast<std::size_t>(face.idx())];
+    if (prism.IntersectsTriangle(t[0], t[1], t[2])) return true;
+  }
+  return (*solid.side)(ToPoint(prism.InteriorPoint())) == CGAL::ON_BOUNDED_SIDE;
 }
 
 }  // namespace
@@ -107,6 +123,11 @@ CollisionModel::CollisionModel(const std::vector<TriangleMesh>& solids) : impl_(
     for (const Eigen::Vector3d& p : in.vertices) solid.box.extend(p);
     solid.slack = 1e-9 * std::max(1.0, solid.box.diagonal().norm());
     solid.planes = ConvexPlanes(in, solid.slack);
+    for (const auto& [n, d] : solid.planes) {
+      bool repeat = false;
+      for (const auto& [m, e] : solid.faces) repeat = repeat || (n.dot(m) > 1.0 - 1e-12 && std::abs(d - e) <= solid.slack);
+      if (!repeat) solid.faces.emplace_back(n, d);
+    }
   }
 }
 
@@ -119,13 +140,7 @@ bool CollisionModel::Intersects(const ConvexPrism& prism) const {
   std::vector<Primitive::Id> near;
   for (const Solid& solid : impl_->solids) {
     if (!CGAL::do_overlap(solid.tree->bbox(), bbox)) continue;
-    near.clear();
-    solid.tree->all_intersected_primitives(bbox, std::back_inserter(near));
-    for (const Primitive::Id face : near) {
-      const auto& t = solid.triangles[static_cast<std::size_t>(face.idx())];
-      if (prism.IntersectsTriangle(t[0], t[1], t[2])) return true;
-    }
-    if ((*solid.side)(ToPoint(prism.InteriorPoint())) == CGAL::ON_BOUNDED_SIDE) return true;
+    if (Meets(solid, prism, bbox, near)) return true;
   }
   return false;
 }
@@ -147,6 +162,56 @@ bool CollisionModel::Contains(const Eigen::Vector3d& p, std::size_t first_solid)
     }
   }
   return false;
+}
+
+bool CollisionModel::Excludes(const Eigen::Vector3d* points, std::size_t count, const kinematics::Pose& part_T_box,
+                              const Eigen::Vector3d& half, std::size_t first_solid, double margin) const {
+  if (count == 0) return true;
+  Eigen::AlignedBox3d box;
+  for (std::size_t k = 0; k < count; ++k) box.extend(points[k]);
+  std::vector<Primitive::Id> near;
+  for (const Solid& solid : impl_->solids) {
+    if (solid.index < first_solid) continue;
+    // Contains asks solid.box.contains(p) first.
+    if (((box.min() - solid.box.max()).array() > margin).any() || ((solid.box.min() - box.max()).array() > margin).any())
+      continue;
+    if (!solid.planes.empty()) {
+      // Contains: inside is n.p - d <= -slack on every plane; a plane with
+      // every corner beyond that, with the margin, has every point of their
+      // hull beyond it (n.p - d is linear in p).
+      bool apart = false;
+      for (const auto& [n, d] : solid.faces) {
+        bool all = true;
+        for (std::size_t k = 0; k < count; ++k) {
+          if (!(n.dot(points[k]) - d > -solid.slack + margin)) {
+            all = false;
+            break;
+          }
+        }
+        if (all) {
+          apart = true;
+          break;
+        }
+      }
+      if (!apart) return false;
+      continue;
+    }
+    // Any other solid: the exact test of Intersects on this solid alone.
+    ConvexPrism hull;
+    hull.origin = part_T_box.translation();
+    hull.u = part_T_box.linear().col(0);
+    hull.v = part_T_box.linear().col(1);
+    hull.axis = part_T_box.linear().col(2);
+    hull.t0 = -half.z() - margin;
+    hull.t1 = half.z() + margin;
+    hull.round = false;
+    const double x = half.x() + margin, y = half.y() + margin;
+    hull.polygon = {{-x, -y}, {x, -y}, {x, y}, {-x, y}};
+    const Eigen::AlignedBox3d hb = hull.BoundingBox();
+    const CGAL::Bbox_3 bbox(hb.min().x(), hb.min().y(), hb.min().z(), hb.max().x(), hb.max().y(), hb.max().z());
+    if (Meets(solid, hull, bbox, near)) return false;
+  }
+  return true;
 }
 
 }  // namespace tenon::geometry::detail

@@ -28,6 +28,18 @@ class CollisionModel {
   /// Solids before `first_solid` (in the order given) are left out.
   bool Contains(const Eigen::Vector3d& p, std::size_t first_solid = 0) const;
 
+  /// Whether no point of the convex hull of `points` (part frame) lies
+  /// strictly inside one of the solids from `first_solid` on, as `Contains`
+  /// sees it, with `margin` (a length) to spare for roundoff; the hull lies
+  /// in the box [-half, half] placed at `part_T_box`. True only when proved
+  /// for every such solid: its bounding box is farther than `margin` from
+  /// the points' on some axis; or, for a convex solid, every point lies more
+  /// than `margin` outside the inner side that one face plane leaves for
+  /// `Contains`; or, for any other, the box grown by `margin` meets none of
+  /// its triangles and does not lie inside it. False when not proved.
+  bool Excludes(const Eigen::Vector3d* points, std::size_t count, const kinematics::Pose& part_T_box,
+                const Eigen::Vector3d& half, std::size_t first_solid, double margin) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

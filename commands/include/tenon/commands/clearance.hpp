@@ -3,6 +3,7 @@
 // against each part's material on the solid model (tenon_geometry's solids
 // less their cavities, built as the geometric model builds them).
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -31,7 +32,11 @@ class Solids {
   /// (minus how deep it reaches in). geometry::BoxMaterial: the exact test
   /// against the solids (CGAL AABB trees), then the material
   /// (PartGeometry::IsMaterial, which knows the cavities) sampled in the box.
-  double Clearance(const Box& box, int object, const kinematics::Pose& world_T_object) const;
+  /// A separation of `enough` or more may be returned as `enough`, for a
+  /// caller that counts none beyond it: when the box's bounding sphere is
+  /// that far from the part's bounding box, nothing more is computed.
+  double Clearance(const Box& box, int object, const kinematics::Pose& world_T_object,
+                   double enough = std::numeric_limits<double>::infinity()) const;
 
  private:
   std::vector<std::shared_ptr<const geometry::PartGeometry>> parts_;

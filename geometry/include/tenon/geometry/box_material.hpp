@@ -29,18 +29,22 @@ struct BoxMaterialResult {
 
 /// The box [-half, half] placed at `part_T_box` (the box's frame in the
 /// part's frame) against the part's material. A broad phase (the bounding
-/// boxes), then the exact test of the box against the part's solids (the
-/// CGAL AABB trees of the accessibility query); when the box meets the
-/// solids, the box is sampled on a regular grid of cell centres (at least 4
-/// cells across its thinnest side and no coarser than the part's own
-/// material samples, at most 32768 cells) and the samples inside the part's
-/// bounding box are tested as `IsMaterial` does (only the cavities whose
-/// bounding boxes meet the box's), deepest first, up to the first material
-/// one: `depth` is the deepest material sample's. A box resting flush on a face
-/// is not a hit (the samples lie half a cell inside the box and a surface is
-/// not material); material reaching into the box less than half a cell
-/// deep may be missed. Deterministic. Throws `tenon::InvalidArgument` for a
-/// half extent that is not finite and >= 0.
+/// boxes), then the box sampled on a regular grid of cell centres (at least
+/// 4 cells across its thinnest side and no coarser than the part's own
+/// material samples, at most 32768 cells), the samples inside the part's
+/// bounding box tested as `IsMaterial` does (only the cavities whose
+/// bounding boxes meet the box's): `depth` is the deepest material
+/// sample's. The samples are searched deepest first by branch and bound,
+/// leaving out the blocks of cells proved to hold no material (beyond a
+/// face plane of each convex solid, outside a solid's AABB tree, in a
+/// cavity) or none deeper than the best found; a search that finds no
+/// material in a few blocks ends with the exact test of the box against the
+/// solids (the CGAL AABB trees of the accessibility query) when that misses.
+/// The answer is the one testing every sample gives. A box resting flush on
+/// a face is not a hit (the samples lie half a cell inside the box and a
+/// surface is not material); material reaching into the box less than half
+/// a cell deep may be missed. Deterministic. Throws
+/// `tenon::InvalidArgument` for a half extent that is not finite and >= 0.
 BoxMaterialResult BoxMaterial(const PartGeometry& part, const kinematics::Pose& part_T_box,
                               const Eigen::Vector3d& half);
 
