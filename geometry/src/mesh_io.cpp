@@ -15,7 +15,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -123,6 +126,17 @@ struct Checker {
       if (n + 1 > w.size() || n > counts[0])
         Fail("OFF face " + std::to_string(face) + " claims " + k + " vertices but lists " +
              std::to_string(w.size() - 1) + " indices");
+      // CGAL reads each index as a double and casts it to an unsigned
+      // integer: a negative or fractional index is undefined behaviour there.
+      for (std::size_t i = 1; i <= n; ++i) {
+        const std::string& index = w[i];
+        if (index.size() > 18 ||
+            !std::all_of(index.begin(), index.end(), [](unsigned char c) { return std::isdigit(c); }) ||
+            std::stoull(index) >= counts[0]) {
+          Fail("OFF face " + std::to_string(face) + " has '" + index.substr(0, 40) + "' where a vertex index below " +
+               std::to_string(counts[0]) + " was expected");
+        }
+      }
     };
     if (tokens.size() > header_tokens) {
       if (skip > 0) {
@@ -276,7 +290,38 @@ struct Checker {
     WalkPlyBody(in, format, elements, vertex->count);
   }
 
-  // Reads the body as the header declares it and fails on the first list
+  // Whether an ascii token is one whole number of the PLY type: what CGAL's
+  // `stream >> value` reads as that one value and nothing else. CGAL reads
+  // the body value by value, not token by token, so a token such as
+  // `1-4000000000` is two values to it (an index, then a list count that
+  // wraps to four billion) and a token check alone would see one.
+  static bool PlyAsciiNumber(const std::string& token, const std::string& type) {
+    if (token.empty()) return false;
+    if (PlyIsFloat(type)) {
+      if (token.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
+      char* end = nullptr;
+      errno = 0;
+      const double value = std::strtod(token.c_str(), &end);
+      if (end != token.c_str() + token.size() || errno == ERANGE || !std::isfinite(value)) return false;
+      return PlyTypeSize(type) == 8 || std::fabs(value) <= static_cast<double>(std::numeric_limits<float>::max());
+    }
+    std::size_t digits = 0;
+    const bool negative = token[0] == '-';
+    if (token[0] == '-' || token[0] == '+') digits = 1;
+    if (digits == token.size() || token.find_first_not_of("0123456789", digits) != std::string::npos) return false;
+    if (negative && !PlyIsSigned(type)) return false;
+    if (token.size() - digits > 19) return false;
+    const std::uintmax_t magnitude = std::stoull(token.substr(digits));
+    const std::size_t bits = 8 * PlyTypeSize(type);
+    if (PlyIsSigned(type)) {
+      const std::uintmax_t limit = std::uintmax_t{1} << (bits - 1);
+      return negative ? magnitude <= limit : magnitude < limit;
+    }
+    return bits >= 64 || magnitude <= (std::uintmax_t{1} << bits) - 1;
+  }
+
+  // Reads the body as the header declares it and fails on the first value
+  // that is not one whole number of its type (ascii), or on the first list
   // whose count is negative, larger than the mesh's vertices, or runs past
   // the data: what CGAL would otherwise allocate without a bound.
   void WalkPlyBody(std::istream& in, const std::string& format, const std::vector<PlyElement>& elements,
@@ -284,15 +329,13 @@ struct Checker {
     const bool ascii = format == "ascii";
     const bool big_endian = format == "binary_big_endian";
     std::string token;
-    auto ascii_integer = [&](std::intmax_t& value) {
-      if (!(in >> token)) return false;
-      std::size_t used = 0;
-      try {
-        value = std::stoll(token, &used);
-      } catch (const std::exception&) {
-        return false;
+    std::string where;
+    auto ascii_value = [&](const std::string& type, const std::string& property) {
+      if (!(in >> token)) Fail(where + ": the body ends early (truncated?)");
+      if (!PlyAsciiNumber(token, type)) {
+        Fail(where + ", property " + property + ": '" + token.substr(0, 40) + (token.size() > 40 ? "..." : "") +
+             "' is not one " + type + " value");
       }
-      return used == token.size();
     };
     auto binary_integer = [&](const std::string& type, std::intmax_t& value) {
       const std::size_t size = PlyTypeSize(type);
@@ -307,11 +350,9 @@ struct Checker {
       value = static_cast<std::intmax_t>(u);
       return true;
     };
-    auto skip = [&](const std::string& type, std::uintmax_t n) {
+    auto skip = [&](const std::string& type, const std::string& property, std::uintmax_t n) {
       if (ascii) {
-        for (std::uintmax_t i = 0; i < n; ++i) {
-          if (!(in >> token)) return false;
-        }
+        for (std::uintmax_t i = 0; i < n; ++i) ascii_value(type, property);
         return true;
       }
       in.ignore(static_cast<std::streamsize>(n * PlyTypeSize(type)));
@@ -319,19 +360,23 @@ struct Checker {
     };
     for (const PlyElement& element : elements) {
       for (std::uintmax_t item = 0; item < element.count; ++item) {
-        const std::string where = "PLY " + element.name + " " + std::to_string(item);
+        where = "PLY " + element.name + " " + std::to_string(item);
         for (const PlyProperty& property : element.properties) {
           if (!property.list) {
-            if (!skip(property.type, 1)) Fail(where + ": the body ends early (truncated?)");
+            if (!skip(property.type, property.name, 1)) Fail(where + ": the body ends early (truncated?)");
             continue;
           }
           std::intmax_t count = 0;
-          const bool read = ascii ? ascii_integer(count) : binary_integer(property.count_type, count);
-          if (!read) Fail(where + ": expected the count of its " + property.name + " list");
+          if (ascii) {
+            ascii_value(property.count_type, property.name + " (its count)");
+            count = std::stoll(token);
+          } else if (!binary_integer(property.count_type, count)) {
+            Fail(where + ": expected the count of its " + property.name + " list");
+          }
           if (count < 0 || static_cast<std::uintmax_t>(count) > vertices) {
             Fail(where + " claims " + std::to_string(count) + " vertices of the mesh's " + std::to_string(vertices));
           }
-          if (!skip(property.type, static_cast<std::uintmax_t>(count))) {
+          if (!skip(property.type, property.name, static_cast<std::uintmax_t>(count))) {
             Fail(where + ": the body ends early (truncated?)");
           }
         }

@@ -63,9 +63,14 @@ TEST(PartGeometry, RejectsMalformedMeshesWithClearErrors) {
   EXPECT_FALSE(LoadError("garbage.obj").empty());
   EXPECT_NE(LoadError("too_many_vertices.off").find("limit"), std::string::npos);
   EXPECT_NE(LoadError("inward.off").find("inward"), std::string::npos);
-  const std::string bad_index = LoadError("bad_index.off");
-  EXPECT_TRUE(bad_index.find("vertex 7") != std::string::npos || bad_index.find("parsed") != std::string::npos)
-      << bad_index;
+  EXPECT_NE(LoadError("bad_index.off").find("OFF face 4 has '7' where a vertex index below 4 was expected"),
+            std::string::npos)
+      << LoadError("bad_index.off");
+  // CGAL casts a negative index, read as a double, to an unsigned integer
+  // (undefined behaviour, which UBSan reports): it never gets that far.
+  EXPECT_NE(LoadError("negative_index.off").find("OFF face 1 has '-1' where a vertex index below 4 was expected"),
+            std::string::npos)
+      << LoadError("negative_index.off");
   EXPECT_NE(LoadError("self_intersecting.off").find("intersects itself"), std::string::npos);
   EXPECT_NE(LoadError("truncated_binary.stl").find("truncated"), std::string::npos);
   EXPECT_NE(LoadError("missing.off").find("no such file"), std::string::npos);
@@ -96,6 +101,13 @@ TEST(PartGeometry, PlyThatCgalWouldMisreadIsRejectedBeforeCgalReadsIt) {
             std::string::npos);
   EXPECT_NE(LoadError("huge_list_binary.ply").find("PLY face 1 claims 2147483647 vertices of the mesh's 4"),
             std::string::npos);
+  // The mesh fuzzer's timeout: CGAL reads ascii values one by one, not token
+  // by token, so `1-4000000000` is an index and then the next face's uint
+  // count, which wraps to four billion. Each token must be one whole value.
+  EXPECT_NE(LoadError("glued_values.ply")
+                .find("PLY face 0, property vertex_indices: '1-4000000000' is not one int value"),
+            std::string::npos)
+      << LoadError("glued_values.ply");
   // The same class in OFF: an n-dimensional OFF with a dimension of a billion.
   EXPECT_NE(LoadError("four_dimensional.off").find("keyword 'nOFF' is not one Tenon reads"), std::string::npos);
   // The mesh fuzzer's heap overflow in CGAL's OFF colour scanner (a COFF
