@@ -95,15 +95,23 @@ struct Checker {
       }
       first = 1;
     }
-    if (tokens.size() < first + 2) Fail("OFF header is missing its vertex and face counts");
-    std::uintmax_t counts[2];
-    for (int i = 0; i < 2; ++i) {
+    // The three counts, vertices, faces and edges. Tenon ignores the edges,
+    // but CGAL reads each count into an int and doubles the edges' (an edge
+    // count of 1.9e9 overflowed there: UBSan under the mesh fuzzer), and
+    // without the third count it would read the first coordinate as it.
+    if (tokens.size() < first + 3) Fail("OFF header is missing its vertex, face and edge counts");
+    std::uintmax_t counts[3];
+    static const char* kCounts[] = {"vertex", "face", "edge"};
+    for (int i = 0; i < 3; ++i) {
       const std::string& t = tokens[first + static_cast<std::size_t>(i)];
       if (t.empty() || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); }) ||
           t.size() > 18) {
-        Fail("OFF header has '" + t + "' where a vertex or face count was expected");
+        Fail("OFF header has '" + t.substr(0, 40) + "' where its " + kCounts[i] + " count was expected");
       }
       counts[i] = std::stoull(t);
+    }
+    if (counts[2] >= (std::uintmax_t{1} << 30)) {
+      Fail("OFF header declares " + std::to_string(counts[2]) + " edges, more than the format's readers take (2^30)");
     }
     CheckCounts(counts[0], counts[1], "OFF header declares");
     // A face line gives its vertex count first; CGAL's reader reserves that

@@ -108,6 +108,13 @@ TEST(PartGeometry, PlyThatCgalWouldMisreadIsRejectedBeforeCgalReadsIt) {
                 .find("PLY face 0, property vertex_indices: '1-4000000000' is not one int value"),
             std::string::npos)
       << LoadError("glued_values.ply");
+  // CGAL doubles the OFF edge count in an int (UBSan under the mesh
+  // fuzzer), and without it reads the first coordinate as the edge count.
+  EXPECT_NE(LoadError("huge_edge_count.off").find("declares 1888888888 edges"), std::string::npos)
+      << LoadError("huge_edge_count.off");
+  EXPECT_NE(LoadError("two_counts.off").find("OFF header has '0.5' where its edge count was expected"),
+            std::string::npos)
+      << LoadError("two_counts.off");
   // The same class in OFF: an n-dimensional OFF with a dimension of a billion.
   EXPECT_NE(LoadError("four_dimensional.off").find("keyword 'nOFF' is not one Tenon reads"), std::string::npos);
   // The mesh fuzzer's heap overflow in CGAL's OFF colour scanner (a COFF
