@@ -892,22 +892,26 @@ std::string Search::FailureExplanation() {
     for (int t : ts) s += (s.empty() ? "" : ", ") + std::to_string(t + 1) + " (" + TaskText(ws_.tasks[static_cast<std::size_t>(t)]) + ")";
     return s;
   };
+  // At most 6 contested features, 8 with the inaccessible ones and 10 with
+  // the nogoods, whose reasons are said once each (one step's nogoods under
+  // different feature choices often share it: a part no grasp can hold
+  // fails with either hole).
   std::string text = "no combination of feature-level subgoals satisfies every goal";
-  int shown = 0;
-  for (const auto& [f, ts] : contested) {
-    if (shown++ == 6) break;
-    text += "; goals " + goals(ts) + " each need " + db_.Name(f) + ", which only one of them can use";
-  }
-  for (const auto& [f, ts] : inaccessible) {
-    if (shown++ == 8) break;
-    text += "; " + db_.Name(f) + " would not be accessible for goals " + goals(ts);
-  }
-  for (const Nogood& g : nogoods_) {
-    if (shown++ == 10) break;
-    text += "; " + g.reason;
-  }
-  if (contested.size() + inaccessible.size() + nogoods_.size() > static_cast<std::size_t>(shown))
-    text += "; and more conflicts (" + std::to_string(PairsChecked()) + " pairs of choices recorded)";
+  std::size_t shown = 0, left = 0;
+  auto add = [&](std::size_t cap, const std::string& clause) {
+    if (shown < cap) {
+      text += "; " + clause;
+      ++shown;
+    } else {
+      ++left;
+    }
+  };
+  for (const auto& [f, ts] : contested) add(6, "goals " + goals(ts) + " each need " + db_.Name(f) + ", which only one of them can use");
+  for (const auto& [f, ts] : inaccessible) add(8, db_.Name(f) + " would not be accessible for goals " + goals(ts));
+  std::set<std::string> reasons;
+  for (const Nogood& g : nogoods_)
+    if (reasons.insert(g.reason).second) add(10, g.reason);
+  if (left > 0) text += "; and more conflicts (" + std::to_string(PairsChecked()) + " pairs of choices recorded)";
   return text;
 }
 

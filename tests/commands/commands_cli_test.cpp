@@ -105,4 +105,17 @@ TEST(CommandsCli, GeneratedPartsAreHeldClearOfThePlate) {
   std::filesystem::remove(file);
 }
 
+// Two pins no grasp may touch, for two holes: the step's nogood is found
+// under either hole, with one reason, which the explanation gives once.
+TEST(CommandsCli, AReasonSharedByNogoodsIsSaidOnce) {
+  const Outcome r = Tenon("plan " + std::string(TENON_SOURCE_DIR) + "/tests/data/planner/pins-not-to-be-touched.yaml --commands");
+  EXPECT_EQ(r.status, 1) << r.out;
+  const std::string reason = "step 1 (task 1: fit pin1 into plate): no feasible grasp";
+  const std::string first = r.out.substr(0, r.out.find('\n', r.out.find("no combination")));
+  std::size_t count = 0;
+  for (std::size_t at = first.find(reason); at != std::string::npos; at = first.find(reason, at + 1)) ++count;
+  EXPECT_EQ(count, 1u) << first;
+  EXPECT_NE(first.find("a finger touches pin1.end"), std::string::npos) << first;
+}
+
 }  // namespace
