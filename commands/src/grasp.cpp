@@ -284,7 +284,9 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
       for (const Eigen::Vector3d& q : {p.a, p.b}) {
         double overlap = -1;
         if (Round(f.type) || (f.type == FeatureType::kThread && !f.internal)) {
-          const double span = f.type == FeatureType::kThread ? f.width : f.height;
+          double span = f.type == FeatureType::kThread ? f.width : f.height;
+          for (const GraspProblem::Entering& in : pr.entering)
+            if (in.feature == i && f.type == FeatureType::kCylindricalShaft && f.graspable) span = std::min(span, in.length);
           const Eigen::Vector3d start = f.type == FeatureType::kCylindricalSurface ? Eigen::Vector3d(f.center + n * span / 2) : f.center;
           const double t = (start - q).dot(n);  // how far back from the end
           const double radial = ((q - start) - n * n.dot(q - start)).norm();

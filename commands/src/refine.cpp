@@ -615,6 +615,8 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
     gp.approach = -s_normal;
     gp.standoff = standoff;
     gp.excluded = excluded;
+    if (task.operation != Operation::kThread)
+      for (const auto& pr : pairs) gp.entering.push_back({pr.first.feature, depth});
     gp.mass = carried_mass;
     gp.safety = options.grip_safety;
     gp.load_point = m0.center;

@@ -55,6 +55,30 @@ TEST(Refine, EveryHuberStepHasMovingPartRelationsPoseAndCommands) {
   EXPECT_NE(json.find("\"commands\""), std::string::npos);
 }
 
+// A dowel pin is all shaft: its fingers may not touch the 10 of the shaft
+// that enters the hole, and hold it on the 20 that stay out.
+TEST(Refine, APinThatIsAllShaftIsHeldOnThePartOfItsShaftThatStaysOut) {
+  const Workspace ws = LoadWorkspace("tests/data/planner/dowel-pins.yaml");
+  planner::PlanResult plan;
+  const Refinement r = RefineFile(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.steps.size(), 2u);
+  for (const Step& s : r.steps) {
+    const Object& pin = ws.objects[static_cast<std::size_t>(ws.ObjectIndex(s.moving))];
+    const Feature& shaft = pin.features[0];
+    ASSERT_EQ(s.commands.front().command, "grasp");
+    const Grasp& g = *s.commands.front().grasp;
+    ASSERT_EQ(g.features.size(), 2u);
+    for (const Grasp::Contact& c : g.features) {
+      // How far back from the shaft's free end, in the pin's frame at the pick.
+      const Eigen::Vector3d local = pin.world_T_object.inverse() * c.position;
+      const double back = (shaft.center - local).dot(shaft.normal.normalized());
+      EXPECT_GT(back, 10.0) << s.instruction << ": a finger on the entering part of " << shaft.name;
+      EXPECT_LE(back, 30.0) << s.instruction;
+    }
+  }
+}
+
 TEST(Refine, AmountsAreHoleDepthsAndThreadRotationsAreWidthOverPitch) {
   const Workspace ws = LoadWorkspace("examples/huber.yaml");
   planner::PlanResult plan;

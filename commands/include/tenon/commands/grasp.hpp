@@ -32,6 +32,15 @@ struct GraspProblem {
   /// Features the fingers must not touch (this step's mating features and
   /// those used by earlier steps), indices into the object's features.
   std::vector<int> excluded;
+  /// Excluded shafts that enter the receiver only `length` back from their
+  /// free end (a pin longer than its hole is deep): the part's body may be
+  /// held on the rest of the shaft, which stays outside, unless the shaft
+  /// is marked `grasp: false`.
+  struct Entering {
+    int feature = -1;
+    double length = 0;
+  };
+  std::vector<Entering> entering;
   double mass = 0;                      ///< kg, what the grasp carries
   double safety = 2;                    ///< on every load
   /// The insertion's push on the part (N), along -normal of the moving
