@@ -210,7 +210,20 @@ int Plan(const Options& options) {
     }
     for (const auto& q : result.questions)
       os << "question: " << q.text << " -> " << (q.accessible ? "yes" : "no") << " (by " << planner::ToString(q.by) << ")\n";
-    if (refined && refined->ok) os << "commands:\n" << commands::StepsText(refined->steps);
+    if (refined && refined->ok) {
+      // A regrasp's commands follow its step's grasp, as in the JSON.
+      std::istringstream lines(commands::StepsText(refined->steps));
+      os << "commands:\n";
+      int step = -1;
+      bool grasped = false;
+      for (std::string line; std::getline(lines, line);) {
+        os << line << "\n";
+        if (line.rfind("step ", 0) == 0) ++step, grasped = false;
+        if (grasped || line.rfind("  grasp(", 0) != 0 || step < 0 || static_cast<std::size_t>(step) >= paths.size()) continue;
+        grasped = true;
+        os << motion::RegraspCommandsText(paths[static_cast<std::size_t>(step)], refined->steps[static_cast<std::size_t>(step)].moving, line);
+      }
+    }
     if (refined && refined->ok && paths.size() == refined->steps.size()) {
       os << "paths:\n";
       for (std::size_t k = 0; k < paths.size(); ++k) os << "step " << k + 1 << ":\n" << motion::PathText(ws, paths[k]);

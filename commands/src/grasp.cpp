@@ -264,6 +264,23 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
   }
 
   const Eigen::Vector3d gravity = pr.world_T_final.linear().transpose() * -Eigen::Vector3d::UnitZ();
+  // With an arm, the contacts lie in the upper half of the part where it is
+  // picked (docs/commands.md, "Upper half"), unless no candidate can.
+  bool upper = !ws.robot.arm.empty();
+  double pick_middle = 0;
+  {
+    // The part's own box (its `size`, about its origin), not what stands
+    // out of it: a peg's shaft does not move its grip up.
+    const Eigen::Vector3d half = o.Extents() / 2;
+    const Eigen::AlignedBox3d own(-half, half);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int k = 0; k < 8; ++k) {
+      const double z = (pr.world_T_pick * own.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k))).z();
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+    pick_middle = (lo + hi) / 2;
+  }
   struct Eval {
     double quality = 0;
     double clear = 0;   // <= 0 feasible
@@ -299,6 +316,13 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
           e.forbid = overlap;
           if (overlap > 0) e.blocked = "a finger touches " + o.name + "." + f.name;
         }
+      }
+    }
+    if (upper) {
+      const double below = (pick_middle - std::min((pr.world_T_pick * p.a).z(), (pr.world_T_pick * p.b).z())) / scale - 1e-9;
+      if (below > e.forbid) {
+        e.forbid = below;
+        if (below > 0) e.blocked = "a contact below the middle of " + o.name + "'s height where it is picked";
       }
     }
     // Clearance on the solid model.
@@ -450,8 +474,21 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
       if (!best.found || q > best.quality * (1 + 1e-9)) best = {true, q, at->first, at->second, &c};
     }
   };
+  const std::vector<std::string> rejected_before = grasp.rejected;
   try_all(features);
   if (!best.found) try_all(body);
+  std::string upper_why;
+  if (!best.found && upper) {
+    // No grasp in the upper half: the same search without the rule.
+    upper_why = "no grasp holds " + o.name + " in its upper half where it is picked (";
+    for (std::size_t i = rejected_before.size(); i < grasp.rejected.size(); ++i)
+      upper_why += (i > rejected_before.size() ? "; " : "") + grasp.rejected[i];
+    upper_why += "); ";
+    grasp.rejected = rejected_before;
+    upper = false;
+    try_all(features);
+    if (!best.found) try_all(body);
+  }
   grasp.evaluations = evaluations;
   if (!best.found) {
     grasp.why = "no grasp of " + o.name + " is feasible (opening " + FormatNumber(gripper.opening.min) + " to " +
@@ -491,12 +528,13 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     w.world_T_box = pr.world_T_final * f.world_T_box;
     grasp.fingers.push_back(w);
   }
-  grasp.why = std::string(c.features.empty() ? "no allowed grasp feature fits; across the body, " : "") + c.name +
+  grasp.why = upper_why + std::string(c.features.empty() ? "no allowed grasp feature fits; across the body, " : "") + c.name +
               ": NLopt COBYLA over the position along it and the turn (" + std::to_string(evaluations) +
               " evaluations), grasp quality " + FormatNumber(best.quality) + " (the loads may grow that much before the full grip slips), opening " +
               FormatNumber(c.opening) +
               (pr.solids ? ", fingers clear of the other parts at the final pose and on the last approach"
-                         : ", the fingers' clearance of the other parts not checked (the check is off)");
+                         : ", the fingers' clearance of the other parts not checked (the check is off)") +
+              (upper ? ", the contacts in the upper half of the part where it is picked (an arm)" : "");
   return grasp;
 }
 

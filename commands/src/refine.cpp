@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -165,6 +166,19 @@ double Mass(const Object& object, const std::string& units) {
 
 namespace {
 
+/// The lowest height (workspace z) of the solids of `members`, each at
+/// `moved * world_T_object[o]`: the lowest vertex of their meshes.
+double LowestPoint(const Solids& solids, const std::vector<int>& members, const std::vector<kinematics::Pose>& world_T_object,
+                   const kinematics::Pose& moved) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int o : members) {
+    const kinematics::Pose world_T = moved * world_T_object[static_cast<std::size_t>(o)];
+    for (const geometry::TriangleMesh& mesh : solids.part(o).solids())
+      for (const Eigen::Vector3d& v : mesh.vertices) lowest = std::min(lowest, (world_T * v).z());
+  }
+  return lowest;
+}
+
 bool SameOperator(const OperatorStructure& a, const OperatorStructure& b) {
   return a.operation == b.operation && a.angle_of_rotation == b.angle_of_rotation && a.receiver_distance == b.receiver_distance &&
          a.insertion_distance == b.insertion_distance && a.threading_rotation == b.threading_rotation;
@@ -233,6 +247,24 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
   };
   auto turn_group = [&](int g, const kinematics::Pose& turn) {
     for (int o : members(g)) bench.world_T_object[static_cast<std::size_t>(o)] = turn * bench.world_T_object[static_cast<std::size_t>(o)];
+  };
+  // Subgoal 2's turn of the stationary side of `holder`: the smallest
+  // rotation taking `s0`'s normal to +Z about its centre, then the vertical
+  // shift (`rise`) that keeps the side's lowest point where it was: a
+  // fixture holds the turned side where it rests (on the table, or on what
+  // it stood on), so the turn never sinks it into the bench.
+  auto resting_turn = [&](int holder, FeatureId s0, double& rise) {
+    const kinematics::Pose& world_T_s = bench.world_T_object[static_cast<std::size_t>(holder)];
+    const Eigen::Vector3d ns = (world_T_s.linear() * feature(s0).normal).normalized();
+    const Eigen::Vector3d c = world_T_s * feature(s0).center;
+    kinematics::Pose turn = kinematics::Pose::Identity();
+    turn.linear() = Eigen::Quaterniond::FromTwoVectors(ns, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    turn.translation() = c - turn.linear() * c;
+    const std::vector<int> side = members(bench.group[static_cast<std::size_t>(holder)]);
+    rise = LowestPoint(*solids, side, bench.world_T_object, kinematics::Pose::Identity()) -
+           LowestPoint(*solids, side, bench.world_T_object, turn);
+    turn.translation().z() += rise;
+    return turn;
   };
   // The end of a step, refined or taken from `previous`: the faces of the
   // moving part that end up against or flush with a face of the stationary
@@ -320,7 +352,13 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
           SameOperator(r.op, goal.op) && SamePose(r.first_pose, bench.world_T_object[static_cast<std::size_t>(a)]) &&
           SamePose(r.second_pose, bench.world_T_object[static_cast<std::size_t>(b)]) && r.first_side == members(ga) &&
           r.second_side == members(gb) && r.used == used_on(r.moving) && r.fingers_checked == options.finger_clearance &&
-          (!options.finger_clearance || same_clearance_scope(r))) {
+          (!options.finger_clearance || same_clearance_scope(r)) &&
+          // The turn's rest reads every member of the stationary side.
+          (!r.turn || [&] {
+            double rise = 0;
+            const FeatureId s0 = r.moving == a ? goal.mating[0].second : goal.mating[0].first;
+            return SamePose(resting_turn(r.stationary, s0, rise), *r.turn);
+          }())) {
         StepRecord record = r;
         Step step = previous->steps[i];
         if (record.turn) turn_group(bench.group[static_cast<std::size_t>(record.stationary)], *record.turn);
@@ -414,14 +452,16 @@ Refinement RefineSteps(const Workspace& ws, const planner::PlanResult& plan, con
           z.note = held(holder, fixed_member(gs)) + " with " + name(s0) + "'s normal along " + Vec(ns);
         } else {
           const Eigen::Vector3d c = world_T_s * feature(s0).center;
-          kinematics::Pose turn = kinematics::Pose::Identity();
-          turn.linear() = Eigen::Quaterniond::FromTwoVectors(ns, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-          turn.translation() = c - turn.linear() * c;
+          double rise = 0;
+          const kinematics::Pose turn = resting_turn(holder, s0, rise);
           turn_group(gs, turn);
           record.turn = turn;
           z.status = "applied";
           const double angle = std::acos(std::clamp(ns.dot(Eigen::Vector3d::UnitZ()), -1.0, 1.0)) * 180 / kPi;
-          z.note = step.stationary + " turned " + FormatNumber(angle) + " deg about " + name(s0) + "'s centre (from " + Vec(ns) + ")";
+          z.note = step.stationary + " turned " + FormatNumber(angle) + " deg about " + name(s0) + "'s centre (from " + Vec(ns) + ")" +
+                   (std::abs(rise) > 1e-9 * std::max(1.0, std::abs(c.z())) ? ", then " + std::string(rise > 0 ? "raised " : "lowered ") + FormatNumber(std::abs(rise)) +
+                                                 " so that its lowest point rests where it did"
+                                           : "");
         }
       }
       step.subgoals.push_back(z);

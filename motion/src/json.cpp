@@ -120,6 +120,22 @@ std::string RegraspCommandsJson(const Workspace&, const StepPath& path, const st
   return out.dump();
 }
 
+std::string RegraspCommandsText(const StepPath& path, const std::string& object, const std::string& grasp_line) {
+  if (path.regrasp.empty() || path.grasp < 0) return "";
+  const Eigen::Vector3d t = path.placement.translation();
+  const Eigen::Quaterniond q(path.placement.linear());
+  auto v = [](std::initializer_list<double> xs) {
+    std::string s = "(";
+    for (double x : xs) s += (s.size() > 1 ? ", " : "") + FormatNumber(Clean(x));
+    return s + ")";
+  };
+  std::ostringstream os;
+  os << "  move(" << object << ", " << v({t.x(), t.y(), t.z()}) << ", rotation " << v({q.w(), q.x(), q.y(), q.z()}) << ")\n";
+  os << "  release(" << object << ")\n";
+  os << grasp_line << "; again where it was put down, " << path.grasps[static_cast<std::size_t>(path.grasp)].label << "\n";
+  return os.str();
+}
+
 std::string PathText(const Workspace& ws, const StepPath& path) {
   std::ostringstream os;
   if (!path.regrasp.empty()) {

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include "commands_test_support.hpp"
 #include "tenon/commands/json.hpp"
 #include "tenon/commands/refine.hpp"
 #include "tenon/commands/validator.hpp"
+#include "tenon/geometry/part_geometry.hpp"
 #include "tenon/planner/planner.hpp"
 #include "tenon/workspace/loader.hpp"
 #include "tenon/workspace/operation.hpp"
@@ -53,6 +55,120 @@ TEST(Refine, EveryHuberStepHasMovingPartRelationsPoseAndCommands) {
   const std::string json = StepsJson(r.steps);
   EXPECT_NE(json.find("\"moving\""), std::string::npos);
   EXPECT_NE(json.find("\"commands\""), std::string::npos);
+}
+
+// The lowest point (workspace z) of `object`'s solid at `world_T_object`:
+// the lowest vertex of the solid model's meshes.
+double Lowest(const geometry::PartGeometry& part, const kinematics::Pose& world_T_object) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const geometry::TriangleMesh& mesh : part.solids())
+    for (const Eigen::Vector3d& v : mesh.vertices) lowest = std::min(lowest, (world_T_object * v).z());
+  return lowest;
+}
+
+TEST(Refine, AStationarySideTurnedAtASubgoalStillRestsOnTheBench) {
+  // Subgoal 2 turns a free stationary side so that its mating normal points
+  // up. A fixture holds it on the bench: after the turn no point of it is
+  // below the table plane (the lowest point of any part where the file puts
+  // it), its lowest point is where it was (it rests, not floats), and after
+  // every step no part is below the table. Huber's part-b, turned about the
+  // centre of b1, used to end 1.8 into the table.
+  int turned = 0;
+  for (const char* file : {"examples/huber.yaml", "examples/torras.yaml", "examples/arbib.yaml", "examples/peg-in-block.yaml"}) {
+    SCOPED_TRACE(file);
+    const Workspace ws = LoadWorkspace(file);
+    planner::PlanResult plan;
+    const Refinement r = RefineFile(ws, plan);
+    ASSERT_TRUE(r.ok) << r.reason;
+    ASSERT_EQ(r.records.size(), r.steps.size());
+    const std::size_t n = ws.objects.size();
+    std::vector<geometry::PartGeometry> parts;
+    std::vector<kinematics::Pose> pose(n);
+    std::vector<int> group(n);
+    double table = std::numeric_limits<double>::infinity();
+    for (std::size_t o = 0; o < n; ++o) {
+      parts.push_back(geometry::PartGeometry::FromObject(ws.objects[o]));
+      pose[o] = ws.objects[o].world_T_object;
+      group[o] = static_cast<int>(o);
+      table = std::min(table, Lowest(parts[o], pose[o]));
+    }
+    const double tol = 1e-9 * std::max(1.0, std::abs(table));
+    for (std::size_t k = 0; k < r.steps.size(); ++k) {
+      SCOPED_TRACE("step " + std::to_string(k + 1));
+      const StepRecord& rec = r.records[k];
+      const int gs = group[static_cast<std::size_t>(rec.stationary)], gm = group[static_cast<std::size_t>(rec.moving)];
+      if (rec.turn) {
+        ++turned;
+        double before = std::numeric_limits<double>::infinity(), after = before;
+        for (std::size_t o = 0; o < n; ++o) {
+          if (group[o] != gs) continue;
+          before = std::min(before, Lowest(parts[o], pose[o]));
+          pose[o] = *rec.turn * pose[o];
+          const double low = Lowest(parts[o], pose[o]);
+          EXPECT_GE(low, table - tol) << ws.objects[o].name << " turned below the table";
+          after = std::min(after, low);
+        }
+        EXPECT_NEAR(after, before, tol) << "the turned side does not rest where it did";
+        // The oppose command names the turned feature where the turn left it.
+        const Command* oppose = Find(r.steps[k], "oppose");
+        ASSERT_NE(oppose, nullptr);
+        ASSERT_GE(oppose->args.size(), 2u);
+        const Entity& axis = oppose->args[1];  // `object.feature.axis`, workspace
+        const std::size_t dot = axis.name.find('.'), dot2 = axis.name.find('.', dot + 1);
+        ASSERT_NE(dot2, std::string::npos) << axis.name;
+        const int so = ws.ObjectIndex(axis.name.substr(0, dot));
+        ASSERT_GE(so, 0) << axis.name;
+        const Feature* f = ws.objects[static_cast<std::size_t>(so)].FindFeature(axis.name.substr(dot + 1, dot2 - dot - 1));
+        ASSERT_NE(f, nullptr) << axis.name;
+        EXPECT_LT((pose[static_cast<std::size_t>(so)] * f->center - axis.point).norm(), tol) << axis.name;
+      }
+      const kinematics::Pose delta = r.steps[k].world_T_moving * pose[static_cast<std::size_t>(rec.moving)].inverse();
+      for (std::size_t o = 0; o < n; ++o)
+        if (group[o] == gm) {
+          pose[o] = delta * pose[o];
+          group[o] = gs;
+        }
+      for (std::size_t o = 0; o < n; ++o) EXPECT_GE(Lowest(parts[o], pose[o]), table - tol) << ws.objects[o].name << " below the table";
+    }
+  }
+  // Not vacuous: Huber's plan turns part-b at step 1 and part-a with it at step 2.
+  EXPECT_GE(turned, 2);
+}
+
+TEST(Refine, WithAnArmTheGraspHoldsEveryPartInItsUpperHalfWhereItIsPicked) {
+  // An arm's fingers reach a part from above; a contact low on the part,
+  // just above the table, is one they can hardly reach. Huber's part-a was
+  // held 0.5 above the table (its height is 2.4). With an arm, every grasp's
+  // contacts lie at or above the middle of the part's height at the pick;
+  // without one the choice is left to the grasp quality alone.
+  Workspace ws = LoadWorkspace("examples/huber.yaml");
+  ws.robot.arm = "ur5e";
+  planner::PlanResult plan;
+  const Refinement r = RefineFile(ws, plan);
+  ASSERT_TRUE(r.ok) << r.reason;
+  int checked = 0;
+  for (const Step& s : r.steps) {
+    SCOPED_TRACE(s.instruction);
+    const Command* g = Find(s, "grasp");
+    ASSERT_TRUE(g != nullptr && g->grasp);
+    const int o = ws.ObjectIndex(s.moving);
+    // The part where it is picked: as the file puts it (each moving part of
+    // Huber's plan moves once, from where it lies).
+    const geometry::PartGeometry part = geometry::PartGeometry::FromObject(ws.objects[static_cast<std::size_t>(o)]);
+    const kinematics::Pose& pick = ws.objects[static_cast<std::size_t>(o)].world_T_object;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const geometry::TriangleMesh& mesh : part.solids())
+      for (const Eigen::Vector3d& v : mesh.vertices) {
+        lo = std::min(lo, (pick * v).z());
+        hi = std::max(hi, (pick * v).z());
+      }
+    ASSERT_EQ(g->grasp->features.size(), 2u);
+    for (const Grasp::Contact& c : g->grasp->features) {
+      EXPECT_GE(c.position.z(), (lo + hi) / 2 - 1e-6 * (hi - lo)) << c.feature << " held at " << c.position.z() << " on a part from " << lo << " to " << hi;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 6);
 }
 
 TEST(Refine, AmountsAreHoleDepthsAndThreadRotationsAreWidthOverPitch) {

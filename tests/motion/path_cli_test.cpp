@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -212,6 +213,42 @@ TEST(MotionCli, ARegraspAddsItsCommandsAfterTheGraspAndItsTransferToTheStep) {
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("regrasp: put down on the table"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("from the placement:"), std::string::npos) << text.out;
+}
+
+TEST(MotionCli, TheTextCommandsListTheRegraspRightAfterTheGraspAsTheJsonDoes) {
+  const std::string file = std::string(TENON_SOURCE_DIR) + "/examples/flipped-peg-cell.yaml";
+  const Outcome json = Tenon("plan " + file + " --commands --json --answers no");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  const nlohmann::json& s = j["steps"][0];
+  const Outcome text = Tenon("plan " + file + " --commands --answers no");
+  ASSERT_EQ(text.status, 0) << text.err;
+  // The step's command lines, from its first grasp on, up to the paths.
+  const std::size_t begin = text.out.find("\n  grasp(");
+  const std::size_t end = text.out.find("\npaths:");
+  ASSERT_NE(begin, std::string::npos) << text.out;
+  ASSERT_NE(end, std::string::npos) << text.out;
+  std::istringstream lines(text.out.substr(begin + 1, end - begin));
+  std::vector<std::string> names, all;
+  for (std::string line; std::getline(lines, line);) {
+    all.push_back(line);
+    names.push_back(line.substr(2, line.find('(') - 2));
+  }
+  // Every command of the JSON, in its order, one line each.
+  std::vector<std::string> expected;
+  for (const auto& c : s["commands"]) expected.push_back(c["command"]);
+  EXPECT_EQ(names, expected) << text.out;
+  ASSERT_GE(all.size(), 4u);
+  // The move names the placement of the JSON.
+  const auto& p = s["regrasp"]["placement"]["position"];
+  auto num = [](const nlohmann::json& x) {
+    std::ostringstream os;
+    os << x.get<double>();
+    return os.str();
+  };
+  EXPECT_EQ(all[1].rfind("  move(peg, (" + num(p[0]) + ", " + num(p[1]) + ", " + num(p[2]) + "), rotation (", 0), 0u) << all[1];
+  EXPECT_EQ(all[2], "  release(peg)");
+  EXPECT_EQ(all[3].rfind(all[0] + "; again where it was put down", 0), 0u) << all[3];
 }
 
 }  // namespace

@@ -24,6 +24,13 @@ std::string PathJson(const Workspace& workspace, const StepPath& path);
 /// with the part). A JSON array, empty without a regrasp.
 std::string RegraspCommandsJson(const Workspace& workspace, const StepPath& path, const std::string& grasp_command);
 
+/// The same commands as lines of `tenon plan --commands`' text, to follow
+/// the step's grasp line (`grasp_line`, without its newline): `move(OBJECT,
+/// (x, y, z), rotation (w, x, y, z))` to the placement, `release(OBJECT)`,
+/// and the grasp line again (the same contacts, opening and force) marked
+/// "again where it was put down". Empty without a regrasp.
+std::string RegraspCommandsText(const StepPath& path, const std::string& object, const std::string& grasp_line);
+
 /// The same in a few lines of text.
 std::string PathText(const Workspace& workspace, const StepPath& path);
 
