@@ -300,32 +300,59 @@ inline Chain MakeFamily(Family family, Joint joint, int n, Variant variant, cons
   return c;
 }
 
-// Residuals of the shared relations at given poses (harness's own check).
-inline double MaxResidual(const Chain& c, const std::vector<Pose>& pose) {
+// The size a relation is judged at, as docs/solve-status.md and
+// `RelationSolution::satisfied` define it: the largest of its entity points
+// (body frames) and its value, at least 1% of the median of the problem's
+// relation sizes. The relations of the loop families reach 11.5 (a joint
+// point far along the line where two nearly parallel planes meet), so a
+// tolerance of 1e-6 in absolute units would hold them to a tenth of what
+// the solver documents, and the smallest ones to more than it.
+inline std::vector<double> JudgeSizes(const Chain& c) {
+  std::vector<double> sizes;
+  for (const Rel& r : c.rels) sizes.push_back(std::max({r.p.norm(), r.q.norm(), std::abs(r.value)}));
+  std::vector<double> nonzero;
+  for (double x : sizes) {
+    if (x > 0.0) nonzero.push_back(x);
+  }
+  if (nonzero.empty()) return std::vector<double>(sizes.size(), 1.0);
+  std::nth_element(nonzero.begin(), nonzero.begin() + static_cast<std::ptrdiff_t>(nonzero.size() / 2), nonzero.end());
+  const double floor = 0.01 * nonzero[nonzero.size() / 2];
+  for (double& x : sizes) x = std::max(x, floor);
+  return sizes;
+}
+
+// The harness's own check of the shared relations at given poses: the worst
+// relation's error in length units (an angle times the lever it acts over,
+// the larger of the relation's size and the distance between its points)
+// divided by the size it is judged at. "Converged" is this below 1e-6, the
+// solver's documented tolerance.
+inline double MaxRelativeError(const Chain& c, const std::vector<Pose>& pose) {
+  const std::vector<double> sizes = JudgeSizes(c);
   double worst = 0.0;
-  for (const Rel& r : c.rels) {
+  for (std::size_t i = 0; i < c.rels.size(); ++i) {
+    const Rel& r = c.rels[i];
     const Pose& C = pose[static_cast<std::size_t>(r.child)];
     const Pose& P = pose[static_cast<std::size_t>(r.parent)];
-    double res = 0.0;
+    double error = 0.0;
     switch (r.kind) {
-      case Rel::kCoincident: res = (C * P3(r.p) - P * P3(r.q)).norm(); break;
+      case Rel::kCoincident: error = (C * P3(r.p) - P * P3(r.q)).norm(); break;
       case Rel::kParallel: {
         const Vector3d dl = (C.linear() * P3(r.p2 - r.p)).normalized();
         const Vector3d dm = (P.linear() * P3(r.q2 - r.q)).normalized();
-        res = dl.cross(dm).norm();
+        const double lever = std::max(sizes[i], (C * P3(r.p) - P * P3(r.q)).norm());
+        error = dl.cross(dm).norm() * lever;
         break;
       }
       case Rel::kPlaneDist:
-        res = std::abs((P.linear() * Vector3d::UnitZ()).dot(C * P3(r.p) - P.translation()) - r.value);
+        error = std::abs((P.linear() * Vector3d::UnitZ()).dot(C * P3(r.p) - P.translation()) - r.value);
         break;
-      case Rel::kDistance: res = std::abs((C * P3(r.p) - P * P3(r.q)).norm() - r.value); break;
+      case Rel::kDistance: error = std::abs((C * P3(r.p) - P * P3(r.q)).norm() - r.value); break;
     }
-    if (!std::isfinite(res)) return INFINITY;
-    worst = std::max(worst, res);
+    if (!std::isfinite(error)) return INFINITY;
+    worst = std::max(worst, error / sizes[i]);
   }
   return worst;
 }
-
 
 inline Problem ToTenon(const Chain& c) {
   Problem p;

@@ -42,7 +42,9 @@
 //
 // Verdicts are computed by this harness from the returned poses, not trusted
 // from either solver: "converged" = every relation of the problem holds within
-// 1e-6 (length unit ~1) at the poses the solver returned. For SolveSpace
+// 1e-6 of its own size at the poses the solver returned (the size as the
+// solver documents it, docs/solve-status.md: its largest body-frame point
+// or value; angles count times their lever; see JudgeSizes). For SolveSpace
 // we also tally its result code (OKAY / INCONSISTENT / DIDNT_CONVERGE /
 // TOO_MANY_UNKNOWNS).
 //
@@ -83,7 +85,7 @@ using tenon::solver::Relation;
 using tenon::solver::Predicate;
 using tenon::solver::SolverOptions;
 using tenon::solver::Summary;
-using namespace tenon::bench;  // the families: Chain, Rel, MakeChain, MakeFamily, MaxResidual, ToTenon
+using namespace tenon::bench;  // the families: Chain, Rel, MakeChain, MakeFamily, MaxRelativeError, ToTenon
 
 // ---------------------------------------------------------------- Tenon side
 
@@ -130,7 +132,7 @@ Outcome RunTenon(const Chain& c, const SolverOptions& options) {
   std::vector<Pose> poses;
   for (const auto& b : s.bodies) poses.push_back(b.world_T_body);
   o.says_ok = s.IsSolved();
-  o.converged = MaxResidual(c, poses) < 1e-6;
+  o.converged = MaxRelativeError(c, poses) < 1e-6;
   o.dof_ok = c.check_dof;
   o.dof = 0;
   for (int i = 0; i < c.n; ++i) {
@@ -286,7 +288,7 @@ Outcome RunSlvs(const Chain& c, std::vector<int>* failed_relations = nullptr) {
     poses.push_back(tenon::kinematics::PoseFromPositionQuaternion(
         Vector3d(val(x), val(x + 1), val(x + 2)), Eigen::Vector4d(val(x + 3), val(x + 4), val(x + 5), val(x + 6))));
   }
-  o.converged = sys.result != SLVS_RESULT_TOO_MANY_UNKNOWNS && MaxResidual(c, poses) < 1e-6;
+  o.converged = sys.result != SLVS_RESULT_TOO_MANY_UNKNOWNS && MaxRelativeError(c, poses) < 1e-6;
   o.dof_ok = sys.result == SLVS_RESULT_OKAY && sys.dof == c.known_total_dof;
   std::vector<int> rels;
   for (int i = 0; i < sys.faileds; ++i) rels.push_back(m.relation_of[failed[static_cast<std::size_t>(i)]]);
@@ -488,7 +490,7 @@ int main(int argc, char** argv) {
             bool bad = false;
             if (!o.note.empty() && o.note.rfind("exception", 0) == 0) m << o.note << "; ", bad = true;
             if (consistent && o.converged && !o.says_ok) m << "converged but reported unsolved; ", bad = true;
-            if (consistent && !o.converged && o.says_ok) m << "reported solved but residual > 1e-6; ", bad = true;
+            if (consistent && !o.converged && o.says_ok) m << "reported solved but a relation off by more than 1e-6 of its size; ", bad = true;
             if (consistent && o.converged && c.check_dof && !o.dof_ok) m << "DOF wrong (sum " << o.dof << "); ", bad = true;
             if (consistent && !o.converged) m << "consistent problem not solved:" << o.note << "; ", bad = true;
             if (consistent && o.status == "inconsistent") m << "CONSISTENT PROBLEM CALLED INCONSISTENT; ", bad = true;
@@ -520,7 +522,7 @@ int main(int argc, char** argv) {
   out << "## Family: " << family_name[static_cast<int>(family)]
       << (family == Family::kChain ? "" : joint == Joint::kWelded ? ", welded joints" : ", hinged joints")
       << (family == Family::kGrid ? " (N = side; side x side bodies)" : "") << "\n\n";
-  out << "### Per problem class (median wall time per solve; conv = all relations within 1e-6 at the returned poses)\n\n";
+  out << "### Per problem class (median wall time per solve; conv = every relation within 1e-6 of its size at the returned poses)\n\n";
   out << "T1 = Tenon num_starts=1 (diagnose + conflict search on: the fair comparison); TD = Tenon default options (4 starts).\n";
   out << "DOF: SolveSpace sys->dof == known total with result OKAY; Tenon every body's dof == known.\n";
   out << "Check: full/under: DOF; redundant: Tenon redundant == planted pair, SolveSpace failed[] contains it; "

@@ -148,7 +148,7 @@ void CheckHarness(const bench::Chain& c, const SolverOptions& options, const std
   const Summary s = Solve(bench::ToTenon(c), options);
   std::vector<Pose> poses;
   for (const auto& b : s.bodies) poses.push_back(b.world_T_body);
-  const bool holds = bench::MaxResidual(c, poses) < 1e-6;
+  const bool holds = bench::MaxRelativeError(c, poses) < 1e-6;
   ++tally->runs;
   tally->converged += holds;
   if (!holds) tally->open += " [" + what + ": " + SolveStatusName(s.status) + "]";
@@ -162,6 +162,24 @@ void CheckHarness(const bench::Chain& c, const SolverOptions& options, const std
 bench::Chain HarnessHingedGrid(int side, std::uint64_t seed) {
   return bench::MakeFamily(bench::Family::kGrid, bench::Joint::kHinged, side, bench::Variant::kFull,
                            bench::kNoises[3], seed);
+}
+
+// The welded ring of 300 of the benchmark's seed 8 and its hinged 30 x 30
+// grid of seed 19 (one start) are solved with a coincident point off by
+// 1.15e-6 (a relation of size 1.42: 0.81 of its tolerance) and 1.47e-6
+// (size 11.5: 0.13 of it). The harness held every relation to 1e-6 in
+// absolute units and called both "solved but not converged"; it now judges
+// each at its own size, as docs/solve-status.md defines "solved", and the
+// two agree.
+TEST(Loops, SolvedMeansEveryRelationHoldsAtItsOwnSize) {
+  SolverOptions one;
+  one.num_starts = 1;
+  Tally tally;
+  CheckHarness(bench::MakeFamily(bench::Family::kRing, bench::Joint::kWelded, 300, bench::Variant::kFull,
+                                 bench::kNoises[3], 8),
+               one, "welded ring 300 seed 8", &tally);
+  CheckHarness(HarnessHingedGrid(30, 19), one, "hinged grid 30 seed 19", &tally);
+  EXPECT_EQ(tally.converged, tally.runs) << tally.open;
 }
 
 // The hinged 10 x 10 grid of the benchmark's seed 11 (one start) was called
