@@ -600,7 +600,7 @@ PoseParameters Carry(const PoseParameters& from, const PoseParameters& to, const
 }  // namespace
 
 double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_t seed, const PoseState& prior,
-                                      int width) {
+                                      int width, int discrete_starts, bool* discrete) {
   const double length = 1.0 / inv_length_;
   // A relation left unsatisfied weighs far more than any distance from the
   // prior, so a branch that closes a cycle always beats one that does not,
@@ -642,6 +642,7 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
     PoseParameters pose;
   };
   std::vector<Candidate> candidates;
+  if (discrete != nullptr) *discrete = false;
   for (const Step& step : Order()) {
     const auto b = static_cast<std::size_t>(step.body);
     if (step.pieces.empty()) continue;  // an anchor keeps its prior pose in every entry
@@ -682,13 +683,22 @@ double CompiledProblem::PlaceBranches(const SolverOptions& options, std::uint64_
       // A body tied to one placed body: every branch (for the first entry).
       // Tied to several: the cycles through it mostly decide it, so the
       // first start that fits them is enough.
-      for (int k = 0; k < (enumerate || first_fit ? kBranchStarts : 1); ++k) {
+      const double enough = options.residual_tolerance * options.residual_tolerance;
+      const int starts = enumerate || first_fit ? kBranchStarts : 1;
+      bool repeated = false;  // two starts reached the same fit
+      for (int k = 0; k < (repeated ? std::max(starts, discrete_starts) : starts); ++k) {
         PoseParameters x = PlacementStart(prior[b], k, seed, step.body);
         const double misfit = PlaceBody(local, step.body, scratch, length, options.residual_tolerance, &x);
         if (!std::isfinite(misfit)) continue;
+        if (enumerate && misfit <= enough) {
+          repeated = repeated || std::any_of(branches.begin(), branches.end(), [&](const auto& f) {
+                       return f.second <= enough && PoseDistance2(f.first, x, inv_length_) < kDistinct;
+                     });
+        }
         if (e == 0) branches.emplace_back(x, misfit);
+        if (repeated && discrete != nullptr) *discrete = true;
         propose(static_cast<int>(e), x, misfit);
-        if (first_fit && misfit <= options.residual_tolerance * options.residual_tolerance) break;
+        if (first_fit && misfit <= enough) break;
       }
     }
     if (candidates.empty()) {

@@ -65,8 +65,13 @@ class CompiledProblem {
   /// body from its pose in `prior` (radians squared plus squared fractions
   /// of the characteristic length, as a pose-graph prior) plus 1e4 times the
   /// relations left unsatisfied (squared residuals). Leaves `*state` at the
-  /// best placement and returns its score.
-  double PlaceBranches(const SolverOptions& options, std::uint64_t seed, const PoseState& prior, int width);
+  /// best placement and returns its score. A body tied to one placed body
+  /// is fitted from 8 starts, or from `discrete_starts` (when more) where two
+  /// of the first reach the same fit (its branches are discrete, as a welded
+  /// joint's: a few starts miss one of them); `*discrete`, if given, is set
+  /// to whether any body's were.
+  double PlaceBranches(const SolverOptions& options, std::uint64_t seed, const PoseState& prior, int width,
+                       int discrete_starts = 0, bool* discrete = nullptr);
 
   /// Levenberg-Marquardt from the current poses in `*state`.
   void Minimize(const SolverOptions& options);

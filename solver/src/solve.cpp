@@ -236,6 +236,12 @@ struct StartsOutcome {
   Snapshot best;                    // lowest residual (the first solution when solved)
 };
 
+// Starts per body of the second branch search, where the first found a
+// joint's branches discrete and left a cycle open (see RunStarts): with 24
+// the welded rings of 300 and 1,000 of the benchmark's seeds 17 and 1, 4, 5
+// close (benchmarks/README.md, eighth pass).
+constexpr int kDiscreteBranchStarts = 24;
+
 // Multi-start Levenberg-Marquardt on one compiled component. Leaves `state`
 // at the first solution, or at the best point when none solves. Once a start
 // solves, `keep_searching` (called with `state` at that solution) decides
@@ -291,11 +297,28 @@ StartsOutcome RunStarts(CompiledProblem& compiled, PoseState* state, const Conte
     if (!solved && cycles && !out.solved) {
       PoseState prior = *state;
       Put(&prior, bodies, start);
-      compiled.PlaceBranches(options, placement_seed, prior, options.branch_width);
+      bool discrete = false;
+      compiled.PlaceBranches(options, placement_seed, prior, options.branch_width, 0, &discrete);
       solved = AllSatisfied(compiled, ctx);
       if (!solved) {
         compiled.Minimize(options);
         solved = AllSatisfied(compiled, ctx);
+      }
+      // Some joints' branches were discrete (welded): their eight starts
+      // may have missed the true one of some joint (on the welded ring of
+      // 300 of the benchmark's seed 17, one 0.92 rad from the branch nearest
+      // its start). The search again with more starts for those, the
+      // better of the two kept.
+      if (!solved && discrete) {
+        const Snapshot first_try = Take(*state, bodies);
+        const double first_misfit = SumOfSquares(compiled.RelationResiduals());
+        compiled.PlaceBranches(options, placement_seed, prior, options.branch_width, kDiscreteBranchStarts);
+        solved = AllSatisfied(compiled, ctx);
+        if (!solved) {
+          compiled.Minimize(options);
+          solved = AllSatisfied(compiled, ctx);
+        }
+        if (!solved && !(SumOfSquares(compiled.RelationResiduals()) < first_misfit)) Put(state, bodies, first_try);
       }
     }
     const std::vector<double> residuals = compiled.RelationResiduals();

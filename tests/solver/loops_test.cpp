@@ -164,6 +164,11 @@ bench::Chain HarnessHingedGrid(int side, std::uint64_t seed) {
                            bench::kNoises[3], seed);
 }
 
+bench::Chain HarnessWeldedRing(int n, std::uint64_t seed) {
+  return bench::MakeFamily(bench::Family::kRing, bench::Joint::kWelded, n, bench::Variant::kFull, bench::kNoises[3],
+                           seed);
+}
+
 // The welded ring of 300 of the benchmark's seed 8 and its hinged 30 x 30
 // grid of seed 19 (one start) are solved with a coincident point off by
 // 1.15e-6 (a relation of size 1.42: 0.81 of its tolerance) and 1.47e-6
@@ -175,11 +180,25 @@ TEST(Loops, SolvedMeansEveryRelationHoldsAtItsOwnSize) {
   SolverOptions one;
   one.num_starts = 1;
   Tally tally;
-  CheckHarness(bench::MakeFamily(bench::Family::kRing, bench::Joint::kWelded, 300, bench::Variant::kFull,
-                                 bench::kNoises[3], 8),
-               one, "welded ring 300 seed 8", &tally);
+  CheckHarness(HarnessWeldedRing(300, 8), one, "welded ring 300 seed 8", &tally);
   CheckHarness(HarnessHingedGrid(30, 19), one, "hinged grid 30 seed 19", &tally);
   EXPECT_EQ(tally.converged, tally.runs) << tally.open;
+}
+
+// The welded ring of 300 of the benchmark's seed 17 (one start) was left
+// undecided: one joint's true branch (0.92 rad from the one nearest its
+// start) was never reached by the eight starts of the branch search, and
+// the ring's closure spread over every joint. Now a search whose joints'
+// branches are discrete is made again with more starts, and it closes.
+TEST(Loops, WeldedRingOfTheBenchmarkSeed17ClosesThroughItsDiscreteBranches) {
+  SolverOptions one;
+  one.num_starts = 1;
+  const bench::Chain ring = HarnessWeldedRing(300, 17);
+  const Summary s = Solve(bench::ToTenon(ring), one);
+  std::vector<Pose> poses;
+  for (const auto& b : s.bodies) poses.push_back(b.world_T_body);
+  EXPECT_EQ(s.status, SolveStatus::kSolved) << s.message;
+  EXPECT_LT(bench::MaxRelativeError(ring, poses), 1e-6);
 }
 
 // The hinged 10 x 10 grid of the benchmark's seed 11 (one start) was called
