@@ -5,6 +5,7 @@
 #include "tenon/commands/grasp.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -263,6 +264,19 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     *scope = {};
   }
 
+  // What every evaluation's clearance uses: the part's pose at the final
+  // pose (k = 4) and at the four points back along the last approach, and
+  // each near obstacle's inverse pose.
+  std::array<kinematics::Pose, 5> world_T_parts;
+  for (int k = 4; k >= 0; --k) {
+    kinematics::Pose shift = kinematics::Pose::Identity();
+    shift.translation() = -pr.approach.normalized() * pr.standoff * (4 - k) / 4.0;
+    world_T_parts[static_cast<std::size_t>(k)] = shift * pr.world_T_final;
+  }
+  std::vector<kinematics::Pose> near_inverse;
+  for (const GraspProblem::Obstacle* ob : near) near_inverse.push_back(ob->world_T_object.inverse(Eigen::Isometry));
+  std::vector<double> bounds;  // an evaluation's ClearanceBound per near obstacle, NaN until needed
+
   const Eigen::Vector3d gravity = pr.world_T_final.linear().transpose() * -Eigen::Vector3d::UnitZ();
   struct Eval {
     double quality = 0;
@@ -305,23 +319,40 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     e.clear = -1;
     if (pr.solids) {
       double least = std::numeric_limits<double>::infinity();
-      std::string where;
+      const GraspProblem::Obstacle* where = nullptr;  // the least's obstacle, and whether at the final pose
+      bool where_final = false;
       const auto fingers = Fingers(p, gripper, 0);
+      // The finger boxes at the five points (k = 4, the final pose, first)
+      // and a ball holding them all: an obstacle whose bound from that ball
+      // is no less than the least clearance found cannot lower it, and is
+      // not tested again in this evaluation (the least, and the part it
+      // names, are the same).
+      std::array<std::array<Box, 2>, 5> w;
+      Eigen::Vector3d ball = Eigen::Vector3d::Zero();
+      for (std::size_t k = 0; k < 5; ++k)
+        for (std::size_t f = 0; f < 2; ++f) {
+          w[k][f] = fingers[f];
+          w[k][f].world_T_box = world_T_parts[k] * fingers[f].world_T_box;
+          ball += w[k][f].world_T_box.translation() / 10.0;
+        }
+      double radius = 0;
+      for (const auto& at : w)
+        for (const Box& f : at) radius = std::max(radius, (f.world_T_box.translation() - ball).norm() + f.half.norm());
+      bounds.assign(near.size(), std::numeric_limits<double>::quiet_NaN());
       for (int k = 4; k >= 0; --k) {
-        kinematics::Pose shift = kinematics::Pose::Identity();
-        shift.translation() = -pr.approach.normalized() * pr.standoff * (4 - k) / 4.0;
-        const kinematics::Pose world_T_part = shift * pr.world_T_final;
-        for (const GraspProblem::Obstacle* obp : near) {
-          const GraspProblem::Obstacle& ob = *obp;
-          const kinematics::Pose& world_T_ob = ob.world_T_object;
-          for (const Box& f : fingers) {
-            Box w = f;
-            w.world_T_box = world_T_part * f.world_T_box;
-            const double cl = pr.solids->Clearance(w, ob.object, world_T_ob, thick);  // beyond thick: thick, below
+        for (std::size_t i = 0; i < near.size(); ++i) {
+          const GraspProblem::Obstacle& ob = *near[i];
+          if (std::isfinite(least)) {
+            if (std::isnan(bounds[i])) bounds[i] = pr.solids->ClearanceBound(ball, radius, ob.object, ob.world_T_object);
+            if (std::min(thick, bounds[i]) >= least) continue;
+          }
+          for (const Box& f : w[static_cast<std::size_t>(k)]) {
+            // Beyond thick: thick; only a result below `least` is kept.
+            const double cl = pr.solids->Clearance(f, ob.object, ob.world_T_object, near_inverse[i], thick, least);
             if (cl < least) {
               least = cl;
-              where = "fingers hit " + ws.objects[static_cast<std::size_t>(ob.object)].name +
-                      (k == 4 ? " at the final pose" : " on the last approach");
+              where = &ob;
+              where_final = k == 4;
             }
           }
         }
@@ -332,7 +363,9 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
       // not tested, above).
       least = std::min(least, thick);
       e.clear = (-1e-3 * thick - least) / std::max(thick, 1e-12);
-      if (e.clear > 0 && e.blocked.empty()) e.blocked = where;
+      if (e.clear > 0 && e.blocked.empty() && where)
+        e.blocked = "fingers hit " + ws.objects[static_cast<std::size_t>(where->object)].name +
+                    (where_final ? " at the final pose" : " on the last approach");
     }
     return e;
   };

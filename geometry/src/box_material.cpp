@@ -33,7 +33,8 @@ struct Scratch {
 
 }  // namespace
 
-BoxMaterialResult BoxMaterial(const PartGeometry& part, const kinematics::Pose& part_T_box, const Eigen::Vector3d& half) {
+BoxMaterialResult BoxMaterial(const PartGeometry& part, const kinematics::Pose& part_T_box, const Eigen::Vector3d& half,
+                              double deeper_than) {
   if (!half.allFinite() || (half.array() < 0.0).any())
     throw tenon::InvalidArgument("box half extents must be finite and >= 0");
   BoxMaterialResult out;
@@ -49,6 +50,8 @@ BoxMaterialResult BoxMaterial(const PartGeometry& part, const kinematics::Pose& 
     out.gap = gap;
     return out;
   }
+  // A sample's depth is at most the least half extent (below, `reach`).
+  if (deeper_than >= half.minCoeff()) return out;
   // Samples: cells of side about h over the box, anchored to its faces.
   const Eigen::Vector3d size = pb.sizes();
   double part_cell = std::cbrt(std::max(size.prod(), 1e-300) / MaterialSamples::kCells);
@@ -207,7 +210,7 @@ BoxMaterialResult BoxMaterial(const PartGeometry& part, const kinematics::Pose& 
   std::vector<Block>& stack = scratch.stack;
   stack.clear();
   stack.push_back({lo, hi, Eigen::Vector3i::Constant(-1)});
-  double best = 0.0;  // depths are > 0
+  double best = std::max(0.0, deeper_than);  // depths are > 0; none at or above deeper_than is wanted
   bool intersected = false;
   int searched = 0;
   while (!stack.empty()) {

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <random>
 
 #include <fcl/fcl.h>
 
@@ -128,6 +130,54 @@ TEST(FingerClearance, SeparatingAxesAgreeWithFclOnBoxesAroundThePlate) {
     }
   EXPECT_GT(hits, 5);
   EXPECT_GT(misses, 5);
+}
+
+// Solids::ClearanceBound against Clearance: boxes of many sizes and turns
+// placed anywhere inside balls about the plate (near it, into it and well
+// clear of it), each box's clearance no less than the smaller of `enough`
+// and the ball's bound; and the `below` and inverse-pose variants the
+// grasp calls give the same result below `below`.
+TEST(FingerClearance, ABallsBoundHoldsForEveryBoxInIt) {
+  const Workspace ws = ParseWorkspace(Peg("true"), "peg.yaml", ".");
+  const Solids solids(ws);
+  const int plate = ws.ObjectIndex("plate");
+  kinematics::Pose pose = ws.objects[static_cast<std::size_t>(plate)].world_T_object;
+  pose.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, -1, 2).normalized()).toRotationMatrix() * pose.linear();
+  const kinematics::Pose inverse = pose.inverse(Eigen::Isometry);
+  std::mt19937_64 rng(5);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) / 9007199254740992.0; };
+  int bounded = 0, tight = 0;
+  for (int ball = 0; ball < 300; ++ball) {
+    const Eigen::Vector3d centre(uniform(-45, 45), uniform(-45, 45), uniform(-25, 35));
+    const double radius = uniform(3, 12), enough = uniform(0.5, 6);
+    const double bound = solids.ClearanceBound(centre, radius, plate, pose);
+    bounded += std::isfinite(bound);
+    for (int b = 0; b < 4; ++b) {
+      Box box;
+      box.half = Eigen::Vector3d(uniform(0.1, 1), uniform(0.1, 1.5), uniform(0.1, 1));
+      box.world_T_box.linear() =
+          Eigen::AngleAxisd(uniform(0, 3.14), Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), 1).normalized()).toRotationMatrix();
+      // The box's bounding sphere inside the ball.
+      const double room = std::max(0.0, radius - box.half.norm());
+      const Eigen::Vector3d dir = Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized();
+      box.world_T_box.translation() = centre + dir * room * uniform(0.9, 1);
+      const double c = solids.Clearance(box, plate, pose, enough);
+      EXPECT_GE(c, std::min(enough, bound)) << "ball " << ball << " box " << b;
+      if (std::isfinite(bound) && bound < enough && c < enough) ++tight;  // the bound is the one compared
+      // Below `below`, the same; at or above it, at or above it.
+      for (const double below : {c, c + 0.25, c - 1e-6, -0.1}) {
+        const double d = solids.Clearance(box, plate, pose, inverse, enough, below);
+        if (c < below) {
+          EXPECT_EQ(d, c) << "ball " << ball << " box " << b << " below " << below;
+        } else {
+          EXPECT_GE(d, below) << "ball " << ball << " box " << b << " below " << below;
+        }
+      }
+    }
+  }
+  // The bound says something, and is what the clearance is compared with.
+  EXPECT_GT(bounded, 60) << bounded;
+  EXPECT_GT(tight, 10) << tight;
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 // near the box and searches blocks of cells, leaving out those it proves
 // empty or no deeper; its answers must be the plain scan's, on a plate of
 // many holes (boxes anywhere, and fingers in the holes standing out of
-// them), a part whose box is an envelope, and a mesh whose hole is cut.
+// them), a part whose box is an envelope, and a mesh whose hole is cut;
+// and, asked only for material deeper than a depth, the same answer when
+// there is such.
 
 #include <gtest/gtest.h>
 
@@ -100,6 +102,19 @@ void Compare(const PartGeometry& part, std::uint64_t seed, int boxes, int& hits,
       EXPECT_GE(r.gap, 0.0) << "box " << b;
     }
     hits += r.hits;
+    // Asked only for material deeper than `t`: the same answer when the
+    // deepest sample is deeper, else no hit (at the depth itself too).
+    for (const double t : {0.5 * p.depth, std::nextafter(p.depth, 0.0), p.depth, 0.3 * half.minCoeff(), half.minCoeff()}) {
+      const BoxMaterialResult d = BoxMaterial(part, pose, half, t);
+      if (p.hits && p.depth > t) {
+        ASSERT_TRUE(d.hits) << "box " << b << " deeper than " << t;
+        ASSERT_EQ(d.depth, p.depth) << "box " << b << " deeper than " << t;
+      } else {
+        ASSERT_FALSE(d.hits) << "box " << b << " deeper than " << t;
+        EXPECT_GE(d.gap, 0.0) << "box " << b;
+        if (r.gap > 0.0) EXPECT_EQ(d.gap, r.gap) << "box " << b;
+      }
+    }
   }
 }
 

@@ -35,8 +35,26 @@ class Solids {
   /// A separation of `enough` or more may be returned as `enough`, for a
   /// caller that counts none beyond it: when the box's bounding sphere is
   /// that far from the part's bounding box, nothing more is computed.
+  ///
+  /// `below`, for a caller that keeps only the least separation: a result
+  /// of `below` or more says only that the separation is not below it (a
+  /// box whose material could reach no deeper than -`below` is not
+  /// searched). Below it, the result is the same.
   double Clearance(const Box& box, int object, const kinematics::Pose& world_T_object,
-                   double enough = std::numeric_limits<double>::infinity()) const;
+                   double enough = std::numeric_limits<double>::infinity(),
+                   double below = std::numeric_limits<double>::infinity()) const;
+  /// The same with `object_T_world`, world_T_object.inverse(Eigen::Isometry),
+  /// computed once by a caller testing many boxes against the object.
+  double Clearance(const Box& box, int object, const kinematics::Pose& world_T_object,
+                   const kinematics::Pose& object_T_world, double enough, double below) const;
+
+  /// A bound for every box (half extents finite and > 0) lying in the ball
+  /// of `radius` about `centre` (world): `Clearance` of such a box is at
+  /// least the smaller of `enough` and the bound. The gap, on the part's
+  /// axes, between the ball and the part's bounding box, less a margin for
+  /// roundoff, when that is > 0; else minus infinity (no bound).
+  double ClearanceBound(const Eigen::Vector3d& centre, double radius, int object,
+                        const kinematics::Pose& world_T_object) const;
 
  private:
   std::vector<std::shared_ptr<const geometry::PartGeometry>> parts_;

@@ -45,7 +45,14 @@ struct BoxMaterialResult {
 /// surface is not material); material reaching into the box less than half
 /// a cell deep may be missed. Deterministic. Throws
 /// `tenon::InvalidArgument` for a half extent that is not finite and >= 0.
+///
+/// `deeper_than` (>= 0) is for a caller that needs only a depth beyond it:
+/// the search then leaves out every block no deeper than that from the
+/// start. The answer is the same when the deepest material sample is deeper
+/// than `deeper_than` or the bounding boxes are apart (`gap` > 0); otherwise
+/// `hits` is false and `gap` 0. The box's depth cannot exceed its least half
+/// extent, so from there nothing is sampled.
 BoxMaterialResult BoxMaterial(const PartGeometry& part, const kinematics::Pose& part_T_box,
-                              const Eigen::Vector3d& half);
+                              const Eigen::Vector3d& half, double deeper_than = 0.0);
 
 }  // namespace tenon::geometry
