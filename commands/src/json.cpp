@@ -188,7 +188,14 @@ std::string StepsText(const std::vector<Step>& steps) {
       os << "  " << c.command << "(";
       if (c.command == "grasp" && c.grasp) {
         os << c.object << ", " << FormatNumber(Clean(c.grasp->compliance_measure)) << ", " << c.grasp->operation << ") on ";
-        for (std::size_t i = 0; i < c.grasp->features.size(); ++i) os << (i ? ", " : "") << c.grasp->features[i].feature;
+        // Each feature the fingers touch, once (both pads on one round
+        // feature or on the body name it twice in the JSON, one a pad).
+        for (std::size_t i = 0; i < c.grasp->features.size(); ++i) {
+          const std::string& name = c.grasp->features[i].feature;
+          bool said = false;
+          for (std::size_t j = 0; j < i; ++j) said = said || c.grasp->features[j].feature == name;
+          if (!said) os << (i ? ", " : "") << name;
+        }
         os << "; opening " << FormatNumber(Clean(c.grasp->opening)) << ", force " << FormatNumber(Clean(c.grasp->force)) << " N\n";
         continue;
       }

@@ -118,4 +118,12 @@ TEST(CommandsCli, AReasonSharedByNogoodsIsSaidOnce) {
   EXPECT_NE(first.find("a finger touches pin1.end"), std::string::npos) << first;
 }
 
+// Both pads across one feature (here the body): the text names it once.
+TEST(CommandsCli, TheGraspLineNamesEachTouchedFeatureOnce) {
+  const Outcome r = Tenon("plan " + std::string(TENON_SOURCE_DIR) + "/tests/data/planner/dowel-pins.yaml --commands");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find(") on pin1.body; opening"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("pin1.body, pin1.body"), std::string::npos) << r.out;
+}
+
 }  // namespace
