@@ -53,6 +53,12 @@ std::string Trim(const std::string& s) {
   return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
 }
 
+// Whether `t` is a whole number of at most 18 digits (no sign): what fits
+// std::stoull, and an unsigned 64-bit count, without overflow.
+bool WholeNumber(const std::string& t) {
+  return !t.empty() && t.size() <= 18 && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
 struct Checker {
   std::string file;
   const MeshLimits& limits;
@@ -104,8 +110,7 @@ struct Checker {
     static const char* kCounts[] = {"vertex", "face", "edge"};
     for (int i = 0; i < 3; ++i) {
       const std::string& t = tokens[first + static_cast<std::size_t>(i)];
-      if (t.empty() || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); }) ||
-          t.size() > 18) {
+      if (!WholeNumber(t)) {
         Fail("OFF header has '" + t.substr(0, 40) + "' where its " + kCounts[i] + " count was expected");
       }
       counts[i] = std::stoull(t);
@@ -128,7 +133,7 @@ struct Checker {
     auto check_face = [&](const std::vector<std::string>& w) {
       ++face;
       const std::string& k = w[0];
-      if (k.size() > 18 || !std::all_of(k.begin(), k.end(), [](unsigned char c) { return std::isdigit(c); }))
+      if (!WholeNumber(k))
         Fail("OFF face " + std::to_string(face) + " does not start with its vertex count");
       const std::uintmax_t n = std::stoull(k);
       if (n + 1 > w.size() || n > counts[0])
@@ -138,9 +143,7 @@ struct Checker {
       // integer: a negative or fractional index is undefined behaviour there.
       for (std::size_t i = 1; i <= n; ++i) {
         const std::string& index = w[i];
-        if (index.size() > 18 ||
-            !std::all_of(index.begin(), index.end(), [](unsigned char c) { return std::isdigit(c); }) ||
-            std::stoull(index) >= counts[0]) {
+        if (!WholeNumber(index) || std::stoull(index) >= counts[0]) {
           Fail("OFF face " + std::to_string(face) + " has '" + index.substr(0, 40) + "' where a vertex index below " +
                std::to_string(counts[0]) + " was expected");
         }
@@ -231,8 +234,7 @@ struct Checker {
         }
         format = w[1];
       } else if (w[0] == "element") {
-        if (w.size() != 3 || w[2].empty() || w[2].size() > 18 ||
-            !std::all_of(w[2].begin(), w[2].end(), [](unsigned char c) { return std::isdigit(c); })) {
+        if (w.size() != 3 || !WholeNumber(w[2])) {
           Fail(where + ": expected 'element NAME COUNT'");
         }
         std::string name = w[1] == "vertices" ? "vertex" : w[1] == "faces" ? "face" : w[1];
