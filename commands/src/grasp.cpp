@@ -164,6 +164,17 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     }
   }
   auto allowed = [&](int i) { return std::find(forbidden.begin(), forbidden.end(), i) == forbidden.end(); };
+  // The length of each forbidden feature the pads may not touch, from its
+  // free end (a round one's or an external thread's; unused otherwise): all
+  // of it, but of a graspable mating shaft only what enters the receiver.
+  std::vector<double> forbidden_span;
+  for (int i : forbidden) {
+    const Feature& f = o.features[static_cast<std::size_t>(i)];
+    double span = f.type == FeatureType::kThread ? f.width : f.height;
+    for (const GraspProblem::Entering& in : pr.entering)
+      if (in.feature == i && f.type == FeatureType::kCylindricalShaft && f.graspable) span = std::min(span, in.length);
+    forbidden_span.push_back(span);
+  }
 
   // The candidates.
   std::vector<Candidate> features, body;
@@ -309,15 +320,13 @@ Grasp ChooseGrasp(const Workspace& ws, const GraspProblem& pr, bool& ok, const G
     e.quality = GraspQuality(p.a, p.b, gripper, pr, gravity);
     // Forbidden contact: a pad (radius width / 2) on a forbidden feature's footprint.
     e.forbid = -1;
-    for (int i : forbidden) {
-      const Feature& f = o.features[static_cast<std::size_t>(i)];
+    for (std::size_t j = 0; j < forbidden.size(); ++j) {
+      const Feature& f = o.features[static_cast<std::size_t>(forbidden[j])];
       const Eigen::Vector3d n = f.normal.normalized();
       for (const Eigen::Vector3d& q : {p.a, p.b}) {
         double overlap = -1;
         if (Round(f.type) || (f.type == FeatureType::kThread && !f.internal)) {
-          double span = f.type == FeatureType::kThread ? f.width : f.height;
-          for (const GraspProblem::Entering& in : pr.entering)
-            if (in.feature == i && f.type == FeatureType::kCylindricalShaft && f.graspable) span = std::min(span, in.length);
+          const double span = forbidden_span[j];
           const Eigen::Vector3d start = f.type == FeatureType::kCylindricalSurface ? Eigen::Vector3d(f.center + n * span / 2) : f.center;
           const double t = (start - q).dot(n);  // how far back from the end
           const double radial = ((q - start) - n * n.dot(q - start)).norm();
